@@ -1,0 +1,2 @@
+//! meshbench command line.
+fn main() {}
