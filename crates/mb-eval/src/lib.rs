@@ -1,1 +1,81 @@
-//! Evaluation library: point-to-surface and ground-truth metrics (BVH distance), compression, plots and a software renderer.
+//! # mb-eval: metrics, plots and renders for the meshbench harness
+//!
+//! The measuring half of the protocol in DESIGN §6, as a library the `meshbench eval` harness
+//! calls. It knows nothing about meshers, CSV or the CLI (the harness owns those).
+//!
+//! - [`metrics`]: exact point-to-surface distance ([`metrics::MeshDistance`], parry3d-f64's
+//!   BVH over the triangles, Morton-ordered batches, checked against brute force),
+//!   [`metrics::point_to_surface`] with a seeded subsample, [`metrics::coverage`], the reverse
+//!   direction ([`metrics::reverse_distance`]: area-uniform mesh samples to the nearest input
+//!   point through a kiddo k-d tree), ground-truth accuracy / completeness / Chamfer-L1 /
+//!   precision / recall / F-score ([`metrics::ground_truth_metrics`], the protocol of recent
+//!   LiDAR mapping papers such as SHINE-Mapping and PIN-SLAM after Knapitsch et al.'s Tanks and
+//!   Temples), compression in bytes and counts ([`metrics::Compression`]) and a topology
+//!   summary ([`metrics::topology_summary`]).
+//! - [`plots`]: line, scatter and grouped bar charts with plotters, PNG and SVG, titles, units,
+//!   legends (placed where they cover the fewest points), log axes with 1-2-5 ticks.
+//! - [`render`]: a deterministic CPU rasteriser (z-buffer, two-sided Lambert + ambient, colour
+//!   by normal, by a face scalar through viridis/inferno, or uniform), point splats, labelled
+//!   side-by-side layouts and colour bars.
+//!
+//! Every file is written atomically (temporary file in the same directory, then rename:
+//! [`atomic`]). Same input → same numbers and pixels for any rayon thread count (tested with
+//! 1, 2 and 8 threads).
+//!
+//! ## Performance
+//! Measured on the 2-core shared VM under a load average of ~6 (so roughly a third of the
+//! machine), 1,002,528-triangle height field, medians of
+//! `cargo bench -p mb-eval --bench mesh_distance -- --warm-up-time 1 --measurement-time 3`:
+//! building `MeshDistance` ≈ 0.85 s; batch distances ≈ 0.3–0.5 M queries/s within 2 cm of the
+//! surface and ≈ 60–90 k/s for queries 0.5 m away (the BVH must then look at hundreds of
+//! triangles per query); rendering 1M triangles at 1600×1000 ≈ 0.25 s; kiddo nearest-point
+//! ≈ 0.45 M queries/s on 1M points. Expect 2–3x better on an idle machine.
+//!
+//! ## Caveats
+//! - Distances are unsigned and to the nearest triangle, so a surface's two sides count the
+//!   same; non-finite query points get NaN and are dropped (not counted) by
+//!   [`metrics::DistanceStats`].
+//! - The reverse error depends on the number of samples only through its noise; it measures
+//!   distance to the *points*, so it includes the sampling gap of the cloud itself.
+//! - The renderer does not clip: triangles with a corner behind the eye are skipped. It draws
+//!   flat-shaded faces without anti-aliasing.
+//! - Fonts: DejaVu Sans 2.37 is embedded (`assets/DejaVuSans.ttf`, from Debian's
+//!   `fonts-dejavu-core`; Bitstream Vera licence with public-domain DejaVu changes, full text
+//!   in `assets/DejaVuSans-LICENSE.txt`), so charts never depend on system fonts.
+//!
+//! ## Example
+//! ```
+//! use mb_core::TriangleMesh;
+//! use mb_eval::metrics::{coverage, point_to_surface, Compression, MeshDistance};
+//! use nalgebra::Point3;
+//!
+//! // The unit square z = 0 as two triangles; points 1 cm and 3 cm above it.
+//! let mesh = TriangleMesh {
+//!     vertices: vec![
+//!         Point3::new(0.0, 0.0, 0.0),
+//!         Point3::new(1.0, 0.0, 0.0),
+//!         Point3::new(1.0, 1.0, 0.0),
+//!         Point3::new(0.0, 1.0, 0.0),
+//!     ],
+//!     triangles: vec![[0, 1, 2], [0, 2, 3]],
+//!     ..TriangleMesh::default()
+//! };
+//! let points = vec![Point3::new(0.5, 0.5, 0.01), Point3::new(0.2, 0.7, 0.03)];
+//! let md = MeshDistance::new(&mesh)?;
+//! let stats = point_to_surface(&points, &md, 1_000_000, 42);
+//! assert!((stats.mean - 0.02).abs() < 1e-12);
+//! assert!((stats.max - 0.03).abs() < 1e-12);
+//! assert_eq!(coverage(&md.distances(&points), 0.02), 0.5);
+//! // 2 points × 12 B in, 4 vertices × 12 B + 2 triangles × 12 B out.
+//! assert_eq!(Compression::of(points.len(), &mesh).output_bytes, 72);
+//! # Ok::<(), mb_eval::EvalError>(())
+//! ```
+
+pub mod atomic;
+pub mod error;
+pub mod fonts;
+pub mod metrics;
+pub mod plots;
+pub mod render;
+
+pub use error::EvalError;

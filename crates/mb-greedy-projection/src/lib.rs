@@ -1,1 +1,254 @@
-//! Greedy projection triangulation (Marton, Rusu & Beetz 2009), faithful to PCL's GreedyProjectionTriangulation.
+//! # mb-greedy-projection: greedy projection triangulation, as PCL runs it
+//!
+//! The third mesher of the voxel-planes paper's comparison: the greedy projection triangulation
+//! of Marton, Rusu & Beetz, "On Fast Surface Reconstruction Methods for Large and Noisy Point
+//! Clouds" (ICRA 2009), which users know as PCL's `pcl::GreedyProjectionTriangulation`. Every
+//! input point is a vertex; a mesh grows greedily along a front from seeds:
+//!
+//! 1. **Normals** ([`normals`]): PCA of each point's `normal_k` (20) nearest neighbours, flipped
+//!    towards the sensor origin of the point's scan (PCL `NormalEstimation` with `setKSearch`
+//!    and `setViewPoint`); in parallel.
+//! 2. **Front** ([`front`]): point states free → fringe → boundary / completed; each fringe
+//!    point projects its `maximum_nearest_neighbors` nearest neighbours within
+//!    `min(search_radius, mu · d_nn)` onto its tangent plane, drops those across the surface
+//!    (normals more than `maximum_surface_angle` apart) or hidden behind front edges, sorts the
+//!    rest by angle and fans triangles on its free side, obeying `minimum_angle` (where a point
+//!    can be skipped) and `maximum_angle` (wider openings stay holes). The front is sequential
+//!    and deterministic; the k-nearest-neighbour lists of upcoming fringe points are computed
+//!    ahead in parallel batches, which is where threads help.
+//! 3. **Guard** ([`builder`]): duplicate, non-manifold, folded, zero-area and over-long
+//!    triangles are refused (PCL emits them now and then), so the mesh is edge-manifold and no
+//!    edge exceeds `search_radius`.
+//!
+//! Parameters carry PCL's names and meanings ([`GreedyProjectionParams`], [`params::PARAM_SPECS`];
+//! angles in degrees), so settings transfer: `meshbench mesh --method greedy-projection
+//! --search-radius 0.3 --mu 2.5 ...`. Given only a voxel size, `search_radius` = 3 × voxel
+//! size (the PCL peer's choice) and everything else takes PCL's recommended values.
+//!
+//! **How it differs from its neighbours.** Voxel planes and marching cubes replace the points by
+//! a surface on a grid (compact, smoothing); greedy projection keeps every point, so it has
+//! near-zero point-to-surface error and no compression (about 2 triangles per point, i.e. the
+//! output is larger than the input), and leaves holes where sampling is too sparse for the
+//! radius or the angle limits.
+//!
+//! **Fidelity and speed**, measured against PCL 1.13 (`/work/peers/build/pcl_peer gp3 IN.ply
+//! OUT.ply --cell H --orient viewpoint --viewpoint X Y Z --normal-k 20`, i.e. the same k = 20
+//! normals, search radius 3H, PCL defaults otherwise) on a 2-core shared VM (load average 3–6,
+//! so timings are rough; errors by `./py evaluate.py MESH.ply POINTS.ply --cell H`). Ours:
+//! `cargo run --release -p mb-greedy-projection --example gp_ply -- mesh IN.ply OUT.ply --cell H
+//! --viewpoint X Y Z --threads N` (clouds from `gp_ply synth plane|sphere` and
+//! `gp_ply uos scan000.3d`).
+//!
+//! | cloud (H) | points | PCL triangles | ours | p2s mean PCL / ours | s2p mean PCL / ours | non-manifold edges PCL / ours |
+//! |---|---|---|---|---|---|---|
+//! | jittered plane (0.01) | 10,201 | 20,084 | 20,083 | 0 / 0 | 3.808 / 3.810 mm | 0 / 0 |
+//! | noisy sphere (0.02) | 40,000 | 68,802 | 68,674 | 45.6 / 45.8 µm | 7.000 / 7.002 mm | 25 / 0 |
+//! | 3DTK scan000 (0.05) | 81,360 | 125,291 | 124,162 | 0.2496 / 0.2496 m | 17.915 / 17.909 mm | 31 / 0 |
+//! | jittered plane (0.01) | 100,489 | 199,962 | 199,948 | 0 / 0 | 2.664 / 2.665 mm | 0 / 0 |
+//!
+//! Triangle counts agree within 1 %, errors within 0.5 % (p95s likewise: scan p2s p95 2.887 /
+//! 2.894 mm). The small deficit is what the guard refuses: PCL's output on the scan has 55
+//! duplicate triangles, 31 non-manifold edges and 23 edges longer than the search radius.
+//! Wall time (`mesh_s`: normals + triangulation, no I/O), medians of 3: 100k-point plane PCL
+//! 2.34 s, ours 1.65 s (1 thread) / 1.62 s (2 threads); scan000 PCL 2.00 s, ours 2.56 s (1
+//! thread) / 3.02 s (2 threads). Criterion: `cargo bench -p mb-greedy-projection --bench greedy
+//! -- --warm-up-time 1 --measurement-time 3` (100k plane, 1 vs 2 threads). 65 % of the time is
+//! kiddo's k-nearest-neighbour queries (100 per fringe point); the front itself is sequential.
+
+//! **Caveats.** `minimum_angle` is a preference, as in PCL (documented there as "will have to be
+//! violated from time to time"); `maximum_angle` bounds the fan angle at the fringe point, not
+//! every corner of every triangle. Normals are oriented towards each scan's
+//! `sensor_origin_in_world`; scans without one are oriented towards the world origin (PCL's
+//! default viewpoint). Triangles are wound counter-clockwise around the oriented normal of their
+//! first corner. Memory: about 100 bytes per point plus 8 × `maximum_nearest_neighbors` bytes
+//! per prefetched fringe point (4096 at a time).
+//!
+//! ```
+//! use mb_core::{synth, Mesher, MesherFactory, MesherSettings};
+//! use mb_greedy_projection::GreedyProjectionFactory;
+//!
+//! let mut rng = synth::SplitMix64::new(7);
+//! let patch = synth::PlanePatch {
+//!     center: nalgebra::Point3::new(0.0, 0.0, 0.0),
+//!     normal: nalgebra::Vector3::z_axis(),
+//!     size: 1.0,
+//!     spacing: 0.05,
+//!     jitter: 0.3,
+//!     noise: 0.0,
+//! };
+//! let points = patch.sample(&mut rng);
+//! let n = points.len();
+//! let input = synth::ensemble(points, Some(nalgebra::Point3::new(0.0, 0.0, 2.0)));
+//! let mesher = GreedyProjectionFactory
+//!     .create(&MesherSettings::new(0.05).with("mu", 2.5))
+//!     .unwrap();
+//! let out = mesher.mesh(&input).unwrap();
+//! assert_eq!(out.mesh.vertex_count(), n); // every point is a vertex
+//! let per_point = out.mesh.triangle_count() as f64 / n as f64;
+//! assert!(per_point > 1.7 && per_point < 2.0, "{per_point}");
+//! assert!(out.mesh.validate().is_ok());
+//! ```
+
+pub mod builder;
+pub mod front;
+pub mod knn;
+pub mod normals;
+pub mod params;
+
+use mb_core::{
+    check_input, Ensemble, FaceScalar, MeshError, MeshOutput, Mesher, MesherFactory,
+    MesherSettings, ParamSpec, TriangleMesh,
+};
+use nalgebra::Point3;
+
+pub use front::{FrontConfig, FrontResult};
+pub use params::GreedyProjectionParams;
+
+/// The registered name.
+pub const NAME: &str = "greedy-projection";
+
+/// Factory for the harness registry.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct GreedyProjectionFactory;
+
+impl MesherFactory for GreedyProjectionFactory {
+    fn name(&self) -> &'static str {
+        NAME
+    }
+
+    fn summary(&self) -> &'static str {
+        "greedy projection triangulation (Marton et al. 2009, as PCL's GreedyProjectionTriangulation): every point a vertex"
+    }
+
+    fn params(&self) -> &'static [ParamSpec] {
+        params::PARAM_SPECS
+    }
+
+    fn create(&self, settings: &MesherSettings) -> Result<Box<dyn Mesher>, MeshError> {
+        Ok(Box::new(GreedyProjection::new(
+            GreedyProjectionParams::from_settings(settings)?,
+        )?))
+    }
+}
+
+/// A configured greedy projection mesher.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GreedyProjection {
+    params: GreedyProjectionParams,
+}
+
+impl GreedyProjection {
+    /// A mesher with checked parameters.
+    pub fn new(params: GreedyProjectionParams) -> Result<Self, MeshError> {
+        params.validate()?;
+        Ok(Self { params })
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &GreedyProjectionParams {
+        &self.params
+    }
+
+    fn front_config(&self) -> FrontConfig {
+        let p = &self.params;
+        FrontConfig {
+            search_radius: p.search_radius,
+            mu: p.mu,
+            max_nearest_neighbors: p.maximum_nearest_neighbors,
+            max_surface_angle: p.maximum_surface_angle.to_radians(),
+            min_angle: p.minimum_angle.to_radians(),
+            max_angle: p.maximum_angle.to_radians(),
+            normal_consistency: p.normal_consistency,
+            prefetch: p.prefetch,
+        }
+    }
+}
+
+impl Mesher for GreedyProjection {
+    fn name(&self) -> &'static str {
+        NAME
+    }
+
+    fn params(&self) -> serde_json::Value {
+        self.params.to_json()
+    }
+
+    fn mesh(&self, input: &Ensemble) -> Result<MeshOutput, MeshError> {
+        check_input(input)?;
+        let cloud = input.merged_cloud();
+        if cloud.len() >= u32::MAX as usize {
+            return Err(MeshError::ResourceLimit {
+                what: "point count".into(),
+                estimate: format!("{} points", cloud.len()),
+                limit: format!("{} points (32-bit vertex indices)", u32::MAX - 1),
+                suggestion: "split the input into tiles or subsample it".into(),
+            });
+        }
+        let origins = input.sensor_origins_per_point();
+        let mut out = MeshOutput::default();
+        let pts = &cloud.positions;
+
+        let (index, normals) = out.timings.time("normals", || {
+            let index = knn::NeighborIndex::new(pts);
+            let normals = normals::estimate_normals(&index, pts, self.params.normal_k, &|i| {
+                origins[i].unwrap_or_else(Point3::origin)
+            });
+            (index, normals)
+        });
+        let cfg = self.front_config();
+        let res = out.timings.time("triangulate", || {
+            front::triangulate(pts, &normals, &index, &cfg)
+        });
+
+        let mut mesh = TriangleMesh {
+            vertices: cloud.positions.clone(),
+            triangles: res.triangles,
+            ..TriangleMesh::default()
+        };
+        mesh.face_normals = Some(mesh.computed_face_normals());
+        for (name, values) in [
+            ("temperature", &cloud.temperature),
+            ("intensity", &cloud.intensity),
+        ] {
+            if let Some(v) = values {
+                mesh.face_scalars.push(FaceScalar {
+                    name: name.into(),
+                    values: mesh
+                        .triangles
+                        .iter()
+                        .map(|t| t.iter().map(|&i| v[i as usize]).sum::<f32>() / 3.0)
+                        .collect(),
+                });
+            }
+        }
+        let count = |s: u8| res.states.iter().filter(|&&x| x == s).count() as f64;
+        let c = &mut out.counters;
+        c.insert("triangles".into(), mesh.triangles.len() as f64);
+        c.insert("seeds".into(), res.seeds as f64);
+        c.insert("boundary_points".into(), count(front::state::BOUNDARY));
+        c.insert("completed_points".into(), count(front::state::COMPLETED));
+        c.insert(
+            "unconnected_points".into(),
+            count(front::state::NONE) + count(front::state::FREE),
+        );
+        c.insert(
+            "points_without_normal".into(),
+            normals.iter().filter(|n| n.is_none()).count() as f64,
+        );
+        c.insert("touched_points".into(), res.touched as f64);
+        c.insert("fringe_out_of_range".into(), res.fringe_out_of_range as f64);
+        c.insert("rejected_triangles".into(), res.rejected.total() as f64);
+        c.insert("rejected_duplicate".into(), res.rejected.duplicate as f64);
+        c.insert(
+            "rejected_non_manifold".into(),
+            res.rejected.non_manifold as f64,
+        );
+        c.insert("rejected_folded".into(), res.rejected.folded as f64);
+        c.insert("rejected_too_long".into(), res.rejected.too_long as f64);
+        c.insert("rejected_degenerate".into(), res.rejected.degenerate as f64);
+        c.insert("knn_queries".into(), res.knn_queries as f64);
+        c.insert("threads".into(), rayon::current_num_threads() as f64);
+        out.mesh = mesh;
+        Ok(out)
+    }
+}

@@ -1,2 +1,217 @@
-//! meshbench command line.
-fn main() {}
+//! `meshbench`: mesh point-cloud ensembles with voxel planes, marching cubes or greedy
+//! projection, and measure them side by side (speed, point-to-surface error, compression).
+//!
+//! Subcommands: `info`, `mesh`, `methods`, `datasets`, `eval`. Run `meshbench help <cmd>`.
+
+mod alloc;
+mod commands;
+mod eval;
+mod params;
+mod registry;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand, ValueEnum};
+
+#[global_allocator]
+static GLOBAL: alloc::CountingAlloc = alloc::CountingAlloc;
+
+/// Exit code when a run was interrupted by SIGINT/SIGTERM (128 + SIGINT).
+pub const EXIT_INTERRUPTED: u8 = 130;
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "meshbench",
+    version,
+    about = "Mesh point-cloud ensembles (voxel planes, marching cubes, greedy projection) and measure them",
+    long_about = None
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Describe an input: format, scans, points, bounds, attributes, spacing estimate
+    Info {
+        /// A point-cloud file (PLY, PCD, XYZ/TXT/CSV, LAS/LAZ) or a 3DTK scan folder
+        input: PathBuf,
+        #[command(flatten)]
+        read: ReadArgs,
+    },
+    /// Mesh an input with one method and write the mesh (binary PLY by default, or OBJ)
+    Mesh {
+        /// A point-cloud file or a 3DTK scan folder
+        input: PathBuf,
+        /// Output mesh: .ply (binary unless --ascii) or .obj
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Meshing method (see `meshbench methods`)
+        #[arg(short, long, default_value = "voxel-planes")]
+        method: String,
+        /// Voxel size / grid spacing in metres: the common scale of every method
+        #[arg(short = 's', long)]
+        voxel_size: f64,
+        /// Write ASCII PLY instead of binary
+        #[arg(long)]
+        ascii: bool,
+        /// Worker threads (default: all cores)
+        #[arg(long)]
+        threads: Option<usize>,
+        #[command(flatten)]
+        read: ReadArgs,
+    },
+    /// List the registered meshers and their parameters
+    Methods,
+    /// List the named datasets, or fetch one
+    Datasets {
+        #[command(subcommand)]
+        action: Option<DatasetAction>,
+        /// Dataset cache folder (default: ./cache, or $MESHBENCH_CACHE)
+        #[arg(long, global = true)]
+        cache: Option<PathBuf>,
+    },
+    /// Run the evaluation on a named dataset or a path; writes results/<name>/
+    Eval(eval::EvalArgs),
+}
+
+#[derive(Subcommand, Debug)]
+enum DatasetAction {
+    /// List datasets and their state (default)
+    List,
+    /// Download, verify and unpack a real dataset into the cache
+    Fetch {
+        /// Dataset name
+        name: String,
+    },
+}
+
+/// Options for reading inputs.
+#[derive(Args, Debug, Clone, Default)]
+pub struct ReadArgs {
+    /// Force the input format instead of detecting it
+    #[arg(long, value_enum)]
+    pub format: Option<FormatArg>,
+    /// Column spec for text inputs, e.g. x,y,z,intensity (`_` skips a column)
+    #[arg(long)]
+    pub columns: Option<String>,
+    /// 3DTK: first scan index to read
+    #[arg(long)]
+    pub start: Option<usize>,
+    /// 3DTK: last scan index to read (inclusive)
+    #[arg(long)]
+    pub end: Option<usize>,
+    /// Treat NaN/Inf points as an error instead of dropping them
+    #[arg(long)]
+    pub strict_nonfinite: bool,
+    /// 3DTK uosr: the fourth column is temperature, not reflectance
+    #[arg(long)]
+    pub reflectance_is_temperature: bool,
+}
+
+/// Input formats that can be forced.
+#[derive(ValueEnum, Debug, Clone, Copy)]
+pub enum FormatArg {
+    /// Stanford PLY
+    Ply,
+    /// PCL PCD
+    Pcd,
+    /// Text columns (XYZ, TXT, CSV)
+    Xyz,
+    /// LAS / LAZ
+    Las,
+    /// 3DTK scan folder
+    #[value(name = "3dtk")]
+    Dtk,
+}
+
+impl ReadArgs {
+    /// As mb-io options.
+    pub fn options(&self) -> mb_io::ReadOptions {
+        mb_io::ReadOptions {
+            format: self.format.map(|f| match f {
+                FormatArg::Ply => mb_io::InputFormat::Ply,
+                FormatArg::Pcd => mb_io::InputFormat::Pcd,
+                FormatArg::Xyz => mb_io::InputFormat::Xyz,
+                FormatArg::Las => mb_io::InputFormat::Las,
+                FormatArg::Dtk => mb_io::InputFormat::Dtk,
+            }),
+            columns: self.columns.clone(),
+            start: self.start,
+            end: self.end,
+            strict_nonfinite: self.strict_nonfinite,
+            reflectance_is_temperature: self.reflectance_is_temperature,
+        }
+    }
+}
+
+/// The clap command with the mesher parameter flags added to `mesh` and `eval`.
+pub fn command() -> clap::Command {
+    Cli::command()
+        .mut_subcommand("mesh", params::with_param_args)
+        .mut_subcommand("eval", params::with_param_args)
+}
+
+fn main() -> ExitCode {
+    let matches = command().get_matches();
+    let cli = match Cli::from_arg_matches(&matches) {
+        Ok(c) => c,
+        Err(e) => e.exit(),
+    };
+    let sub = matches.subcommand().map(|(_, m)| m);
+    let given = sub.map(params::given_values).unwrap_or_default();
+    let result = match cli.command {
+        Command::Info { input, read } => commands::info(&input, &read),
+        Command::Mesh {
+            input,
+            output,
+            method,
+            voxel_size,
+            ascii,
+            threads,
+            read,
+        } => commands::mesh(commands::MeshJob {
+            input,
+            output,
+            method,
+            voxel_size,
+            ascii,
+            threads,
+            read,
+            params: given,
+        }),
+        Command::Methods => {
+            commands::methods();
+            Ok(())
+        }
+        Command::Datasets { action, cache } => match action {
+            None | Some(DatasetAction::List) => commands::datasets_list(cache),
+            Some(DatasetAction::Fetch { name }) => commands::datasets_fetch(&name, cache),
+        },
+        Command::Eval(args) => eval::run(args, given),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            if let Some(eval::Interrupted(sig)) = e.downcast_ref::<eval::Interrupted>() {
+                eprintln!("meshbench: interrupted by {sig}; results written so far are intact");
+                return ExitCode::from(EXIT_INTERRUPTED);
+            }
+            eprintln!("meshbench: error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn command_is_consistent() {
+        // Catches duplicate flags between mesher parameters and built-in options.
+        command().debug_assert();
+    }
+}

@@ -1,0 +1,278 @@
+//! Download, verify, unpack and check a real dataset, atomically.
+//!
+//! Everything happens inside a work folder under `<cache>/.partial/`; the unpacked data are
+//! renamed to `<cache>/real/NAME/` only after the checksum matched (when one is recorded), the
+//! archive unpacked completely and `mb_io::read_input` read the scans. Any failure drops the work
+//! folder, so the final location never holds a half-unpacked set.
+
+use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+use sha2::{Digest, Sha256};
+
+use crate::manifest::{ArchiveKind, Manifest};
+use crate::registry::{ensure_cache_dir, partial_dir, present_real_dir, real_dir, FETCH_MARKER};
+use crate::DatasetError;
+
+/// Fetch `manifest`'s real data into the cache (a no-op when already present) and return the
+/// folder holding the `scanNNN.3d` files. `progress(bytes_so_far, total_if_known)` is called
+/// while downloading.
+pub fn fetch(
+    manifest: &Manifest,
+    cache_dir: &Path,
+    progress: &dyn Fn(u64, Option<u64>),
+) -> Result<PathBuf, DatasetError> {
+    let source = manifest
+        .source
+        .as_ref()
+        .ok_or_else(|| DatasetError::NoSource {
+            name: manifest.name.clone(),
+        })?;
+    if let Some(d) = present_real_dir(manifest, cache_dir) {
+        return scan_folder(&d);
+    }
+    let kind = manifest
+        .archive_kind()
+        .ok_or_else(|| DatasetError::Manifest {
+            path: PathBuf::from(format!("{}.toml", manifest.name)),
+            message: "unknown archive kind".into(),
+        })?;
+    ensure_cache_dir(cache_dir)?;
+    let partial = partial_dir(cache_dir);
+    std::fs::create_dir_all(&partial).map_err(|source| DatasetError::Io {
+        path: partial.clone(),
+        source,
+    })?;
+    let work = tempfile::Builder::new()
+        .prefix(&format!("fetch-{}-", manifest.name))
+        .tempdir_in(&partial)
+        .map_err(|source| DatasetError::Io {
+            path: partial.clone(),
+            source,
+        })?;
+    let archive = work.path().join(format!("archive.{}", kind.extension()));
+    let mut errors = Vec::new();
+    let mut fetched = None;
+    for url in std::iter::once(&source.url).chain(source.mirrors.iter()) {
+        match download(url, &archive, progress) {
+            Ok(sha) => {
+                fetched = Some((url.clone(), sha));
+                break;
+            }
+            Err(e) => errors.push(e),
+        }
+    }
+    let Some((url, actual)) = fetched else {
+        return Err(if errors.len() == 1 {
+            errors.remove(0)
+        } else {
+            DatasetError::AllSourcesFailed {
+                name: manifest.name.clone(),
+                errors: errors
+                    .iter()
+                    .map(|e| format!("  - {e}"))
+                    .collect::<Vec<_>>()
+                    .join("\n"),
+            }
+        });
+    };
+    if let Some(expected) = manifest.sha256() {
+        if !expected.eq_ignore_ascii_case(&actual) {
+            return Err(DatasetError::ChecksumMismatch {
+                url,
+                expected: expected.to_ascii_lowercase(),
+                actual,
+            });
+        }
+    }
+    let data = work.path().join("data");
+    unpack(&archive, kind, &data)?;
+    let scans = scan_folder(&data)?;
+    // The scans must read before they are moved into place.
+    mb_io::read_input(&scans, &manifest.read_options()).map_err(|source| DatasetError::Read {
+        path: scans.clone(),
+        source: Box::new(source),
+    })?;
+    let rel = scans
+        .strip_prefix(&data)
+        .unwrap_or(Path::new(""))
+        .to_path_buf();
+    let marker = serde_json::json!({
+        "name": manifest.name,
+        "url": url,
+        "sha256": actual,
+        "sha256_verified": manifest.sha256().is_some(),
+        "scan_folder": rel,
+    });
+    std::fs::write(data.join(FETCH_MARKER), marker.to_string()).map_err(|source| {
+        DatasetError::Io {
+            path: data.join(FETCH_MARKER),
+            source,
+        }
+    })?;
+    let fin = real_dir(cache_dir, &manifest.name);
+    if let Some(parent) = fin.parent() {
+        std::fs::create_dir_all(parent).map_err(|source| DatasetError::Io {
+            path: parent.to_path_buf(),
+            source,
+        })?;
+    }
+    if fin.exists() && !fin.join(FETCH_MARKER).is_file() {
+        // An incomplete leftover of an older tool: replace it.
+        std::fs::remove_dir_all(&fin).map_err(|source| DatasetError::Io {
+            path: fin.clone(),
+            source,
+        })?;
+    }
+    if let Err(source) = std::fs::rename(&data, &fin) {
+        // Another process may have completed the same fetch meanwhile.
+        if present_real_dir(manifest, cache_dir).is_none() {
+            return Err(DatasetError::Io { path: fin, source });
+        }
+    }
+    drop(work);
+    scan_folder(&fin)
+}
+
+/// Download `url` to `dest`, streaming through SHA-256; returns the hex digest. Fails when the
+/// body ends before its announced length.
+pub fn download(
+    url: &str,
+    dest: &Path,
+    progress: &dyn Fn(u64, Option<u64>),
+) -> Result<String, DatasetError> {
+    let err = |message: String| DatasetError::Download {
+        url: url.to_string(),
+        message,
+    };
+    let config = ureq::Agent::config_builder()
+        .timeout_connect(Some(Duration::from_secs(20)))
+        .timeout_recv_response(Some(Duration::from_secs(60)))
+        .build();
+    let agent: ureq::Agent = config.into();
+    let response = agent.get(url).call().map_err(|e| err(e.to_string()))?;
+    let total = response
+        .headers()
+        .get("content-length")
+        .and_then(|v| v.to_str().ok())
+        .and_then(|v| v.trim().parse::<u64>().ok());
+    let mut reader = response.into_body().into_reader();
+    let mut file = std::fs::File::create(dest).map_err(|source| DatasetError::Io {
+        path: dest.to_path_buf(),
+        source,
+    })?;
+    let mut hasher = Sha256::new();
+    let mut buf = vec![0u8; 1 << 16];
+    let mut got: u64 = 0;
+    loop {
+        let n = match reader.read(&mut buf) {
+            Ok(0) => break,
+            Ok(n) => n,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+            Err(e) => return Err(err(format!("connection failed after {got} bytes: {e}"))),
+        };
+        hasher.update(&buf[..n]);
+        file.write_all(&buf[..n])
+            .map_err(|source| DatasetError::Io {
+                path: dest.to_path_buf(),
+                source,
+            })?;
+        got += n as u64;
+        progress(got, total);
+    }
+    file.flush().map_err(|source| DatasetError::Io {
+        path: dest.to_path_buf(),
+        source,
+    })?;
+    if let Some(t) = total {
+        if got != t {
+            return Err(DatasetError::Truncated {
+                url: url.to_string(),
+                got,
+                expected: t,
+            });
+        }
+    }
+    Ok(hex(&hasher.finalize()))
+}
+
+/// Lower-case hex of bytes.
+pub fn hex(bytes: &[u8]) -> String {
+    bytes.iter().map(|b| format!("{b:02x}")).collect()
+}
+
+/// SHA-256 of a file, lower-case hex.
+pub fn sha256_file(path: &Path) -> Result<String, DatasetError> {
+    let mut f = std::fs::File::open(path).map_err(|source| DatasetError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let mut h = Sha256::new();
+    std::io::copy(&mut f, &mut h).map_err(|source| DatasetError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    Ok(hex(&h.finalize()))
+}
+
+/// Unpack `archive` into the (new) folder `dest`. Entries escaping `dest` (`..`, absolute
+/// paths) are skipped by the tar and zip crates.
+pub fn unpack(archive: &Path, kind: ArchiveKind, dest: &Path) -> Result<(), DatasetError> {
+    let bad = |message: String| DatasetError::Archive {
+        path: archive.to_path_buf(),
+        message,
+    };
+    std::fs::create_dir_all(dest).map_err(|source| DatasetError::Io {
+        path: dest.to_path_buf(),
+        source,
+    })?;
+    let file = std::fs::File::open(archive).map_err(|source| DatasetError::Io {
+        path: archive.to_path_buf(),
+        source,
+    })?;
+    let reader = std::io::BufReader::new(file);
+    match kind {
+        ArchiveKind::TarGz => tar::Archive::new(flate2::read::GzDecoder::new(reader))
+            .unpack(dest)
+            .map_err(|e| bad(e.to_string())),
+        ArchiveKind::Tar => tar::Archive::new(reader)
+            .unpack(dest)
+            .map_err(|e| bad(e.to_string())),
+        ArchiveKind::Zip => zip::ZipArchive::new(reader)
+            .and_then(|mut z| z.extract(dest))
+            .map_err(|e| bad(e.to_string())),
+    }
+}
+
+fn is_scan_file(p: &Path) -> bool {
+    let Some(name) = p.file_name().and_then(|n| n.to_str()) else {
+        return false;
+    };
+    name.strip_prefix("scan")
+        .and_then(|r| r.strip_suffix(".3d"))
+        .is_some_and(|d| !d.is_empty() && d.chars().all(|c| c.is_ascii_digit()))
+}
+
+/// The first folder (breadth-first, sorted, depth ≤ 4) under `root` holding `scanNNN.3d` files.
+pub fn scan_folder(root: &Path) -> Result<PathBuf, DatasetError> {
+    let mut level = vec![root.to_path_buf()];
+    for _ in 0..=4 {
+        let mut next = Vec::new();
+        for dir in &level {
+            let Ok(rd) = std::fs::read_dir(dir) else {
+                continue;
+            };
+            let mut entries: Vec<PathBuf> = rd.filter_map(|e| e.ok().map(|e| e.path())).collect();
+            entries.sort();
+            if entries.iter().any(|p| p.is_file() && is_scan_file(p)) {
+                return Ok(dir.clone());
+            }
+            next.extend(entries.into_iter().filter(|p| p.is_dir()));
+        }
+        level = next;
+    }
+    Err(DatasetError::ArchiveLayout {
+        path: root.to_path_buf(),
+    })
+}

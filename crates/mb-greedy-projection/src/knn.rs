@@ -1,0 +1,181 @@
+//! k-nearest-neighbour queries over the input points (kiddo's immutable k-d tree).
+//!
+//! Results are canonical: sorted by squared distance, ties broken by point index, and for a query
+//! at an input point the point itself comes first. That makes every caller independent of the
+//! tree's internal layout (and of the thread that asked).
+
+use std::num::NonZeroUsize;
+
+use kiddo::{ImmutableKdTree, SquaredEuclidean};
+use nalgebra::Point3;
+
+/// One neighbour: index into the input points and squared distance in m².
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Neighbor {
+    /// Index of the neighbouring point.
+    pub index: u32,
+    /// Squared Euclidean distance to the query, m².
+    pub sqr_dist: f64,
+}
+
+/// A k-d tree over a fixed set of points in the world frame.
+pub struct NeighborIndex {
+    tree: ImmutableKdTree<f64, 3>,
+    points_in_world: Vec<[f64; 3]>,
+    /// Squared radius expected to hold one point on average (largest bounding-box face).
+    area_per_point: f64,
+}
+
+impl NeighborIndex {
+    /// Build the tree (sequential, O(n log n)).
+    pub fn new(points_in_world: &[Point3<f64>]) -> Self {
+        let points_in_world: Vec<[f64; 3]> =
+            points_in_world.iter().map(|p| [p.x, p.y, p.z]).collect();
+        let tree = ImmutableKdTree::new_from_slice(&points_in_world);
+        let (mut lo, mut hi) = ([f64::MAX; 3], [f64::MIN; 3]);
+        for p in &points_in_world {
+            for i in 0..3 {
+                lo[i] = lo[i].min(p[i]);
+                hi[i] = hi[i].max(p[i]);
+            }
+        }
+        let mut e: Vec<f64> = (0..3).map(|i| (hi[i] - lo[i]).max(1e-9)).collect();
+        e.sort_by(f64::total_cmp);
+        let area_per_point = e[1] * e[2] / points_in_world.len().max(1) as f64;
+        Self {
+            tree,
+            points_in_world,
+            area_per_point,
+        }
+    }
+
+    /// Number of indexed points.
+    pub fn len(&self) -> usize {
+        self.points_in_world.len()
+    }
+
+    /// True when no point is indexed.
+    pub fn is_empty(&self) -> bool {
+        self.points_in_world.is_empty()
+    }
+
+    /// The `k` nearest neighbours of input point `query` (the point itself included, first),
+    /// written into `out` in canonical order.
+    pub fn knn_of_point(&self, query: u32, k: usize, out: &mut Vec<Neighbor>) {
+        let mut hint = f64::INFINITY;
+        self.knn_of_point_hinted(query, k, out, &mut hint);
+    }
+
+    /// As [`NeighborIndex::knn_of_point`], with a search-radius hint that only changes speed:
+    /// the query first looks within `hint` (squared metres) and falls back to an unbounded
+    /// search when fewer than `k` points lie there, so the result is always the exact k nearest.
+    /// On return `hint` holds a bound suited to a nearby query (1.5² × the k-th distance).
+    pub fn knn_of_point_hinted(
+        &self,
+        query: u32,
+        k: usize,
+        out: &mut Vec<Neighbor>,
+        hint: &mut f64,
+    ) {
+        out.clear();
+        let k = k.min(self.len());
+        if k == 0 {
+            return;
+        }
+        let q = self.points_in_world[query as usize];
+        // A range query (no heap) over a radius expected to hold a few more than k points, grown
+        // until it holds k; then an exact selection of the k nearest. Same result as a kNN query.
+        let mut r2 = if hint.is_finite() && *hint > 0.0 {
+            *hint
+        } else {
+            self.initial_hint(k)
+        };
+        loop {
+            let found = self.tree.within_unsorted::<SquaredEuclidean>(&q, r2);
+            if found.len() >= k || found.len() == self.len() {
+                out.extend(found.into_iter().map(|n| Neighbor {
+                    index: n.item as u32,
+                    sqr_dist: n.distance,
+                }));
+                break;
+            }
+            r2 *= 4.0;
+        }
+        if out.len() > k {
+            out.select_nth_unstable_by(k - 1, |a, b| {
+                a.sqr_dist
+                    .total_cmp(&b.sqr_dist)
+                    .then(a.index.cmp(&b.index))
+            });
+            out.truncate(k);
+        }
+        let kth = out.iter().map(|n| n.sqr_dist).fold(0.0, f64::max);
+        // 1.2² × the k-th distance: usually enough for the next (nearby) query.
+        *hint = if kth > 0.0 { kth * 1.44 } else { r2 };
+        canonicalise(out, query);
+        // More than k points coincide with the query and the tree returned others: keep the
+        // query first anyway (callers rely on entry 0 being the point itself).
+        if out.first().map(|n| n.index) != Some(query) {
+            out.pop();
+            out.insert(
+                0,
+                Neighbor {
+                    index: query,
+                    sqr_dist: 0.0,
+                },
+            );
+        }
+    }
+
+    /// A first radius guess (squared) for k neighbours on a surface-like cloud.
+    fn initial_hint(&self, k: usize) -> f64 {
+        (self.area_per_point * k as f64 / std::f64::consts::PI).max(1e-18)
+    }
+
+    /// The `k` nearest neighbours of an arbitrary location, canonical order.
+    pub fn knn(&self, query_in_world: &Point3<f64>, k: usize) -> Vec<Neighbor> {
+        let Some(k) = NonZeroUsize::new(k.min(self.len())) else {
+            return Vec::new();
+        };
+        let mut out: Vec<Neighbor> = self
+            .tree
+            .nearest_n::<SquaredEuclidean>(
+                &[query_in_world.x, query_in_world.y, query_in_world.z],
+                k,
+            )
+            .into_iter()
+            .map(|n| Neighbor {
+                index: n.item as u32,
+                sqr_dist: n.distance,
+            })
+            .collect();
+        canonicalise(&mut out, u32::MAX);
+        out
+    }
+}
+
+/// Sort by (distance, index) and move `query` (if present) to the front.
+fn canonicalise(out: &mut [Neighbor], query: u32) {
+    out.sort_unstable_by(|a, b| {
+        (a.index != query)
+            .cmp(&(b.index != query))
+            .then(a.sqr_dist.total_cmp(&b.sqr_dist))
+            .then(a.index.cmp(&b.index))
+    });
+}
+
+/// Brute-force oracle with the same ordering contract (for tests).
+pub fn brute_force_knn(points: &[Point3<f64>], query: u32, k: usize) -> Vec<Neighbor> {
+    let q = points[query as usize];
+    let mut all: Vec<Neighbor> = points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| Neighbor {
+            index: i as u32,
+            sqr_dist: (p - q).norm_squared(),
+        })
+        .collect();
+    canonicalise(&mut all, query);
+    all.truncate(k);
+    all
+}

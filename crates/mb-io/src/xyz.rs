@@ -1,0 +1,195 @@
+//! XYZ / TXT / CSV / PTS: one point per line, whitespace or comma separated, optional header
+//! line of names, `#` comments, and a column spec.
+
+use std::path::Path;
+
+use nalgebra::Point3;
+
+use crate::error::IoError;
+use crate::num::parse_f64;
+use crate::table::{self, Target};
+
+/// Parse a column spec such as `x,y,z,intensity,_,temperature` (commas or blanks).
+pub(crate) fn parse_spec(path: &Path, spec: &str) -> Result<Vec<Target>, IoError> {
+    let mut out = Vec::new();
+    for name in spec
+        .split(|c: char| c == ',' || c.is_whitespace())
+        .filter(|s| !s.is_empty())
+    {
+        match Target::from_name(name) {
+            Some(t) => out.push(t),
+            None => {
+                return Err(IoError::InvalidOption {
+                    path: path.to_path_buf(),
+                    message: format!(
+                        "unknown column '{name}' in column spec '{spec}' (valid: x y z intensity \
+                         temperature r g b nx ny nz, and _ to skip a column)"
+                    ),
+                })
+            }
+        }
+    }
+    check_targets(path, &out, &format!("column spec '{spec}'"))?;
+    Ok(out)
+}
+
+fn check_targets(path: &Path, t: &[Target], what: &str) -> Result<(), IoError> {
+    if t.len() > table::MAX_FIELDS {
+        return Err(IoError::InvalidOption {
+            path: path.to_path_buf(),
+            message: format!("{what} has more than {} columns", table::MAX_FIELDS),
+        });
+    }
+    for (axis, tt) in [("x", Target::X), ("y", Target::Y), ("z", Target::Z)] {
+        let c = t.iter().filter(|&&x| x == tt).count();
+        if c != 1 {
+            return Err(IoError::InvalidOption {
+                path: path.to_path_buf(),
+                message: format!(
+                    "{what} must name column '{axis}' exactly once (found {c}); e.g. x,y,z,intensity"
+                ),
+            });
+        }
+    }
+    for tt in [
+        Target::Intensity,
+        Target::Temperature,
+        Target::R,
+        Target::G,
+        Target::B,
+        Target::Nx,
+        Target::Ny,
+        Target::Nz,
+    ] {
+        if t.iter().filter(|&&x| x == tt).count() > 1 {
+            return Err(IoError::InvalidOption {
+                path: path.to_path_buf(),
+                message: format!("{what} names {tt:?} twice"),
+            });
+        }
+    }
+    Ok(())
+}
+
+fn layout_name(t: &[Target]) -> String {
+    t.iter()
+        .map(|t| match t {
+            Target::X => "x",
+            Target::Y => "y",
+            Target::Z => "z",
+            Target::Intensity => "intensity",
+            Target::Temperature => "temperature",
+            Target::R => "r",
+            Target::G => "g",
+            Target::B => "b",
+            Target::Nx => "nx",
+            Target::Ny => "ny",
+            Target::Nz => "nz",
+            Target::Skip => "_",
+        })
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+/// What the text reader produced.
+pub(crate) struct XyzCloud {
+    pub cloud: mb_core::PointCloud,
+    pub layout: String,
+    pub dropped: usize,
+}
+
+/// Read text bytes with an optional column spec.
+pub(crate) fn read_bytes(
+    path: &Path,
+    bytes: &[u8],
+    columns: Option<&str>,
+    strict_nonfinite: bool,
+) -> Result<XyzCloud, IoError> {
+    let Some((start, end, line)) = table::first_data_line(bytes, 0, 1) else {
+        return Err(IoError::EmptyCloud {
+            path: path.to_path_buf(),
+            detail: " (no data lines)".into(),
+        });
+    };
+    let first = &bytes[start..end];
+    let comma = first.contains(&b',');
+    let mut ranges = [(0usize, 0usize); table::MAX_FIELDS];
+    let nf = table::split_fields(first, comma, &mut ranges);
+    let user_targets = columns.map(|spec| parse_spec(path, spec)).transpose()?;
+    // A header line has a non-numeric field (where a column spec reads one).
+    let is_header = ranges[..nf.min(table::MAX_FIELDS)]
+        .iter()
+        .enumerate()
+        .filter(|(k, _)| {
+            user_targets
+                .as_ref()
+                .is_none_or(|t| t.get(*k).is_some_and(|t| *t != Target::Skip))
+        })
+        .any(|(_, &(a, b))| parse_f64(&first[a..b]).is_none());
+    let (body_start, body_line) = if is_header {
+        (end + 1, line + 1)
+    } else {
+        (start, line)
+    };
+    let targets = match user_targets {
+        Some(t) => t,
+        None if is_header => {
+            let t: Vec<Target> = ranges[..nf.min(table::MAX_FIELDS)]
+                .iter()
+                .map(|&(a, b)| {
+                    let name = String::from_utf8_lossy(&first[a..b]);
+                    let name = name.trim_start_matches("//").trim_matches('"');
+                    Target::from_name(name)
+                        .filter(|t| *t != Target::Skip)
+                        .unwrap_or(Target::Skip)
+                })
+                .collect();
+            check_targets(
+                path,
+                &t,
+                &format!("header line {line} '{}'", crate::error::snippet(first)),
+            )?;
+            t
+        }
+        None => {
+            use Target::*;
+            match nf {
+                3 => vec![X, Y, Z],
+                4 => vec![X, Y, Z, Intensity],
+                6 => vec![X, Y, Z, R, G, B],
+                7 => vec![X, Y, Z, Intensity, R, G, B],
+                n => {
+                    return Err(IoError::InvalidOption {
+                        path: path.to_path_buf(),
+                        message: format!(
+                            "line {line} has {n} fields and no header names them; pass a column \
+                             spec such as 'x,y,z,intensity,_' (defaults exist for 3, 4, 6 and 7 \
+                             fields: xyz, xyz+intensity, xyz+rgb, xyz+intensity+rgb)"
+                        ),
+                    })
+                }
+            }
+        }
+    };
+    let layout = layout_name(&targets);
+    let spec = table::TableSpec {
+        targets: &targets,
+        comma,
+        layout: &format!("columns {layout}"),
+        strict_nonfinite,
+    };
+    let cols = table::parse_table(
+        path,
+        bytes,
+        body_start.min(bytes.len()),
+        body_line,
+        &spec,
+        |p| Point3::new(p[0], p[1], p[2]),
+    )?;
+    let dropped = cols.dropped;
+    Ok(XyzCloud {
+        cloud: cols.into_cloud(),
+        layout,
+        dropped,
+    })
+}

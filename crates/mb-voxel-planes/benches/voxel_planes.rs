@@ -1,0 +1,119 @@
+//! Criterion benches: ingest, full mesh, incremental update, linear scaling.
+//!
+//! `cargo bench -p mb-voxel-planes --bench voxel_planes -- --warm-up-time 1 --measurement-time 3`
+//! Scene: `mb_voxel_planes::scene` — a 40 m × 24 m × 8 m hall with pillars and crates, scanned
+//! by a simulated rotating line scanner (points in scan order), s = 0.1 m.
+
+use std::time::{Duration, Instant};
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use mb_core::{Ensemble, MesherFactory, MesherSettings, Scan};
+use mb_voxel_planes::scene::{building_scene, SweepScanner};
+use mb_voxel_planes::{MeshParams, VoxelMap, VoxelPlanesFactory};
+use nalgebra::Point3;
+
+const S: f64 = 0.1;
+
+fn pool(n: usize) -> rayon::ThreadPool {
+    rayon::ThreadPoolBuilder::new().num_threads(n).build().expect("pool")
+}
+
+fn sweep(points: usize, origin: Point3<f64>, seed: u64) -> Scan {
+    SweepScanner::full(origin, points, seed).scan(&building_scene(), "bench")
+}
+
+fn ingest(c: &mut Criterion) {
+    let scan = sweep(2_000_000, Point3::new(1.0, 0.5, 1.5), 1);
+    let mut g = c.benchmark_group("ingest");
+    g.throughput(Throughput::Elements(scan.cloud.len() as u64));
+    g.sample_size(10);
+    let all = rayon::current_num_threads();
+    for threads in [1, all] {
+        let p = pool(threads);
+        g.bench_function(BenchmarkId::new("fresh_map_threads", threads), |b| {
+            b.iter(|| {
+                p.install(|| {
+                    let mut m = VoxelMap::new(S).expect("map").without_change_tracking();
+                    m.insert_scan(&scan).expect("insert");
+                    m.len()
+                })
+            })
+        });
+    }
+    g.finish();
+}
+
+fn mesh(c: &mut Criterion) {
+    let scan = sweep(2_000_000, Point3::new(1.0, 0.5, 1.5), 1);
+    let mut map = VoxelMap::new(S).expect("map");
+    map.insert_scan(&scan).expect("insert");
+    let mut g = c.benchmark_group("mesh");
+    g.throughput(Throughput::Elements(map.len() as u64));
+    g.sample_size(10);
+    let p = pool(1);
+    let params = MeshParams::default();
+    g.bench_function("full_mesh_1_thread", |b| b.iter(|| p.install(|| map.mesh(&params).polygons.len())));
+    g.finish();
+}
+
+fn incremental(c: &mut Criterion) {
+    let mut map = VoxelMap::new(S).expect("map");
+    for (i, o) in [(-12.0, -5.0), (0.0, 4.0), (12.0, -3.0)].into_iter().enumerate() {
+        map.insert_scan(&sweep(1_000_000, Point3::new(o.0, o.1, 1.6), i as u64)).expect("insert");
+    }
+    let params = MeshParams::default();
+    map.update(&params);
+    // A 100k-point sector (36° of a 1M-point sweep) from a new pose.
+    let mut sc = SweepScanner::full(Point3::new(5.0, -6.0, 1.4), 1_000_000, 9);
+    sc.columns /= 10;
+    sc.azimuth = (1.0, 1.0 + std::f64::consts::TAU / 10.0);
+    let sector = sc.scan(&building_scene(), "sector");
+    eprintln!(
+        "incremental: map holds {} points in {} voxels; sector scan {} points",
+        map.point_count(),
+        map.len(),
+        sector.cloud.len()
+    );
+    let p = pool(1);
+    let mut g = c.benchmark_group("incremental");
+    g.sample_size(20);
+    g.bench_function("insert_100k_into_3M_and_update_1_thread", |b| {
+        b.iter_custom(|iters| {
+            p.install(|| {
+                let mut total = Duration::ZERO;
+                for _ in 0..iters {
+                    let t0 = Instant::now();
+                    map.insert_scan(&sector).expect("insert");
+                    let d = map.update(&params);
+                    total += t0.elapsed();
+                    std::hint::black_box(d.changed.len());
+                    map.remove_scan(&sector).expect("remove");
+                    map.update(&params);
+                }
+                total
+            })
+        })
+    });
+    g.finish();
+}
+
+fn scaling(c: &mut Criterion) {
+    let mut g = c.benchmark_group("scaling_full_pipeline_1_thread");
+    g.sample_size(10);
+    let p = pool(1);
+    let mesher = VoxelPlanesFactory.create(&MesherSettings::new(S)).expect("mesher");
+    let top: usize = std::env::var("VP_SCALING_MAX").ok().and_then(|v| v.parse().ok()).unwrap_or(10_000_000);
+    let mut n = 100_000;
+    while n <= top {
+        let ens = Ensemble::single(sweep(n, Point3::new(1.0, 0.5, 1.5), 3));
+        g.throughput(Throughput::Elements(ens.point_count() as u64));
+        g.bench_with_input(BenchmarkId::from_parameter(n), &ens, |b, ens| {
+            b.iter(|| p.install(|| mesher.mesh(ens).expect("mesh").mesh.triangle_count()))
+        });
+        n *= 10;
+    }
+    g.finish();
+}
+
+criterion_group!(benches, ingest, mesh, incremental, scaling);
+criterion_main!(benches);

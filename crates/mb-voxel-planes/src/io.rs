@@ -1,0 +1,206 @@
+//! Compact binary map files.
+//!
+//! Layout (little-endian): a 40-byte header — magic `MBVOXMAP`, format version (u32), flags
+//! (u32: bit 0 intensity, bit 1 temperature), voxel size (f64), voxel count (u64), point count
+//! (u64) — then one record per voxel sorted by key — key (3×i32), count (u32), sensor sum
+//! (3×f32), Σu (3×f64), Σuuᵀ (6×f64): 100 bytes; plus 24 bytes of attribute sums (2×f64,
+//! 2×u32) when a flag is set — and a trailing 64-bit checksum of everything before it.
+//! The count is checked against the file length before anything is allocated.
+
+use std::io::Write;
+use std::path::Path;
+
+use crate::error::VoxelMapError;
+use crate::key::{VoxelKey, MAX_KEY};
+use crate::map::VoxelMap;
+use crate::stats::{AttrSums, VoxelStats};
+
+/// First eight bytes of every map file.
+pub const MAGIC: &[u8; 8] = b"MBVOXMAP";
+/// The format version this build writes and reads.
+pub const FORMAT_VERSION: u32 = 1;
+const HEADER: usize = 40;
+const RECORD: usize = 100;
+const ATTR_RECORD: usize = 24;
+
+fn checksum(bytes: &[u8]) -> u64 {
+    let mut h: u64 = 0x243F_6A88_85A3_08D3;
+    let mut chunks = bytes.chunks_exact(8);
+    for c in &mut chunks {
+        let mut w = [0u8; 8];
+        w.copy_from_slice(c);
+        h = (h.rotate_left(5) ^ u64::from_le_bytes(w)).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    }
+    for &b in chunks.remainder() {
+        h = (h.rotate_left(5) ^ b as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    }
+    h ^ (h >> 29)
+}
+
+impl VoxelMap {
+    /// Serialise to bytes (the file format above).
+    pub fn to_bytes(&self) -> Vec<u8> {
+        let (hi, ht) = self.has_attributes();
+        let with_attrs = hi || ht;
+        let voxels = self.voxels();
+        let rec = RECORD + if with_attrs { ATTR_RECORD } else { 0 };
+        let mut b = Vec::with_capacity(HEADER + voxels.len() * rec + 8);
+        b.extend_from_slice(MAGIC);
+        b.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+        b.extend_from_slice(&(u32::from(hi) | (u32::from(ht) << 1)).to_le_bytes());
+        b.extend_from_slice(&self.voxel_size().to_le_bytes());
+        b.extend_from_slice(&(voxels.len() as u64).to_le_bytes());
+        b.extend_from_slice(&self.point_count().to_le_bytes());
+        for (k, s) in &voxels {
+            for v in k.to_array() {
+                b.extend_from_slice(&v.to_le_bytes());
+            }
+            b.extend_from_slice(&s.n.to_le_bytes());
+            for v in s.sensor {
+                b.extend_from_slice(&v.to_le_bytes());
+            }
+            for v in s.s1.iter().chain(&s.s2) {
+                b.extend_from_slice(&v.to_le_bytes());
+            }
+            if with_attrs {
+                let a = self.attributes(*k).copied().unwrap_or_default();
+                b.extend_from_slice(&a.intensity.to_le_bytes());
+                b.extend_from_slice(&a.temperature.to_le_bytes());
+                b.extend_from_slice(&a.n_intensity.to_le_bytes());
+                b.extend_from_slice(&a.n_temperature.to_le_bytes());
+            }
+        }
+        let c = checksum(&b);
+        b.extend_from_slice(&c.to_le_bytes());
+        b
+    }
+
+    /// Write the map to `path` atomically (a temporary file in the same folder, then rename).
+    pub fn save(&self, path: impl AsRef<Path>) -> Result<(), VoxelMapError> {
+        let path = path.as_ref();
+        let io = |source| VoxelMapError::Io { action: "cannot write", path: path.to_path_buf(), source };
+        let dir = match path.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d,
+            _ => Path::new("."),
+        };
+        let mut tmp = tempfile::NamedTempFile::new_in(dir).map_err(io)?;
+        tmp.write_all(&self.to_bytes()).map_err(io)?;
+        tmp.as_file().sync_all().map_err(io)?;
+        tmp.persist(path).map_err(|e| io(e.error))?;
+        Ok(())
+    }
+
+    /// Read a map written by [`VoxelMap::save`]. Foreign, truncated or damaged files give a
+    /// typed error naming the file. The loaded map re-meshes fully on its first update.
+    pub fn load(path: impl AsRef<Path>) -> Result<Self, VoxelMapError> {
+        let path = path.as_ref();
+        let bytes = std::fs::read(path).map_err(|source| VoxelMapError::Io {
+            action: "cannot read",
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Self::from_bytes(&bytes, path)
+    }
+
+    /// Parse the bytes of a map file; `path` only names the source in errors.
+    pub fn from_bytes(b: &[u8], path: &Path) -> Result<Self, VoxelMapError> {
+        let p = || path.to_path_buf();
+        let corrupt = |reason: String| VoxelMapError::Corrupt { path: p(), reason };
+        if b.len() < 8 || &b[..8] != MAGIC {
+            return Err(VoxelMapError::NotAVoxelMap { path: p() });
+        }
+        if b.len() < HEADER + 8 {
+            return Err(VoxelMapError::Truncated {
+                path: p(),
+                voxels: 0,
+                expected: (HEADER + 8) as u64,
+                found: b.len() as u64,
+            });
+        }
+        let u32_at = |o: usize| u32::from_le_bytes([b[o], b[o + 1], b[o + 2], b[o + 3]]);
+        let u64_at = |o: usize| {
+            let mut w = [0u8; 8];
+            w.copy_from_slice(&b[o..o + 8]);
+            u64::from_le_bytes(w)
+        };
+        let f64_at = |o: usize| f64::from_bits(u64_at(o));
+        let version = u32_at(8);
+        if version != FORMAT_VERSION {
+            return Err(VoxelMapError::UnsupportedVersion {
+                path: p(),
+                found: version,
+                supported: FORMAT_VERSION,
+            });
+        }
+        let flags = u32_at(12);
+        if flags & !3 != 0 {
+            return Err(corrupt(format!("unknown header flags {flags:#x}")));
+        }
+        let (hi, ht) = (flags & 1 != 0, flags & 2 != 0);
+        let rec = RECORD + if hi || ht { ATTR_RECORD } else { 0 };
+        let voxel_size = f64_at(16);
+        let count = u64_at(24);
+        let points = u64_at(32);
+        let expected = (count as u128) * rec as u128 + (HEADER + 8) as u128;
+        if expected != b.len() as u128 {
+            return Err(VoxelMapError::Truncated {
+                path: p(),
+                voxels: count,
+                expected: expected.min(u64::MAX as u128) as u64,
+                found: b.len() as u64,
+            });
+        }
+        let body = b.len() - 8;
+        if checksum(&b[..body]) != u64_at(body) {
+            return Err(corrupt("checksum mismatch".into()));
+        }
+        if !(voxel_size.is_finite() && voxel_size > 0.0) {
+            return Err(corrupt(format!("voxel size {voxel_size} is not a positive number")));
+        }
+        let mut voxels = Vec::with_capacity(count as usize);
+        let mut prev: Option<VoxelKey> = None;
+        let mut total: u64 = 0;
+        for i in 0..count as usize {
+            let o = HEADER + i * rec;
+            let key = VoxelKey::new(u32_at(o) as i32, u32_at(o + 4) as i32, u32_at(o + 8) as i32);
+            if key.to_array().iter().any(|&v| (v as i64).abs() >= MAX_KEY) {
+                return Err(corrupt(format!("voxel {i} has key {key:?} out of range")));
+            }
+            if prev.is_some_and(|q| q >= key) {
+                return Err(corrupt(format!("voxel {i} ({key:?}) is not in increasing key order")));
+            }
+            prev = Some(key);
+            let n = u32_at(o + 12);
+            let sensor = [0, 1, 2].map(|j| f32::from_bits(u32_at(o + 16 + 4 * j)));
+            let s1 = [0, 1, 2].map(|j| f64_at(o + 28 + 8 * j));
+            let s2 = [0, 1, 2, 3, 4, 5].map(|j| f64_at(o + 52 + 8 * j));
+            if n == 0 || n >= 1 << 31 {
+                return Err(corrupt(format!("voxel {i} has point count {n}")));
+            }
+            if !(sensor.iter().all(|v| v.is_finite()) && s1.iter().chain(&s2).all(|v| v.is_finite())) {
+                return Err(corrupt(format!("voxel {i} holds a non-finite value")));
+            }
+            total += n as u64;
+            let attrs = if rec > RECORD {
+                let a = o + RECORD;
+                let s = AttrSums {
+                    intensity: f64_at(a),
+                    temperature: f64_at(a + 8),
+                    n_intensity: u32_at(a + 16),
+                    n_temperature: u32_at(a + 20),
+                };
+                if !(s.intensity.is_finite() && s.temperature.is_finite()) {
+                    return Err(corrupt(format!("voxel {i} holds a non-finite attribute sum")));
+                }
+                Some(s)
+            } else {
+                None
+            };
+            voxels.push((key, VoxelStats { n, sensor, s1, s2 }, attrs));
+        }
+        if total != points {
+            return Err(corrupt(format!("voxel counts sum to {total} but the header says {points} points")));
+        }
+        VoxelMap::from_parts(voxel_size, points, hi, ht, voxels)
+    }
+}

@@ -1,0 +1,833 @@
+//! Meshing the map: sliding window, plane fit, plane–cube cut, incremental updates.
+
+use std::time::Instant;
+
+use mb_core::{FaceScalar, PhaseTimings, TriangleMesh};
+use nalgebra::{Point3, Vector3};
+use rayon::prelude::*;
+use rustc_hash::FxHashMap;
+
+use crate::eigen::sym3_min_eigen;
+use crate::key::VoxelKey;
+use crate::map::VoxelMap;
+use crate::stats::VoxelStats;
+
+/// Which 2x2x2 block of voxels around a voxel `v` is merged to fit `v`'s plane (DESIGN §2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum WindowMode {
+    /// No window: `v`'s own points only (the ablation).
+    Single,
+    /// `v` and its +1 neighbours on each axis (the block with `v` at its minimum corner).
+    Anchored,
+    /// On each axis, the neighbour on the side of the half of `v` where `v`'s own centroid lies
+    /// (the block centred nearest the centroid).
+    Octant,
+}
+
+impl WindowMode {
+    /// The accepted names, in the order of the enum.
+    pub const NAMES: &'static [&'static str] = &["single", "anchored", "octant"];
+
+    /// Parse a name from [`WindowMode::NAMES`].
+    pub fn parse(s: &str) -> Option<Self> {
+        match s {
+            "single" => Some(Self::Single),
+            "anchored" => Some(Self::Anchored),
+            "octant" => Some(Self::Octant),
+            _ => None,
+        }
+    }
+
+    /// The name.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Single => "single",
+            Self::Anchored => "anchored",
+            Self::Octant => "octant",
+        }
+    }
+
+    /// Per-axis range of offsets `v − d` of the voxels `v` whose window may contain voxel `d`.
+    fn affected_range(self) -> (i32, i32) {
+        match self {
+            Self::Single => (0, 0),
+            Self::Anchored => (-1, 0),
+            Self::Octant => (-1, 1),
+        }
+    }
+}
+
+/// Meshing parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MeshParams {
+    /// Window mode.
+    pub window: WindowMode,
+    /// Minimum number of points in the window for a plane to be fitted.
+    pub min_points: u32,
+    /// A voxel is of class [`PlanarityClass::Planar`] when its planarity `(λ₁−λ₀)/λ₂` is at
+    /// least this.
+    pub planarity_min: f64,
+    /// Emit no polygon for voxels that are not planar.
+    pub skip_nonplanar: bool,
+}
+
+impl Default for MeshParams {
+    fn default() -> Self {
+        Self {
+            window: WindowMode::Octant,
+            min_points: 4,
+            planarity_min: 0.5,
+            skip_nonplanar: false,
+        }
+    }
+}
+
+/// Shape class of a voxel's window from its covariance eigenvalues `λ₀ ≤ λ₁ ≤ λ₂`
+/// (Demantké et al. 2011 dimensionality features).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum PlanarityClass {
+    /// Planarity `(λ₁−λ₀)/λ₂ ≥ planarity_min`.
+    Planar,
+    /// Not planar; linearity `(λ₂−λ₁)/λ₂` exceeds scattering `λ₀/λ₂`.
+    Linear,
+    /// Not planar; scattering dominates.
+    Scattered,
+}
+
+/// Maximum polygon vertex count (a plane cuts a cube in at most a hexagon).
+pub const MAX_POLYGON_VERTICES: usize = 6;
+
+/// One voxel's surface: the plane cut of its cube, a convex polygon of 3 to 6 vertices
+/// ordered counter-clockwise seen from the side `normal` points to.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Polygon {
+    /// The voxel.
+    pub key: VoxelKey,
+    len: u8,
+    vertices_in_world: [Point3<f64>; MAX_POLYGON_VERTICES],
+    /// Unit normal, oriented towards the sensor(s) (or by the documented fallback).
+    pub normal: Vector3<f64>,
+    /// Planarity `(λ₁−λ₀)/λ₂` of the window, in `[0, 1]`.
+    pub planarity: f32,
+    /// Shape class of the window.
+    pub class: PlanarityClass,
+    /// Points in the window.
+    pub window_points: u32,
+    /// Mean intensity of the voxel's own points, if they carried one.
+    pub intensity: Option<f32>,
+    /// Mean temperature of the voxel's own points, if they carried one.
+    pub temperature: Option<f32>,
+}
+
+impl Polygon {
+    /// The vertices, world frame, counter-clockwise around `normal`.
+    pub fn vertices(&self) -> &[Point3<f64>] {
+        &self.vertices_in_world[..self.len as usize]
+    }
+
+    /// Area in m².
+    pub fn area(&self) -> f64 {
+        let v = self.vertices();
+        let mut a = Vector3::zeros();
+        for i in 1..v.len().saturating_sub(1) {
+            a += (v[i] - v[0]).cross(&(v[i + 1] - v[0]));
+        }
+        0.5 * a.norm()
+    }
+
+    /// Fan triangles `(0, i, i+1)` as vertex triples.
+    pub fn triangles(&self) -> impl Iterator<Item = [Point3<f64>; 3]> + '_ {
+        let v = self.vertices();
+        (1..v.len().saturating_sub(1)).map(move |i| [v[0], v[i], v[i + 1]])
+    }
+}
+
+/// The polygons of a whole map, sorted by voxel key.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct VoxelPolygons {
+    /// Polygons sorted by key.
+    pub polygons: Vec<Polygon>,
+    /// Whether the map carries intensity (so the mesh gets an `intensity` face scalar).
+    pub has_intensity: bool,
+    /// Whether the map carries temperature.
+    pub has_temperature: bool,
+}
+
+impl VoxelPolygons {
+    /// Number of polygons of class planar.
+    pub fn planar_count(&self) -> usize {
+        self.polygons.iter().filter(|p| p.class == PlanarityClass::Planar).count()
+    }
+
+    /// Fan-triangulate into an indexed mesh (vertices not shared between voxels), with face
+    /// normals and face scalars `planarity` and, when present, `intensity` / `temperature`
+    /// (NaN for voxels whose points lacked them).
+    pub fn to_triangle_mesh(&self) -> TriangleMesh {
+        polygons_to_mesh(&self.polygons, self.has_intensity, self.has_temperature)
+    }
+}
+
+/// The change produced by one [`VoxelMap::update`].
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct MeshDelta {
+    /// Voxels whose polygon is new or different, with the new polygon, sorted by key.
+    pub changed: Vec<(VoxelKey, Polygon)>,
+    /// Voxels that lost their polygon, sorted by key.
+    pub deleted: Vec<VoxelKey>,
+    /// Windows re-solved.
+    pub recomputed: usize,
+    /// Whether the whole map was re-meshed (first update, changed parameters, loaded map, or
+    /// more than a quarter of the voxels touched).
+    pub full: bool,
+}
+
+/// Fan-triangulate polygons into one mesh.
+pub fn polygons_to_mesh(polys: &[Polygon], intensity: bool, temperature: bool) -> TriangleMesh {
+    let nv: usize = polys.iter().map(|p| p.len as usize).sum();
+    let nt: usize = polys.iter().map(|p| p.len as usize - 2).sum();
+    let mut m = TriangleMesh {
+        vertices: Vec::with_capacity(nv),
+        triangles: Vec::with_capacity(nt),
+        face_normals: Some(Vec::with_capacity(nt)),
+        ..TriangleMesh::default()
+    };
+    let mut planarity = Vec::with_capacity(nt);
+    let mut inten = Vec::with_capacity(if intensity { nt } else { 0 });
+    let mut temp = Vec::with_capacity(if temperature { nt } else { 0 });
+    let normals = m.face_normals.get_or_insert_with(Vec::new);
+    for p in polys {
+        let base = m.vertices.len() as u32;
+        m.vertices.extend_from_slice(p.vertices());
+        let n = p.normal.cast::<f32>();
+        for i in 1..p.len as u32 - 1 {
+            m.triangles.push([base, base + i, base + i + 1]);
+            normals.push(n);
+            planarity.push(p.planarity);
+            if intensity {
+                inten.push(p.intensity.unwrap_or(f32::NAN));
+            }
+            if temperature {
+                temp.push(p.temperature.unwrap_or(f32::NAN));
+            }
+        }
+    }
+    m.face_scalars.push(FaceScalar { name: "planarity".into(), values: planarity });
+    if intensity {
+        m.face_scalars.push(FaceScalar { name: "intensity".into(), values: inten });
+    }
+    if temperature {
+        m.face_scalars.push(FaceScalar { name: "temperature".into(), values: temp });
+    }
+    m
+}
+
+/// Merge the window of a voxel from its own statistics and a neighbour accessor
+/// (`nb(dx, dy, dz)`), in a fixed order, in the voxel's own frame. The same function serves
+/// batch and incremental meshing, so both give bit-identical windows.
+#[inline]
+pub(crate) fn window_of<'a>(
+    mode: WindowMode,
+    own: &VoxelStats,
+    nb: impl Fn(i32, i32, i32) -> Option<&'a VoxelStats>,
+) -> VoxelStats {
+    let (sx, sy, sz) = window_signs(mode, own);
+    let mut w = *own;
+    if mode == WindowMode::Single {
+        return w;
+    }
+    for ax in [0, sx] {
+        for ay in [0, sy] {
+            for az in [0, sz] {
+                if ax == 0 && ay == 0 && az == 0 {
+                    continue;
+                }
+                if let Some(s) = nb(ax, ay, az) {
+                    w.merge(&s.shifted([ax as f64, ay as f64, az as f64]));
+                }
+            }
+        }
+    }
+    w
+}
+
+#[inline]
+fn window_signs(mode: WindowMode, own: &VoxelStats) -> (i32, i32, i32) {
+    match mode {
+        WindowMode::Single => (0, 0, 0),
+        WindowMode::Anchored => (1, 1, 1),
+        WindowMode::Octant => {
+            let h = 0.5 * own.n as f64;
+            let s = |v: f64| if v >= h { 1 } else { -1 };
+            (s(own.s1[0]), s(own.s1[1]), s(own.s1[2]))
+        }
+    }
+}
+
+/// The plane of a voxel: oriented unit normal (voxel units = world directions) and class.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Fit {
+    normal: [f64; 3],
+    planarity: f32,
+    class: PlanarityClass,
+    window_points: u32,
+}
+
+/// Fit the plane to a window; `None` when guarded (too few points, degenerate, skipped).
+#[inline(never)]
+pub(crate) fn fit(w: &VoxelStats, params: &MeshParams) -> Option<Fit> {
+    if w.n < params.min_points.max(1) {
+        return None;
+    }
+    let cov = w.covariance()?;
+    let e = sym3_min_eigen(&cov)?;
+    let [l0, l1, l2] = e.values;
+    let l0 = l0.max(0.0);
+    if !(l2 > 1e-24) || l1 <= 1e-10 * l2 {
+        return None; // identical points, or collinear: the plane is undefined
+    }
+    let planarity = ((l1 - l0) / l2).clamp(0.0, 1.0);
+    let linearity = (l2 - l1) / l2;
+    let scattering = l0 / l2;
+    let class = if planarity >= params.planarity_min {
+        PlanarityClass::Planar
+    } else if linearity >= scattering {
+        PlanarityClass::Linear
+    } else {
+        PlanarityClass::Scattered
+    };
+    if params.skip_nonplanar && class != PlanarityClass::Planar {
+        return None;
+    }
+    let mut n = e.min_vector;
+    let d = [w.sensor[0] as f64, w.sensor[1] as f64, w.sensor[2] as f64];
+    let dn = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
+    let dl = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+    let flip = if dl > 0.0 && dn.abs() > 1e-6 * dl {
+        dn < 0.0
+    } else if n[2].abs() > 1e-9 {
+        n[2] < 0.0
+    } else if n[1].abs() > 1e-9 {
+        n[1] < 0.0
+    } else {
+        n[0] < 0.0
+    };
+    if flip {
+        n = n.map(|v| -v);
+    }
+    Some(Fit { normal: n, planarity: planarity as f32, class, window_points: w.n })
+}
+
+/// Cut the unit cube `[0,1]³` with the plane through `c` (voxel units) of unit normal `n`:
+/// intersections with the cube's 12 edges, ordered by angle around `n`. Returns the vertices
+/// counter-clockwise around `n` and their count (0 when fewer than 3). A plane lying in a cube
+/// face yields that face.
+#[inline(never)]
+pub(crate) fn cut_unit_cube(c: [f64; 3], n: [f64; 3]) -> ([[f64; 3]; MAX_POLYGON_VERTICES], usize) {
+    const EDGES: [(usize, usize, usize); 12] = [
+        (0, 1, 0), (2, 3, 0), (4, 5, 0), (6, 7, 0),
+        (0, 2, 1), (1, 3, 1), (4, 6, 1), (5, 7, 1),
+        (0, 4, 2), (1, 5, 2), (2, 6, 2), (3, 7, 2),
+    ];
+    let d = n[0] * c[0] + n[1] * c[1] + n[2] * c[2];
+    let mut f = [0.0f64; 8];
+    for (i, fi) in f.iter_mut().enumerate() {
+        let x = (i & 1) as f64;
+        let y = ((i >> 1) & 1) as f64;
+        let z = ((i >> 2) & 1) as f64;
+        *fi = n[0] * x + n[1] * y + n[2] * z - d;
+    }
+    let mut pts = [[0.0f64; 3]; 12];
+    let mut m = 0;
+    for pass in 0..2 {
+        m = 0;
+        for &(a, b, axis) in &EDGES {
+            let (pa, pb) = if pass == 0 { (f[a] > 0.0, f[b] > 0.0) } else { (f[a] >= 0.0, f[b] >= 0.0) };
+            if pa != pb {
+                let t = (f[a] / (f[a] - f[b])).clamp(0.0, 1.0);
+                let mut p = [(a & 1) as f64, ((a >> 1) & 1) as f64, ((a >> 2) & 1) as f64];
+                p[axis] = t;
+                pts[m] = p;
+                m += 1;
+            }
+        }
+        if m >= 3 {
+            break;
+        }
+    }
+    let mut out = [[0.0; 3]; MAX_POLYGON_VERTICES];
+    if m < 3 {
+        return (out, 0);
+    }
+    // Order by pseudo-angle around n in the basis (e1, e2), e1 × e2 = n.
+    let helper = if n[0].abs() < 0.6 { [1.0, 0.0, 0.0] } else { [0.0, 1.0, 0.0] };
+    let e1 = {
+        let v = [
+            n[1] * helper[2] - n[2] * helper[1],
+            n[2] * helper[0] - n[0] * helper[2],
+            n[0] * helper[1] - n[1] * helper[0],
+        ];
+        let l = 1.0 / (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        v.map(|x| x * l)
+    };
+    let e2 = [
+        n[1] * e1[2] - n[2] * e1[1],
+        n[2] * e1[0] - n[0] * e1[2],
+        n[0] * e1[1] - n[1] * e1[0],
+    ];
+    let mut mean = [0.0; 3];
+    for p in &pts[..m] {
+        for a in 0..3 {
+            mean[a] += p[a];
+        }
+    }
+    let im = 1.0 / m as f64;
+    let mean = mean.map(|v| v * im);
+    let mut ang = [0.0f64; 12];
+    for i in 0..m {
+        let r = [pts[i][0] - mean[0], pts[i][1] - mean[1], pts[i][2] - mean[2]];
+        let x = r[0] * e1[0] + r[1] * e1[1] + r[2] * e1[2];
+        let y = r[0] * e2[0] + r[1] * e2[1] + r[2] * e2[2];
+        let l = x.abs() + y.abs();
+        ang[i] = if l > 0.0 {
+            let p = x / l;
+            if y < 0.0 { 3.0 + p } else { 1.0 - p }
+        } else {
+            0.0
+        };
+    }
+    // Insertion sort (≤ 12 items).
+    for i in 1..m {
+        let (a, p) = (ang[i], pts[i]);
+        let mut j = i;
+        while j > 0 && ang[j - 1] > a {
+            ang[j] = ang[j - 1];
+            pts[j] = pts[j - 1];
+            j -= 1;
+        }
+        ang[j] = a;
+        pts[j] = p;
+    }
+    let mut k = 0;
+    for i in 0..m {
+        if k > 0 && close(out_get(&pts, k - 1), pts[i]) {
+            continue;
+        }
+        if k == MAX_POLYGON_VERTICES {
+            break;
+        }
+        pts[k] = pts[i];
+        k += 1;
+    }
+    while k > 1 && close(pts[k - 1], pts[0]) {
+        k -= 1;
+    }
+    if k < 3 {
+        return (out, 0);
+    }
+    out[..k].copy_from_slice(&pts[..k]);
+    (out, k)
+}
+
+#[inline(always)]
+fn out_get(p: &[[f64; 3]; 12], i: usize) -> [f64; 3] {
+    p[i]
+}
+
+/// Reference cut (test oracle): Sutherland–Hodgman clipping of a large square of the plane
+/// against the cube's six faces.
+#[cfg(test)]
+pub(crate) fn cut_unit_cube_clip(c: [f64; 3], n: [f64; 3]) -> ([[f64; 3]; MAX_POLYGON_VERTICES], usize) {
+    let helper = if n[0].abs() < 0.6 { [1.0, 0.0, 0.0] } else { [0.0, 1.0, 0.0] };
+    let e1 = {
+        let v = [
+            n[1] * helper[2] - n[2] * helper[1],
+            n[2] * helper[0] - n[0] * helper[2],
+            n[0] * helper[1] - n[1] * helper[0],
+        ];
+        let l = 1.0 / (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        v.map(|x| x * l)
+    };
+    let e2 = [
+        n[1] * e1[2] - n[2] * e1[1],
+        n[2] * e1[0] - n[0] * e1[2],
+        n[0] * e1[1] - n[1] * e1[0],
+    ];
+    const R: f64 = 2.0;
+    let corner = |a: f64, b: f64| {
+        [c[0] + a * e1[0] + b * e2[0], c[1] + a * e1[1] + b * e2[1], c[2] + a * e1[2] + b * e2[2]]
+    };
+    let mut buf_a = [[0.0f64; 3]; 16];
+    let mut buf_b = [[0.0f64; 3]; 16];
+    buf_a[0] = corner(-R, -R);
+    buf_a[1] = corner(R, -R);
+    buf_a[2] = corner(R, R);
+    buf_a[3] = corner(-R, R);
+    let mut len = 4;
+    for axis in 0..3 {
+        for (bound, keep_greater) in [(0.0, true), (1.0, false)] {
+            let mut out = 0;
+            for i in 0..len {
+                let p = buf_a[i];
+                let q = buf_a[(i + 1) % len];
+                let dp = if keep_greater { p[axis] - bound } else { bound - p[axis] };
+                let dq = if keep_greater { q[axis] - bound } else { bound - q[axis] };
+                if dp >= 0.0 {
+                    buf_b[out] = p;
+                    out += 1;
+                }
+                if (dp >= 0.0) != (dq >= 0.0) {
+                    let t = dp / (dp - dq);
+                    let mut x = [
+                        p[0] + t * (q[0] - p[0]),
+                        p[1] + t * (q[1] - p[1]),
+                        p[2] + t * (q[2] - p[2]),
+                    ];
+                    x[axis] = bound;
+                    buf_b[out] = x;
+                    out += 1;
+                }
+            }
+            std::mem::swap(&mut buf_a, &mut buf_b);
+            len = out;
+            if len == 0 {
+                return ([[0.0; 3]; MAX_POLYGON_VERTICES], 0);
+            }
+        }
+    }
+    // Drop (near-)duplicate consecutive vertices (plane through a cube corner or edge).
+    let mut uniq = [[0.0f64; 3]; 16];
+    let mut m = 0;
+    for i in 0..len {
+        let p = buf_a[i];
+        if m > 0 && close(uniq[m - 1], p) {
+            continue;
+        }
+        uniq[m] = p;
+        m += 1;
+    }
+    while m > 1 && close(uniq[m - 1], uniq[0]) {
+        m -= 1;
+    }
+    // More than 6 can only come from rounding near a corner: drop the shortest edges.
+    while m > MAX_POLYGON_VERTICES {
+        let mut best = 0;
+        let mut best_d = f64::INFINITY;
+        for i in 0..m {
+            let a = uniq[i];
+            let b = uniq[(i + 1) % m];
+            let d = (a[0] - b[0]).abs() + (a[1] - b[1]).abs() + (a[2] - b[2]).abs();
+            if d < best_d {
+                best_d = d;
+                best = (i + 1) % m;
+            }
+        }
+        for j in best..m - 1 {
+            uniq[j] = uniq[j + 1];
+        }
+        m -= 1;
+    }
+    let mut out = [[0.0; 3]; MAX_POLYGON_VERTICES];
+    if m < 3 {
+        return (out, 0);
+    }
+    out[..m].copy_from_slice(&uniq[..m]);
+    (out, m)
+}
+
+#[inline(always)]
+fn close(a: [f64; 3], b: [f64; 3]) -> bool {
+    (a[0] - b[0]).abs() <= 1e-12 && (a[1] - b[1]).abs() <= 1e-12 && (a[2] - b[2]).abs() <= 1e-12
+}
+
+/// Build the polygon of a voxel from its fit.
+#[inline(never)]
+pub(crate) fn make_polygon(
+    key: VoxelKey,
+    own: &VoxelStats,
+    fit: &Fit,
+    voxel_size: f64,
+    attrs: Option<&crate::stats::AttrSums>,
+) -> Option<Polygon> {
+    let c = own.mean()?;
+    let (v, len) = cut_unit_cube(c, fit.normal);
+    if len < 3 {
+        return None;
+    }
+    let k = [key.x as f64, key.y as f64, key.z as f64];
+    let mut vertices_in_world = [Point3::origin(); MAX_POLYGON_VERTICES];
+    for i in 0..len {
+        vertices_in_world[i] = Point3::new(
+            (k[0] + v[i][0]) * voxel_size,
+            (k[1] + v[i][1]) * voxel_size,
+            (k[2] + v[i][2]) * voxel_size,
+        );
+    }
+    Some(Polygon {
+        key,
+        len: len as u8,
+        vertices_in_world,
+        normal: Vector3::new(fit.normal[0], fit.normal[1], fit.normal[2]),
+        planarity: fit.planarity,
+        class: fit.class,
+        window_points: fit.window_points,
+        intensity: attrs.and_then(|a| a.mean_intensity()),
+        temperature: attrs.and_then(|a| a.mean_temperature()),
+    })
+}
+
+/// Windows of the sorted entries `a..b`, found with cursors on the neighbouring rows.
+#[inline(never)]
+fn windows_sorted(
+    entries: &[(VoxelKey, VoxelStats)],
+    a: usize,
+    b: usize,
+    mode: WindowMode,
+) -> Vec<VoxelStats> {
+    let mut out = Vec::with_capacity(b - a);
+    if mode == WindowMode::Single {
+        out.extend(entries[a..b].iter().map(|e| e.1));
+        return out;
+    }
+    let len = entries.len();
+    let k0 = entries[a].0;
+    let mut cur = [0usize; 9];
+    for (r, c) in cur.iter_mut().enumerate() {
+        let t = k0.offset(r as i32 / 3 - 1, r as i32 % 3 - 1, -1);
+        *c = entries.partition_point(|e| e.0 < t);
+    }
+    for (k, own) in &entries[a..b] {
+        let (k, own) = (*k, own);
+        let (sx, sy, _) = window_signs(mode, own);
+        let mut nb: [Option<&VoxelStats>; 27] = [None; 27];
+        for dx in [0, sx] {
+            for dy in [0, sy] {
+                let r = ((dx + 1) * 3 + (dy + 1)) as usize;
+                let t = k.offset(dx, dy, -1);
+                let mut c = cur[r];
+                while c < len && entries[c].0 < t {
+                    c += 1;
+                }
+                cur[r] = c;
+                let mut j = c;
+                while j < len {
+                    let e = entries[j].0;
+                    if e.x != t.x || e.y != t.y || e.z > k.z + 1 {
+                        break;
+                    }
+                    nb[r * 3 + (e.z - k.z + 1) as usize] = Some(&entries[j].1);
+                    j += 1;
+                }
+            }
+        }
+        out.push(window_of(mode, own, |dx, dy, dz| {
+            nb[(((dx + 1) * 3 + (dy + 1)) * 3 + dz + 1) as usize]
+        }));
+    }
+    out
+}
+
+const PAR_CHUNK: usize = 4096;
+
+impl VoxelMap {
+    /// Mesh the whole map (batch). Does not touch the incremental cache.
+    pub fn mesh(&self, params: &MeshParams) -> VoxelPolygons {
+        self.mesh_timed(params, &mut PhaseTimings::default())
+    }
+
+    /// [`VoxelMap::mesh`] recording the phases `window` (sort + window merge), `fit`
+    /// (eigen-solve, classify, orient) and `cut` (plane–cube polygons). The phases run fused per
+    /// chunk of 4096 voxels on all threads; each phase is reported as its share of CPU time
+    /// times the wall time of the whole call.
+    pub fn mesh_timed(&self, params: &MeshParams, timings: &mut PhaseTimings) -> VoxelPolygons {
+        let t_all = Instant::now();
+        let entries = self.sorted_voxels();
+        let t_sort = t_all.elapsed();
+        let ranges: Vec<(usize, usize)> = (0..entries.len())
+            .step_by(PAR_CHUNK)
+            .map(|a| (a, (a + PAR_CHUNK).min(entries.len())))
+            .collect();
+        let s = self.voxel_size();
+        let with_attrs = self.has_attributes() != (false, false);
+        let chunks: Vec<(Vec<Polygon>, [f64; 3])> = ranges
+            .par_iter()
+            .map(|&(a, b)| {
+                let t0 = Instant::now();
+                let windows = windows_sorted(&entries, a, b, params.window);
+                let t1 = Instant::now();
+                let fits: Vec<Option<Fit>> = windows.iter().map(|w| fit(w, params)).collect();
+                let t2 = Instant::now();
+                let polys: Vec<Polygon> = fits
+                    .iter()
+                    .enumerate()
+                    .filter_map(|(i, f)| {
+                        let (k, own) = &entries[a + i];
+                        let attrs = if with_attrs { self.attributes(*k) } else { None };
+                        make_polygon(*k, own, f.as_ref()?, s, attrs)
+                    })
+                    .collect();
+                let t3 = Instant::now();
+                (polys, [(t1 - t0).as_secs_f64(), (t2 - t1).as_secs_f64(), (t3 - t2).as_secs_f64()])
+            })
+            .collect();
+        let mut cpu = [0.0f64; 3];
+        let mut total = 0;
+        for (p, t) in &chunks {
+            total += p.len();
+            for i in 0..3 {
+                cpu[i] += t[i];
+            }
+        }
+        let mut polygons = Vec::with_capacity(total);
+        for (p, _) in chunks {
+            polygons.extend_from_slice(&p);
+        }
+        let (has_intensity, has_temperature) = self.has_attributes();
+        let out = VoxelPolygons { polygons, has_intensity, has_temperature };
+        let wall = t_all.elapsed().saturating_sub(t_sort).as_secs_f64();
+        let sum: f64 = cpu.iter().sum::<f64>().max(1e-12);
+        let share = |i: usize| std::time::Duration::from_secs_f64(wall * cpu[i] / sum);
+        timings.push("window", t_sort + share(0));
+        timings.push("fit", share(1));
+        timings.push("cut", share(2));
+        out
+    }
+
+    /// The polygon of one voxel computed from the map through hash lookups (the incremental
+    /// path; bit-identical to the batch path).
+    pub fn polygon_at(&self, key: VoxelKey, params: &MeshParams) -> Option<Polygon> {
+        let own = self.get(key)?;
+        let w = window_of(params.window, own, |dx, dy, dz| self.get(key.offset(dx, dy, dz)));
+        let f = fit(&w, params)?;
+        make_polygon(key, own, &f, self.voxel_size(), self.attributes(key))
+    }
+
+    /// Re-mesh what changed since the last update and return the delta. The first update (or
+    /// one with different parameters, or after `load`/`coarsen`) re-meshes everything. After
+    /// it, [`VoxelMap::polygons`] equals `self.mesh(params).polygons` exactly.
+    pub fn update(&mut self, params: &MeshParams) -> MeshDelta {
+        let dirty = self.take_dirty();
+        let same_params = self.cache_params.as_ref() == Some(params);
+        let dirty = match dirty {
+            Some(d) if same_params && d.len() * 4 <= self.len() => d,
+            _ => return self.update_full(params),
+        };
+        let (lo, hi) = params.window.affected_range();
+        let candidates = dilate(dilate(dilate(dirty, 2, lo, hi), 1, lo, hi), 0, lo, hi);
+        let this = &*self;
+        let computed: Vec<Option<Polygon>> = candidates
+            .par_chunks(1024)
+            .flat_map_iter(|c| c.iter().map(|&k| this.polygon_at(k, params)))
+            .collect();
+        let recomputed = candidates.iter().filter(|k| this.get(**k).is_some()).count();
+        let mut delta = MeshDelta { recomputed, ..MeshDelta::default() };
+        for (k, p) in candidates.into_iter().zip(computed) {
+            match p {
+                Some(p) => {
+                    if self.cache.get(&k) != Some(&p) {
+                        self.cache.insert(k, p);
+                        delta.changed.push((k, p));
+                    }
+                }
+                None => {
+                    if self.cache.remove(&k).is_some() {
+                        delta.deleted.push(k);
+                    }
+                }
+            }
+        }
+        delta
+    }
+
+    fn update_full(&mut self, params: &MeshParams) -> MeshDelta {
+        let polys = self.mesh(params).polygons;
+        let mut delta = MeshDelta { recomputed: self.len(), full: true, ..MeshDelta::default() };
+        let mut cache: FxHashMap<VoxelKey, Polygon> =
+            FxHashMap::with_capacity_and_hasher(polys.len(), Default::default());
+        for p in polys {
+            if self.cache.get(&p.key) != Some(&p) {
+                delta.changed.push((p.key, p));
+            }
+            cache.insert(p.key, p);
+        }
+        delta.deleted = self.cache.keys().filter(|k| !cache.contains_key(k)).copied().collect();
+        delta.deleted.sort_unstable();
+        self.cache = cache;
+        self.cache_params = Some(*params);
+        delta
+    }
+
+    /// The current polygons (as of the last [`VoxelMap::update`]), sorted by key.
+    pub fn polygons(&self) -> VoxelPolygons {
+        let mut polygons: Vec<Polygon> = self.cache.values().copied().collect();
+        polygons.par_sort_unstable_by_key(|p| p.key);
+        let (has_intensity, has_temperature) = self.has_attributes();
+        VoxelPolygons { polygons, has_intensity, has_temperature }
+    }
+
+    /// The current mesh (as of the last [`VoxelMap::update`]).
+    pub fn current_mesh(&self) -> TriangleMesh {
+        self.polygons().to_triangle_mesh()
+    }
+}
+
+/// Dilate a sorted set of keys along one axis by offsets `lo..=hi` (sorted, deduplicated).
+fn dilate(keys: Vec<VoxelKey>, axis: usize, lo: i32, hi: i32) -> Vec<VoxelKey> {
+    if lo == 0 && hi == 0 {
+        return keys;
+    }
+    let mut out = Vec::with_capacity(keys.len() * (hi - lo + 1) as usize);
+    for o in lo..=hi {
+        out.extend(keys.iter().map(|k| match axis {
+            0 => k.offset(o, 0, 0),
+            1 => k.offset(0, o, 0),
+            _ => k.offset(0, 0, o),
+        }));
+    }
+    out.sort(); // concatenated sorted runs: merged in near-linear time
+    out.dedup();
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use mb_core::synth::SplitMix64;
+
+    fn same_cycle(a: &[[f64; 3]], b: &[[f64; 3]]) -> bool {
+        if a.len() != b.len() {
+            return false;
+        }
+        (0..a.len()).any(|r| {
+            (0..a.len()).all(|i| {
+                let (p, q) = (a[i], b[(i + r) % b.len()]);
+                (0..3).all(|j| (p[j] - q[j]).abs() < 1e-9)
+            })
+        })
+    }
+
+    #[test]
+    fn edge_cut_matches_clipping_oracle() {
+        let mut rng = SplitMix64::new(1);
+        let mut cases = Vec::new();
+        for _ in 0..20000 {
+            let c = [rng.uniform(), rng.uniform(), rng.uniform()];
+            let v = rng.unit_vector();
+            cases.push((c, [v.x, v.y, v.z]));
+        }
+        // Faces, edges, corners, axis-aligned and diagonal planes.
+        for c in [[0.0, 0.5, 0.5], [0.5, 0.5, 0.0], [0.3, 0.7, 1.0], [0.0, 0.0, 0.0], [0.5, 0.5, 0.5], [1.0, 1.0, 0.2]] {
+            for n in [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]] {
+                cases.push((c, n));
+            }
+            let d = 1.0 / 3f64.sqrt();
+            cases.push((c, [d, d, d]));
+            cases.push((c, [-d, d, d]));
+        }
+        for (c, n) in cases {
+            let (a, la) = cut_unit_cube(c, n);
+            let (b, lb) = cut_unit_cube_clip(c, n);
+            assert!(same_cycle(&a[..la], &b[..lb]), "c {c:?} n {n:?}: {:?} vs {:?}", &a[..la], &b[..lb]);
+            assert!(la >= 3, "plane through an interior point must cut: {c:?} {n:?}");
+        }
+    }
+}

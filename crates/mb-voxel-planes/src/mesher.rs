@@ -1,0 +1,201 @@
+//! The `Mesher` / `MesherFactory` / `IncrementalMesher` implementations.
+
+use std::time::Instant;
+
+use mb_core::{
+    check_input, Ensemble, IncrementalMesher, MeshError, MeshOutput, Mesher, MesherFactory,
+    MesherSettings, ParamKind, ParamSpec, Scan, TriangleMesh, UpdateStats,
+};
+
+use crate::error::VoxelMapError;
+use crate::map::VoxelMap;
+use crate::mesh::{MeshParams, WindowMode};
+
+/// The registered name.
+pub const NAME: &str = "voxel-planes";
+
+const PARAMS: &[ParamSpec] = &[
+    ParamSpec {
+        name: "window",
+        kind: ParamKind::Choice(WindowMode::NAMES),
+        default: "octant",
+        help: "2x2x2 window merged for each voxel's plane: single (none), anchored (+1 neighbours), octant (towards the centroid's half; default: lowest measured error)",
+    },
+    ParamSpec {
+        name: "min_points",
+        kind: ParamKind::Integer,
+        default: "4",
+        help: "minimum points in the window before a plane is fitted",
+    },
+    ParamSpec {
+        name: "planarity_min",
+        kind: ParamKind::Float,
+        default: "0.5",
+        help: "planarity (l1-l0)/l2 at or above which a voxel is classed planar (0..1)",
+    },
+    ParamSpec {
+        name: "skip_nonplanar",
+        kind: ParamKind::Bool,
+        default: "false",
+        help: "emit no polygon for voxels not classed planar",
+    },
+];
+
+/// The factory of the voxel-planes mesher.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct VoxelPlanesFactory;
+
+/// Parse [`MeshParams`] from settings (unknown names rejected).
+pub fn params_from_settings(settings: &MesherSettings) -> Result<(f64, MeshParams), MeshError> {
+    settings.reject_unknown(NAME, PARAMS)?;
+    let s = settings.positive_voxel_size()?;
+    let mut p = MeshParams::default();
+    if let Some(w) = settings.choice("window", WindowMode::NAMES)? {
+        p.window = WindowMode::parse(&w).unwrap_or(p.window);
+    }
+    if let Some(m) = settings.usize("min_points")? {
+        p.min_points = u32::try_from(m)
+            .map_err(|_| MeshError::invalid("min_points", m, "must be below 2^32"))?;
+    }
+    if let Some(v) = settings.f64("planarity_min")? {
+        if !(0.0..=1.0).contains(&v) {
+            return Err(MeshError::invalid("planarity_min", v, "must lie in [0, 1]"));
+        }
+        p.planarity_min = v;
+    }
+    if let Some(b) = settings.bool("skip_nonplanar")? {
+        p.skip_nonplanar = b;
+    }
+    Ok((s, p))
+}
+
+impl MesherFactory for VoxelPlanesFactory {
+    fn name(&self) -> &'static str {
+        NAME
+    }
+
+    fn summary(&self) -> &'static str {
+        "voxel planes (Ryde, Dhiman & Platt 2013): one plane polygon per occupied voxel from additive per-voxel statistics; incremental"
+    }
+
+    fn params(&self) -> &'static [ParamSpec] {
+        PARAMS
+    }
+
+    fn create(&self, settings: &MesherSettings) -> Result<Box<dyn Mesher>, MeshError> {
+        let (voxel_size, params) = params_from_settings(settings)?;
+        Ok(Box::new(VoxelPlanesMesher { voxel_size, params }))
+    }
+
+    fn create_incremental(
+        &self,
+        settings: &MesherSettings,
+    ) -> Option<Result<Box<dyn IncrementalMesher>, MeshError>> {
+        Some(params_from_settings(settings).and_then(|(s, params)| {
+            let map = VoxelMap::new(s).map_err(map_err)?;
+            Ok(Box::new(VoxelPlanesIncremental { map, params }) as Box<dyn IncrementalMesher>)
+        }))
+    }
+}
+
+fn map_err(e: VoxelMapError) -> MeshError {
+    match e {
+        VoxelMapError::InvalidVoxelSize(v) => MeshError::invalid(
+            "voxel_size",
+            v,
+            "must be a finite number of metres greater than 0",
+        ),
+        e => MeshError::Failed { mesher: NAME.into(), message: e.to_string() },
+    }
+}
+
+/// The batch voxel-planes mesher.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VoxelPlanesMesher {
+    /// Voxel edge in metres.
+    pub voxel_size: f64,
+    /// Meshing parameters.
+    pub params: MeshParams,
+}
+
+impl Mesher for VoxelPlanesMesher {
+    fn name(&self) -> &'static str {
+        NAME
+    }
+
+    fn params(&self) -> serde_json::Value {
+        serde_json::json!({
+            "voxel_size": self.voxel_size,
+            "window": self.params.window.as_str(),
+            "min_points": self.params.min_points,
+            "planarity_min": self.params.planarity_min,
+            "skip_nonplanar": self.params.skip_nonplanar,
+        })
+    }
+
+    /// Builds the map from every scan (each scan's `sensor_origin_in_world` orients its
+    /// normals; without one, normals point away from that scan's centroid, or +z where that is
+    /// ambiguous), then meshes it. Phases: `accumulate`, `window`, `fit`, `cut`, `triangulate`.
+    fn mesh(&self, input: &Ensemble) -> Result<MeshOutput, MeshError> {
+        check_input(input)?;
+        let mut out = MeshOutput::default();
+        let t0 = Instant::now();
+        let mut map = VoxelMap::new(self.voxel_size).map_err(map_err)?.without_change_tracking();
+        for scan in &input.scans {
+            map.insert_scan(scan).map_err(|e| match e {
+                VoxelMapError::NonFinitePoint { index } => {
+                    MeshError::NonFiniteInput { scan: scan.name.clone(), index }
+                }
+                e => map_err(e),
+            })?;
+        }
+        out.timings.push("accumulate", t0.elapsed());
+        let polys = map.mesh_timed(&self.params, &mut out.timings);
+        out.mesh = out.timings.time("triangulate", || polys.to_triangle_mesh());
+        let c = &mut out.counters;
+        c.insert("occupied_voxels".into(), map.len() as f64);
+        c.insert("polygons".into(), polys.polygons.len() as f64);
+        c.insert("planar_voxels".into(), polys.planar_count() as f64);
+        c.insert("map_bytes".into(), map.map_bytes() as f64);
+        c.insert(
+            "map_bytes_per_voxel".into(),
+            map.map_bytes() as f64 / map.len().max(1) as f64,
+        );
+        c.insert("points".into(), input.point_count() as f64);
+        Ok(out)
+    }
+}
+
+/// The incremental voxel-planes mesher: a [`VoxelMap`] plus parameters.
+#[derive(Debug, Clone)]
+pub struct VoxelPlanesIncremental {
+    /// The map (public so callers can remove scans, save, coarsen).
+    pub map: VoxelMap,
+    /// Meshing parameters.
+    pub params: MeshParams,
+}
+
+impl IncrementalMesher for VoxelPlanesIncremental {
+    fn insert(&mut self, scan: &Scan) -> Result<(), MeshError> {
+        self.map.insert_scan(scan).map_err(|e| match e {
+            VoxelMapError::NonFinitePoint { index } => {
+                MeshError::NonFiniteInput { scan: scan.name.clone(), index }
+            }
+            e => map_err(e),
+        })
+    }
+
+    fn update(&mut self) -> Result<UpdateStats, MeshError> {
+        let t0 = Instant::now();
+        let d = self.map.update(&self.params);
+        Ok(UpdateStats {
+            recomputed: d.recomputed,
+            removed: d.deleted.len(),
+            elapsed: t0.elapsed(),
+        })
+    }
+
+    fn current_mesh(&self) -> TriangleMesh {
+        self.map.current_mesh()
+    }
+}

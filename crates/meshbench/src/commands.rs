@@ -1,0 +1,294 @@
+//! The small subcommands: `info`, `mesh`, `methods`, `datasets`.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{bail, Context, Result};
+use mb_core::{Ensemble, MesherSettings};
+
+use crate::params;
+use crate::registry;
+use crate::ReadArgs;
+
+/// Folder of the dataset manifests: `$MESHBENCH_DATASETS`, else `./datasets` when it exists,
+/// else the workspace's own `datasets/`.
+pub fn datasets_dir() -> PathBuf {
+    if let Some(p) = std::env::var_os("MESHBENCH_DATASETS") {
+        return PathBuf::from(p);
+    }
+    let local = PathBuf::from("datasets");
+    if local.join("README.md").exists() {
+        return local;
+    }
+    workspace_root().join("datasets")
+}
+
+/// Dataset cache: the option, else `$MESHBENCH_CACHE`, else `<workspace>/cache`.
+pub fn cache_dir(option: Option<PathBuf>) -> PathBuf {
+    option
+        .or_else(|| std::env::var_os("MESHBENCH_CACHE").map(PathBuf::from))
+        .unwrap_or_else(|| workspace_root().join("cache"))
+}
+
+/// The workspace root this binary was built from, or the current folder when that is gone.
+pub fn workspace_root() -> PathBuf {
+    let built = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    if built.join("Cargo.toml").exists() {
+        built.canonicalize().unwrap_or(built)
+    } else {
+        PathBuf::from(".")
+    }
+}
+
+/// Read an input and print the reader's warnings once.
+pub fn load(input: &Path, read: &ReadArgs) -> Result<mb_io::Loaded> {
+    let t0 = Instant::now();
+    let loaded = mb_io::read_input(input, &read.options())?;
+    for w in &loaded.warnings {
+        eprintln!("warning: {w}");
+    }
+    eprintln!(
+        "read {} points in {} scan(s) from {} ({}) in {:.2} s",
+        loaded.ensemble.point_count(),
+        loaded.ensemble.scans.len(),
+        input.display(),
+        loaded.format,
+        t0.elapsed().as_secs_f64()
+    );
+    Ok(loaded)
+}
+
+/// Median nearest-neighbour distance over a seeded sample of at most `max_queries` points.
+pub fn spacing_estimate(ensemble: &Ensemble, max_queries: usize) -> Option<f64> {
+    use kiddo::{KdTree, SquaredEuclidean};
+    let n = ensemble.point_count();
+    if n < 2 {
+        return None;
+    }
+    let mut tree: KdTree<f64, 3> = KdTree::with_capacity(n);
+    let mut all = Vec::with_capacity(n);
+    for s in &ensemble.scans {
+        for p in &s.cloud.positions {
+            all.push([p.x, p.y, p.z]);
+        }
+    }
+    for (i, p) in all.iter().enumerate() {
+        tree.add(p, i as u64);
+    }
+    let step = (n / max_queries.max(1)).max(1);
+    let mut d: Vec<f64> = all
+        .iter()
+        .step_by(step)
+        .filter_map(|q| {
+            tree.nearest_n::<SquaredEuclidean>(q, 2)
+                .into_iter()
+                .map(|nn| nn.distance.sqrt())
+                .find(|&d| d > 0.0)
+        })
+        .collect();
+    if d.is_empty() {
+        return None;
+    }
+    d.sort_by(f64::total_cmp);
+    Some(d[d.len() / 2])
+}
+
+/// `meshbench info`.
+pub fn info(input: &Path, read: &ReadArgs) -> Result<()> {
+    let loaded = load(input, read)?;
+    let e = &loaded.ensemble;
+    println!("input:       {}", input.display());
+    println!("format:      {}", loaded.format);
+    println!("scans:       {}", e.scans.len());
+    println!("points:      {}", e.point_count());
+    if loaded.dropped_nonfinite > 0 {
+        println!("dropped:     {} non-finite points", loaded.dropped_nonfinite);
+    }
+    if let Some(b) = e.bounds() {
+        let x = b.extent();
+        println!(
+            "bounds:      [{:.3}, {:.3}, {:.3}] .. [{:.3}, {:.3}, {:.3}] m (extent {:.3} x {:.3} x {:.3} m)",
+            b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z, x.x, x.y, x.z
+        );
+    }
+    if e.georef_offset.norm() > 0.0 {
+        let o = e.georef_offset;
+        println!(
+            "georef:      world + ({:.3}, {:.3}, {:.3}) m",
+            o.x, o.y, o.z
+        );
+    }
+    let attrs = e.attributes().names();
+    println!(
+        "attributes:  {}",
+        if attrs.is_empty() {
+            "none".to_string()
+        } else {
+            attrs.join(", ")
+        }
+    );
+    match spacing_estimate(e, 20_000) {
+        Some(s) => println!("spacing:     {:.4} m (median nearest-neighbour distance)", s),
+        None => println!("spacing:     n/a"),
+    }
+    if e.scans.len() > 1 || e.scans.first().is_some_and(|s| s.sensor_origin_in_world.is_some()) {
+        for s in &e.scans {
+            let o = s
+                .sensor_origin_in_world
+                .map(|o| format!("({:.3}, {:.3}, {:.3})", o.x, o.y, o.z))
+                .unwrap_or_else(|| "unknown".into());
+            println!("  {:<12} {:>10} points, sensor at {}", s.name, s.cloud.len(), o);
+        }
+    }
+    Ok(())
+}
+
+/// Everything `meshbench mesh` needs.
+pub struct MeshJob {
+    /// Input path.
+    pub input: PathBuf,
+    /// Output mesh path.
+    pub output: PathBuf,
+    /// Method name.
+    pub method: String,
+    /// Voxel size in metres.
+    pub voxel_size: f64,
+    /// ASCII PLY.
+    pub ascii: bool,
+    /// Thread count.
+    pub threads: Option<usize>,
+    /// Read options.
+    pub read: ReadArgs,
+    /// Mesher parameter values given on the command line.
+    pub params: BTreeMap<String, String>,
+}
+
+/// Build a thread pool of `threads` workers (all cores when `None`).
+pub fn pool(threads: Option<usize>) -> Result<rayon::ThreadPool> {
+    let mut b = rayon::ThreadPoolBuilder::new();
+    if let Some(n) = threads {
+        if n == 0 {
+            bail!("--threads must be at least 1");
+        }
+        b = b.num_threads(n);
+    }
+    b.build().context("cannot start the thread pool")
+}
+
+/// `meshbench mesh`.
+pub fn mesh(job: MeshJob) -> Result<()> {
+    let Some(factory) = registry::find(&job.method) else {
+        bail!(
+            "unknown method `{}`; registered methods: {}",
+            job.method,
+            registry::names()
+        );
+    };
+    let format = match job
+        .output
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+        .as_deref()
+    {
+        Some("ply") if job.ascii => mb_io::MeshFormat::PlyAscii,
+        Some("ply") => mb_io::MeshFormat::PlyBinary,
+        Some("obj") => mb_io::MeshFormat::Obj,
+        _ => bail!(
+            "{}: output must end in .ply or .obj",
+            job.output.display()
+        ),
+    };
+    let settings = MesherSettings {
+        voxel_size: job.voxel_size,
+        values: job.params.clone(),
+    };
+    // Build the mesher before reading, so a bad parameter fails fast.
+    let mesher = factory.create(&settings)?;
+    let loaded = load(&job.input, &job.read)?;
+    let pool = pool(job.threads)?;
+    let out = pool.install(|| mesher.mesh(&loaded.ensemble))?;
+    let bytes = mb_io::write_mesh(&job.output, &out.mesh, format)?;
+    let phases: Vec<String> = out
+        .timings
+        .phases
+        .iter()
+        .map(|(n, d)| format!("{n} {:.3} s", d.as_secs_f64()))
+        .collect();
+    eprintln!(
+        "{}: {} vertices, {} triangles in {:.3} s ({}); wrote {} ({} bytes)",
+        mesher.name(),
+        out.mesh.vertex_count(),
+        out.mesh.triangle_count(),
+        out.timings.total().as_secs_f64(),
+        phases.join(", "),
+        job.output.display(),
+        bytes
+    );
+    eprintln!("parameters: {}", mesher.params());
+    Ok(())
+}
+
+/// `meshbench methods`.
+pub fn methods() {
+    for f in registry::FACTORIES {
+        println!("{}\n    {}", f.name(), f.summary());
+        println!("    --voxel-size S   (common to every method, metres)");
+        for p in f.params() {
+            let kind = match p.kind {
+                mb_core::ParamKind::Float => "X".to_string(),
+                mb_core::ParamKind::Integer => "N".to_string(),
+                mb_core::ParamKind::Bool => "true|false".to_string(),
+                mb_core::ParamKind::Choice(c) => c.join("|"),
+            };
+            println!(
+                "    --{} {}   {} (default: {})",
+                params::flag_name(p.name),
+                kind,
+                p.help,
+                p.default
+            );
+        }
+        println!();
+    }
+}
+
+/// `meshbench datasets list`.
+pub fn datasets_list(cache: Option<PathBuf>) -> Result<()> {
+    let cache = cache_dir(cache);
+    let registry = mb_datasets::Registry::load(&datasets_dir())?.with_cache_dir(&cache);
+    println!("{:<14} {:<12} description", "name", "state");
+    for s in registry.list() {
+        println!("{:<14} {:<12} {}", s.name, s.state, s.description);
+    }
+    println!("\ncache: {}", cache.display());
+    Ok(())
+}
+
+/// `meshbench datasets fetch NAME`.
+pub fn datasets_fetch(name: &str, cache: Option<PathBuf>) -> Result<()> {
+    let registry = mb_datasets::Registry::load(&datasets_dir())?;
+    let cache = cache_dir(cache);
+    let manifest = registry
+        .get(name)
+        .with_context(|| format!("no dataset named `{name}`"))?;
+    let bar = indicatif::ProgressBar::new(0);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{spinner} {msg} {bytes}/{total_bytes} {bytes_per_sec} {eta}",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    bar.set_message(format!("fetching {name}"));
+    let progress = |done: u64, total: Option<u64>| {
+        if let Some(t) = total {
+            bar.set_length(t);
+        }
+        bar.set_position(done);
+    };
+    let path = mb_datasets::fetch(manifest, &cache, &progress)?;
+    bar.finish_and_clear();
+    println!("{name}: ready in {}", path.display());
+    Ok(())
+}

@@ -1,0 +1,47 @@
+# meshbench: voxel planes, marching cubes and greedy projection, measured side by side.
+# Install just on a fresh machine with `pip install rust-just` (or `cargo install just --locked`).
+
+# List the recipes
+default:
+    @just --list
+
+# Run the evaluation on a dataset (name or path) and write results/<name>/ (e.g. `just eval thermogauss --quick`)
+eval dataset *args:
+    cargo run --release -p meshbench -- eval {{dataset}} {{args}}
+
+# Mesh one input: `just mesh ../shared/data/3dtk-sample out.ply --method voxel-planes --voxel-size 0.1`
+mesh input output *args:
+    cargo run --release -p meshbench -- mesh {{input}} -o {{output}} {{args}}
+
+# Describe an input (format, scans, points, bounds, attributes, spacing)
+info input:
+    cargo run --release -p meshbench -- info {{input}}
+
+# List the registered meshers and their parameters
+methods:
+    cargo run --release -p meshbench -- methods
+
+# List the named datasets and their state
+datasets:
+    cargo run --release -p meshbench -- datasets
+
+# Download, verify and unpack a real dataset into the cache
+fetch name:
+    cargo run --release -p meshbench -- datasets fetch {{name}}
+
+# Run every test (the command CI runs)
+test:
+    cargo test --workspace
+
+# Criterion benchmarks (all crates, or e.g. `just bench -p mb-voxel-planes`)
+bench *args:
+    cargo bench {{args}}
+
+# Formatting and lints, as CI checks them
+lint:
+    cargo fmt --all --check
+    cargo clippy --workspace --all-targets -- -D warnings
+
+# Install the reference peers (PCL, VTK, Open3D) into ../peers-build for side-by-side runs (root, 3-5 min)
+peers:
+    rm -rf ../peers-build && cp -r ../shared/peers ../peers-build && chmod -R u+w ../peers-build && bash ../peers-build/setup.sh
