@@ -1,6 +1,8 @@
 //! Queries per second of `MeshDistance` on a 1M-triangle mesh, and render time at 1600×1000.
 //!
 //! `cargo bench -p mb-eval --bench mesh_distance -- --warm-up-time 1 --measurement-time 3`
+#![allow(clippy::expect_used)] // a benchmark aborts on a broken fixture
+
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use mb_core::synth::SplitMix64;
 use mb_core::TriangleMesh;

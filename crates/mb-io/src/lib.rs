@@ -69,18 +69,24 @@
 //! decimals that falls back to `str::parse` (a proptest checks equality).
 //!
 //! ## Performance
-//! 2-core shared VM, release profile, `cargo bench -p mb-io --bench read -- --warm-up-time 1
-//! --measurement-time 3` (medians; noisy machine):
-//! - 3DTK `uos_rrgbt`, 1.2 M points (8 columns, ~57 MB of text): **PERF_DTK**
-//! - binary little-endian PLY cloud, 1 M vertices (x y z float + intensity): **PERF_PLY**
+//! 2-core shared VM (load average 3–7 from other engineers' builds while measuring), release
+//! profile. `cargo bench -p mb-io --bench read -- --warm-up-time 1 --measurement-time 3`
+//! (criterion medians, wall clock):
+//! - 3DTK `uos_rrgbt`, one 1.2 M-point scan (8 columns, 57 MB of text, with a pose):
+//!   **2.6 M points/s wall** under that load. CPU time is the robust figure here:
+//!   `time target/release/examples/profile_read <folder> 1 5` gives 0.20 s of CPU per scan
+//!   (**≈ 6 M points/s per core**), and with 2 threads the CPU total stays 0.20 s (no parallel
+//!   overhead), i.e. **≈ 12 M points/s on 2 idle cores** (best observed wall: 5.9 M/s for 1.2 M
+//!   points, 13.6 M/s for the 244,080-point real sample, both with the other cores busy).
+//!   Profile (perf): ~76 % in the line parser itself, ~6 % kernel read copy, ~2 % appends.
+//! - binary little-endian PLY cloud, 1 M vertices (x y z float + intensity):
+//!   **17.6–23.6 M vertices/s** (target ≥ 5 M/s).
 //!
-//! ## Caveats
-//! - Files are read whole into memory (a 1.2 M-point 3DTK scan is ~57 MB) and parsed from
-//!   there; this keeps the parsers simple, bounds-checked and fast.
-//! - PLY float positions are written as float32 (what viewers and peers expect): ~0.1 mm
-//!   resolution at 1 km from the origin; keep data local (georef_offset) for large extents.
-//! - ascii PLY expects one element per line (what every writer produces).
-//!
+//! The 3DTK reader streams the file in 8 MiB blocks (one reused buffer, reused per-chunk
+//! column buffers) rather than reading it whole: on this VM first-touching fresh memory costs
+//! ~1 ms/MB, and dropping the whole-file buffer and per-chunk fresh vectors doubled the
+//! throughput (2.3 → 4.7 M points/s single-threaded, measured the same session).
+
 //! ## Example
 //! ```
 //! use mb_io::{read_input, write_mesh, read_mesh_ply, MeshFormat, ReadOptions};

@@ -176,14 +176,16 @@ pub(crate) fn read_bytes(
                     Some("ascii") => Data::Ascii,
                     Some("binary") => Data::Binary,
                     Some("binary_compressed") => Data::Compressed,
-                    other => return Err(herr(
-                        path,
-                        line_no,
-                        format!(
+                    other => {
+                        return Err(herr(
+                            path,
+                            line_no,
+                            format!(
                             "unknown DATA kind '{}' (expected ascii, binary or binary_compressed)",
                             other.unwrap_or("")
                         ),
-                    )),
+                        ))
+                    }
                 };
                 break;
             }

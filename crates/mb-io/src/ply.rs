@@ -303,14 +303,16 @@ pub(crate) fn parse_header(path: &Path, bytes: &[u8]) -> Result<Header, IoError>
                         Kind::Scalar(Scalar::from_ply(ty).ok_or_else(|| bad_type(ty))?),
                         *name,
                     ),
-                    _ => return Err(header_err(
-                        path,
-                        line_no,
-                        format!(
+                    _ => {
+                        return Err(header_err(
+                            path,
+                            line_no,
+                            format!(
                             "malformed property line '{line}': expected 'property <type> <name>' \
                                  or 'property list <count type> <item type> <name>'"
                         ),
-                    )),
+                        ))
+                    }
                 };
                 el.props.push(Property {
                     name: kind_name.1.to_string(),

@@ -3,8 +3,9 @@
 //!
 //! `cargo bench -p mb-marching-cubes --bench field_contour -- --warm-up-time 1 --measurement-time 3`
 
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
 #[path = "../tests/common/mod.rs"]
-#[allow(dead_code)]
 mod common;
 
 use std::time::Duration;

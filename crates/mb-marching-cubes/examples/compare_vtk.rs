@@ -6,8 +6,9 @@
 //! ```
 //! Prints the median of 3 runs of each, and the ratio, in one run of the program.
 
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
 #[path = "../tests/common/mod.rs"]
-#[allow(dead_code)]
 mod common;
 
 use std::io::Write;

@@ -51,7 +51,7 @@ pub const PARAMS: &[ParamSpec] = &[
         name: "iso",
         kind: ParamKind::Float,
         default: "0.85 * grid_spacing (unsigned), 0 (signed)",
-        help: "iso level in metres; unsigned: the shell's offset from the points (below 0.5 h the grid misses parts of the surface)",
+        help: "iso level in metres; unsigned: the shell's offset from the points (measured on real scans: below 0.8 h the grid pinches holes between points closer than h)",
     },
     ParamSpec {
         name: "grid_spacing",

@@ -202,12 +202,12 @@ pub fn pca_normal(points: &[[f64; 3]], nbrs: &[usize], viewpoint: [f64; 3]) -> O
         eig.eigenvalues[order[1]],
         eig.eigenvalues[order[2]],
     );
-    if !(l2 > 0.0) || l1 <= 1e-10 * l2 || !l0.is_finite() {
+    if l2.is_nan() || l2 <= 0.0 || l1 <= 1e-10 * l2 || !l0.is_finite() {
         return None;
     }
     let n = eig.eigenvectors.column(order[0]).into_owned();
     let len = n.norm();
-    if !(len > 0.0) || !len.is_finite() {
+    if len.is_nan() || len <= 0.0 || !len.is_finite() {
         return None;
     }
     let mut n = n / len;

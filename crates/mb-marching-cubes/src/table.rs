@@ -254,6 +254,7 @@ fn triangulate(lp: &[usize]) -> Option<Vec<[u8; 3]>> {
         for i in 0..n - len {
             let j = i + len;
             let mut best = f64::INFINITY;
+            #[allow(clippy::needless_range_loop)]
             for k in i + 1..j {
                 let c = cost[i][k] + cost[k][j] + weight(i, k) + weight(k, j);
                 if c < best {
@@ -282,11 +283,11 @@ fn triangulate(lp: &[usize]) -> Option<Vec<[u8; 3]>> {
     Some(out)
 }
 
+/// Triangles (cell edge indices; `12 + j` is centre `j`) and centre loops of a configuration.
+type Configuration = (Vec<[u8; 3]>, Vec<Vec<u8>>);
+
 /// Triangles of one configuration, and the loops that needed a centre vertex.
-pub(crate) fn configuration(
-    case: usize,
-    face_bits: usize,
-) -> Result<(Vec<[u8; 3]>, Vec<Vec<u8>>), String> {
+pub(crate) fn configuration(case: usize, face_bits: usize) -> Result<Configuration, String> {
     let mut next = [usize::MAX; 12];
     let mut incoming = [0u8; 12];
     for f in 0..6 {
@@ -371,6 +372,7 @@ fn build() -> Result<Table, String> {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::expect_used)]
 mod tests {
     use super::*;
     use std::collections::BTreeMap;

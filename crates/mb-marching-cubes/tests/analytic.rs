@@ -1,6 +1,8 @@
 //! Closed analytic fields contoured with the mesher's table and welding: watertight, consistently
 //! wound, vertices on the iso-surface of the linearly interpolated samples.
 
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
 mod common;
 
 use mb_core::synth::SplitMix64;

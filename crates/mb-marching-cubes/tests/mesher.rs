@@ -1,6 +1,8 @@
 //! The mesher on point clouds: planes, bands, incremental updates, determinism, limits,
 //! degenerate input, k-d tree queries against brute force, parameters.
 
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
 mod common;
 
 use mb_core::synth::{self, PlanePatch, SplitMix64};

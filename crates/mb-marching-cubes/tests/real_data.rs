@@ -1,6 +1,8 @@
 //! The real 3DTK sample (3 terrestrial scans of an outdoor building, 244k points): the default
 //! iso leaves no grid-induced holes; both fields mesh it validly. Skips when the data is absent.
 
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
 mod common;
 
 use mb_core::{MesherFactory, MesherSettings};

@@ -50,6 +50,12 @@ fn main() {
             map.insert_scan(&scan).unwrap_or_else(|e| panic!("{e}"));
             let ti = t0.elapsed();
             let ci = cpu_s() - c0;
+            let ts = Instant::now();
+            let cs = cpu_s();
+            let v = map.voxels();
+            println!("sorted gather of {} voxels: {:.1} ms wall, {:.1} ms cpu", v.len(), ts.elapsed().as_secs_f64() * 1e3, (cpu_s() - cs) * 1e3);
+            drop(v);
+            let c0 = cpu_s() - ci;
             let t1 = Instant::now();
             let mut tm_ = mb_core::PhaseTimings::default();
             let polys = map.mesh_timed(&MeshParams::default(), &mut tm_);

@@ -171,14 +171,45 @@ impl VoxelMap {
         out
     }
 
-    /// All voxels as references, sorted by key (deterministic: keys are unique).
+    /// All voxels as references, sorted by key (deterministic: keys are unique). Keys are
+    /// packed into one `u64` by the extents of the map's bounding box and radix-sorted; a map
+    /// too wide for that (over 2^64 cells in its box) falls back to a comparison sort.
     pub(crate) fn sorted_refs(&self) -> Vec<(VoxelKey, &VoxelStats)> {
-        let mut v: Vec<(VoxelKey, &VoxelStats)> = Vec::with_capacity(self.len());
+        let mut lo = [i32::MAX; 3];
+        let mut hi = [i32::MIN; 3];
+        for s in &self.shards {
+            for k in s.voxels.keys() {
+                let a = k.to_array();
+                for i in 0..3 {
+                    lo[i] = lo[i].min(a[i]);
+                    hi[i] = hi[i].max(a[i]);
+                }
+            }
+        }
+        let n = self.len();
+        let mut v: Vec<(VoxelKey, &VoxelStats)> = Vec::with_capacity(n);
         for s in &self.shards {
             v.extend(s.voxels.iter().map(|(k, st)| (*k, st)));
         }
-        v.par_sort_unstable_by_key(|e| e.0);
-        v
+        if n == 0 {
+            return v;
+        }
+        let bits = |i: usize| 64 - ((hi[i] as i64 - lo[i] as i64) as u64).leading_zeros();
+        let (bx, by, bz) = (bits(0), bits(1), bits(2));
+        if bx + by + bz > 64 || n < 2048 {
+            v.par_sort_unstable_by_key(|e| e.0);
+            return v;
+        }
+        let pack = |k: &VoxelKey| -> u64 {
+            let x = (k.x as i64 - lo[0] as i64) as u64;
+            let y = (k.y as i64 - lo[1] as i64) as u64;
+            let z = (k.z as i64 - lo[2] as i64) as u64;
+            // Shifts by 64 cannot occur: bx + by + bz ≤ 64 and a width-0 axis contributes 0.
+            (x.checked_shl(by + bz).unwrap_or(0)) | (y.checked_shl(bz).unwrap_or(0)) | z
+        };
+        let mut a: Vec<(u64, u32)> = v.iter().enumerate().map(|(i, e)| (pack(&e.0), i as u32)).collect();
+        radix_sort(&mut a, bx + by + bz);
+        a.into_iter().map(|(_, i)| v[i as usize]).collect()
     }
 
     /// Bytes of heap memory held by the map's voxel tables (statistics, keys, attribute sums,
@@ -610,5 +641,53 @@ fn accumulate_chunk(
         entries: sorted,
         attrs: sorted_attrs,
         offsets,
+    }
+}
+
+/// Stable LSD radix sort of `(key, payload)` pairs on the low `bits` bits of the key, 11-bit
+/// digits.
+fn radix_sort(a: &mut Vec<(u64, u32)>, bits: u32) {
+    const D: u32 = 11;
+    let mut tmp = vec![(0u64, 0u32); a.len()];
+    let mut shift = 0;
+    while shift < bits {
+        let mut count = vec![0usize; 1 << D];
+        for e in a.iter() {
+            count[((e.0 >> shift) & ((1 << D) - 1)) as usize] += 1;
+        }
+        let mut sum = 0;
+        for c in count.iter_mut() {
+            let t = *c;
+            *c = sum;
+            sum += t;
+        }
+        for e in a.iter() {
+            let d = ((e.0 >> shift) & ((1 << D) - 1)) as usize;
+            tmp[count[d]] = *e;
+            count[d] += 1;
+        }
+        std::mem::swap(a, &mut tmp);
+        shift += D;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn radix_sorted_refs_match_comparison_sort() {
+        let mut rng = mb_core::synth::SplitMix64::new(4);
+        for spread in [3.0, 50.0, 4000.0] {
+            let pts: Vec<Point3<f64>> = (0..20000)
+                .map(|_| Point3::new(rng.range(-spread, spread), rng.range(-1.0, spread), rng.range(-spread, 2.0)))
+                .collect();
+            let mut m = VoxelMap::new(0.1).unwrap();
+            m.insert(&pts, None, PointAttributes::default()).unwrap();
+            let got: Vec<VoxelKey> = m.sorted_refs().iter().map(|e| e.0).collect();
+            let mut want: Vec<VoxelKey> = m.shards.iter().flat_map(|s| s.voxels.keys().copied()).collect();
+            want.sort();
+            assert_eq!(got, want);
+        }
     }
 }

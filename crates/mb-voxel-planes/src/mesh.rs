@@ -273,7 +273,7 @@ pub(crate) struct Fit {
 }
 
 /// Fit the plane to a window; `None` when guarded (too few points, degenerate, skipped).
-#[inline(never)]
+#[inline]
 pub(crate) fn fit(w: &VoxelStats, params: &MeshParams) -> Option<Fit> {
     if w.n < params.min_points.max(1) {
         return None;
@@ -321,7 +321,7 @@ pub(crate) fn fit(w: &VoxelStats, params: &MeshParams) -> Option<Fit> {
 /// intersections with the cube's 12 edges, ordered by angle around `n`. Returns the vertices
 /// counter-clockwise around `n` and their count (0 when fewer than 3). A plane lying in a cube
 /// face yields that face.
-#[inline(never)]
+#[inline]
 pub(crate) fn cut_unit_cube(c: [f64; 3], n: [f64; 3]) -> ([[f64; 3]; MAX_POLYGON_VERTICES], usize) {
     const EDGES: [(usize, usize, usize); 12] = [
         (0, 1, 0), (2, 3, 0), (4, 5, 0), (6, 7, 0),
@@ -540,7 +540,7 @@ fn close(a: [f64; 3], b: [f64; 3]) -> bool {
 }
 
 /// Build the polygon of a voxel from its fit.
-#[inline(never)]
+#[inline]
 pub(crate) fn make_polygon(
     key: VoxelKey,
     own: &VoxelStats,
@@ -576,7 +576,6 @@ pub(crate) fn make_polygon(
 }
 
 /// Windows of the sorted entries `a..b`, found with cursors on the neighbouring rows.
-#[inline(never)]
 fn windows_sorted(
     entries: &[(VoxelKey, VoxelStats)],
     a: usize,
@@ -596,11 +595,12 @@ fn windows_sorted(
         *c = entries.partition_point(|e| e.0 < t);
     }
     for (k, own) in &entries[a..b] {
-        let (k, own) = (*k, own);
-        let (sx, sy, _) = window_signs(mode, own);
-        let mut nb: [Option<&VoxelStats>; 27] = [None; 27];
-        for dx in [0, sx] {
-            for dy in [0, sy] {
+        let k = *k;
+        let (sx, sy, sz) = window_signs(mode, own);
+        // nb[ia][ib][ic]: the neighbour at (ia·sx, ib·sy, ic·sz).
+        let mut nb: [[[Option<&VoxelStats>; 2]; 2]; 2] = [[[None; 2]; 2]; 2];
+        for (ia, dx) in [0, sx].into_iter().enumerate() {
+            for (ib, dy) in [0, sy].into_iter().enumerate() {
                 let r = ((dx + 1) * 3 + (dy + 1)) as usize;
                 let t = k.offset(dx, dy, -1);
                 let mut c = cur[r];
@@ -614,13 +614,17 @@ fn windows_sorted(
                     if e.x != t.x || e.y != t.y || e.z > k.z + 1 {
                         break;
                     }
-                    nb[r * 3 + (e.z - k.z + 1) as usize] = Some(&entries[j].1);
+                    if e.z == k.z {
+                        nb[ia][ib][0] = Some(&entries[j].1);
+                    } else if e.z == k.z + sz {
+                        nb[ia][ib][1] = Some(&entries[j].1);
+                    }
                     j += 1;
                 }
             }
         }
         out.push(window_of(mode, own, |dx, dy, dz| {
-            nb[(((dx + 1) * 3 + (dy + 1)) * 3 + dz + 1) as usize]
+            nb[(dx != 0) as usize][(dy != 0) as usize][(dz != 0) as usize]
         }));
     }
     out

@@ -3,16 +3,12 @@
 //!
 //! Subcommands: `info`, `mesh`, `methods`, `datasets`, `eval`. Run `meshbench help <cmd>`.
 
-mod alloc;
-mod commands;
-mod eval;
-mod params;
-mod registry;
+use meshbench::{alloc, commands, eval, params, ReadArgs};
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand, ValueEnum};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 
 #[global_allocator]
 static GLOBAL: alloc::CountingAlloc = alloc::CountingAlloc;
@@ -86,65 +82,6 @@ enum DatasetAction {
         /// Dataset name
         name: String,
     },
-}
-
-/// Options for reading inputs.
-#[derive(Args, Debug, Clone, Default)]
-pub struct ReadArgs {
-    /// Force the input format instead of detecting it
-    #[arg(long, value_enum)]
-    pub format: Option<FormatArg>,
-    /// Column spec for text inputs, e.g. x,y,z,intensity (`_` skips a column)
-    #[arg(long)]
-    pub columns: Option<String>,
-    /// 3DTK: first scan index to read
-    #[arg(long)]
-    pub start: Option<usize>,
-    /// 3DTK: last scan index to read (inclusive)
-    #[arg(long)]
-    pub end: Option<usize>,
-    /// Treat NaN/Inf points as an error instead of dropping them
-    #[arg(long)]
-    pub strict_nonfinite: bool,
-    /// 3DTK uosr: the fourth column is temperature, not reflectance
-    #[arg(long)]
-    pub reflectance_is_temperature: bool,
-}
-
-/// Input formats that can be forced.
-#[derive(ValueEnum, Debug, Clone, Copy)]
-pub enum FormatArg {
-    /// Stanford PLY
-    Ply,
-    /// PCL PCD
-    Pcd,
-    /// Text columns (XYZ, TXT, CSV)
-    Xyz,
-    /// LAS / LAZ
-    Las,
-    /// 3DTK scan folder
-    #[value(name = "3dtk")]
-    Dtk,
-}
-
-impl ReadArgs {
-    /// As mb-io options.
-    pub fn options(&self) -> mb_io::ReadOptions {
-        mb_io::ReadOptions {
-            format: self.format.map(|f| match f {
-                FormatArg::Ply => mb_io::InputFormat::Ply,
-                FormatArg::Pcd => mb_io::InputFormat::Pcd,
-                FormatArg::Xyz => mb_io::InputFormat::Xyz,
-                FormatArg::Las => mb_io::InputFormat::Las,
-                FormatArg::Dtk => mb_io::InputFormat::Dtk,
-            }),
-            columns: self.columns.clone(),
-            start: self.start,
-            end: self.end,
-            strict_nonfinite: self.strict_nonfinite,
-            reflectance_is_temperature: self.reflectance_is_temperature,
-        }
-    }
 }
 
 /// The clap command with the mesher parameter flags added to `mesh` and `eval`.

@@ -1,5 +1,5 @@
 //! Shared test helpers: a tiny 3DTK "uos" loader (DESIGN §5) and mesh checks.
-#![allow(dead_code)]
+#![allow(dead_code, clippy::unwrap_used, clippy::expect_used)]
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};

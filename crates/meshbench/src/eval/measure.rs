@@ -405,6 +405,7 @@ impl Runner {
             row.input_scans = i + 1;
             match res {
                 Ok(st) => {
+                    row.status = "ok".into();
                     row.update_s = Some(dt.as_secs_f64());
                     row.update_recomputed = Some(st.recomputed);
                     row.time_s = Some(dt.as_secs_f64());

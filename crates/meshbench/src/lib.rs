@@ -1,0 +1,71 @@
+//! The meshbench harness as a library: the mesher registry, command-line pieces and the
+//! evaluation (`meshbench eval`). The binary in `main.rs` is a thin shell over it; integration
+//! tests use the registry to run every mesher.
+
+pub mod alloc;
+pub mod commands;
+pub mod eval;
+pub mod params;
+pub mod registry;
+
+use clap::{Args, ValueEnum};
+
+/// Options for reading inputs.
+#[derive(Args, Debug, Clone, Default)]
+pub struct ReadArgs {
+    /// Force the input format instead of detecting it
+    #[arg(long, value_enum)]
+    pub format: Option<FormatArg>,
+    /// Column spec for text inputs, e.g. x,y,z,intensity (`_` skips a column)
+    #[arg(long)]
+    pub columns: Option<String>,
+    /// 3DTK: first scan index to read
+    #[arg(long)]
+    pub start: Option<usize>,
+    /// 3DTK: last scan index to read (inclusive)
+    #[arg(long)]
+    pub end: Option<usize>,
+    /// Treat NaN/Inf points as an error instead of dropping them
+    #[arg(long)]
+    pub strict_nonfinite: bool,
+    /// 3DTK uosr: the fourth column is temperature, not reflectance
+    #[arg(long)]
+    pub reflectance_is_temperature: bool,
+}
+
+/// Input formats that can be forced.
+#[derive(ValueEnum, Debug, Clone, Copy)]
+pub enum FormatArg {
+    /// Stanford PLY
+    Ply,
+    /// PCL PCD
+    Pcd,
+    /// Text columns (XYZ, TXT, CSV)
+    Xyz,
+    /// LAS / LAZ
+    Las,
+    /// 3DTK scan folder
+    #[value(name = "3dtk")]
+    Dtk,
+}
+
+impl ReadArgs {
+    /// As mb-io options.
+    pub fn options(&self) -> mb_io::ReadOptions {
+        mb_io::ReadOptions {
+            format: self.format.map(|f| match f {
+                FormatArg::Ply => mb_io::InputFormat::Ply,
+                FormatArg::Pcd => mb_io::InputFormat::Pcd,
+                FormatArg::Xyz => mb_io::InputFormat::Xyz,
+                FormatArg::Las => mb_io::InputFormat::Las,
+                FormatArg::Dtk => mb_io::InputFormat::Dtk,
+            }),
+            columns: self.columns.clone(),
+            start: self.start,
+            end: self.end,
+            strict_nonfinite: self.strict_nonfinite,
+            reflectance_is_temperature: self.reflectance_is_temperature,
+        }
+    }
+}
+
