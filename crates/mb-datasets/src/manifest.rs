@@ -26,6 +26,11 @@ pub struct Manifest {
     pub voxel_sizes: Vec<f64>,
     /// The voxel size(s) of a quick run.
     pub quick_voxel_sizes: Vec<f64>,
+    /// Per-method override of the default sweep (method name → voxel sizes), for methods whose
+    /// output barely depends on the voxel size and whose runs are long (greedy projection keeps
+    /// every point). `--voxel-sizes` on the command line overrides this too.
+    #[serde(default)]
+    pub method_voxel_sizes: std::collections::BTreeMap<String, Vec<f64>>,
     /// How to read the real data.
     #[serde(default)]
     pub read: ReadSettings,
@@ -155,10 +160,18 @@ impl Manifest {
                 )));
             }
         }
+        let per_method: Vec<(&str, &Vec<f64>)> = self
+            .method_voxel_sizes
+            .iter()
+            .map(|(_, v)| ("method_voxel_sizes", v))
+            .collect();
         for (field, v) in [
             ("voxel_sizes", &self.voxel_sizes),
             ("quick_voxel_sizes", &self.quick_voxel_sizes),
-        ] {
+        ]
+        .into_iter()
+        .chain(per_method)
+        {
             if v.is_empty() || v.iter().any(|s| !(s.is_finite() && *s > 0.0)) {
                 return Err(bad(format!(
                     "{field} must be a non-empty list of positive metres, got {v:?}"

@@ -95,6 +95,8 @@ pub struct Resolved {
     pub notice: Option<String>,
     /// Voxel sizes to sweep (metres).
     pub voxel_sizes: Vec<f64>,
+    /// Per-method sweep overrides from the manifest (empty for user data and quick runs).
+    pub method_voxel_sizes: std::collections::BTreeMap<String, Vec<f64>>,
     /// Reader warnings, to print once.
     pub warnings: Vec<String>,
 }
@@ -359,6 +361,7 @@ pub fn resolve(
             ground_truth: None,
             notice: None,
             voxel_sizes,
+            method_voxel_sizes: Default::default(),
             warnings: loaded.warnings,
         });
     }
@@ -374,6 +377,11 @@ pub fn resolve_manifest(
     cache_dir: &Path,
     quick: bool,
 ) -> Result<Resolved, DatasetError> {
+    let method_voxel_sizes = if quick {
+        Default::default()
+    } else {
+        m.method_voxel_sizes.clone()
+    };
     let voxel_sizes = if quick {
         m.quick_voxel_sizes.clone()
     } else {
@@ -399,6 +407,7 @@ pub fn resolve_manifest(
             ground_truth: None,
             notice: None,
             voxel_sizes,
+            method_voxel_sizes,
             warnings: loaded.warnings,
         });
     }
@@ -471,6 +480,7 @@ pub fn resolve_manifest(
         }),
         notice: Some(notice),
         voxel_sizes,
+        method_voxel_sizes,
         warnings: loaded.warnings,
     })
 }

@@ -130,13 +130,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         &mesh.bounds().ok_or("empty")?,
         Vector3::new(-1.0, -1.3, -0.9),
     );
+    let big = terrain(708);
     let t0 = std::time::Instant::now();
-    let normal = render_mesh(&mesh, &cam, 800, 500, &ColorMode::Normal)?;
+    let full = render_mesh(&big, &cam, 1600, 1000, &ColorMode::Normal)?;
     eprintln!(
-        "render {} triangles: {:?}",
-        mesh.triangle_count(),
+        "render {} triangles at 1600x1000: {:?}",
+        big.triangle_count(),
         t0.elapsed()
     );
+    save_png(&out.join("render_1M.png"), &full)?;
+    let normal = render_mesh(&mesh, &cam, 800, 500, &ColorMode::Normal)?;
     let temp = render_mesh(
         &mesh,
         &cam,

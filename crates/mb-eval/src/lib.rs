@@ -23,13 +23,23 @@
 //! 1, 2 and 8 threads).
 //!
 //! ## Performance
-//! Measured on the 2-core shared VM under a load average of ~6 (so roughly a third of the
-//! machine), 1,002,528-triangle height field, medians of
+//! Measured on the 2-core shared VM under a load average of 4–6 (other engineers compiling,
+//! so well under the whole machine), 1,002,528-triangle height field over 10 m × 10 m,
+//! criterion medians of
 //! `cargo bench -p mb-eval --bench mesh_distance -- --warm-up-time 1 --measurement-time 3`:
-//! building `MeshDistance` ≈ 0.85 s; batch distances ≈ 0.3–0.5 M queries/s within 2 cm of the
-//! surface and ≈ 60–90 k/s for queries 0.5 m away (the BVH must then look at hundreds of
-//! triangles per query); rendering 1M triangles at 1600×1000 ≈ 0.25 s; kiddo nearest-point
-//! ≈ 0.45 M queries/s on 1M points. Expect 2–3x better on an idle machine.
+//!
+//! | what | median |
+//! | --- | --- |
+//! | build `MeshDistance` (parry BVH) | 0.60 s |
+//! | `distances`, 200k random queries within ~2 cm of the surface | 0.55 M queries/s |
+//! | `distances`, 200k queries ~0.5 m off the surface | 67 k queries/s |
+//! | kiddo k-d tree build, 1M points | 0.31 s |
+//! | `nearest_distances`, 200k queries, 1M points | 0.38 M queries/s |
+//! | `render_mesh` 1M triangles at 1600×1000 | 0.19 s |
+//!
+//! Far-off queries are slow by nature (every triangle whose box is nearer than the answer is
+//! examined); the error of a mesh is dominated by near queries. Morton-ordering a batch made
+//! near queries 2–4x faster than random order.
 //!
 //! ## Caveats
 //! - Distances are unsigned and to the nearest triangle, so a surface's two sides count the

@@ -3,6 +3,7 @@
 //! `cargo bench -p mb-voxel-planes --bench voxel_planes -- --warm-up-time 1 --measurement-time 3`
 //! Scene: `mb_voxel_planes::scene` — a 40 m × 24 m × 8 m hall with pillars and crates, scanned
 //! by a simulated rotating line scanner (points in scan order), s = 0.1 m.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use std::time::{Duration, Instant};
 
@@ -15,7 +16,10 @@ use nalgebra::Point3;
 const S: f64 = 0.1;
 
 fn pool(n: usize) -> rayon::ThreadPool {
-    rayon::ThreadPoolBuilder::new().num_threads(n).build().expect("pool")
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(n)
+        .build()
+        .expect("pool")
 }
 
 fn sweep(points: usize, origin: Point3<f64>, seed: u64) -> Scan {
@@ -23,22 +27,27 @@ fn sweep(points: usize, origin: Point3<f64>, seed: u64) -> Scan {
 }
 
 fn ingest(c: &mut Criterion) {
-    let scan = sweep(2_000_000, Point3::new(1.0, 0.5, 1.5), 1);
     let mut g = c.benchmark_group("ingest");
-    g.throughput(Throughput::Elements(scan.cloud.len() as u64));
     g.sample_size(10);
     let all = rayon::current_num_threads();
-    for threads in [1, all] {
-        let p = pool(threads);
-        g.bench_function(BenchmarkId::new("fresh_map_threads", threads), |b| {
-            b.iter(|| {
-                p.install(|| {
-                    let mut m = VoxelMap::new(S).expect("map").without_change_tracking();
-                    m.insert_scan(&scan).expect("insert");
-                    m.len()
-                })
-            })
-        });
+    for n in [2_000_000, 10_000_000] {
+        let scan = sweep(n, Point3::new(1.0, 0.5, 1.5), 1);
+        g.throughput(Throughput::Elements(scan.cloud.len() as u64));
+        for threads in [1, all] {
+            let p = pool(threads);
+            g.bench_function(
+                BenchmarkId::new(format!("{n}_points_fresh_map_threads"), threads),
+                |b| {
+                    b.iter(|| {
+                        p.install(|| {
+                            let mut m = VoxelMap::new(S).expect("map").without_change_tracking();
+                            m.insert_scan(&scan).expect("insert");
+                            m.len()
+                        })
+                    })
+                },
+            );
+        }
     }
     g.finish();
 }
@@ -52,14 +61,20 @@ fn mesh(c: &mut Criterion) {
     g.sample_size(10);
     let p = pool(1);
     let params = MeshParams::default();
-    g.bench_function("full_mesh_1_thread", |b| b.iter(|| p.install(|| map.mesh(&params).polygons.len())));
+    g.bench_function("full_mesh_1_thread", |b| {
+        b.iter(|| p.install(|| map.mesh(&params).polygons.len()))
+    });
     g.finish();
 }
 
 fn incremental(c: &mut Criterion) {
     let mut map = VoxelMap::new(S).expect("map");
-    for (i, o) in [(-12.0, -5.0), (0.0, 4.0), (12.0, -3.0)].into_iter().enumerate() {
-        map.insert_scan(&sweep(1_000_000, Point3::new(o.0, o.1, 1.6), i as u64)).expect("insert");
+    for (i, o) in [(-12.0, -5.0), (0.0, 4.0), (12.0, -3.0)]
+        .into_iter()
+        .enumerate()
+    {
+        map.insert_scan(&sweep(1_000_000, Point3::new(o.0, o.1, 1.6), i as u64))
+            .expect("insert");
     }
     let params = MeshParams::default();
     map.update(&params);
@@ -101,8 +116,13 @@ fn scaling(c: &mut Criterion) {
     let mut g = c.benchmark_group("scaling_full_pipeline_1_thread");
     g.sample_size(10);
     let p = pool(1);
-    let mesher = VoxelPlanesFactory.create(&MesherSettings::new(S)).expect("mesher");
-    let top: usize = std::env::var("VP_SCALING_MAX").ok().and_then(|v| v.parse().ok()).unwrap_or(10_000_000);
+    let mesher = VoxelPlanesFactory
+        .create(&MesherSettings::new(S))
+        .expect("mesher");
+    let top: usize = std::env::var("VP_SCALING_MAX")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(10_000_000);
     let mut n = 100_000;
     while n <= top {
         let ens = Ensemble::single(sweep(n, Point3::new(1.0, 0.5, 1.5), 3));

@@ -1,9 +1,14 @@
 //! Micro-benchmark of the eigen-solver and the cut: `cargo run --release -p mb-voxel-planes --example eigen_speed`
+#![allow(clippy::unwrap_used, clippy::expect_used)]
 use std::time::Instant;
 
 fn cpu_s() -> f64 {
     let s = std::fs::read_to_string("/proc/thread-self/schedstat").unwrap_or_default();
-    s.split_whitespace().next().and_then(|v| v.parse::<f64>().ok()).unwrap_or(0.0) * 1e-9
+    s.split_whitespace()
+        .next()
+        .and_then(|v| v.parse::<f64>().ok())
+        .unwrap_or(0.0)
+        * 1e-9
 }
 
 fn main() {
@@ -14,7 +19,14 @@ fn main() {
             let t = rng.range(0.0, 0.001);
             // plane-like covariance
             let a = 1.0 / 12.0;
-            [a - a * n.x * n.x + t, -a * n.x * n.y, -a * n.x * n.z, a - a * n.y * n.y + t, -a * n.y * n.z, a - a * n.z * n.z + t]
+            [
+                a - a * n.x * n.x + t,
+                -a * n.x * n.y,
+                -a * n.x * n.z,
+                a - a * n.y * n.y + t,
+                -a * n.y * n.z,
+                a - a * n.z * n.z + t,
+            ]
         })
         .collect();
     for _ in 0..3 {
@@ -26,7 +38,11 @@ fn main() {
                 acc += e.min_vector[0] + e.values[1];
             }
         }
-        println!("sym3_eigen: {:.1} ns/call wall, {:.1} cpu ({acc})", t0.elapsed().as_secs_f64() * 1e9 / mats.len() as f64, (cpu_s() - c0) * 1e9 / mats.len() as f64);
+        println!(
+            "sym3_eigen: {:.1} ns/call wall, {:.1} cpu ({acc})",
+            t0.elapsed().as_secs_f64() * 1e9 / mats.len() as f64,
+            (cpu_s() - c0) * 1e9 / mats.len() as f64
+        );
         let t0 = Instant::now();
         let c0 = cpu_s();
         let mut acc = 0.0;
@@ -35,14 +51,23 @@ fn main() {
                 acc += e.min_vector[0] + e.values[1];
             }
         }
-        println!("sym3_min_eigen: {:.1} ns/call wall, {:.1} cpu ({acc})", t0.elapsed().as_secs_f64() * 1e9 / mats.len() as f64, (cpu_s() - c0) * 1e9 / mats.len() as f64);
+        println!(
+            "sym3_min_eigen: {:.1} ns/call wall, {:.1} cpu ({acc})",
+            t0.elapsed().as_secs_f64() * 1e9 / mats.len() as f64,
+            (cpu_s() - c0) * 1e9 / mats.len() as f64
+        );
         let t0 = Instant::now();
         let c0 = cpu_s();
         let mut acc = 0.0;
         for m in &mats {
-            let e = nalgebra::Matrix3::new(m[0], m[1], m[2], m[1], m[3], m[4], m[2], m[4], m[5]).symmetric_eigen();
+            let e = nalgebra::Matrix3::new(m[0], m[1], m[2], m[1], m[3], m[4], m[2], m[4], m[5])
+                .symmetric_eigen();
             acc += e.eigenvalues[0];
         }
-        println!("nalgebra symmetric_eigen: {:.1} ns/call wall, {:.1} cpu ({acc})", t0.elapsed().as_secs_f64() * 1e9 / mats.len() as f64, (cpu_s() - c0) * 1e9 / mats.len() as f64);
+        println!(
+            "nalgebra symmetric_eigen: {:.1} ns/call wall, {:.1} cpu ({acc})",
+            t0.elapsed().as_secs_f64() * 1e9 / mats.len() as f64,
+            (cpu_s() - c0) * 1e9 / mats.len() as f64
+        );
     }
 }

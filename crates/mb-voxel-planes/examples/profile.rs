@@ -1,4 +1,5 @@
 //! Time the phases on the synthetic hall: `cargo run --release -p mb-voxel-planes --example profile -- 2000000`
+#![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use std::time::Instant;
 
@@ -12,7 +13,11 @@ fn cpu_s() -> f64 {
     if let Ok(rd) = std::fs::read_dir("/proc/self/task") {
         for t in rd.flatten() {
             if let Ok(s) = std::fs::read_to_string(t.path().join("schedstat")) {
-                ns += s.split_whitespace().next().and_then(|v| v.parse::<u64>().ok()).unwrap_or(0);
+                ns += s
+                    .split_whitespace()
+                    .next()
+                    .and_then(|v| v.parse::<u64>().ok())
+                    .unwrap_or(0);
             }
         }
     }
@@ -20,8 +25,14 @@ fn cpu_s() -> f64 {
 }
 
 fn main() {
-    let n: usize = std::env::args().nth(1).and_then(|v| v.parse().ok()).unwrap_or(2_000_000);
-    let reps: usize = std::env::args().nth(2).and_then(|v| v.parse().ok()).unwrap_or(3);
+    let n: usize = std::env::args()
+        .nth(1)
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(2_000_000);
+    let reps: usize = std::env::args()
+        .nth(2)
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(3);
     let scan = SweepScanner::full(Point3::new(1.0, 0.5, 1.5), n, 1).scan(&building_scene(), "hall");
     {
         let mut runs = 0usize;
@@ -30,7 +41,11 @@ fn main() {
         for c in scan.cloud.positions.chunks(1 << 15) {
             let mut set = std::collections::HashSet::new();
             for p in c {
-                let k = ((p.x / 0.1).floor() as i64, (p.y / 0.1).floor() as i64, (p.z / 0.1).floor() as i64);
+                let k = (
+                    (p.x / 0.1).floor() as i64,
+                    (p.y / 0.1).floor() as i64,
+                    (p.z / 0.1).floor() as i64,
+                );
                 if Some(k) != last {
                     runs += 1;
                     last = Some(k);
@@ -39,9 +54,16 @@ fn main() {
             }
             chunk_voxels += set.len();
         }
-        println!("points per run {:.2}, points per chunk-voxel {:.2}", scan.cloud.len() as f64 / runs as f64, scan.cloud.len() as f64 / chunk_voxels as f64);
+        println!(
+            "points per run {:.2}, points per chunk-voxel {:.2}",
+            scan.cloud.len() as f64 / runs as f64,
+            scan.cloud.len() as f64 / chunk_voxels as f64
+        );
     }
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap_or_else(|e| panic!("{e}"));
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap_or_else(|e| panic!("{e}"));
     pool.install(|| {
         for _ in 0..reps {
             let t0 = Instant::now();

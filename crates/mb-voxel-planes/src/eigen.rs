@@ -95,10 +95,16 @@ pub fn sym3_eigen(a: &[f64; 6]) -> Option<SymEigen3> {
     let c1 = xx * yy + xx * zz + yy * zz - off;
     let c0 = xx * (yy * zz - yz * yz) - xy * (xy * zz - yz * xz) + xz * (xy * yz - yy * xz);
     let scale = xx.abs().max(yy.abs()).max(zz.abs()).max(off.sqrt());
-    let g = (xx - xy.abs() - xz.abs()).min(yy - xy.abs() - yz.abs()).min(zz - xz.abs() - yz.abs());
+    let g = (xx - xy.abs() - xz.abs())
+        .min(yy - xy.abs() - yz.abs())
+        .min(zz - xz.abs() - yz.abs());
     // All coefficients non-negative ⟺ no negative root (Descartes): then 0 is a lower bound,
     // and for a covariance of a near-plane Newton from 0 lands on λ₀ in one or two steps.
-    let mut x = if c0 >= 0.0 && c1 >= 0.0 && c2 >= 0.0 { 0.0 } else { g };
+    let mut x = if c0 >= 0.0 && c1 >= 0.0 && c2 >= 0.0 {
+        0.0
+    } else {
+        g
+    };
     let mut converged = false;
     for _ in 0..48 {
         let p = ((x - c2) * x + c1) * x - c0;
@@ -141,7 +147,10 @@ pub fn sym3_eigen(a: &[f64; 6]) -> Option<SymEigen3> {
     // from the exact 2x2 problem in the orthogonal plane. All eigenvalues end up accurate to
     // ~eps·‖A‖, as with an iterative solver.
     if p2 <= 0.0 {
-        return Some(SymEigen3 { values, min_vector: [0.0, 0.0, 1.0] });
+        return Some(SymEigen3 {
+            values,
+            min_vector: [0.0, 0.0, 1.0],
+        });
     }
     let low_isolated = values[1] - values[0] >= values[2] - values[1];
     let li = if low_isolated { values[0] } else { values[2] };
@@ -218,7 +227,6 @@ pub fn sym3_eigen(a: &[f64; 6]) -> Option<SymEigen3> {
     Some(SymEigen3 { values, min_vector })
 }
 
-
 /// Fast variant for plane fitting: the smallest eigenvalue and its unit eigenvector to full
 /// accuracy, the other two eigenvalues from the deflated quadratic (accurate to ~1e-8·‖A‖ when
 /// they nearly coincide — enough for planarity scores). When the smallest eigenvalue is not the
@@ -276,9 +284,12 @@ pub fn sym3_min_eigen(a: &[f64; 6]) -> Option<SymEigen3> {
     } else {
         2
     };
-    if !(norms[best] > 0.0) {
+    if norms[best].partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
         return sym3_eigen(a);
     }
     let inv = 1.0 / norms[best].sqrt();
-    Some(SymEigen3 { values: [x, l1, l2], min_vector: c[best].map(|v| v * inv) })
+    Some(SymEigen3 {
+        values: [x, l1, l2],
+        min_vector: c[best].map(|v| v * inv),
+    })
 }

@@ -78,7 +78,11 @@ impl VoxelMap {
     /// Write the map to `path` atomically (a temporary file in the same folder, then rename).
     pub fn save(&self, path: impl AsRef<Path>) -> Result<(), VoxelMapError> {
         let path = path.as_ref();
-        let io = |source| VoxelMapError::Io { action: "cannot write", path: path.to_path_buf(), source };
+        let io = |source| VoxelMapError::Io {
+            action: "cannot write",
+            path: path.to_path_buf(),
+            source,
+        };
         let dir = match path.parent() {
             Some(d) if !d.as_os_str().is_empty() => d,
             _ => Path::new("."),
@@ -155,7 +159,9 @@ impl VoxelMap {
             return Err(corrupt("checksum mismatch".into()));
         }
         if !(voxel_size.is_finite() && voxel_size > 0.0) {
-            return Err(corrupt(format!("voxel size {voxel_size} is not a positive number")));
+            return Err(corrupt(format!(
+                "voxel size {voxel_size} is not a positive number"
+            )));
         }
         let mut voxels = Vec::with_capacity(count as usize);
         let mut prev: Option<VoxelKey> = None;
@@ -167,7 +173,9 @@ impl VoxelMap {
                 return Err(corrupt(format!("voxel {i} has key {key:?} out of range")));
             }
             if prev.is_some_and(|q| q >= key) {
-                return Err(corrupt(format!("voxel {i} ({key:?}) is not in increasing key order")));
+                return Err(corrupt(format!(
+                    "voxel {i} ({key:?}) is not in increasing key order"
+                )));
             }
             prev = Some(key);
             let n = u32_at(o + 12);
@@ -177,7 +185,9 @@ impl VoxelMap {
             if n == 0 || n >= 1 << 31 {
                 return Err(corrupt(format!("voxel {i} has point count {n}")));
             }
-            if !(sensor.iter().all(|v| v.is_finite()) && s1.iter().chain(&s2).all(|v| v.is_finite())) {
+            if !(sensor.iter().all(|v| v.is_finite())
+                && s1.iter().chain(&s2).all(|v| v.is_finite()))
+            {
                 return Err(corrupt(format!("voxel {i} holds a non-finite value")));
             }
             total += n as u64;
@@ -190,7 +200,9 @@ impl VoxelMap {
                     n_temperature: u32_at(a + 20),
                 };
                 if !(s.intensity.is_finite() && s.temperature.is_finite()) {
-                    return Err(corrupt(format!("voxel {i} holds a non-finite attribute sum")));
+                    return Err(corrupt(format!(
+                        "voxel {i} holds a non-finite attribute sum"
+                    )));
                 }
                 Some(s)
             } else {
@@ -199,7 +211,9 @@ impl VoxelMap {
             voxels.push((key, VoxelStats { n, sensor, s1, s2 }, attrs));
         }
         if total != points {
-            return Err(corrupt(format!("voxel counts sum to {total} but the header says {points} points")));
+            return Err(corrupt(format!(
+                "voxel counts sum to {total} but the header says {points} points"
+            )));
         }
         VoxelMap::from_parts(voxel_size, points, hi, ht, voxels)
     }

@@ -101,7 +101,19 @@ mod tests {
 
     #[test]
     fn floor_matches_std() {
-        for &v in &[0.0, -0.0, 0.5, -0.5, -1.0, 1.0, -1e-300, 12345.999, -12345.0001, 1e9, -1e9] {
+        for &v in &[
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            -1.0,
+            1.0,
+            -1e-300,
+            12345.999,
+            -12345.0001,
+            1e9,
+            -1e9,
+        ] {
             assert_eq!(floor_i32(v), v.floor() as i32, "{v}");
         }
         assert_eq!(VoxelKey::new(-1, 0, 3).parent(), VoxelKey::new(-1, 0, 1));

@@ -207,7 +207,11 @@ impl VoxelMap {
             // Shifts by 64 cannot occur: bx + by + bz ≤ 64 and a width-0 axis contributes 0.
             (x.checked_shl(by + bz).unwrap_or(0)) | (y.checked_shl(bz).unwrap_or(0)) | z
         };
-        let mut a: Vec<(u64, u32)> = v.iter().enumerate().map(|(i, e)| (pack(&e.0), i as u32)).collect();
+        let mut a: Vec<(u64, u32)> = v
+            .iter()
+            .enumerate()
+            .map(|(i, e)| (pack(&e.0), i as u32))
+            .collect();
         radix_sort(&mut a, bx + by + bz);
         a.into_iter().map(|(_, i)| v[i as usize]).collect()
     }
@@ -368,28 +372,31 @@ impl VoxelMap {
             return Err(VoxelMapError::RemoveMismatch { key, held, removed });
         }
         let track = self.track_changes;
-        self.shards.par_iter_mut().enumerate().for_each(|(s, shard)| {
-            for p in &partials {
-                for i in p.bucket(s) {
-                    let (k, st) = &p.entries[i];
-                    let mut empty = false;
-                    if let Some(v) = shard.voxels.get_mut(k) {
-                        v.subtract(st);
-                        empty = v.n == 0;
-                    }
-                    if let (Some(a), Some(pa)) = (shard.attrs.get_mut(k), p.attrs.get(i)) {
-                        a.subtract(pa);
-                    }
-                    if empty {
-                        shard.voxels.remove(k);
-                        shard.attrs.remove(k);
-                    }
-                    if track {
-                        shard.dirty.push(*k);
+        self.shards
+            .par_iter_mut()
+            .enumerate()
+            .for_each(|(s, shard)| {
+                for p in &partials {
+                    for i in p.bucket(s) {
+                        let (k, st) = &p.entries[i];
+                        let mut empty = false;
+                        if let Some(v) = shard.voxels.get_mut(k) {
+                            v.subtract(st);
+                            empty = v.n == 0;
+                        }
+                        if let (Some(a), Some(pa)) = (shard.attrs.get_mut(k), p.attrs.get(i)) {
+                            a.subtract(pa);
+                        }
+                        if empty {
+                            shard.voxels.remove(k);
+                            shard.attrs.remove(k);
+                        }
+                        if track {
+                            shard.dirty.push(*k);
+                        }
                     }
                 }
-            }
-        });
+            });
         self.points = self.points.saturating_sub(points_in_world.len() as u64);
         Ok(())
     }
@@ -402,7 +409,10 @@ impl VoxelMap {
         attributes: PointAttributes<'_>,
     ) -> Result<Vec<ChunkPartial>, VoxelMapError> {
         let n = points.len();
-        for (name, a) in [("intensity", attributes.intensity), ("temperature", attributes.temperature)] {
+        for (name, a) in [
+            ("intensity", attributes.intensity),
+            ("temperature", attributes.temperature),
+        ] {
             if let Some(a) = a {
                 if a.len() != n {
                     return Err(VoxelMapError::AttributeLength {
@@ -431,7 +441,9 @@ impl VoxelMap {
         };
         // Fast vectorisable pass first; locate the culprit only on failure.
         let ok = points.par_chunks(CHUNK).all(|c| {
-            c.iter().fold(true, |ok, p| ok & (p.x.abs() < limit) & (p.y.abs() < limit) & (p.z.abs() < limit))
+            c.iter().fold(true, |ok, p| {
+                ok & (p.x.abs() < limit) & (p.y.abs() < limit) & (p.z.abs() < limit)
+            })
         });
         if !ok {
             for (i, p) in points.iter().enumerate() {
@@ -447,10 +459,13 @@ impl VoxelMap {
                 let sums: Vec<[f64; 3]> = points
                     .par_chunks(CHUNK)
                     .map(|c| {
-                        c.iter().fold([0.0; 3], |a, p| [a[0] + p.x, a[1] + p.y, a[2] + p.z])
+                        c.iter()
+                            .fold([0.0; 3], |a, p| [a[0] + p.x, a[1] + p.y, a[2] + p.z])
                     })
                     .collect();
-                let s = sums.iter().fold([0.0; 3], |a, b| [a[0] + b[0], a[1] + b[1], a[2] + b[2]]);
+                let s = sums
+                    .iter()
+                    .fold([0.0; 3], |a, b| [a[0] + b[0], a[1] + b[1], a[2] + b[2]]);
                 let inv = 1.0 / n.max(1) as f64;
                 Orient::AwayFrom([s[0] * inv, s[1] * inv, s[2] * inv])
             }
@@ -491,7 +506,11 @@ impl VoxelMap {
         let with_attrs = self.has_intensity || self.has_temperature;
         for (k, st) in self.sorted_refs() {
             let p = k.parent();
-            let o = [(k.x - 2 * p.x) as f64, (k.y - 2 * p.y) as f64, (k.z - 2 * p.z) as f64];
+            let o = [
+                (k.x - 2 * p.x) as f64,
+                (k.y - 2 * p.y) as f64,
+                (k.z - 2 * p.z) as f64,
+            ];
             let moved = st.shifted(o).scaled(0.5);
             let shard = &mut out.shards[shard_of(p, SHARDS)];
             shard.voxels.entry(p).or_default().merge(&moved);
@@ -586,7 +605,9 @@ fn accumulate_chunk(
                 (entries.len() - 1) as u32
             }) as usize;
         }
-        entries[cur].1.add_local_point([vx - k.x as f64, vy - k.y as f64, vz - k.z as f64]);
+        entries[cur]
+            .1
+            .add_local_point([vx - k.x as f64, vy - k.y as f64, vz - k.z as f64]);
         if with_attrs {
             let a = &mut attrs[cur];
             if let Some(v) = intensity {
@@ -618,7 +639,10 @@ fn accumulate_chunk(
     // Bucket by shard (counting sort; order inside a bucket does not affect any sum, since a
     // key occurs once per chunk).
     let mut counts = [0u32; SHARDS + 1];
-    let shard_ids: Vec<u8> = entries.iter().map(|(k, _)| shard_of(*k, SHARDS) as u8).collect();
+    let shard_ids: Vec<u8> = entries
+        .iter()
+        .map(|(k, _)| shard_of(*k, SHARDS) as u8)
+        .collect();
     for &s in &shard_ids {
         counts[s as usize + 1] += 1;
     }
@@ -628,7 +652,11 @@ fn accumulate_chunk(
     let offsets = counts;
     let mut next = counts;
     let mut sorted = vec![(VoxelKey::default(), VoxelStats::default()); entries.len()];
-    let mut sorted_attrs = if with_attrs { vec![AttrSums::default(); entries.len()] } else { Vec::new() };
+    let mut sorted_attrs = if with_attrs {
+        vec![AttrSums::default(); entries.len()]
+    } else {
+        Vec::new()
+    };
     for (i, &s) in shard_ids.iter().enumerate() {
         let j = next[s as usize] as usize;
         next[s as usize] += 1;
@@ -672,6 +700,7 @@ fn radix_sort(a: &mut Vec<(u64, u32)>, bits: u32) {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 
@@ -680,12 +709,22 @@ mod tests {
         let mut rng = mb_core::synth::SplitMix64::new(4);
         for spread in [3.0, 50.0, 4000.0] {
             let pts: Vec<Point3<f64>> = (0..20000)
-                .map(|_| Point3::new(rng.range(-spread, spread), rng.range(-1.0, spread), rng.range(-spread, 2.0)))
+                .map(|_| {
+                    Point3::new(
+                        rng.range(-spread, spread),
+                        rng.range(-1.0, spread),
+                        rng.range(-spread, 2.0),
+                    )
+                })
                 .collect();
             let mut m = VoxelMap::new(0.1).unwrap();
             m.insert(&pts, None, PointAttributes::default()).unwrap();
             let got: Vec<VoxelKey> = m.sorted_refs().iter().map(|e| e.0).collect();
-            let mut want: Vec<VoxelKey> = m.shards.iter().flat_map(|s| s.voxels.keys().copied()).collect();
+            let mut want: Vec<VoxelKey> = m
+                .shards
+                .iter()
+                .flat_map(|s| s.voxels.keys().copied())
+                .collect();
             want.sort();
             assert_eq!(got, want);
         }

@@ -156,7 +156,10 @@ pub struct VoxelPolygons {
 impl VoxelPolygons {
     /// Number of polygons of class planar.
     pub fn planar_count(&self) -> usize {
-        self.polygons.iter().filter(|p| p.class == PlanarityClass::Planar).count()
+        self.polygons
+            .iter()
+            .filter(|p| p.class == PlanarityClass::Planar)
+            .count()
     }
 
     /// Fan-triangulate into an indexed mesh (vertices not shared between voxels), with face
@@ -211,12 +214,21 @@ pub fn polygons_to_mesh(polys: &[Polygon], intensity: bool, temperature: bool) -
             }
         }
     }
-    m.face_scalars.push(FaceScalar { name: "planarity".into(), values: planarity });
+    m.face_scalars.push(FaceScalar {
+        name: "planarity".into(),
+        values: planarity,
+    });
     if intensity {
-        m.face_scalars.push(FaceScalar { name: "intensity".into(), values: inten });
+        m.face_scalars.push(FaceScalar {
+            name: "intensity".into(),
+            values: inten,
+        });
     }
     if temperature {
-        m.face_scalars.push(FaceScalar { name: "temperature".into(), values: temp });
+        m.face_scalars.push(FaceScalar {
+            name: "temperature".into(),
+            values: temp,
+        });
     }
     m
 }
@@ -282,7 +294,7 @@ pub(crate) fn fit(w: &VoxelStats, params: &MeshParams) -> Option<Fit> {
     let e = sym3_min_eigen(&cov)?;
     let [l0, l1, l2] = e.values;
     let l0 = l0.max(0.0);
-    if !(l2 > 1e-24) || l1 <= 1e-10 * l2 {
+    if l2.is_nan() || l2 <= 1e-24 || l1 <= 1e-10 * l2 {
         return None; // identical points, or collinear: the plane is undefined
     }
     let planarity = ((l1 - l0) / l2).clamp(0.0, 1.0);
@@ -314,7 +326,12 @@ pub(crate) fn fit(w: &VoxelStats, params: &MeshParams) -> Option<Fit> {
     if flip {
         n = n.map(|v| -v);
     }
-    Some(Fit { normal: n, planarity: planarity as f32, class, window_points: w.n })
+    Some(Fit {
+        normal: n,
+        planarity: planarity as f32,
+        class,
+        window_points: w.n,
+    })
 }
 
 /// Cut the unit cube `[0,1]³` with the plane through `c` (voxel units) of unit normal `n`:
@@ -324,9 +341,18 @@ pub(crate) fn fit(w: &VoxelStats, params: &MeshParams) -> Option<Fit> {
 #[inline]
 pub(crate) fn cut_unit_cube(c: [f64; 3], n: [f64; 3]) -> ([[f64; 3]; MAX_POLYGON_VERTICES], usize) {
     const EDGES: [(usize, usize, usize); 12] = [
-        (0, 1, 0), (2, 3, 0), (4, 5, 0), (6, 7, 0),
-        (0, 2, 1), (1, 3, 1), (4, 6, 1), (5, 7, 1),
-        (0, 4, 2), (1, 5, 2), (2, 6, 2), (3, 7, 2),
+        (0, 1, 0),
+        (2, 3, 0),
+        (4, 5, 0),
+        (6, 7, 0),
+        (0, 2, 1),
+        (1, 3, 1),
+        (4, 6, 1),
+        (5, 7, 1),
+        (0, 4, 2),
+        (1, 5, 2),
+        (2, 6, 2),
+        (3, 7, 2),
     ];
     let d = n[0] * c[0] + n[1] * c[1] + n[2] * c[2];
     let mut f = [0.0f64; 8];
@@ -341,7 +367,11 @@ pub(crate) fn cut_unit_cube(c: [f64; 3], n: [f64; 3]) -> ([[f64; 3]; MAX_POLYGON
     for pass in 0..2 {
         m = 0;
         for &(a, b, axis) in &EDGES {
-            let (pa, pb) = if pass == 0 { (f[a] > 0.0, f[b] > 0.0) } else { (f[a] >= 0.0, f[b] >= 0.0) };
+            let (pa, pb) = if pass == 0 {
+                (f[a] > 0.0, f[b] > 0.0)
+            } else {
+                (f[a] >= 0.0, f[b] >= 0.0)
+            };
             if pa != pb {
                 let t = (f[a] / (f[a] - f[b])).clamp(0.0, 1.0);
                 let mut p = [(a & 1) as f64, ((a >> 1) & 1) as f64, ((a >> 2) & 1) as f64];
@@ -359,7 +389,11 @@ pub(crate) fn cut_unit_cube(c: [f64; 3], n: [f64; 3]) -> ([[f64; 3]; MAX_POLYGON
         return (out, 0);
     }
     // Order by pseudo-angle around n in the basis (e1, e2), e1 × e2 = n.
-    let helper = if n[0].abs() < 0.6 { [1.0, 0.0, 0.0] } else { [0.0, 1.0, 0.0] };
+    let helper = if n[0].abs() < 0.6 {
+        [1.0, 0.0, 0.0]
+    } else {
+        [0.0, 1.0, 0.0]
+    };
     let e1 = {
         let v = [
             n[1] * helper[2] - n[2] * helper[1],
@@ -384,13 +418,21 @@ pub(crate) fn cut_unit_cube(c: [f64; 3], n: [f64; 3]) -> ([[f64; 3]; MAX_POLYGON
     let mean = mean.map(|v| v * im);
     let mut ang = [0.0f64; 12];
     for i in 0..m {
-        let r = [pts[i][0] - mean[0], pts[i][1] - mean[1], pts[i][2] - mean[2]];
+        let r = [
+            pts[i][0] - mean[0],
+            pts[i][1] - mean[1],
+            pts[i][2] - mean[2],
+        ];
         let x = r[0] * e1[0] + r[1] * e1[1] + r[2] * e1[2];
         let y = r[0] * e2[0] + r[1] * e2[1] + r[2] * e2[2];
         let l = x.abs() + y.abs();
         ang[i] = if l > 0.0 {
             let p = x / l;
-            if y < 0.0 { 3.0 + p } else { 1.0 - p }
+            if y < 0.0 {
+                3.0 + p
+            } else {
+                1.0 - p
+            }
         } else {
             0.0
         };
@@ -436,8 +478,15 @@ fn out_get(p: &[[f64; 3]; 12], i: usize) -> [f64; 3] {
 /// Reference cut (test oracle): Sutherland–Hodgman clipping of a large square of the plane
 /// against the cube's six faces.
 #[cfg(test)]
-pub(crate) fn cut_unit_cube_clip(c: [f64; 3], n: [f64; 3]) -> ([[f64; 3]; MAX_POLYGON_VERTICES], usize) {
-    let helper = if n[0].abs() < 0.6 { [1.0, 0.0, 0.0] } else { [0.0, 1.0, 0.0] };
+pub(crate) fn cut_unit_cube_clip(
+    c: [f64; 3],
+    n: [f64; 3],
+) -> ([[f64; 3]; MAX_POLYGON_VERTICES], usize) {
+    let helper = if n[0].abs() < 0.6 {
+        [1.0, 0.0, 0.0]
+    } else {
+        [0.0, 1.0, 0.0]
+    };
     let e1 = {
         let v = [
             n[1] * helper[2] - n[2] * helper[1],
@@ -454,7 +503,11 @@ pub(crate) fn cut_unit_cube_clip(c: [f64; 3], n: [f64; 3]) -> ([[f64; 3]; MAX_PO
     ];
     const R: f64 = 2.0;
     let corner = |a: f64, b: f64| {
-        [c[0] + a * e1[0] + b * e2[0], c[1] + a * e1[1] + b * e2[1], c[2] + a * e1[2] + b * e2[2]]
+        [
+            c[0] + a * e1[0] + b * e2[0],
+            c[1] + a * e1[1] + b * e2[1],
+            c[2] + a * e1[2] + b * e2[2],
+        ]
     };
     let mut buf_a = [[0.0f64; 3]; 16];
     let mut buf_b = [[0.0f64; 3]; 16];
@@ -469,8 +522,16 @@ pub(crate) fn cut_unit_cube_clip(c: [f64; 3], n: [f64; 3]) -> ([[f64; 3]; MAX_PO
             for i in 0..len {
                 let p = buf_a[i];
                 let q = buf_a[(i + 1) % len];
-                let dp = if keep_greater { p[axis] - bound } else { bound - p[axis] };
-                let dq = if keep_greater { q[axis] - bound } else { bound - q[axis] };
+                let dp = if keep_greater {
+                    p[axis] - bound
+                } else {
+                    bound - p[axis]
+                };
+                let dq = if keep_greater {
+                    q[axis] - bound
+                } else {
+                    bound - q[axis]
+                };
                 if dp >= 0.0 {
                     buf_b[out] = p;
                     out += 1;
@@ -497,8 +558,7 @@ pub(crate) fn cut_unit_cube_clip(c: [f64; 3], n: [f64; 3]) -> ([[f64; 3]; MAX_PO
     // Drop (near-)duplicate consecutive vertices (plane through a cube corner or edge).
     let mut uniq = [[0.0f64; 3]; 16];
     let mut m = 0;
-    for i in 0..len {
-        let p = buf_a[i];
+    for &p in &buf_a[..len] {
         if m > 0 && close(uniq[m - 1], p) {
             continue;
         }
@@ -665,12 +725,23 @@ impl VoxelMap {
                     .enumerate()
                     .filter_map(|(i, f)| {
                         let (k, own) = &entries[a + i];
-                        let attrs = if with_attrs { self.attributes(*k) } else { None };
+                        let attrs = if with_attrs {
+                            self.attributes(*k)
+                        } else {
+                            None
+                        };
                         make_polygon(*k, own, f.as_ref()?, s, attrs)
                     })
                     .collect();
                 let t3 = Instant::now();
-                (polys, [(t1 - t0).as_secs_f64(), (t2 - t1).as_secs_f64(), (t3 - t2).as_secs_f64()])
+                (
+                    polys,
+                    [
+                        (t1 - t0).as_secs_f64(),
+                        (t2 - t1).as_secs_f64(),
+                        (t3 - t2).as_secs_f64(),
+                    ],
+                )
             })
             .collect();
         let mut cpu = [0.0f64; 3];
@@ -686,7 +757,11 @@ impl VoxelMap {
             polygons.extend_from_slice(&p);
         }
         let (has_intensity, has_temperature) = self.has_attributes();
-        let out = VoxelPolygons { polygons, has_intensity, has_temperature };
+        let out = VoxelPolygons {
+            polygons,
+            has_intensity,
+            has_temperature,
+        };
         let wall = t_all.elapsed().saturating_sub(t_sort).as_secs_f64();
         let sum: f64 = cpu.iter().sum::<f64>().max(1e-12);
         let share = |i: usize| std::time::Duration::from_secs_f64(wall * cpu[i] / sum);
@@ -699,8 +774,21 @@ impl VoxelMap {
     /// The polygon of one voxel computed from the map through hash lookups (the incremental
     /// path; bit-identical to the batch path).
     pub fn polygon_at(&self, key: VoxelKey, params: &MeshParams) -> Option<Polygon> {
-        let own = self.get(key)?;
-        let w = window_of(params.window, own, |dx, dy, dz| self.get(key.offset(dx, dy, dz)));
+        self.polygon_at_flagged(key, params).1
+    }
+
+    /// (voxel occupied, its polygon).
+    fn polygon_at_flagged(&self, key: VoxelKey, params: &MeshParams) -> (bool, Option<Polygon>) {
+        let Some(own) = self.get(key) else {
+            return (false, None);
+        };
+        (true, self.polygon_of(key, own, params))
+    }
+
+    fn polygon_of(&self, key: VoxelKey, own: &VoxelStats, params: &MeshParams) -> Option<Polygon> {
+        let w = window_of(params.window, own, |dx, dy, dz| {
+            self.get(key.offset(dx, dy, dz))
+        });
         let f = fit(&w, params)?;
         make_polygon(key, own, &f, self.voxel_size(), self.attributes(key))
     }
@@ -718,20 +806,29 @@ impl VoxelMap {
         let (lo, hi) = params.window.affected_range();
         let candidates = dilate(dilate(dilate(dirty, 2, lo, hi), 1, lo, hi), 0, lo, hi);
         let this = &*self;
-        let computed: Vec<Option<Polygon>> = candidates
+        let computed: Vec<(bool, Option<Polygon>)> = candidates
             .par_chunks(1024)
-            .flat_map_iter(|c| c.iter().map(|&k| this.polygon_at(k, params)))
+            .flat_map_iter(|c| c.iter().map(|&k| this.polygon_at_flagged(k, params)))
             .collect();
-        let recomputed = candidates.iter().filter(|k| this.get(**k).is_some()).count();
-        let mut delta = MeshDelta { recomputed, ..MeshDelta::default() };
-        for (k, p) in candidates.into_iter().zip(computed) {
+        let recomputed = computed.iter().filter(|c| c.0).count();
+        let mut delta = MeshDelta {
+            recomputed,
+            ..MeshDelta::default()
+        };
+        for (k, (_, p)) in candidates.into_iter().zip(computed) {
             match p {
-                Some(p) => {
-                    if self.cache.get(&k) != Some(&p) {
-                        self.cache.insert(k, p);
+                Some(p) => match self.cache.entry(k) {
+                    std::collections::hash_map::Entry::Occupied(mut e) => {
+                        if *e.get() != p {
+                            e.insert(p);
+                            delta.changed.push((k, p));
+                        }
+                    }
+                    std::collections::hash_map::Entry::Vacant(e) => {
+                        e.insert(p);
                         delta.changed.push((k, p));
                     }
-                }
+                },
                 None => {
                     if self.cache.remove(&k).is_some() {
                         delta.deleted.push(k);
@@ -744,7 +841,11 @@ impl VoxelMap {
 
     fn update_full(&mut self, params: &MeshParams) -> MeshDelta {
         let polys = self.mesh(params).polygons;
-        let mut delta = MeshDelta { recomputed: self.len(), full: true, ..MeshDelta::default() };
+        let mut delta = MeshDelta {
+            recomputed: self.len(),
+            full: true,
+            ..MeshDelta::default()
+        };
         let mut cache: FxHashMap<VoxelKey, Polygon> =
             FxHashMap::with_capacity_and_hasher(polys.len(), Default::default());
         for p in polys {
@@ -753,7 +854,12 @@ impl VoxelMap {
             }
             cache.insert(p.key, p);
         }
-        delta.deleted = self.cache.keys().filter(|k| !cache.contains_key(k)).copied().collect();
+        delta.deleted = self
+            .cache
+            .keys()
+            .filter(|k| !cache.contains_key(k))
+            .copied()
+            .collect();
         delta.deleted.sort_unstable();
         self.cache = cache;
         self.cache_params = Some(*params);
@@ -765,7 +871,11 @@ impl VoxelMap {
         let mut polygons: Vec<Polygon> = self.cache.values().copied().collect();
         polygons.par_sort_unstable_by_key(|p| p.key);
         let (has_intensity, has_temperature) = self.has_attributes();
-        VoxelPolygons { polygons, has_intensity, has_temperature }
+        VoxelPolygons {
+            polygons,
+            has_intensity,
+            has_temperature,
+        }
     }
 
     /// The current mesh (as of the last [`VoxelMap::update`]).
@@ -774,25 +884,45 @@ impl VoxelMap {
     }
 }
 
-/// Dilate a sorted set of keys along one axis by offsets `lo..=hi` (sorted, deduplicated).
+/// Dilate a sorted set of keys along one axis by offsets `lo..=hi` (sorted, deduplicated):
+/// a linear merge of the shifted copies, each of which is sorted.
 fn dilate(keys: Vec<VoxelKey>, axis: usize, lo: i32, hi: i32) -> Vec<VoxelKey> {
     if lo == 0 && hi == 0 {
         return keys;
     }
-    let mut out = Vec::with_capacity(keys.len() * (hi - lo + 1) as usize);
-    for o in lo..=hi {
-        out.extend(keys.iter().map(|k| match axis {
-            0 => k.offset(o, 0, 0),
-            1 => k.offset(0, o, 0),
-            _ => k.offset(0, 0, o),
-        }));
+    let shift = |k: VoxelKey, o: i32| match axis {
+        0 => k.offset(o, 0, 0),
+        1 => k.offset(0, o, 0),
+        _ => k.offset(0, 0, o),
+    };
+    let offsets: Vec<i32> = (lo..=hi).collect();
+    let mut idx = vec![0usize; offsets.len()];
+    let mut out = Vec::with_capacity(keys.len() * offsets.len());
+    loop {
+        let mut best: Option<VoxelKey> = None;
+        for (s, &o) in offsets.iter().enumerate() {
+            if let Some(&k) = keys.get(idx[s]) {
+                let c = shift(k, o);
+                if best.is_none_or(|b| c < b) {
+                    best = Some(c);
+                }
+            }
+        }
+        let Some(b) = best else { break };
+        out.push(b);
+        for (s, &o) in offsets.iter().enumerate() {
+            if let Some(&k) = keys.get(idx[s]) {
+                if shift(k, o) == b {
+                    idx[s] += 1;
+                }
+            }
+        }
     }
-    out.sort(); // concatenated sorted runs: merged in near-linear time
-    out.dedup();
     out
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
     use mb_core::synth::SplitMix64;
@@ -800,6 +930,9 @@ mod tests {
     fn same_cycle(a: &[[f64; 3]], b: &[[f64; 3]]) -> bool {
         if a.len() != b.len() {
             return false;
+        }
+        if a.is_empty() {
+            return true;
         }
         (0..a.len()).any(|r| {
             (0..a.len()).all(|i| {
@@ -819,7 +952,14 @@ mod tests {
             cases.push((c, [v.x, v.y, v.z]));
         }
         // Faces, edges, corners, axis-aligned and diagonal planes.
-        for c in [[0.0, 0.5, 0.5], [0.5, 0.5, 0.0], [0.3, 0.7, 1.0], [0.0, 0.0, 0.0], [0.5, 0.5, 0.5], [1.0, 1.0, 0.2]] {
+        for c in [
+            [0.0, 0.5, 0.5],
+            [0.5, 0.5, 0.0],
+            [0.3, 0.7, 1.0],
+            [0.0, 0.0, 0.0],
+            [0.5, 0.5, 0.5],
+            [1.0, 1.0, 0.2],
+        ] {
             for n in [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]] {
                 cases.push((c, n));
             }
@@ -830,8 +970,51 @@ mod tests {
         for (c, n) in cases {
             let (a, la) = cut_unit_cube(c, n);
             let (b, lb) = cut_unit_cube_clip(c, n);
-            assert!(same_cycle(&a[..la], &b[..lb]), "c {c:?} n {n:?}: {:?} vs {:?}", &a[..la], &b[..lb]);
-            assert!(la >= 3, "plane through an interior point must cut: {c:?} {n:?}");
+            assert!(
+                same_cycle(&a[..la], &b[..lb]),
+                "c {c:?} n {n:?}: {:?} vs {:?}",
+                &a[..la],
+                &b[..lb]
+            );
+            let interior = c.iter().all(|v| *v > 1e-9 && *v < 1.0 - 1e-9);
+            assert!(
+                la >= 3 || !interior,
+                "plane through an interior point must cut: {c:?} {n:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn dilation_matches_brute_force() {
+        let mut rng = SplitMix64::new(2);
+        let mut keys: Vec<VoxelKey> = (0..500)
+            .map(|_| {
+                let r = |rng: &mut SplitMix64| (rng.next_u64() % 12) as i32 - 6;
+                VoxelKey::new(r(&mut rng), r(&mut rng), r(&mut rng))
+            })
+            .collect();
+        keys.sort();
+        keys.dedup();
+        for (lo, hi) in [(-1, 1), (-1, 0), (0, 0)] {
+            let got = dilate(
+                dilate(dilate(keys.clone(), 2, lo, hi), 1, lo, hi),
+                0,
+                lo,
+                hi,
+            );
+            let mut want = Vec::new();
+            for k in &keys {
+                for dx in lo..=hi {
+                    for dy in lo..=hi {
+                        for dz in lo..=hi {
+                            want.push(k.offset(dx, dy, dz));
+                        }
+                    }
+                }
+            }
+            want.sort();
+            want.dedup();
+            assert_eq!(got, want);
         }
     }
 }

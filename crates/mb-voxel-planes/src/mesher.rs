@@ -105,7 +105,10 @@ fn map_err(e: VoxelMapError) -> MeshError {
             v,
             "must be a finite number of metres greater than 0",
         ),
-        e => MeshError::Failed { mesher: NAME.into(), message: e.to_string() },
+        e => MeshError::Failed {
+            mesher: NAME.into(),
+            message: e.to_string(),
+        },
     }
 }
 
@@ -140,12 +143,15 @@ impl Mesher for VoxelPlanesMesher {
         check_input(input)?;
         let mut out = MeshOutput::default();
         let t0 = Instant::now();
-        let mut map = VoxelMap::new(self.voxel_size).map_err(map_err)?.without_change_tracking();
+        let mut map = VoxelMap::new(self.voxel_size)
+            .map_err(map_err)?
+            .without_change_tracking();
         for scan in &input.scans {
             map.insert_scan(scan).map_err(|e| match e {
-                VoxelMapError::NonFinitePoint { index } => {
-                    MeshError::NonFiniteInput { scan: scan.name.clone(), index }
-                }
+                VoxelMapError::NonFinitePoint { index } => MeshError::NonFiniteInput {
+                    scan: scan.name.clone(),
+                    index,
+                },
                 e => map_err(e),
             })?;
         }
@@ -178,9 +184,10 @@ pub struct VoxelPlanesIncremental {
 impl IncrementalMesher for VoxelPlanesIncremental {
     fn insert(&mut self, scan: &Scan) -> Result<(), MeshError> {
         self.map.insert_scan(scan).map_err(|e| match e {
-            VoxelMapError::NonFinitePoint { index } => {
-                MeshError::NonFiniteInput { scan: scan.name.clone(), index }
-            }
+            VoxelMapError::NonFinitePoint { index } => MeshError::NonFiniteInput {
+                scan: scan.name.clone(),
+                index,
+            },
             e => map_err(e),
         })
     }

@@ -104,13 +104,15 @@ impl SweepScanner {
         let cols: Vec<Vec<Point3<f64>>> = (0..self.columns)
             .into_par_iter()
             .map(|c| {
-                let mut rng = SplitMix64::new(self.seed ^ (c as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+                let mut rng =
+                    SplitMix64::new(self.seed ^ (c as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
                 let az = self.azimuth.0
                     + (self.azimuth.1 - self.azimuth.0) * (c as f64 + 0.5) / self.columns as f64;
                 let mut out = Vec::with_capacity(self.rows);
                 for r in 0..self.rows {
                     let el = self.elevation.0
-                        + (self.elevation.1 - self.elevation.0) * (r as f64 + 0.5) / self.rows as f64;
+                        + (self.elevation.1 - self.elevation.0) * (r as f64 + 0.5)
+                            / self.rows as f64;
                     let d = Vector3::new(el.cos() * az.cos(), el.cos() * az.sin(), el.sin());
                     if let Some(t) = cast(scene, &self.origin, &d) {
                         let t = t + self.range_noise * rng.normal();
@@ -125,7 +127,8 @@ impl SweepScanner {
 
     /// Scan `scene` into a [`Scan`] with its sensor origin.
     pub fn scan(&self, scene: &[SceneBox], name: &str) -> Scan {
-        let mut s = Scan::from_world_cloud(name, PointCloud::from_positions(self.scan_points(scene)));
+        let mut s =
+            Scan::from_world_cloud(name, PointCloud::from_positions(self.scan_points(scene)));
         s.world_from_scan = Isometry3::translation(self.origin.x, self.origin.y, self.origin.z);
         s.sensor_origin_in_world = Some(self.origin);
         s

@@ -200,7 +200,10 @@ mod tests {
     fn shift_matches_recompute() {
         let pts = [[0.1, 0.2, 0.3], [0.9, 0.5, 0.1], [0.4, 0.4, 0.8]];
         let o = [1.0, -1.0, 0.0];
-        let moved: Vec<[f64; 3]> = pts.iter().map(|p| [p[0] + o[0], p[1] + o[1], p[2] + o[2]]).collect();
+        let moved: Vec<[f64; 3]> = pts
+            .iter()
+            .map(|p| [p[0] + o[0], p[1] + o[1], p[2] + o[2]])
+            .collect();
         let a = VoxelStats::from_local_points(&pts).shifted(o);
         let b = VoxelStats::from_local_points(&moved);
         for i in 0..6 {

@@ -1,4 +1,5 @@
 //! The closed-form eigen-solver against nalgebra's SymmetricEigen.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::needless_range_loop)]
 
 use mb_core::synth::SplitMix64;
 use mb_voxel_planes::{sym3_eigen, sym3_min_eigen};
@@ -6,12 +7,19 @@ use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
 use proptest::prelude::*;
 
 fn to_upper(m: &Matrix3<f64>) -> [f64; 6] {
-    [m[(0, 0)], m[(0, 1)], m[(0, 2)], m[(1, 1)], m[(1, 2)], m[(2, 2)]]
+    [
+        m[(0, 0)],
+        m[(0, 1)],
+        m[(0, 2)],
+        m[(1, 1)],
+        m[(1, 2)],
+        m[(2, 2)],
+    ]
 }
 
 fn rotated_diag(d: [f64; 3], rng: &mut SplitMix64) -> Matrix3<f64> {
     let axis = Unit::new_normalize(rng.unit_vector());
-    let r = Rotation3::from_axis_angle(&axis, rng.range(0.0, 6.28)).into_inner();
+    let r = Rotation3::from_axis_angle(&axis, rng.range(0.0, std::f64::consts::TAU)).into_inner();
     r * Matrix3::from_diagonal(&Vector3::from(d)) * r.transpose()
 }
 
@@ -22,7 +30,12 @@ fn check(m: &Matrix3<f64>) {
     let ours = sym3_eigen(&to_upper(m)).unwrap();
     let theirs = m.symmetric_eigen();
     let mut tv: Vec<(f64, Vector3<f64>)> = (0..3)
-        .map(|i| (theirs.eigenvalues[i], theirs.eigenvectors.column(i).into_owned()))
+        .map(|i| {
+            (
+                theirs.eigenvalues[i],
+                theirs.eigenvectors.column(i).into_owned(),
+            )
+        })
         .collect();
     tv.sort_by(|a, b| a.0.total_cmp(&b.0));
     for i in 0..3 {
@@ -40,17 +53,31 @@ fn check(m: &Matrix3<f64>) {
     let gap = tv[1].0 - tv[0].0;
     if gap > 1e-6 * scale {
         let angle_sin = v.cross(&tv[0].1).norm();
-        assert!(angle_sin <= 1e-10 * scale / gap + 1e-14, "vector off by sin {angle_sin} (gap {gap})");
+        assert!(
+            angle_sin <= 1e-10 * scale / gap + 1e-14,
+            "vector off by sin {angle_sin} (gap {gap})"
+        );
     }
     // The fast variant: smallest eigenpair exact, the others to 1e-7.
     let fast = sym3_min_eigen(&to_upper(m)).unwrap();
-    assert!((fast.values[0] - tv[0].0).abs() <= 1e-12 * scale + 1e-300, "fast λ0 {:?}", fast.values);
+    assert!(
+        (fast.values[0] - tv[0].0).abs() <= 1e-12 * scale + 1e-300,
+        "fast λ0 {:?}",
+        fast.values
+    );
     for i in 1..3 {
-        assert!((fast.values[i] - tv[i].0).abs() <= 1e-7 * scale + 1e-300, "fast λ{i} {:?}", fast.values);
+        assert!(
+            (fast.values[i] - tv[i].0).abs() <= 1e-7 * scale + 1e-300,
+            "fast λ{i} {:?}",
+            fast.values
+        );
     }
     let v = Vector3::from(fast.min_vector);
     assert!((v.norm() - 1.0).abs() < 1e-12);
-    assert!((m * v - v * tv[0].0).norm() <= 1e-10 * scale, "fast residual");
+    assert!(
+        (m * v - v * tv[0].0).norm() <= 1e-10 * scale,
+        "fast residual"
+    );
 }
 
 proptest! {
@@ -73,12 +100,12 @@ fn repeated_and_degenerate() {
     let mut rng = SplitMix64::new(11);
     for _ in 0..200 {
         for d in [
-            [1.0, 1.0, 2.0],     // repeated smallest (line-like)
-            [0.0, 0.0, 1.0],     // rank 1: collinear points
-            [1.0, 2.0, 2.0],     // repeated largest
-            [3.0, 3.0, 3.0],     // isotropic
-            [0.0, 0.0, 0.0],     // zero matrix: identical points
-            [1e-12, 1.0, 2.0],   // near-degenerate thin plane
+            [1.0, 1.0, 2.0],               // repeated smallest (line-like)
+            [0.0, 0.0, 1.0],               // rank 1: collinear points
+            [1.0, 2.0, 2.0],               // repeated largest
+            [3.0, 3.0, 3.0],               // isotropic
+            [0.0, 0.0, 0.0],               // zero matrix: identical points
+            [1e-12, 1.0, 2.0],             // near-degenerate thin plane
             [0.0, 1.0 / 12.0, 1.0 / 12.0], // a square patch of a plane
             [1e-9, 1e-9 + 1e-15, 1.0],
         ] {
@@ -96,11 +123,18 @@ fn thin_plane_normal_is_exact() {
     let mut rng = SplitMix64::new(5);
     for _ in 0..1000 {
         let n = rng.unit_vector();
-        let h = if n.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
+        let h = if n.x.abs() < 0.9 {
+            Vector3::x()
+        } else {
+            Vector3::y()
+        };
         let u = n.cross(&h).normalize();
         let v = n.cross(&u);
         let m = u * u.transpose() * rng.range(0.01, 1.0) + v * v.transpose() * rng.range(0.01, 1.0);
-        for e in [sym3_eigen(&to_upper(&m)).unwrap(), sym3_min_eigen(&to_upper(&m)).unwrap()] {
+        for e in [
+            sym3_eigen(&to_upper(&m)).unwrap(),
+            sym3_min_eigen(&to_upper(&m)).unwrap(),
+        ] {
             let got = Vector3::from(e.min_vector);
             assert!(got.cross(&n).norm() < 1e-12, "{}", got.cross(&n).norm());
         }

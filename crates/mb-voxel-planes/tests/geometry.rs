@@ -1,7 +1,8 @@
 //! Geometric guarantees of the mesher: noiseless planes, tiling, curved surfaces, degenerate
 //! voxels.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::needless_range_loop)]
 
-mod common;
+pub mod common;
 
 use common::{frame, mean_point_to_mesh_brute, mean_point_to_surface};
 use mb_core::synth::{self, SplitMix64};
@@ -22,7 +23,11 @@ struct PlaneCase {
 fn plane_case(seed: u64) -> PlaneCase {
     let mut rng = SplitMix64::new(seed);
     let (n, u, v) = frame(&mut rng);
-    let center = Point3::new(rng.range(-50.0, 50.0), rng.range(-50.0, 50.0), rng.range(-50.0, 50.0));
+    let center = Point3::new(
+        rng.range(-50.0, 50.0),
+        rng.range(-50.0, 50.0),
+        rng.range(-50.0, 50.0),
+    );
     let half = 1.0;
     let mut pts = Vec::new();
     let steps = 200;
@@ -34,8 +39,20 @@ fn plane_case(seed: u64) -> PlaneCase {
         }
     }
     let mut map = VoxelMap::new(S).unwrap();
-    map.insert(&pts, Some(center + n * 4.0 + u * 0.3), PointAttributes::default()).unwrap();
-    PlaneCase { center, n, u, v, half, map }
+    map.insert(
+        &pts,
+        Some(center + n * 4.0 + u * 0.3),
+        PointAttributes::default(),
+    )
+    .unwrap();
+    PlaneCase {
+        center,
+        n,
+        u,
+        v,
+        half,
+        map,
+    }
 }
 
 #[test]
@@ -43,18 +60,30 @@ fn noiseless_plane_vertices_on_plane_and_inside_voxel() {
     for seed in 0..6 {
         let c = plane_case(seed);
         for window in [WindowMode::Single, WindowMode::Anchored, WindowMode::Octant] {
-            let params = MeshParams { window, ..MeshParams::default() };
+            let params = MeshParams {
+                window,
+                ..MeshParams::default()
+            };
             let polys = c.map.mesh(&params).polygons;
             assert!(polys.len() > 400, "{} polygons", polys.len());
             for p in &polys {
                 assert!((3..=6).contains(&p.vertices().len()));
-                assert!(p.normal.dot(&c.n) > 1.0 - 1e-12, "normal oriented to the sensor");
+                assert!(
+                    p.normal.dot(&c.n) > 1.0 - 1e-12,
+                    "normal oriented to the sensor"
+                );
                 let lo = p.key.corner_in_world(S);
                 for q in p.vertices() {
                     let d = c.n.dot(&(q - c.center));
-                    assert!(d.abs() <= 1e-9 * S, "seed {seed} {window:?}: vertex {d} off the plane");
+                    assert!(
+                        d.abs() <= 1e-9 * S,
+                        "seed {seed} {window:?}: vertex {d} off the plane"
+                    );
                     for a in 0..3 {
-                        assert!(q[a] >= lo[a] - 1e-9 * S && q[a] <= lo[a] + S + 1e-9 * S, "vertex outside its voxel");
+                        assert!(
+                            q[a] >= lo[a] - 1e-9 * S && q[a] <= lo[a] + S + 1e-9 * S,
+                            "vertex outside its voxel"
+                        );
                     }
                 }
                 // Winding follows the normal.
@@ -99,7 +128,12 @@ fn clip2_area(poly: &[[f64; 2]], halfplanes: &[([f64; 2], f64)]) -> f64 {
 }
 
 fn square(h: f64) -> Vec<([f64; 2], f64)> {
-    vec![([1.0, 0.0], h), ([-1.0, 0.0], h), ([0.0, 1.0], h), ([0.0, -1.0], h)]
+    vec![
+        ([1.0, 0.0], h),
+        ([-1.0, 0.0], h),
+        ([0.0, 1.0], h),
+        ([0.0, -1.0], h),
+    ]
 }
 
 #[test]
@@ -110,7 +144,12 @@ fn noiseless_plane_polygons_tile_without_gap_or_overlap() {
         let to2 = |q: &Point3<f64>| [c.u.dot(&(q - c.center)), c.v.dot(&(q - c.center))];
         let h = c.half - 3.0 * S;
         let sq = square(h);
-        let big = [[-2.0 * h, -2.0 * h], [2.0 * h, -2.0 * h], [2.0 * h, 2.0 * h], [-2.0 * h, 2.0 * h]];
+        let big = [
+            [-2.0 * h, -2.0 * h],
+            [2.0 * h, -2.0 * h],
+            [2.0 * h, 2.0 * h],
+            [-2.0 * h, 2.0 * h],
+        ];
         // The true cell of a voxel (plane ∩ cube ∩ square), computed independently in plane
         // coordinates as 12 half-planes.
         let true_cell = |k: VoxelKey| {
@@ -128,7 +167,11 @@ fn noiseless_plane_polygons_tile_without_gap_or_overlap() {
         for p in &polys {
             let a = clip2_area(&p.vertices().iter().map(to2).collect::<Vec<_>>(), &sq);
             let t = true_cell(p.key);
-            assert!((a - t).abs() < 1e-12, "seed {seed}: polygon {:?} area {a} vs cell {t}", p.key);
+            assert!(
+                (a - t).abs() < 1e-12,
+                "seed {seed}: polygon {:?} area {a} vs cell {t}",
+                p.key
+            );
             area += a;
         }
         // Covered area: the true cells of every occupied voxel; each must have its polygon.
@@ -136,11 +179,17 @@ fn noiseless_plane_polygons_tile_without_gap_or_overlap() {
         for (k, _) in c.map.voxels() {
             let t = true_cell(k);
             if t > 0.0 {
-                assert!(with_poly.contains(&k), "occupied voxel {k:?} crossing the square has no polygon");
+                assert!(
+                    with_poly.contains(&k),
+                    "occupied voxel {k:?} crossing the square has no polygon"
+                );
             }
             covered += t;
         }
-        assert!((area - covered).abs() < 1e-9 * covered, "seed {seed}: {area} vs {covered}");
+        assert!(
+            (area - covered).abs() < 1e-9 * covered,
+            "seed {seed}: {area} vs {covered}"
+        );
         assert!(covered > 0.99 * 4.0 * h * h);
         // Every sample point in an occupied voxel lies in exactly one polygon.
         let mut rng = SplitMix64::new(seed);
@@ -148,17 +197,30 @@ fn noiseless_plane_polygons_tile_without_gap_or_overlap() {
             let a = rng.range(-h, h);
             let b = rng.range(-h, h);
             let q = c.center + c.u * a + c.v * b;
-            let k = VoxelKey::new((q.x / S).floor() as i32, (q.y / S).floor() as i32, (q.z / S).floor() as i32);
+            let k = VoxelKey::new(
+                (q.x / S).floor() as i32,
+                (q.y / S).floor() as i32,
+                (q.z / S).floor() as i32,
+            );
             if c.map.get(k).is_none() {
                 continue;
             }
             let inside = |p: &mb_voxel_planes::Polygon, eps: f64| {
                 let v = p.vertices();
-                (0..v.len()).all(|i| (v[(i + 1) % v.len()] - v[i]).cross(&(q - v[i])).dot(&p.normal) >= eps)
+                (0..v.len()).all(|i| {
+                    (v[(i + 1) % v.len()] - v[i])
+                        .cross(&(q - v[i]))
+                        .dot(&p.normal)
+                        >= eps
+                })
             };
             let near: Vec<_> = polys
                 .iter()
-                .filter(|p| (p.key.x - k.x).abs() <= 1 && (p.key.y - k.y).abs() <= 1 && (p.key.z - k.z).abs() <= 1)
+                .filter(|p| {
+                    (p.key.x - k.x).abs() <= 1
+                        && (p.key.y - k.y).abs() <= 1
+                        && (p.key.z - k.z).abs() <= 1
+                })
                 .collect();
             let loose = near.iter().filter(|p| inside(p, -1e-12)).count();
             let strict = near.iter().filter(|p| inside(p, 1e-12)).count();
@@ -174,16 +236,31 @@ fn sphere_and_cylinder_error_below_five_percent_of_s() {
     let center = Point3::new(0.37, -0.21, 0.55);
     let sphere = synth::sphere(center, 1.0, 60_000, 0.0, &mut rng);
     let axis = Unit::new_normalize(Vector3::new(0.3, -0.5, 0.8));
-    let cyl = synth::cylinder(Point3::new(0.1, 0.2, 0.3), axis, 0.6, 2.0, 40_000, 0.0, &mut rng);
+    let cyl = synth::cylinder(
+        Point3::new(0.1, 0.2, 0.3),
+        axis,
+        0.6,
+        2.0,
+        40_000,
+        0.0,
+        &mut rng,
+    );
     for (name, pts) in [("sphere", &sphere), ("cylinder", &cyl)] {
         let mut map = VoxelMap::new(S).unwrap();
         map.insert(pts, None, PointAttributes::default()).unwrap();
         for window in [WindowMode::Single, WindowMode::Anchored, WindowMode::Octant] {
-            let params = MeshParams { window, ..MeshParams::default() };
+            let params = MeshParams {
+                window,
+                ..MeshParams::default()
+            };
             let polys = map.mesh(&params).polygons;
             let sample: Vec<_> = pts.iter().step_by(4).copied().collect();
             let err = mean_point_to_surface(&sample, &polys, S);
-            println!("{name} {window:?}: mean point-to-surface {:.4} s over {} polygons", err / S, polys.len());
+            println!(
+                "{name} {window:?}: mean point-to-surface {:.4} s over {} polygons",
+                err / S,
+                polys.len()
+            );
             if window == WindowMode::Octant {
                 assert!(err < 0.05 * S, "{name}: {} s", err / S);
             }
@@ -191,7 +268,8 @@ fn sphere_and_cylinder_error_below_five_percent_of_s() {
     }
     // The neighbourhood shortcut agrees with brute force over the whole mesh.
     let mut map = VoxelMap::new(S).unwrap();
-    map.insert(&sphere, None, PointAttributes::default()).unwrap();
+    map.insert(&sphere, None, PointAttributes::default())
+        .unwrap();
     let polys = map.mesh(&MeshParams::default());
     let sample: Vec<_> = sphere.iter().step_by(300).copied().collect();
     let a = mean_point_to_surface(&sample, &polys.polygons, S);
@@ -212,7 +290,9 @@ fn degenerate_voxels_give_no_polygon_and_no_nan() {
     let cases: Vec<Vec<Point3<f64>>> = vec![
         vec![Point3::new(0.05, 0.05, 0.05)],
         vec![Point3::new(0.01, 0.02, 0.03), Point3::new(0.07, 0.08, 0.02)],
-        (0..20).map(|i| Point3::new(0.01 + 0.004 * i as f64, 0.02 + 0.002 * i as f64, 0.05)).collect(),
+        (0..20)
+            .map(|i| Point3::new(0.01 + 0.004 * i as f64, 0.02 + 0.002 * i as f64, 0.05))
+            .collect(),
         vec![Point3::new(0.031, 0.042, 0.053); 50],
         vec![Point3::new(0.0, 0.0, 0.0); 7],
     ];
@@ -221,7 +301,11 @@ fn degenerate_voxels_give_no_polygon_and_no_nan() {
         map.insert(pts, o, PointAttributes::default()).unwrap();
         for window in [WindowMode::Single, WindowMode::Anchored, WindowMode::Octant] {
             for min_points in [0, 1, 3, 4] {
-                let params = MeshParams { window, min_points, ..MeshParams::default() };
+                let params = MeshParams {
+                    window,
+                    min_points,
+                    ..MeshParams::default()
+                };
                 let out = map.mesh(&params);
                 assert!(out.polygons.is_empty(), "{pts:?} {window:?}");
                 let m = out.to_triangle_mesh();
@@ -229,21 +313,37 @@ fn degenerate_voxels_give_no_polygon_and_no_nan() {
             }
         }
         let st = map.voxels();
-        assert!(st.iter().all(|(_, s)| s.s1.iter().chain(&s.s2).all(|v| v.is_finite())));
+        assert!(st
+            .iter()
+            .all(|(_, s)| s.s1.iter().chain(&s.s2).all(|v| v.is_finite())));
     }
     // Rescue: one lone point next to a dense planar voxel gets that voxel's plane via the
     // window, but not without a window.
     let mut pts: Vec<Point3<f64>> = (0..100)
-        .map(|i| Point3::new(0.005 + 0.01 * (i % 10) as f64, 0.005 + 0.01 * (i / 10) as f64, 0.05))
+        .map(|i| {
+            Point3::new(
+                0.005 + 0.01 * (i % 10) as f64,
+                0.005 + 0.01 * (i / 10) as f64,
+                0.05,
+            )
+        })
         .collect();
     pts.push(Point3::new(0.101, 0.05, 0.05));
     let mut map = VoxelMap::new(S).unwrap();
     map.insert(&pts, o, PointAttributes::default()).unwrap();
     let lone = VoxelKey::new(1, 0, 0);
     let octant = map.mesh(&MeshParams::default()).polygons;
-    let p = octant.iter().find(|p| p.key == lone).expect("window rescues the lone point");
+    let p = octant
+        .iter()
+        .find(|p| p.key == lone)
+        .expect("window rescues the lone point");
     assert!(p.vertices().iter().all(|q| (q.z - 0.05).abs() < 1e-12));
-    let single = map.mesh(&MeshParams { window: WindowMode::Single, ..MeshParams::default() }).polygons;
+    let single = map
+        .mesh(&MeshParams {
+            window: WindowMode::Single,
+            ..MeshParams::default()
+        })
+        .polygons;
     assert!(single.iter().all(|p| p.key != lone));
 }
 
@@ -252,12 +352,72 @@ fn axis_aligned_plane_on_a_voxel_boundary() {
     // z = 0 exactly: every point lies on the bottom face of its voxel; the cut must still be
     // the full face, not empty.
     let pts: Vec<Point3<f64>> = (0..400)
-        .map(|i| Point3::new(0.0025 + 0.01 * (i % 20) as f64, 0.0025 + 0.01 * (i / 20) as f64, 0.0))
+        .map(|i| {
+            Point3::new(
+                0.0025 + 0.01 * (i % 20) as f64,
+                0.0025 + 0.01 * (i / 20) as f64,
+                0.0,
+            )
+        })
         .collect();
     let mut map = VoxelMap::new(S).unwrap();
-    map.insert(&pts, Some(Point3::new(0.1, 0.1, 2.0)), PointAttributes::default()).unwrap();
+    map.insert(
+        &pts,
+        Some(Point3::new(0.1, 0.1, 2.0)),
+        PointAttributes::default(),
+    )
+    .unwrap();
     let polys = map.mesh(&MeshParams::default()).polygons;
     assert_eq!(polys.len(), 4);
     let area: f64 = polys.iter().map(|p| p.area()).sum();
     assert!((area - 4.0 * S * S).abs() < 1e-15, "{area}");
+}
+
+#[test]
+fn real_3dtk_sample_meshes_with_small_error() {
+    let dir = std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../../shared/data/3dtk-sample"
+    ));
+    let scans = common::load_uos(dir);
+    if scans.is_empty() {
+        println!("skipped: 3DTK sample not found at {}", dir.display());
+        return;
+    }
+    let mut map = VoxelMap::new(S).unwrap();
+    for (p, o) in &scans {
+        map.insert(p, Some(*o), PointAttributes::default()).unwrap();
+    }
+    let polys = map.mesh(&MeshParams::default());
+    assert!(polys.to_triangle_mesh().validate().is_ok());
+    let sample: Vec<_> = scans
+        .iter()
+        .flat_map(|(p, _)| p.iter().step_by(50).copied())
+        .collect();
+    let err = mean_point_to_surface(&sample, &polys.polygons, S);
+    println!(
+        "3dtk sample: {} voxels, {} polygons, mean error {:.4} s",
+        map.len(),
+        polys.polygons.len(),
+        err / S
+    );
+    assert!(err < 0.12 * S, "{}", err / S);
+    // Orientation: most normals face their sensor side (dot with the direction to the nearest origin).
+    let facing = polys
+        .polygons
+        .iter()
+        .filter(|p| {
+            let c = p.vertices()[0];
+            let o = scans
+                .iter()
+                .map(|s| s.1)
+                .min_by(|a, b| (a - c).norm().total_cmp(&(b - c).norm()))
+                .unwrap();
+            p.normal.dot(&(o - c)) > 0.0
+        })
+        .count();
+    assert!(
+        facing as f64 > 0.9 * polys.polygons.len() as f64,
+        "{facing}"
+    );
 }

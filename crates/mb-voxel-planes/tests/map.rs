@@ -1,4 +1,5 @@
 //! The map: incremental == batch, thread-count determinism, coarsen, save/load, the factory.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::needless_range_loop)]
 
 mod common;
 
@@ -20,14 +21,19 @@ fn scans(count: usize, points: usize) -> Vec<Scan> {
     (0..count)
         .map(|i| {
             let mut rng = SplitMix64::new(i as u64 + 100);
-            let origin = Point3::new(rng.range(-15.0, 15.0), rng.range(-8.0, 8.0), rng.range(1.0, 2.0));
+            let origin = Point3::new(
+                rng.range(-15.0, 15.0),
+                rng.range(-8.0, 8.0),
+                rng.range(1.0, 2.0),
+            );
             let a0 = rng.range(0.0, 6.0);
             let mut sc = SweepScanner::full(origin, points, i as u64);
             sc.azimuth = (a0, a0 + 0.6);
             let mut scan = sc.scan(&scene, &format!("scan{i}"));
             if i % 2 == 0 {
                 let n = scan.cloud.len();
-                scan.cloud.temperature = Some((0..n).map(|j| 20.0 + (j % 17) as f32 * 0.1).collect());
+                scan.cloud.temperature =
+                    Some((0..n).map(|j| 20.0 + (j % 17) as f32 * 0.1).collect());
                 scan.cloud.intensity = Some((0..n).map(|j| (j % 251) as f32).collect());
             }
             scan
@@ -49,7 +55,12 @@ fn assert_close(a: &[Polygon], b: &[Polygon], tol: f64) {
         assert_eq!(p.key, q.key);
         assert_eq!(p.vertices().len(), q.vertices().len(), "{:?}", p.key);
         for (u, v) in p.vertices().iter().zip(q.vertices()) {
-            assert!((u - v).norm() <= tol * S, "{:?}: {} s", p.key, (u - v).norm() / S);
+            assert!(
+                (u - v).norm() <= tol * S,
+                "{:?}: {} s",
+                p.key,
+                (u - v).norm() / S
+            );
         }
         assert!((p.normal - q.normal).norm() <= 1e-9);
         assert_eq!(p.class, q.class);
@@ -61,7 +72,10 @@ fn assert_close(a: &[Polygon], b: &[Polygon], tol: f64) {
 fn incremental_equals_batch_under_random_insert_remove() {
     let all = scans(8, 40_000);
     for (seed, threads) in [(1u64, 1usize), (2, 3), (3, 2)] {
-        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
         pool.install(|| {
             let mut rng = SplitMix64::new(seed);
             let params = MeshParams {
@@ -97,7 +111,12 @@ fn incremental_equals_batch_under_random_insert_remove() {
                     assert!(cur.iter().all(|p| replica.get(&p.key) == Some(p)));
                     // The cache equals a batch mesh of the same map exactly.
                     assert_eq!(cur, map.mesh(&params).polygons);
-                    let survivors: Vec<&Scan> = all.iter().zip(&inside).filter(|x| *x.1).map(|x| x.0).collect();
+                    let survivors: Vec<&Scan> = all
+                        .iter()
+                        .zip(&inside)
+                        .filter(|x| *x.1)
+                        .map(|x| x.0)
+                        .collect();
                     let b = batch(&survivors, &params);
                     assert_close(&cur, &b.polygons, 1e-9);
                 }
@@ -133,16 +152,25 @@ fn removing_everything_empties_the_map() {
 #[test]
 fn thread_count_does_not_change_the_mesh() {
     let all = scans(2, 120_000); // several 32k-point chunks per scan
-    let ens = Ensemble { scans: all, ..Ensemble::default() };
+    let ens = Ensemble {
+        scans: all,
+        ..Ensemble::default()
+    };
     let mesher = VoxelPlanesFactory.create(&MesherSettings::new(S)).unwrap();
     let mut outs = Vec::new();
     for n in [1, 2, 8] {
-        let pool = rayon::ThreadPoolBuilder::new().num_threads(n).build().unwrap();
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .unwrap();
         let out = pool.install(|| mesher.mesh(&ens)).unwrap();
         outs.push(mesh_bytes(&out.mesh));
     }
     assert!(outs[0].len() > 1000);
-    assert!(outs.iter().all(|b| *b == outs[0]), "mesh bytes differ across thread counts");
+    assert!(
+        outs.iter().all(|b| *b == outs[0]),
+        "mesh bytes differ across thread counts"
+    );
 }
 
 #[test]
@@ -162,10 +190,16 @@ fn coarsen_equals_direct_build_at_twice_the_size() {
         assert_eq!(ka, kb);
         assert_eq!(sa.n, sb.n);
         for (x, y) in sa.s1.iter().chain(&sa.s2).zip(sb.s1.iter().chain(&sb.s2)) {
-            assert!((x - y).abs() <= 1e-9 * (1.0 + y.abs()), "{ka:?}: {x} vs {y}");
+            assert!(
+                (x - y).abs() <= 1e-9 * (1.0 + y.abs()),
+                "{ka:?}: {x} vs {y}"
+            );
         }
         // Sensor sums are per run of points in a voxel, so they agree in direction only.
-        let (u, v) = (nalgebra::Vector3::from(sa.sensor), nalgebra::Vector3::from(sb.sensor));
+        let (u, v) = (
+            nalgebra::Vector3::from(sa.sensor),
+            nalgebra::Vector3::from(sb.sensor),
+        );
         assert!(u.normalize().dot(&v.normalize()) > 0.99, "{ka:?}");
         let (xa, xb) = (coarse.attributes(*ka), direct.attributes(*kb));
         assert_eq!(xa.map(|x| x.n_temperature), xb.map(|x| x.n_temperature));
@@ -173,7 +207,11 @@ fn coarsen_equals_direct_build_at_twice_the_size() {
     // The meshes agree to what the rounding of the statistics allows: a window with nearly
     // equal small eigenvalues turns 1e-16 into ~1e-8 s.
     let params = MeshParams::default();
-    assert_close(&coarse.mesh(&params).polygons, &direct.mesh(&params).polygons, 1e-6);
+    assert_close(
+        &coarse.mesh(&params).polygons,
+        &direct.mesh(&params).polygons,
+        1e-6,
+    );
 }
 
 #[test]
@@ -205,9 +243,15 @@ fn save_load_round_trip_and_damaged_files() {
     };
     let err = |p| VoxelMap::load(p).unwrap_err();
     // Foreign file.
-    let e = err(write("foreign.ply", b"ply\nformat binary_little_endian 1.0\nend_header\n"));
+    let e = err(write(
+        "foreign.ply",
+        b"ply\nformat binary_little_endian 1.0\nend_header\n",
+    ));
     assert!(matches!(e, VoxelMapError::NotAVoxelMap { .. }), "{e}");
-    assert!(matches!(err(write("empty", b"")), VoxelMapError::NotAVoxelMap { .. }));
+    assert!(matches!(
+        err(write("empty", b"")),
+        VoxelMapError::NotAVoxelMap { .. }
+    ));
     // Truncated.
     let e = err(write("trunc", &bytes[..bytes.len() - 50]));
     assert!(matches!(e, VoxelMapError::Truncated { .. }), "{e}");
@@ -215,7 +259,10 @@ fn save_load_round_trip_and_damaged_files() {
     // A huge voxel count is caught against the file length before any allocation.
     let mut huge = bytes.clone();
     huge[24..32].copy_from_slice(&(u64::MAX / 2).to_le_bytes());
-    assert!(matches!(err(write("huge", &huge)), VoxelMapError::Truncated { .. }));
+    assert!(matches!(
+        err(write("huge", &huge)),
+        VoxelMapError::Truncated { .. }
+    ));
     // A flipped bit in the body.
     let mut flip = bytes.clone();
     flip[200] ^= 0x10;
@@ -225,9 +272,15 @@ fn save_load_round_trip_and_damaged_files() {
     let mut ver = bytes.clone();
     ver[8] = 9;
     let e = err(write("ver", &ver));
-    assert!(matches!(e, VoxelMapError::UnsupportedVersion { found: 9, .. }), "{e}");
+    assert!(
+        matches!(e, VoxelMapError::UnsupportedVersion { found: 9, .. }),
+        "{e}"
+    );
     // Missing file.
-    assert!(matches!(err(dir.path().join("absent")), VoxelMapError::Io { .. }));
+    assert!(matches!(
+        err(dir.path().join("absent")),
+        VoxelMapError::Io { .. }
+    ));
     // The save replaced the file atomically: no temporary left behind.
     let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
     assert_eq!(left.len(), 7);
@@ -238,21 +291,46 @@ fn factory_params_and_mesher_output() {
     let f = VoxelPlanesFactory;
     assert_eq!(f.name(), "voxel-planes");
     let names: Vec<_> = f.params().iter().map(|p| p.name).collect();
-    assert_eq!(names, ["window", "min_points", "planarity_min", "skip_nonplanar"]);
-    let e = f.create(&MesherSettings::new(S).with("windw", "octant")).err().unwrap();
+    assert_eq!(
+        names,
+        ["window", "min_points", "planarity_min", "skip_nonplanar"]
+    );
+    let e = f
+        .create(&MesherSettings::new(S).with("windw", "octant"))
+        .err()
+        .unwrap();
     assert!(e.to_string().contains("no such parameter"), "{e}");
-    assert!(matches!(f.create(&MesherSettings::new(0.0)).err(), Some(MeshError::InvalidParameter { .. })));
-    assert!(f.create(&MesherSettings::new(S).with("window", "cube")).is_err());
-    assert!(f.create(&MesherSettings::new(S).with("planarity_min", "2")).is_err());
+    assert!(matches!(
+        f.create(&MesherSettings::new(0.0)).err(),
+        Some(MeshError::InvalidParameter { .. })
+    ));
+    assert!(f
+        .create(&MesherSettings::new(S).with("window", "cube"))
+        .is_err());
+    assert!(f
+        .create(&MesherSettings::new(S).with("planarity_min", "2"))
+        .is_err());
     let m = f
-        .create(&MesherSettings::new(S).with("window", "anchored").with("min_points", "5").with("skip_nonplanar", "true"))
+        .create(
+            &MesherSettings::new(S)
+                .with("window", "anchored")
+                .with("min_points", "5")
+                .with("skip_nonplanar", "true"),
+        )
         .unwrap();
     assert_eq!(m.params()["window"], "anchored");
     assert_eq!(m.params()["min_points"], 5);
 
     let all = scans(2, 30_000);
-    let ens = Ensemble { scans: all.clone(), ..Ensemble::default() };
-    let out = f.create(&MesherSettings::new(S)).unwrap().mesh(&ens).unwrap();
+    let ens = Ensemble {
+        scans: all.clone(),
+        ..Ensemble::default()
+    };
+    let out = f
+        .create(&MesherSettings::new(S))
+        .unwrap()
+        .mesh(&ens)
+        .unwrap();
     assert!(out.mesh.validate().is_ok());
     for phase in ["accumulate", "window", "fit", "cut", "triangulate"] {
         assert!(out.timings.get(phase).is_some(), "{phase}");
@@ -260,25 +338,42 @@ fn factory_params_and_mesher_output() {
     for c in ["occupied_voxels", "polygons", "planar_voxels", "map_bytes"] {
         assert!(out.counters[c] > 0.0, "{c}");
     }
-    let names: Vec<_> = out.mesh.face_scalars.iter().map(|s| s.name.as_str()).collect();
+    let names: Vec<_> = out
+        .mesh
+        .face_scalars
+        .iter()
+        .map(|s| s.name.as_str())
+        .collect();
     assert_eq!(names, ["planarity", "intensity", "temperature"]);
     let t = out.mesh.face_scalar("temperature").unwrap();
-    assert!(t.iter().filter(|v| v.is_finite()).all(|v| (19.9..=21.7).contains(v)));
+    assert!(t
+        .iter()
+        .filter(|v| v.is_finite())
+        .all(|v| (19.9..=21.7).contains(v)));
     // Without attributes: planarity only.
     let mut bare = all[1].clone();
     bare.cloud = PointCloud::from_positions(bare.cloud.positions.clone());
-    let out2 = f.create(&MesherSettings::new(S)).unwrap().mesh(&Ensemble::single(bare)).unwrap();
+    let out2 = f
+        .create(&MesherSettings::new(S))
+        .unwrap()
+        .mesh(&Ensemble::single(bare))
+        .unwrap();
     assert_eq!(out2.mesh.face_scalars.len(), 1);
     // Non-finite input is a typed error.
     let mut bad = all[1].clone();
     bad.cloud.positions[5].x = f64::NAN;
     assert!(matches!(
-        f.create(&MesherSettings::new(S)).unwrap().mesh(&Ensemble::single(bad)),
+        f.create(&MesherSettings::new(S))
+            .unwrap()
+            .mesh(&Ensemble::single(bad)),
         Err(MeshError::NonFiniteInput { index: 5, .. })
     ));
 
     // The incremental mesher through the trait equals the batch mesh.
-    let mut inc = f.create_incremental(&MesherSettings::new(S)).unwrap().unwrap();
+    let mut inc = f
+        .create_incremental(&MesherSettings::new(S))
+        .unwrap()
+        .unwrap();
     for s in &all {
         inc.insert(s).unwrap();
         inc.update().unwrap();
@@ -297,7 +392,10 @@ fn out_of_range_and_bad_attributes_are_rejected() {
         .insert(
             &[Point3::new(0.0, 0.0, 0.0)],
             None,
-            mb_voxel_planes::PointAttributes { intensity: Some(&[1.0, 2.0]), temperature: None },
+            mb_voxel_planes::PointAttributes {
+                intensity: Some(&[1.0, 2.0]),
+                temperature: None,
+            },
         )
         .unwrap_err();
     assert!(matches!(e, VoxelMapError::AttributeLength { .. }));

@@ -1,4 +1,5 @@
 //! Sufficient statistics: partitions merge to the whole, subtraction, shifts, large offsets.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::needless_range_loop)]
 
 mod common;
 
@@ -9,8 +10,14 @@ use proptest::prelude::*;
 
 fn close(a: &VoxelStats, b: &VoxelStats, tol: f64) -> bool {
     a.n == b.n
-        && a.s1.iter().zip(&b.s1).all(|(x, y)| (x - y).abs() <= tol * (1.0 + y.abs()))
-        && a.s2.iter().zip(&b.s2).all(|(x, y)| (x - y).abs() <= tol * (1.0 + y.abs()))
+        && a.s1
+            .iter()
+            .zip(&b.s1)
+            .all(|(x, y)| (x - y).abs() <= tol * (1.0 + y.abs()))
+        && a.s2
+            .iter()
+            .zip(&b.s2)
+            .all(|(x, y)| (x - y).abs() <= tol * (1.0 + y.abs()))
 }
 
 proptest! {
@@ -92,13 +99,20 @@ fn utm_offset_normals() {
         .collect();
     let params = MeshParams::default();
     let mut normals = Vec::new();
-    for base in [Point3::new(0.3, 0.2, 0.1), Point3::new(5.0e6 + 0.3, 5.0e6 + 0.2, 100.1)] {
+    for base in [
+        Point3::new(0.3, 0.2, 0.1),
+        Point3::new(5.0e6 + 0.3, 5.0e6 + 0.2, 100.1),
+    ] {
         let pts: Vec<Point3<f64>> = local.iter().map(|d| base + d).collect();
         let mut m = VoxelMap::new(0.1).unwrap();
-        m.insert(&pts, Some(base + n * 5.0), PointAttributes::default()).unwrap();
+        m.insert(&pts, Some(base + n * 5.0), PointAttributes::default())
+            .unwrap();
         let polys = m.mesh(&params).polygons;
         assert!(polys.len() > 300);
-        let worst = polys.iter().map(|p| p.normal.cross(&n).norm()).fold(0.0, f64::max);
+        let worst = polys
+            .iter()
+            .map(|p| p.normal.cross(&n).norm())
+            .fold(0.0, f64::max);
         normals.push(worst);
         for p in &polys {
             assert!(p.normal.dot(&n) > 0.0, "oriented towards the sensor");

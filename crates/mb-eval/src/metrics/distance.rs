@@ -531,5 +531,7 @@ mod tests {
             .collect();
         assert_eq!(runs[0], runs[1]);
         assert_eq!(runs[0], runs[2]);
+        let single: Vec<f64> = q.iter().map(|p| md.distance(p)).collect();
+        assert_eq!(runs[0], single);
     }
 }

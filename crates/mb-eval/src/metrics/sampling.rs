@@ -140,13 +140,28 @@ impl PointIndex {
             .sqrt()
     }
 
-    /// Nearest distances of many queries, in input order, in parallel (deterministic).
+    /// Nearest distances of many queries, in input order, in parallel (deterministic). Large
+    /// batches are answered in Morton order for cache locality, as in
+    /// [`MeshDistance::distances`](super::MeshDistance::distances).
     pub fn nearest_distances(&self, points_in_world: &[Point3<f64>]) -> Vec<f64> {
-        points_in_world
+        if points_in_world.len() < 4096 {
+            return points_in_world
+                .par_iter()
+                .with_min_len(256)
+                .map(|p| self.nearest_distance(p))
+                .collect();
+        }
+        let order = super::distance::morton_order(points_in_world);
+        let sorted: Vec<f64> = order
             .par_iter()
-            .with_min_len(256)
-            .map(|p| self.nearest_distance(p))
-            .collect()
+            .with_min_len(1024)
+            .map(|&i| self.nearest_distance(&points_in_world[i as usize]))
+            .collect();
+        let mut out = vec![0.0; points_in_world.len()];
+        for (&i, d) in order.iter().zip(sorted) {
+            out[i as usize] = d;
+        }
+        out
     }
 }
 
@@ -274,6 +289,32 @@ mod tests {
             s.median >= 0.1 && s.max <= (0.01f64 + 0.1 * 0.1).sqrt() + 1e-12,
             "{s:?}"
         );
+    }
+
+    #[test]
+    fn batch_equals_single_queries_for_any_thread_count() {
+        let mut rng = SplitMix64::new(2);
+        let pts: Vec<_> = (0..3000)
+            .map(|_| Point3::new(rng.range(0.0, 5.0), rng.range(0.0, 5.0), rng.uniform()))
+            .collect();
+        let qs: Vec<_> = (0..10_000)
+            .map(|_| {
+                Point3::new(
+                    rng.range(-1.0, 6.0),
+                    rng.range(-1.0, 6.0),
+                    rng.range(-1.0, 2.0),
+                )
+            })
+            .collect();
+        let idx = PointIndex::new(&pts).unwrap();
+        let single: Vec<f64> = qs.iter().map(|q| idx.nearest_distance(q)).collect();
+        for n in [1, 2, 8] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .unwrap();
+            assert_eq!(pool.install(|| idx.nearest_distances(&qs)), single);
+        }
     }
 
     #[test]

@@ -1,14 +1,20 @@
 //! Shared test helpers: brute-force point-to-triangle distance, generators, byte dumps.
 #![allow(dead_code)]
+#![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use mb_core::synth::SplitMix64;
 use mb_core::TriangleMesh;
 use mb_voxel_planes::{Polygon, VoxelKey};
-use nalgebra::{Point3, Vector3};
+use nalgebra::{Point3, Rotation3, Vector3};
 use rustc_hash::FxHashMap;
 
 /// Closest point on triangle abc to p (Ericson, Real-Time Collision Detection §5.1.5).
-pub fn closest_on_triangle(p: &Point3<f64>, a: &Point3<f64>, b: &Point3<f64>, c: &Point3<f64>) -> Point3<f64> {
+pub fn closest_on_triangle(
+    p: &Point3<f64>,
+    a: &Point3<f64>,
+    b: &Point3<f64>,
+    c: &Point3<f64>,
+) -> Point3<f64> {
     let ab = b - a;
     let ac = c - a;
     let ap = p - a;
@@ -57,7 +63,11 @@ pub fn mean_point_to_surface(points: &[Point3<f64>], polys: &[Polygon], s: f64) 
     let by_key: FxHashMap<VoxelKey, &Polygon> = polys.iter().map(|p| (p.key, p)).collect();
     let mut sum = 0.0;
     for p in points {
-        let k = VoxelKey::new((p.x / s).floor() as i32, (p.y / s).floor() as i32, (p.z / s).floor() as i32);
+        let k = VoxelKey::new(
+            (p.x / s).floor() as i32,
+            (p.y / s).floor() as i32,
+            (p.z / s).floor() as i32,
+        );
         let mut best = f64::INFINITY;
         for dx in -1..=1 {
             for dy in -1..=1 {
@@ -121,8 +131,52 @@ pub fn mesh_bytes(m: &TriangleMesh) -> Vec<u8> {
 /// Random unit vector and an orthonormal in-plane pair.
 pub fn frame(rng: &mut SplitMix64) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
     let n = rng.unit_vector();
-    let h = if n.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
+    let h = if n.x.abs() < 0.9 {
+        Vector3::x()
+    } else {
+        Vector3::y()
+    };
     let u = n.cross(&h).normalize();
     let v = n.cross(&u);
     (n, u, v)
+}
+
+/// Read the 3DTK uos sample scans (cm, left-handed y-up) as metric z-up world points with
+/// their sensor origins (DESIGN §5).
+pub fn load_uos(dir: &std::path::Path) -> Vec<(Vec<Point3<f64>>, Point3<f64>)> {
+    let mut out = Vec::new();
+    for i in 0..3 {
+        let Ok(text) = std::fs::read_to_string(dir.join(format!("scan{i:03}.3d"))) else {
+            continue;
+        };
+        let Ok(pose) = std::fs::read_to_string(dir.join(format!("scan{i:03}.pose"))) else {
+            continue;
+        };
+        let nums: Vec<f64> = pose
+            .split_whitespace()
+            .filter_map(|v| v.parse().ok())
+            .collect();
+        if nums.len() < 6 {
+            continue;
+        }
+        let r = |a: f64| a.to_radians();
+        let rot = Rotation3::from_axis_angle(&Vector3::x_axis(), r(nums[3]))
+            * Rotation3::from_axis_angle(&Vector3::y_axis(), r(nums[4]))
+            * Rotation3::from_axis_angle(&Vector3::z_axis(), r(nums[5]));
+        let t = Vector3::new(nums[0], nums[1], nums[2]);
+        let conv = |p: Vector3<f64>| Point3::new(p.z / 100.0, -p.x / 100.0, p.y / 100.0);
+        let pts: Vec<Point3<f64>> = text
+            .lines()
+            .filter_map(|l| {
+                let v: Vec<f64> = l
+                    .split_whitespace()
+                    .take(3)
+                    .filter_map(|x| x.parse().ok())
+                    .collect();
+                (v.len() == 3).then(|| conv(rot * Vector3::new(v[0], v[1], v[2]) + t))
+            })
+            .collect();
+        out.push((pts, conv(t)));
+    }
+    out
 }

@@ -107,7 +107,7 @@ impl Runner {
         let skip = |what: &str| ctx.args.skip.iter().any(|s| s == what);
         let mut plan: Vec<Unit> = Vec::new();
         for f in &ctx.methods {
-            for &s in &ctx.voxel_sizes {
+            for s in ctx.sizes_for(f.name()) {
                 plan.push(Unit::Main(*f, s));
             }
         }
@@ -207,7 +207,7 @@ impl Runner {
             settings.values.insert(k.into(), v.into());
         }
         let input = &ctx.data.ensemble;
-        let timed = self.timed(f, &settings, input, threads, ctx.repeats);
+        let timed = self.timed(f, &settings, input, threads, ctx.repeats, ctx.args.repeat_budget_s);
         let (out, times, peak, params) = match timed {
             Ok(t) => t,
             Err(e) => {
@@ -217,6 +217,7 @@ impl Runner {
             }
         };
         row.params = params;
+        row.repeats = times.len();
         fill_timing(&mut row, &out, &times, peak);
         let tag = match extra {
             Some((_, v)) => format!("{}_{}_{v}", f.name(), fmt_size(s)),
@@ -254,13 +255,18 @@ impl Runner {
         input: &Ensemble,
         threads: usize,
         repeats: usize,
+        budget_s: f64,
     ) -> Result<(MeshOutput, Vec<MeshOutput>, usize, String)> {
         let mesher = f.create(settings)?;
         let params = mesher.params().to_string();
         let pool = self.pool(threads)?;
         let mut outs = Vec::with_capacity(repeats);
         let mut peak = 0usize;
+        let started = Instant::now();
         for _ in 0..repeats {
+            if !outs.is_empty() && started.elapsed().as_secs_f64() > budget_s {
+                break;
+            }
             let before = alloc::current();
             alloc::reset_peak();
             let out = pool.install(|| mesher.mesh(input))?;
@@ -345,10 +351,26 @@ impl Runner {
         row.subsample_fraction = Some(fraction);
         row.threads = ctx.threads;
         row.repeats = ctx.repeats;
+        if fraction >= 1.0 {
+            // All points at the reference size is the main measurement: reuse it.
+            if let Some(main) = self.rows.iter().find(|r| {
+                r.experiment == "main"
+                    && r.method == f.name()
+                    && (r.voxel_size - s).abs() < 1e-12
+                    && r.threads == ctx.threads
+            }) {
+                let mut reused = main.clone();
+                reused.experiment = "scaling".into();
+                reused.subsample_fraction = Some(1.0);
+                reused.mesh_path = String::new();
+                return Ok(reused);
+            }
+        }
         let settings = settings_for(ctx, f, s);
-        match self.timed(f, &settings, &sub, ctx.threads, ctx.repeats) {
+        match self.timed(f, &settings, &sub, ctx.threads, ctx.repeats, ctx.args.repeat_budget_s) {
             Ok((out, times, peak, params)) => {
                 row.params = params;
+                row.repeats = times.len();
                 fill_timing(&mut row, &out, &times, peak);
                 row.vertices = Some(out.mesh.vertex_count());
                 row.triangles = Some(out.mesh.triangle_count());

@@ -51,8 +51,12 @@ pub struct EvalArgs {
     #[arg(long)]
     pub cache: Option<PathBuf>,
     /// At most this many input points are measured for point-to-surface error (seeded sample)
-    #[arg(long, default_value_t = 1_000_000)]
+    #[arg(long, default_value_t = 500_000)]
     pub max_error_points: usize,
+    /// Stop repeating a measurement once its repeats have taken this many seconds (at least one
+    /// run; the CSV records how many ran)
+    #[arg(long, default_value_t = 20.0)]
+    pub repeat_budget_s: f64,
     /// Experiments to skip, comma-separated: single-thread, ablation, scaling, incremental, renders
     #[arg(long, value_delimiter = ',')]
     pub skip: Vec<String>,
@@ -121,6 +125,20 @@ pub struct EvalContext {
     pub methods: Vec<&'static dyn mb_core::MesherFactory>,
     /// Mesher parameter values given on the command line.
     pub params: BTreeMap<String, String>,
+}
+
+impl EvalContext {
+    /// The voxel sizes of the main sweep for one method: `--voxel-sizes` when given, else the
+    /// manifest's per-method override, else the dataset's sweep.
+    pub fn sizes_for(&self, method: &str) -> Vec<f64> {
+        if self.args.voxel_sizes.is_some() {
+            return self.voxel_sizes.clone();
+        }
+        match self.data.method_voxel_sizes.get(method) {
+            Some(v) if !v.is_empty() => v.clone(),
+            _ => self.voxel_sizes.clone(),
+        }
+    }
 }
 
 /// Run the evaluation.

@@ -270,10 +270,11 @@ pub fn renders(ctx: &EvalContext, points: &[Point3<f64>], meshes: &[RenderMesh])
     let dir = ctx.out.join("renders");
     std::fs::create_dir_all(&dir)?;
     let mut out = Renders::default();
-    let Some(bounds) = ctx.data.ensemble.bounds() else {
+    let Some(bounds) = robust_bounds(points) else {
         return Ok(out);
     };
     let camera = Camera::fit(&bounds, Vector3::new(-0.55, -0.75, -0.45));
+    let columns = (normal_columns(meshes.len() + 1)).max(1);
     let temps: Option<Vec<f32>> = {
         let c = ctx.data.ensemble.merged_cloud();
         c.temperature
@@ -295,7 +296,7 @@ pub fn renders(ctx: &EvalContext, points: &[Point3<f64>], meshes: &[RenderMesh])
         render::save_png(&ctx.out.join(&rel), img)?;
         out.images.push((format!("{label} (coloured by normal)"), rel));
     }
-    let side = render::compose_side_by_side(&normal_panels)?;
+    let side = render::compose_grid(&normal_panels, columns)?;
     render::save_png(&dir.join("side_by_side.png"), &side)?;
     out.images.insert(
         0,
@@ -336,7 +337,8 @@ pub fn renders(ctx: &EvalContext, points: &[Point3<f64>], meshes: &[RenderMesh])
                 ));
             }
         }
-        let side = render::compose_side_by_side(&panels)?;
+        let columns = normal_columns(panels.len());
+        let side = render::compose_grid(&panels, columns)?;
         let side = render::add_color_bar(&side, Colormap::Inferno, lo, hi, "temperature (°C)")?;
         render::save_png(&dir.join("side_by_side_temperature.png"), &side)?;
         out.images.insert(
@@ -348,4 +350,36 @@ pub fn renders(ctx: &EvalContext, points: &[Point3<f64>], meshes: &[RenderMesh])
         );
     }
     Ok(out)
+}
+
+/// Panels per row: a roughly square grid (3 columns for 5 panels).
+fn normal_columns(panels: usize) -> usize {
+    (panels as f64).sqrt().ceil().max(1.0) as usize
+}
+
+/// The box holding the central 98 % of the points on each axis, so a few far stray returns do
+/// not shrink the scene to a dot in the picture.
+fn robust_bounds(points: &[Point3<f64>]) -> Option<mb_core::Aabb> {
+    if points.is_empty() {
+        return None;
+    }
+    let step = (points.len() / 200_000).max(1);
+    let mut axes: [Vec<f64>; 3] = [Vec::new(), Vec::new(), Vec::new()];
+    for p in points.iter().step_by(step) {
+        for (k, axis) in axes.iter_mut().enumerate() {
+            axis.push(p[k]);
+        }
+    }
+    let mut lo = [0.0; 3];
+    let mut hi = [0.0; 3];
+    for (k, axis) in axes.iter_mut().enumerate() {
+        axis.sort_by(f64::total_cmp);
+        let n = axis.len();
+        lo[k] = axis[n / 100];
+        hi[k] = axis[(n * 99 / 100).min(n - 1)];
+    }
+    Some(mb_core::Aabb {
+        min: Point3::new(lo[0], lo[1], lo[2]),
+        max: Point3::new(hi[0], hi[1], hi[2]),
+    })
 }
