@@ -162,11 +162,7 @@ impl PointCloud {
     /// result stays consistent.
     pub fn append(&mut self, other: &PointCloud) {
         let was_empty = self.positions.is_empty();
-        fn merge<T: Clone>(
-            mine: &mut Option<Vec<T>>,
-            theirs: &Option<Vec<T>>,
-            was_empty: bool,
-        ) {
+        fn merge<T: Clone>(mine: &mut Option<Vec<T>>, theirs: &Option<Vec<T>>, was_empty: bool) {
             match (mine.as_mut(), theirs) {
                 (Some(a), Some(b)) => a.extend_from_slice(b),
                 (None, Some(b)) if was_empty => *mine = Some(b.clone()),
@@ -184,7 +180,8 @@ impl PointCloud {
     pub fn filter_by_index(&self, mut keep: impl FnMut(usize) -> bool) -> PointCloud {
         let idx: Vec<usize> = (0..self.len()).filter(|&i| keep(i)).collect();
         fn pick<T: Clone>(v: &Option<Vec<T>>, idx: &[usize]) -> Option<Vec<T>> {
-            v.as_ref().map(|v| idx.iter().map(|&i| v[i].clone()).collect())
+            v.as_ref()
+                .map(|v| idx.iter().map(|&i| v[i].clone()).collect())
         }
         PointCloud {
             positions: idx.iter().map(|&i| self.positions[i]).collect(),

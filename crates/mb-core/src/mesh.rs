@@ -250,7 +250,11 @@ mod tests {
         ));
         let mut bad = m;
         bad.face_scalars[0].values.pop();
-        assert!(bad.validate().unwrap_err().to_string().contains("planarity"));
+        assert!(bad
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .contains("planarity"));
     }
 
     #[test]

@@ -197,7 +197,12 @@ impl MesherSettings {
     }
 
     /// A float parameter that must be `> 0` (or `>= 0` with `allow_zero`), or `default`.
-    pub fn positive_f64(&self, name: &str, default: f64, allow_zero: bool) -> Result<f64, MeshError> {
+    pub fn positive_f64(
+        &self,
+        name: &str,
+        default: f64,
+        allow_zero: bool,
+    ) -> Result<f64, MeshError> {
         let v = self.f64(name)?.unwrap_or(default);
         if v > 0.0 || (allow_zero && v == 0.0) {
             Ok(v)
@@ -365,10 +370,7 @@ mod tests {
         assert_eq!(s.f64("mu").unwrap(), Some(2.5));
         assert_eq!(s.f64("absent").unwrap(), None);
         assert!(s.usize("k").unwrap_err().to_string().contains("`k` = x"));
-        assert!(s
-            .choice("window", &["single", "octant"])
-            .unwrap()
-            .is_some());
+        assert!(s.choice("window", &["single", "octant"]).unwrap().is_some());
         let e = s.choice("window", &["single"]).unwrap_err().to_string();
         assert!(e.contains("expected one of: single"), "{e}");
         let nan = MesherSettings::new(f64::NAN);
@@ -400,7 +402,10 @@ mod tests {
     fn check_input_rejects_empty_and_nan() {
         use crate::cloud::{PointCloud, Scan};
         use nalgebra::Point3;
-        assert_eq!(check_input(&Ensemble::default()), Err(MeshError::EmptyInput));
+        assert_eq!(
+            check_input(&Ensemble::default()),
+            Err(MeshError::EmptyInput)
+        );
         let c = PointCloud::from_positions(vec![Point3::new(0.0, f64::INFINITY, 0.0)]);
         let e = Ensemble::single(Scan::from_world_cloud("s", c));
         assert!(matches!(

@@ -95,9 +95,17 @@ impl PlanePatch {
         let mut out = Vec::with_capacity(((steps + 1) * (steps + 1)) as usize);
         for i in 0..=steps {
             for j in 0..=steps {
-                let a = -half + i as f64 * self.spacing + self.jitter * self.spacing * rng.range(-0.5, 0.5);
-                let b = -half + j as f64 * self.spacing + self.jitter * self.spacing * rng.range(-0.5, 0.5);
-                let h = if self.noise > 0.0 { self.noise * rng.normal() } else { 0.0 };
+                let a = -half
+                    + i as f64 * self.spacing
+                    + self.jitter * self.spacing * rng.range(-0.5, 0.5);
+                let b = -half
+                    + j as f64 * self.spacing
+                    + self.jitter * self.spacing * rng.range(-0.5, 0.5);
+                let h = if self.noise > 0.0 {
+                    self.noise * rng.normal()
+                } else {
+                    0.0
+                };
                 out.push(self.center + u * a + v * b + self.normal.into_inner() * h);
             }
         }
@@ -106,11 +114,22 @@ impl PlanePatch {
 }
 
 /// `n` points uniformly on a sphere, with Gaussian radial noise.
-pub fn sphere(center: Point3<f64>, radius: f64, n: usize, noise: f64, rng: &mut SplitMix64) -> Vec<Point3<f64>> {
+pub fn sphere(
+    center: Point3<f64>,
+    radius: f64,
+    n: usize,
+    noise: f64,
+    rng: &mut SplitMix64,
+) -> Vec<Point3<f64>> {
     (0..n)
         .map(|_| {
             let d = rng.unit_vector();
-            let r = radius + if noise > 0.0 { noise * rng.normal() } else { 0.0 };
+            let r = radius
+                + if noise > 0.0 {
+                    noise * rng.normal()
+                } else {
+                    0.0
+                };
             center + d * r
         })
         .collect()
@@ -132,7 +151,12 @@ pub fn cylinder(
         .map(|_| {
             let t = rng.range(0.0, std::f64::consts::TAU);
             let h = rng.range(0.0, height);
-            let r = radius + if noise > 0.0 { noise * rng.normal() } else { 0.0 };
+            let r = radius
+                + if noise > 0.0 {
+                    noise * rng.normal()
+                } else {
+                    0.0
+                };
             base + rot * Vector3::new(r * t.cos(), r * t.sin(), h)
         })
         .collect()

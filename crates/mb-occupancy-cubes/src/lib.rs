@@ -29,8 +29,8 @@
 //! ```
 
 use mb_core::{
-    check_input, Ensemble, MeshError, MeshOutput, Mesher, MesherFactory, MesherSettings,
-    ParamKind, ParamSpec, TriangleMesh,
+    check_input, Ensemble, MeshError, MeshOutput, Mesher, MesherFactory, MesherSettings, ParamKind,
+    ParamSpec, TriangleMesh,
 };
 use nalgebra::{Point3, Vector3};
 use rustc_hash::FxHashMap;
@@ -240,7 +240,9 @@ mod tests {
             .to_string();
         assert!(e.contains("no such parameter"), "{e}");
         let far = synth::ensemble(vec![Point3::new(1e17, 0.0, 0.0)], None);
-        let m = OccupancyCubesFactory.create(&MesherSettings::new(1.0)).unwrap();
+        let m = OccupancyCubesFactory
+            .create(&MesherSettings::new(1.0))
+            .unwrap();
         assert!(m.mesh(&far).is_err());
     }
 }

@@ -6,6 +6,23 @@ use mb_voxel_planes::scene::{building_scene, SweepScanner};
 use mb_voxel_planes::{MeshParams, VoxelMap};
 use nalgebra::Point3;
 
+/// CPU time of the whole process (all threads), from /proc/self/task/*/schedstat.
+fn cpu_s() -> f64 {
+    let mut ns = 0u64;
+    if let Ok(rd) = std::fs::read_dir("/proc/self/task") {
+        for t in rd.flatten() {
+            if let Ok(s) = std::fs::read_to_string(t.path().join("schedstat")) {
+                ns += s
+                    .split_whitespace()
+                    .next()
+                    .and_then(|v| v.parse::<u64>().ok())
+                    .unwrap_or(0);
+            }
+        }
+    }
+    ns as f64 * 1e-9
+}
+
 fn main() {
     let scene = building_scene();
     let mut map = VoxelMap::new(0.1).unwrap();
@@ -28,17 +45,23 @@ fn main() {
         .num_threads(1)
         .build()
         .unwrap();
+    let reps: usize = std::env::args()
+        .nth(1)
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(5);
     pool.install(|| {
-        for _ in 0..5 {
-            let t0 = Instant::now();
+        for _ in 0..reps {
+            let (c0, t0) = (cpu_s(), Instant::now());
             map.insert_scan(&sector).unwrap();
-            let t1 = Instant::now();
+            let (c1, t1) = (cpu_s(), Instant::now());
             let d = map.update(&params);
-            let t2 = Instant::now();
+            let (c2, t2) = (cpu_s(), Instant::now());
             println!(
-                "insert {:.2} ms, update {:.2} ms: recomputed {}, changed {}, deleted {}, full {}",
+                "insert {:.2} ms ({:.2} cpu), update {:.2} ms ({:.2} cpu): recomputed {}, changed {}, deleted {}, full {}",
                 (t1 - t0).as_secs_f64() * 1e3,
+                (c1 - c0) * 1e3,
                 (t2 - t1).as_secs_f64() * 1e3,
+                (c2 - c1) * 1e3,
                 d.recomputed,
                 d.changed.len(),
                 d.deleted.len(),

@@ -2,10 +2,9 @@
 
 use nalgebra::Point3;
 use rayon::prelude::*;
-use rustc_hash::FxHashMap;
 
 use crate::error::VoxelMapError;
-use crate::key::{floor_i32, shard_of, VoxelKey, MAX_KEY};
+use crate::key::{floor_i32, shard_of, KeyMap, VoxelKey, MAX_KEY};
 use crate::mesh::{MeshParams, Polygon};
 use crate::stats::{AttrSums, VoxelStats};
 
@@ -36,8 +35,8 @@ impl<'a> PointAttributes<'a> {
 
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Shard {
-    pub voxels: FxHashMap<VoxelKey, VoxelStats>,
-    pub attrs: FxHashMap<VoxelKey, AttrSums>,
+    pub voxels: KeyMap<VoxelStats>,
+    pub attrs: KeyMap<AttrSums>,
     pub dirty: Vec<VoxelKey>,
 }
 
@@ -81,7 +80,7 @@ pub struct VoxelMap {
     /// Set when the dirty lists are incomplete (load, coarsen, tracking off): the next update
     /// re-meshes everything.
     pub(crate) all_dirty: bool,
-    pub(crate) cache: FxHashMap<VoxelKey, Polygon>,
+    pub(crate) cache: KeyMap<Polygon>,
     pub(crate) cache_params: Option<MeshParams>,
 }
 
@@ -100,7 +99,7 @@ impl VoxelMap {
             points: 0,
             track_changes: true,
             all_dirty: false,
-            cache: FxHashMap::default(),
+            cache: KeyMap::default(),
             cache_params: None,
         })
     }
@@ -219,7 +218,7 @@ impl VoxelMap {
     /// Bytes of heap memory held by the map's voxel tables (statistics, keys, attribute sums,
     /// hash-table control bytes and slack, pending change lists), excluding the polygon cache.
     pub fn map_bytes(&self) -> usize {
-        fn table<K, V>(m: &FxHashMap<K, V>) -> usize {
+        fn table<V>(m: &KeyMap<V>) -> usize {
             let cap = m.capacity();
             if cap == 0 {
                 return 0;
@@ -229,7 +228,7 @@ impl VoxelMap {
             } else {
                 (cap * 8 / 7).next_power_of_two()
             };
-            buckets * (std::mem::size_of::<(K, V)>() + 1) + 16
+            buckets * (std::mem::size_of::<(VoxelKey, V)>() + 1) + 16
         }
         self.shards
             .iter()
@@ -353,7 +352,7 @@ impl VoxelMap {
             .par_iter()
             .enumerate()
             .filter_map(|(s, shard)| {
-                let mut need: FxHashMap<VoxelKey, u64> = FxHashMap::default();
+                let mut need: KeyMap<u64> = KeyMap::default();
                 for p in &partials {
                     for i in p.bucket(s) {
                         let (k, st) = &p.entries[i];
@@ -500,7 +499,7 @@ impl VoxelMap {
             points: self.points,
             track_changes: self.track_changes,
             all_dirty: true,
-            cache: FxHashMap::default(),
+            cache: KeyMap::default(),
             cache_params: None,
         };
         let with_attrs = self.has_intensity || self.has_temperature;
@@ -578,8 +577,8 @@ fn accumulate_chunk(
     temperature: Option<&[f32]>,
 ) -> ChunkPartial {
     let with_attrs = intensity.is_some() || temperature.is_some();
-    let mut index: FxHashMap<VoxelKey, u32> =
-        FxHashMap::with_capacity_and_hasher(points.len() / 8 + 16, Default::default());
+    let mut index: KeyMap<u32> =
+        KeyMap::with_capacity_and_hasher(points.len() / 8 + 16, Default::default());
     let mut entries: Vec<(VoxelKey, VoxelStats)> = Vec::with_capacity(points.len() / 8 + 16);
     let mut attrs: Vec<AttrSums> = Vec::new();
     let (o, sign) = match orient {

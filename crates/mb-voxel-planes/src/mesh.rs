@@ -1,14 +1,14 @@
 //! Meshing the map: sliding window, plane fit, plane–cube cut, incremental updates.
 
+use std::borrow::Borrow;
 use std::time::Instant;
 
 use mb_core::{FaceScalar, PhaseTimings, TriangleMesh};
 use nalgebra::{Point3, Vector3};
 use rayon::prelude::*;
-use rustc_hash::FxHashMap;
 
 use crate::eigen::sym3_min_eigen;
-use crate::key::VoxelKey;
+use crate::key::{KeyMap, VoxelKey};
 use crate::map::VoxelMap;
 use crate::stats::VoxelStats;
 
@@ -635,8 +635,80 @@ pub(crate) fn make_polygon(
     })
 }
 
+/// Windows of the sorted `entries` at the strictly increasing positions `at`, found with
+/// cursors on the neighbouring rows (no hash lookups), appended to `out`.
+fn windows_sorted<S: Borrow<VoxelStats>>(
+    entries: &[(VoxelKey, S)],
+    at: &[usize],
+    mode: WindowMode,
+    out: &mut Vec<VoxelStats>,
+) {
+    if mode == WindowMode::Single {
+        out.extend(at.iter().map(|&i| *entries[i].1.borrow()));
+        return;
+    }
+    let Some(&first) = at.first() else {
+        return;
+    };
+    let len = entries.len();
+    let k0 = entries[first].0;
+    let mut cur = [0usize; 9];
+    for (r, c) in cur.iter_mut().enumerate() {
+        let t = k0.offset(r as i32 / 3 - 1, r as i32 % 3 - 1, -1);
+        *c = entries.partition_point(|e| e.0 < t);
+    }
+    for &i in at {
+        let k = entries[i].0;
+        let own = entries[i].1.borrow();
+        let (sx, sy, sz) = window_signs(mode, own);
+        // nb[ia][ib][ic]: the neighbour at (ia·sx, ib·sy, ic·sz).
+        let mut nb: [[[Option<&VoxelStats>; 2]; 2]; 2] = [[[None; 2]; 2]; 2];
+        for (ia, dx) in [0, sx].into_iter().enumerate() {
+            for (ib, dy) in [0, sy].into_iter().enumerate() {
+                let r = ((dx + 1) * 3 + (dy + 1)) as usize;
+                let t = k.offset(dx, dy, -1);
+                let mut c = cur[r];
+                while c < len && entries[c].0 < t {
+                    c += 1;
+                }
+                cur[r] = c;
+                let mut j = c;
+                while j < len {
+                    let e = entries[j].0;
+                    if e.x != t.x || e.y != t.y || e.z > k.z + 1 {
+                        break;
+                    }
+                    if e.z == k.z {
+                        nb[ia][ib][0] = Some(entries[j].1.borrow());
+                    } else if e.z == k.z + sz {
+                        nb[ia][ib][1] = Some(entries[j].1.borrow());
+                    }
+                    j += 1;
+                }
+            }
+        }
+        out.push(window_of(mode, own, |dx, dy, dz| {
+            nb[(dx != 0) as usize][(dy != 0) as usize][(dz != 0) as usize]
+        }));
+    }
+}
+
+/// A polygon with no vertices: the placeholder of a voxel without a surface while the batch
+/// path writes one slot per voxel (removed before returning).
+const NO_POLYGON: Polygon = Polygon {
+    key: VoxelKey::new(0, 0, 0),
+    len: 0,
+    vertices_in_world: [Point3::new(0.0, 0.0, 0.0); MAX_POLYGON_VERTICES],
+    normal: Vector3::new(0.0, 0.0, 0.0),
+    planarity: 0.0,
+    class: PlanarityClass::Scattered,
+    window_points: 0,
+    intensity: None,
+    temperature: None,
+};
+
 /// Windows of the sorted entries `a..b`, found with cursors on the neighbouring rows.
-fn windows_sorted(
+fn old_windows_sorted(
     entries: &[(VoxelKey, VoxelStats)],
     a: usize,
     b: usize,
@@ -699,10 +771,83 @@ impl VoxelMap {
     }
 
     /// [`VoxelMap::mesh`] recording the phases `window` (sort + window merge), `fit`
-    /// (eigen-solve, classify, orient) and `cut` (plane–cube polygons). The phases run fused per
-    /// chunk of 4096 voxels on all threads; each phase is reported as its share of CPU time
-    /// times the wall time of the whole call.
+    /// (eigen-solve, classify, orient) and `cut` (plane–cube polygons). Window and fit run
+    /// fused per chunk of 4096 voxels on all threads and are reported as their shares of CPU
+    /// time times the wall time of that pass; the cut is a second pass that writes every
+    /// polygon straight into the output array.
     pub fn mesh_timed(&self, params: &MeshParams, timings: &mut PhaseTimings) -> VoxelPolygons {
+        let t_all = Instant::now();
+        let entries = self.sorted_voxels();
+        let t_sort = t_all.elapsed();
+        let n = entries.len();
+        let s = self.voxel_size();
+        let with_attrs = self.has_attributes() != (false, false);
+        // Pass 1: windows and fits, one slot per voxel.
+        let t1 = Instant::now();
+        let mut fits: Vec<Option<Fit>> = Vec::with_capacity(n);
+        fits.par_extend((0..n).into_par_iter().map(|_| None));
+        let cpu: Vec<[f64; 2]> = fits
+            .par_chunks_mut(PAR_CHUNK)
+            .enumerate()
+            .map_init(
+                || (Vec::new(), Vec::new()),
+                |(wbuf, at), (ci, slots)| {
+                    let a = ci * PAR_CHUNK;
+                    let t0 = Instant::now();
+                    at.clear();
+                    at.extend(a..a + slots.len());
+                    wbuf.clear();
+                    windows_sorted(&entries, at, params.window, wbuf);
+                    let t1 = Instant::now();
+                    for (slot, w) in slots.iter_mut().zip(wbuf.iter()) {
+                        *slot = fit(w, params);
+                    }
+                    [(t1 - t0).as_secs_f64(), t1.elapsed().as_secs_f64()]
+                },
+            )
+            .collect();
+        let pass1 = t1.elapsed();
+        // Pass 2: cut, written in place (one slot per voxel), then compacted.
+        let t2 = Instant::now();
+        let mut polygons: Vec<Polygon> = Vec::with_capacity(n);
+        polygons.par_extend(
+            entries
+                .par_iter()
+                .zip(fits.par_iter())
+                .with_min_len(256)
+                .map(|((k, own), f)| {
+                    let Some(f) = f else {
+                        return NO_POLYGON;
+                    };
+                    let attrs = if with_attrs {
+                        self.attributes(*k)
+                    } else {
+                        None
+                    };
+                    make_polygon(*k, own, f, s, attrs).unwrap_or(NO_POLYGON)
+                }),
+        );
+        drop(fits);
+        polygons.retain(|p| p.len > 0);
+        let pass2 = t2.elapsed();
+        let (has_intensity, has_temperature) = self.has_attributes();
+        let (cw, cf) = cpu
+            .iter()
+            .fold((0.0, 0.0), |(a, b), t| (a + t[0], b + t[1]));
+        let share = pass1.as_secs_f64() * cw / (cw + cf).max(1e-12);
+        let share = std::time::Duration::from_secs_f64(share);
+        timings.push("window", t_sort + share);
+        timings.push("fit", pass1.saturating_sub(share));
+        timings.push("cut", pass2);
+        VoxelPolygons {
+            polygons,
+            has_intensity,
+            has_temperature,
+        }
+    }
+
+    #[doc(hidden)]
+    pub fn mesh_timed_old(&self, params: &MeshParams, timings: &mut PhaseTimings) -> VoxelPolygons {
         let t_all = Instant::now();
         let entries = self.sorted_voxels();
         let t_sort = t_all.elapsed();
@@ -716,7 +861,7 @@ impl VoxelMap {
             .par_iter()
             .map(|&(a, b)| {
                 let t0 = Instant::now();
-                let windows = windows_sorted(&entries, a, b, params.window);
+                let windows = old_windows_sorted(&entries, a, b, params.window);
                 let t1 = Instant::now();
                 let fits: Vec<Option<Fit>> = windows.iter().map(|w| fit(w, params)).collect();
                 let t2 = Instant::now();
@@ -771,21 +916,10 @@ impl VoxelMap {
         out
     }
 
-    /// The polygon of one voxel computed from the map through hash lookups (the incremental
-    /// path; bit-identical to the batch path).
+    /// The polygon of one voxel computed from the map through hash lookups (bit-identical to
+    /// the batch and incremental paths, which find the window with sorted cursors).
     pub fn polygon_at(&self, key: VoxelKey, params: &MeshParams) -> Option<Polygon> {
-        self.polygon_at_flagged(key, params).1
-    }
-
-    /// (voxel occupied, its polygon).
-    fn polygon_at_flagged(&self, key: VoxelKey, params: &MeshParams) -> (bool, Option<Polygon>) {
-        let Some(own) = self.get(key) else {
-            return (false, None);
-        };
-        (true, self.polygon_of(key, own, params))
-    }
-
-    fn polygon_of(&self, key: VoxelKey, own: &VoxelStats, params: &MeshParams) -> Option<Polygon> {
+        let own = self.get(key)?;
         let w = window_of(params.window, own, |dx, dy, dz| {
             self.get(key.offset(dx, dy, dz))
         });
@@ -796,6 +930,10 @@ impl VoxelMap {
     /// Re-mesh what changed since the last update and return the delta. The first update (or
     /// one with different parameters, or after `load`/`coarsen`) re-meshes everything. After
     /// it, [`VoxelMap::polygons`] equals `self.mesh(params).polygons` exactly.
+    ///
+    /// Only the voxels near a changed one are looked up (once each): the occupied voxels of the
+    /// changed keys dilated by twice the window reach are gathered into a small sorted array,
+    /// and the affected windows are merged from it with the batch path's row cursors.
     pub fn update(&mut self, params: &MeshParams) -> MeshDelta {
         let dirty = self.take_dirty();
         let same_params = self.cache_params.as_ref() == Some(params);
@@ -804,18 +942,69 @@ impl VoxelMap {
             _ => return self.update_full(params),
         };
         let (lo, hi) = params.window.affected_range();
-        let candidates = dilate(dilate(dilate(dirty, 2, lo, hi), 1, lo, hi), 0, lo, hi);
+        let dbg = std::env::var("VP_DBG").is_ok();
+        let t0 = Instant::now();
+        // Windows that may contain a changed voxel, and the voxels those windows may contain
+        // (a window reaches as far from its voxel as the affected range, mirrored).
+        let candidates = dilate3(&dirty, lo, hi);
+        let (rlo, rhi) = (-hi, -lo);
+        let region = dilate3(&candidates, rlo, rhi);
         let this = &*self;
-        let computed: Vec<(bool, Option<Polygon>)> = candidates
-            .par_chunks(1024)
-            .flat_map_iter(|c| c.iter().map(|&k| this.polygon_at_flagged(k, params)))
+        let local: Vec<(VoxelKey, VoxelStats)> = region
+            .par_chunks(4096)
+            .flat_map_iter(|c| c.iter().filter_map(|&k| this.get(k).map(|st| (k, *st))))
             .collect();
-        let recomputed = computed.iter().filter(|c| c.0).count();
+        let t1 = Instant::now();
+        // Positions in `local` of the occupied candidates; dirty keys no longer occupied.
+        let mut at = Vec::with_capacity(local.len());
+        let mut gone = Vec::new();
+        {
+            let (mut ci, mut di) = (0, 0);
+            for (i, (k, _)) in local.iter().enumerate() {
+                while ci < candidates.len() && candidates[ci] < *k {
+                    ci += 1;
+                }
+                if ci < candidates.len() && candidates[ci] == *k {
+                    at.push(i);
+                }
+                while di < dirty.len() && dirty[di] < *k {
+                    gone.push(dirty[di]);
+                    di += 1;
+                }
+                if di < dirty.len() && dirty[di] == *k {
+                    di += 1;
+                }
+            }
+            gone.extend_from_slice(&dirty[di..]);
+        }
+        let s = self.voxel_size();
+        let computed: Vec<Vec<(VoxelKey, Option<Polygon>)>> = at
+            .par_chunks(1024)
+            .map_init(Vec::new, |wbuf, c| {
+                wbuf.clear();
+                windows_sorted(&local, c, params.window, wbuf);
+                c.iter()
+                    .zip(wbuf.iter())
+                    .map(|(&i, w)| {
+                        let (k, own) = &local[i];
+                        let p = fit(w, params)
+                            .and_then(|f| make_polygon(*k, own, &f, s, this.attributes(*k)));
+                        let k = *k;
+                        (k, p)
+                    })
+                    .collect::<Vec<_>>()
+            })
+            .collect();
+        let t2 = Instant::now();
+        if dbg {
+            eprintln!("dirty {} cand {} region {} local {} | dilate+gather {:?} solve {:?}", dirty.len(), candidates.len(), region.len(), local.len(), t1 - t0, t2 - t1);
+        }
+        drop(local);
         let mut delta = MeshDelta {
-            recomputed,
+            recomputed: at.len(),
             ..MeshDelta::default()
         };
-        for (k, (_, p)) in candidates.into_iter().zip(computed) {
+        for (k, p) in computed.into_iter().flatten() {
             match p {
                 Some(p) => match self.cache.entry(k) {
                     std::collections::hash_map::Entry::Occupied(mut e) => {
@@ -836,6 +1025,12 @@ impl VoxelMap {
                 }
             }
         }
+        for k in gone {
+            if self.cache.remove(&k).is_some() {
+                delta.deleted.push(k);
+            }
+        }
+        delta.deleted.sort_unstable();
         delta
     }
 
@@ -846,8 +1041,8 @@ impl VoxelMap {
             full: true,
             ..MeshDelta::default()
         };
-        let mut cache: FxHashMap<VoxelKey, Polygon> =
-            FxHashMap::with_capacity_and_hasher(polys.len(), Default::default());
+        let mut cache: KeyMap<Polygon> =
+            KeyMap::with_capacity_and_hasher(polys.len(), Default::default());
         for p in polys {
             if self.cache.get(&p.key) != Some(&p) {
                 delta.changed.push((p.key, p));
@@ -884,41 +1079,69 @@ impl VoxelMap {
     }
 }
 
-/// Dilate a sorted set of keys along one axis by offsets `lo..=hi` (sorted, deduplicated):
-/// a linear merge of the shifted copies, each of which is sorted.
-fn dilate(keys: Vec<VoxelKey>, axis: usize, lo: i32, hi: i32) -> Vec<VoxelKey> {
+/// A key packed into one `u128` whose order is the key order: each index offset by 2^31 into
+/// its own 32-bit field (`x` high). Shifting a key by `o` along an axis is adding `o` to its
+/// field, with no carry between fields (indices stay within ±(2^30 + 4)).
+#[inline(always)]
+fn pack128(k: VoxelKey) -> u128 {
+    let f = |v: i32| (v as u32 ^ 0x8000_0000) as u128;
+    (f(k.x) << 64) | (f(k.y) << 32) | f(k.z)
+}
+
+#[inline(always)]
+fn unpack128(p: u128) -> VoxelKey {
+    let f = |v: u128| ((v as u32) ^ 0x8000_0000) as i32;
+    VoxelKey::new(f(p >> 64), f(p >> 32), f(p))
+}
+
+/// Dilate a sorted set of keys by offsets `lo..=hi` (each in `-1..=1`) on every axis: the
+/// sorted, deduplicated set of `k + (dx, dy, dz)`. Along z a linear sweep (the shifted
+/// intervals of consecutive keys overlap in order); along y and x a merge of the (at most 3)
+/// shifted copies, each of which is sorted.
+fn dilate3(keys: &[VoxelKey], lo: i32, hi: i32) -> Vec<VoxelKey> {
     if lo == 0 && hi == 0 {
-        return keys;
+        return keys.to_vec();
     }
-    let shift = |k: VoxelKey, o: i32| match axis {
-        0 => k.offset(o, 0, 0),
-        1 => k.offset(0, o, 0),
-        _ => k.offset(0, 0, o),
+    let m = (hi - lo + 1) as usize;
+    let mut z: Vec<u128> = Vec::with_capacity(keys.len() * 2);
+    for &k in keys {
+        let p = pack128(k);
+        for o in lo..=hi {
+            let c = p.wrapping_add(o as i128 as u128);
+            if z.last().is_none_or(|&l| l < c) {
+                z.push(c);
+            }
+        }
+    }
+    let merge = |a: &[u128], shift: u32| -> Vec<u128> {
+        let mut d = [0u128; 3];
+        for (j, o) in (lo..=hi).enumerate() {
+            d[j] = ((o as i128) << shift) as u128;
+        }
+        let mut idx = [0usize; 3];
+        let mut out = Vec::with_capacity(a.len() * 2);
+        loop {
+            let mut best = u128::MAX;
+            for j in 0..m {
+                if let Some(&v) = a.get(idx[j]) {
+                    best = best.min(v.wrapping_add(d[j]));
+                }
+            }
+            if best == u128::MAX {
+                break;
+            }
+            out.push(best);
+            for j in 0..m {
+                if a.get(idx[j]).is_some_and(|&v| v.wrapping_add(d[j]) == best) {
+                    idx[j] += 1;
+                }
+            }
+        }
+        out
     };
-    let offsets: Vec<i32> = (lo..=hi).collect();
-    let mut idx = vec![0usize; offsets.len()];
-    let mut out = Vec::with_capacity(keys.len() * offsets.len());
-    loop {
-        let mut best: Option<VoxelKey> = None;
-        for (s, &o) in offsets.iter().enumerate() {
-            if let Some(&k) = keys.get(idx[s]) {
-                let c = shift(k, o);
-                if best.is_none_or(|b| c < b) {
-                    best = Some(c);
-                }
-            }
-        }
-        let Some(b) = best else { break };
-        out.push(b);
-        for (s, &o) in offsets.iter().enumerate() {
-            if let Some(&k) = keys.get(idx[s]) {
-                if shift(k, o) == b {
-                    idx[s] += 1;
-                }
-            }
-        }
-    }
-    out
+    let y = merge(&z, 32);
+    drop(z);
+    merge(&y, 64).into_iter().map(unpack128).collect()
 }
 
 #[cfg(test)]
@@ -995,13 +1218,8 @@ mod tests {
             .collect();
         keys.sort();
         keys.dedup();
-        for (lo, hi) in [(-1, 1), (-1, 0), (0, 0)] {
-            let got = dilate(
-                dilate(dilate(keys.clone(), 2, lo, hi), 1, lo, hi),
-                0,
-                lo,
-                hi,
-            );
+        for (lo, hi) in [(-1, 1), (-1, 0), (0, 1), (0, 0)] {
+            let got = dilate3(&keys, lo, hi);
             let mut want = Vec::new();
             for k in &keys {
                 for dx in lo..=hi {

@@ -103,7 +103,10 @@ pub fn info(input: &Path, read: &ReadArgs) -> Result<()> {
     println!("scans:       {}", e.scans.len());
     println!("points:      {}", e.point_count());
     if loaded.dropped_nonfinite > 0 {
-        println!("dropped:     {} non-finite points", loaded.dropped_nonfinite);
+        println!(
+            "dropped:     {} non-finite points",
+            loaded.dropped_nonfinite
+        );
     }
     if let Some(b) = e.bounds() {
         let x = b.extent();
@@ -129,16 +132,28 @@ pub fn info(input: &Path, read: &ReadArgs) -> Result<()> {
         }
     );
     match spacing_estimate(e, 20_000) {
-        Some(s) => println!("spacing:     {:.4} m (median nearest-neighbour distance)", s),
+        Some(s) => println!(
+            "spacing:     {:.4} m (median nearest-neighbour distance)",
+            s
+        ),
         None => println!("spacing:     n/a"),
     }
-    if e.scans.len() > 1 || e.scans.first().is_some_and(|s| s.sensor_origin_in_world.is_some()) {
+    if e.scans.len() > 1
+        || e.scans
+            .first()
+            .is_some_and(|s| s.sensor_origin_in_world.is_some())
+    {
         for s in &e.scans {
             let o = s
                 .sensor_origin_in_world
                 .map(|o| format!("({:.3}, {:.3}, {:.3})", o.x, o.y, o.z))
                 .unwrap_or_else(|| "unknown".into());
-            println!("  {:<12} {:>10} points, sensor at {}", s.name, s.cloud.len(), o);
+            println!(
+                "  {:<12} {:>10} points, sensor at {}",
+                s.name,
+                s.cloud.len(),
+                o
+            );
         }
     }
     Ok(())
@@ -195,10 +210,7 @@ pub fn mesh(job: MeshJob) -> Result<()> {
         Some("ply") if job.ascii => mb_io::MeshFormat::PlyAscii,
         Some("ply") => mb_io::MeshFormat::PlyBinary,
         Some("obj") => mb_io::MeshFormat::Obj,
-        _ => bail!(
-            "{}: output must end in .ply or .obj",
-            job.output.display()
-        ),
+        _ => bail!("{}: output must end in .ply or .obj", job.output.display()),
     };
     let settings = MesherSettings {
         voxel_size: job.voxel_size,

@@ -33,7 +33,7 @@ pub const LIMIT_ENV: &str = "MESHBENCH_MEM_LIMIT_MB";
 /// Why a run was refused.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error(
-    "refusing to {what}: {points} input points (estimated from {source}) need about {need_mib} MiB \
+    "refusing to {what}: {points} input points (estimated from {counted_from}) need about {need_mib} MiB \
      ({per_point} B per point + {reserve_mib} MiB), but only {avail_mib} MiB are available ({avail_source}). \
      Free memory, mesh a subset (fewer scans of a 3DTK folder, a cropped or subsampled file{quick}), \
      or set {env}=<MiB> if the estimate is wrong"
@@ -44,7 +44,7 @@ pub struct MemoryRefusal {
     /// Estimated points.
     pub points: u64,
     /// How the count was found (`"the PLY header"`, `"file sizes"`, ...).
-    pub source: String,
+    pub counted_from: String,
     /// Estimated need, MiB.
     pub need_mib: u64,
     /// Bytes per point used.
@@ -169,20 +169,28 @@ fn text_points(path: &Path) -> Option<u64> {
 }
 
 /// Refuse when `points × per_point + reserve` exceeds the available memory.
-pub fn check_points_memory(points: u64, per_point: u64, what: &str) -> Result<(), MemoryRefusal> {
+pub fn check_points_memory(
+    points: u64,
+    per_point: u64,
+    what: &str,
+) -> Result<(), Box<MemoryRefusal>> {
     check(points, per_point, what, "the loaded input")
 }
 
 /// Estimate the input's points ([`estimate_points`]) and refuse when they will not fit.
 /// Inputs that cannot be inspected pass (the reader reports them).
-pub fn check_input_memory(path: &Path, per_point: u64, what: &str) -> Result<(), MemoryRefusal> {
+pub fn check_input_memory(
+    path: &Path,
+    per_point: u64,
+    what: &str,
+) -> Result<(), Box<MemoryRefusal>> {
     match estimate_points(path) {
         Some((n, source)) => check(n, per_point, what, &source),
         None => Ok(()),
     }
 }
 
-fn check(points: u64, per_point: u64, what: &str, source: &str) -> Result<(), MemoryRefusal> {
+fn check(points: u64, per_point: u64, what: &str, source: &str) -> Result<(), Box<MemoryRefusal>> {
     check_against(points, per_point, what, source, available_bytes())
 }
 
@@ -193,18 +201,20 @@ pub fn check_against(
     what: &str,
     source: &str,
     available: Option<(u64, String)>,
-) -> Result<(), MemoryRefusal> {
+) -> Result<(), Box<MemoryRefusal>> {
     let Some((avail, avail_source)) = available else {
         return Ok(());
     };
-    let need = points.saturating_mul(per_point).saturating_add(RESERVE_BYTES);
+    let need = points
+        .saturating_mul(per_point)
+        .saturating_add(RESERVE_BYTES);
     if need <= avail {
         return Ok(());
     }
-    Err(MemoryRefusal {
+    Err(Box::new(MemoryRefusal {
         what: what.to_string(),
         points,
-        source: source.to_string(),
+        counted_from: source.to_string(),
         need_mib: need >> 20,
         per_point,
         reserve_mib: RESERVE_BYTES >> 20,
@@ -216,5 +226,5 @@ pub fn check_against(
             String::new()
         },
         env: LIMIT_ENV,
-    })
+    }))
 }

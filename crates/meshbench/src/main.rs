@@ -92,6 +92,13 @@ pub fn command() -> clap::Command {
 }
 
 fn main() -> ExitCode {
+    // Catch SIGXFSZ (a file-size limit, `ulimit -f`): its default action kills the process
+    // mid-write and leaves the atomic writer's temporary file behind; caught, the write fails
+    // with EFBIG ("File too large"), which is reported and cleaned up like a full disk.
+    let _ = signal_hook::flag::register(
+        signal_hook::consts::SIGXFSZ,
+        std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false)),
+    );
     let matches = command().get_matches();
     let cli = match Cli::from_arg_matches(&matches) {
         Ok(c) => c,

@@ -5,6 +5,8 @@
 //! `catch_unwind`, and a failing test lists every mesher/case that panicked or produced an
 //! invalid mesh. Clouds are small so the whole file runs in seconds in the dev profile.
 
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers outside #[test] fns
+
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use mb_core::nalgebra::Point3;
@@ -40,7 +42,7 @@ fn check_mesh(m: &mb_core::TriangleMesh) -> Result<(), String> {
     }
     for t in 0..m.triangles.len() {
         let a = m.triangle_area(t);
-        if !(a > 0.0) {
+        if a.is_nan() || a <= 0.0 {
             return Err(format!("triangle {t} {:?} has area {a}", m.triangles[t]));
         }
     }
@@ -48,7 +50,11 @@ fn check_mesh(m: &mb_core::TriangleMesh) -> Result<(), String> {
 }
 
 /// Create + mesh under catch_unwind; `Err` is a bug (a panic or an invalid mesh).
-fn run(f: &dyn MesherFactory, settings: &MesherSettings, input: &Ensemble) -> Result<Outcome, String> {
+fn run(
+    f: &dyn MesherFactory,
+    settings: &MesherSettings,
+    input: &Ensemble,
+) -> Result<Outcome, String> {
     let r = catch_unwind(AssertUnwindSafe(|| {
         let mesher = match f.create(settings) {
             Ok(m) => m,
@@ -58,7 +64,10 @@ fn run(f: &dyn MesherFactory, settings: &MesherSettings, input: &Ensemble) -> Re
             Err(e) => Ok(Outcome::Error(e.to_string())),
             Ok(out) => {
                 check_mesh(&out.mesh)?;
-                Ok(Outcome::Mesh(out.mesh.vertex_count(), out.mesh.triangle_count()))
+                Ok(Outcome::Mesh(
+                    out.mesh.vertex_count(),
+                    out.mesh.triangle_count(),
+                ))
             }
         }
     }));
@@ -76,7 +85,11 @@ fn run(f: &dyn MesherFactory, settings: &MesherSettings, input: &Ensemble) -> Re
 }
 
 /// Incremental path too, where the mesher has one: insert every scan, update, check.
-fn run_incremental(f: &dyn MesherFactory, settings: &MesherSettings, input: &Ensemble) -> Result<(), String> {
+fn run_incremental(
+    f: &dyn MesherFactory,
+    settings: &MesherSettings,
+    input: &Ensemble,
+) -> Result<(), String> {
     let r = catch_unwind(AssertUnwindSafe(|| -> Result<(), String> {
         let Some(Ok(mut inc)) = f.create_incremental(settings) else {
             return Ok(());
@@ -122,10 +135,17 @@ fn named_cases() -> Vec<(&'static str, Ensemble, f64)> {
         ("1 point", ensemble_of(vec![Point3::new(0.3, 0.2, 0.1)]), s),
         (
             "2 points",
-            ensemble_of(vec![Point3::new(0.0, 0.0, 0.0), Point3::new(0.05, 0.01, 0.0)]),
+            ensemble_of(vec![
+                Point3::new(0.0, 0.0, 0.0),
+                Point3::new(0.05, 0.01, 0.0),
+            ]),
             s,
         ),
-        ("all identical", ensemble_of(vec![Point3::new(1.0, 2.0, 3.0); 60]), s),
+        (
+            "all identical",
+            ensemble_of(vec![Point3::new(1.0, 2.0, 3.0); 60]),
+            s,
+        ),
         (
             "all identical on a voxel corner",
             ensemble_of(vec![Point3::new(0.2, 0.2, 0.2); 60]),
@@ -133,12 +153,20 @@ fn named_cases() -> Vec<(&'static str, Ensemble, f64)> {
         ),
         (
             "collinear",
-            ensemble_of((0..80).map(|i| Point3::new(i as f64 * 0.01, i as f64 * 0.02, 0.0)).collect()),
+            ensemble_of(
+                (0..80)
+                    .map(|i| Point3::new(i as f64 * 0.01, i as f64 * 0.02, 0.0))
+                    .collect(),
+            ),
             s,
         ),
         (
             "collinear along an axis",
-            ensemble_of((0..80).map(|i| Point3::new(i as f64 * 0.013, 0.0, 0.0)).collect()),
+            ensemble_of(
+                (0..80)
+                    .map(|i| Point3::new(i as f64 * 0.013, 0.0, 0.0))
+                    .collect(),
+            ),
             s,
         ),
         (
@@ -162,37 +190,87 @@ fn named_cases() -> Vec<(&'static str, Ensemble, f64)> {
             ),
             s,
         ),
-        ("coplanar on a voxel boundary (z = 0.2)", ensemble_of(plane_grid(20, 0.02, Point3::new(0.0, 0.0, 0.2))), s),
-        ("two far-apart clusters (1e4 m)", {
-            let mut p = plane_grid(12, 0.02, Point3::origin());
-            p.extend(plane_grid(12, 0.02, Point3::new(1e4, 0.0, 0.0)));
-            ensemble_of(p)
-        }, s),
-        ("two far-apart clusters (diagonal 1e4 m)", {
-            let mut p = plane_grid(12, 0.02, Point3::origin());
-            p.extend(plane_grid(12, 0.02, Point3::new(-6e3, 6e3, 5e3)));
-            ensemble_of(p)
-        }, s),
-        ("coordinates near 1e7 m", ensemble_of(plane_grid(15, 0.02, Point3::new(1e7, 1e7, 1e7))), s),
-        ("coordinates near -1e7 m", ensemble_of(plane_grid(15, 0.02, Point3::new(-1e7, -1e7, 1e3))), s),
-        ("coordinates spanning 1e-4 .. 1e4 m", {
-            let mut p = plane_grid(10, 0.02, Point3::origin());
-            for e in -4..=4 {
-                let m = 10f64.powi(e);
-                p.push(Point3::new(m, 0.0, 0.0));
-                p.push(Point3::new(0.0, -m, m));
-                p.push(Point3::new(m, m, m));
-            }
-            ensemble_of(p)
-        }, s),
-        ("random blob", ensemble_of((0..300).map(|_| Point3::new(rng.range(0.0, 1.0), rng.range(0.0, 1.0), rng.range(0.0, 1.0))).collect()), s),
-        ("tiny cloud, tiny voxel (1e-6 m)", ensemble_of(plane_grid(10, 2e-7, Point3::new(1.0, 1.0, 1.0))), 1e-6),
-        ("huge voxel (1e6 m)", ensemble_of(plane_grid(10, 0.02, Point3::origin())), 1e6),
+        (
+            "coplanar on a voxel boundary (z = 0.2)",
+            ensemble_of(plane_grid(20, 0.02, Point3::new(0.0, 0.0, 0.2))),
+            s,
+        ),
+        (
+            "two far-apart clusters (1e4 m)",
+            {
+                let mut p = plane_grid(12, 0.02, Point3::origin());
+                p.extend(plane_grid(12, 0.02, Point3::new(1e4, 0.0, 0.0)));
+                ensemble_of(p)
+            },
+            s,
+        ),
+        (
+            "two far-apart clusters (diagonal 1e4 m)",
+            {
+                let mut p = plane_grid(12, 0.02, Point3::origin());
+                p.extend(plane_grid(12, 0.02, Point3::new(-6e3, 6e3, 5e3)));
+                ensemble_of(p)
+            },
+            s,
+        ),
+        (
+            "coordinates near 1e7 m",
+            ensemble_of(plane_grid(15, 0.02, Point3::new(1e7, 1e7, 1e7))),
+            s,
+        ),
+        (
+            "coordinates near -1e7 m",
+            ensemble_of(plane_grid(15, 0.02, Point3::new(-1e7, -1e7, 1e3))),
+            s,
+        ),
+        (
+            "coordinates spanning 1e-4 .. 1e4 m",
+            {
+                let mut p = plane_grid(10, 0.02, Point3::origin());
+                for e in -4..=4 {
+                    let m = 10f64.powi(e);
+                    p.push(Point3::new(m, 0.0, 0.0));
+                    p.push(Point3::new(0.0, -m, m));
+                    p.push(Point3::new(m, m, m));
+                }
+                ensemble_of(p)
+            },
+            s,
+        ),
+        (
+            "random blob",
+            ensemble_of(
+                (0..300)
+                    .map(|_| {
+                        Point3::new(
+                            rng.range(0.0, 1.0),
+                            rng.range(0.0, 1.0),
+                            rng.range(0.0, 1.0),
+                        )
+                    })
+                    .collect(),
+            ),
+            s,
+        ),
+        (
+            "tiny cloud, tiny voxel (1e-6 m)",
+            ensemble_of(plane_grid(10, 2e-7, Point3::new(1.0, 1.0, 1.0))),
+            1e-6,
+        ),
+        (
+            "huge voxel (1e6 m)",
+            ensemble_of(plane_grid(10, 0.02, Point3::origin())),
+            1e6,
+        ),
     ];
     // several scans, one of them empty, some sharing points
     let mut e = ensemble_of(plane_grid(10, 0.02, Point3::origin()));
-    e.scans.push(Scan::from_world_cloud("empty", PointCloud::default()));
-    e.scans.push(Scan::from_world_cloud("dup", PointCloud::from_positions(plane_grid(10, 0.02, Point3::origin()))));
+    e.scans
+        .push(Scan::from_world_cloud("empty", PointCloud::default()));
+    e.scans.push(Scan::from_world_cloud(
+        "dup",
+        PointCloud::from_positions(plane_grid(10, 0.02, Point3::origin())),
+    ));
     cases.push(("three scans, one empty, one duplicate", e, s));
     cases
 }
@@ -214,7 +292,11 @@ fn named_degenerate_clouds_through_every_mesher() {
         }
     }
     println!("{}", table.join("\n"));
-    assert!(bugs.is_empty(), "degenerate-cloud failures:\n{}", bugs.join("\n"));
+    assert!(
+        bugs.is_empty(),
+        "degenerate-cloud failures:\n{}",
+        bugs.join("\n")
+    );
 }
 
 #[test]
@@ -240,7 +322,10 @@ fn nan_and_inf_in_the_input_are_a_clear_error() {
             p[axis] = *v;
             pts.insert(10 + k, p);
             let input = ensemble_of(pts);
-            assert!(matches!(mb_core::check_input(&input), Err(MeshError::NonFiniteInput { .. })));
+            assert!(matches!(
+                mb_core::check_input(&input),
+                Err(MeshError::NonFiniteInput { .. })
+            ));
             for f in FACTORIES {
                 match run(*f, &MesherSettings::new(0.1), &input) {
                     Ok(Outcome::Error(m)) if m.contains("not finite") => {}
@@ -249,19 +334,35 @@ fn nan_and_inf_in_the_input_are_a_clear_error() {
             }
         }
     }
-    assert!(bugs.is_empty(), "non-finite input not rejected clearly:\n{}", bugs.join("\n"));
+    assert!(
+        bugs.is_empty(),
+        "non-finite input not rejected clearly:\n{}",
+        bugs.join("\n")
+    );
 }
 
 #[test]
 fn bad_voxel_sizes_are_a_clear_error() {
     let input = ensemble_of(plane_grid(8, 0.02, Point3::origin()));
     let mut bugs = Vec::new();
-    for s in [0.0, -0.0, -0.1, f64::NAN, f64::INFINITY, f64::NEG_INFINITY, f64::MIN_POSITIVE / 4.0] {
+    for s in [
+        0.0,
+        -0.0,
+        -0.1,
+        f64::NAN,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::MIN_POSITIVE / 4.0,
+    ] {
         for f in FACTORIES {
             match run(*f, &MesherSettings::new(s), &input) {
                 Ok(Outcome::Error(m)) => {
                     if s.is_nan() || s <= 0.0 || s.is_infinite() {
-                        assert!(m.contains("voxel_size") || m.contains("voxel size"), "{} with voxel size {s}: {m}", f.name());
+                        assert!(
+                            m.contains("voxel_size") || m.contains("voxel size"),
+                            "{} with voxel size {s}: {m}",
+                            f.name()
+                        );
                     }
                 }
                 Ok(Outcome::Mesh(..)) if s > 0.0 && s.is_finite() => {}
@@ -282,8 +383,19 @@ fn bad_parameter_values_give_an_error_or_a_valid_mesh() {
     for f in FACTORIES {
         for p in f.params() {
             let values: &[&str] = match p.kind {
-                ParamKind::Float => &["-1", "-0.05", "0", "-0", "NaN", "nan", "inf", "-inf", "1e-300", "1e300", "abc", ""],
-                ParamKind::Integer => &["0", "1", "-1", "4294967296", "18446744073709551615", "1.5", "x"],
+                ParamKind::Float => &[
+                    "-1", "-0.05", "0", "-0", "NaN", "nan", "inf", "-inf", "1e-300", "1e300",
+                    "abc", "",
+                ],
+                ParamKind::Integer => &[
+                    "0",
+                    "1",
+                    "-1",
+                    "4294967296",
+                    "18446744073709551615",
+                    "1.5",
+                    "x",
+                ],
                 ParamKind::Bool => &["maybe", ""],
                 ParamKind::Choice(_) => &["no-such-choice", ""],
             };
@@ -292,13 +404,24 @@ fn bad_parameter_values_give_an_error_or_a_valid_mesh() {
                 match run(*f, &settings, &input) {
                     Ok(o) => {
                         if let Outcome::Error(m) = &o {
-                            if matches!(p.kind, ParamKind::Float) && ["NaN", "nan", "inf", "-inf", "abc", ""].contains(v) {
-                                if !m.contains(p.name) {
-                                    bugs.push(format!("{} --{} {v}: error does not name the parameter: {m}", f.name(), p.name));
-                                }
+                            if matches!(p.kind, ParamKind::Float)
+                                && ["NaN", "nan", "inf", "-inf", "abc", ""].contains(v)
+                                && !m.contains(p.name)
+                            {
+                                bugs.push(format!(
+                                    "{} --{} {v}: error does not name the parameter: {m}",
+                                    f.name(),
+                                    p.name
+                                ));
                             }
-                        } else if matches!(p.kind, ParamKind::Float) && ["NaN", "nan", "inf", "-inf"].contains(v) {
-                            bugs.push(format!("{} --{} {v}: accepted a non-finite value", f.name(), p.name));
+                        } else if matches!(p.kind, ParamKind::Float)
+                            && ["NaN", "nan", "inf", "-inf"].contains(v)
+                        {
+                            bugs.push(format!(
+                                "{} --{} {v}: accepted a non-finite value",
+                                f.name(),
+                                p.name
+                            ));
                         }
                         table.push(format!("{:<22} {:<28} {:<22} {o:?}", f.name(), p.name, v));
                     }
@@ -307,13 +430,21 @@ fn bad_parameter_values_give_an_error_or_a_valid_mesh() {
             }
         }
         // an unknown parameter is an error naming it
-        match run(*f, &MesherSettings::new(0.1).with("no_such_param", "1"), &input) {
+        match run(
+            *f,
+            &MesherSettings::new(0.1).with("no_such_param", "1"),
+            &input,
+        ) {
             Ok(Outcome::Error(m)) if m.contains("no_such_param") => {}
             other => bugs.push(format!("{}: unknown parameter gave {other:?}", f.name())),
         }
     }
     println!("{}", table.join("\n"));
-    assert!(bugs.is_empty(), "bad-parameter failures:\n{}", bugs.join("\n"));
+    assert!(
+        bugs.is_empty(),
+        "bad-parameter failures:\n{}",
+        bugs.join("\n")
+    );
 }
 
 /// Strategy: a small cloud with duplicates, planes, lines and mixed scales.
@@ -322,17 +453,24 @@ fn cloud_strategy() -> impl Strategy<Value = (Vec<Point3<f64>>, f64)> {
     let offset = prop_oneof![Just(0.0), Just(-3.7), Just(1e6), Just(1e7)];
     let kind = 0u8..5;
     let voxel = prop_oneof![Just(0.05), Just(0.1), Just(0.37)];
-    (scale, offset, kind, voxel, prop::collection::vec((-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0), 0..40), 0usize..4)
+    (
+        scale,
+        offset,
+        kind,
+        voxel,
+        prop::collection::vec((-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0), 0..40),
+        0usize..4,
+    )
         .prop_map(|(scale, offset, kind, voxel, raw, dups)| {
             let mut pts: Vec<Point3<f64>> = raw
                 .iter()
                 .map(|&(x, y, z)| {
                     let (x, y, z) = match kind {
-                        0 => (x, y, z),                  // blob
-                        1 => (x, y, 0.0),                // exact plane
-                        2 => (x, 2.0 * x, -x),           // line
+                        0 => (x, y, z),                         // blob
+                        1 => (x, y, 0.0),                       // exact plane
+                        2 => (x, 2.0 * x, -x),                  // line
                         3 => (x.round(), y.round(), z.round()), // lattice, many duplicates
-                        _ => (x, y, 1e-9 * z),           // almost a plane
+                        _ => (x, y, 1e-9 * z),                  // almost a plane
                     };
                     Point3::new(offset + scale * x, offset + scale * y, scale * z)
                 })
@@ -346,7 +484,12 @@ fn cloud_strategy() -> impl Strategy<Value = (Vec<Point3<f64>>, f64)> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 128, max_shrink_iters: 200, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        // ROBUSTNESS_CASES=5000 for a longer exploration
+        cases: std::env::var("ROBUSTNESS_CASES").ok().and_then(|s| s.parse().ok()).unwrap_or(128),
+        max_shrink_iters: 200,
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn random_degenerate_clouds_never_panic((pts, voxel) in cloud_strategy()) {

@@ -1,6 +1,8 @@
 //! Robustness (issue 8): resource guards. A run whose grid or memory estimate exceeds a limit
 //! is refused up front, quickly, with a message that says what to change.
 
+#![allow(clippy::unwrap_used, clippy::expect_used)] // test helpers outside #[test] fns
+
 use std::path::Path;
 use std::process::Command;
 use std::time::{Duration, Instant};
@@ -17,7 +19,10 @@ use meshbench::registry;
 mod guard;
 
 fn ensemble_of(points: Vec<Point3<f64>>) -> Ensemble {
-    Ensemble::single(Scan::from_world_cloud("case", PointCloud::from_positions(points)))
+    Ensemble::single(Scan::from_world_cloud(
+        "case",
+        PointCloud::from_positions(points),
+    ))
 }
 
 fn blob(n: usize, extent: f64, origin: Point3<f64>) -> Vec<Point3<f64>> {
@@ -41,7 +46,10 @@ fn refusal(method: &str, settings: MesherSettings, input: &Ensemble) -> (MeshErr
     let dt = t0.elapsed();
     match r {
         Err(e) => (e, dt),
-        Ok(out) => panic!("{method}: expected a refusal, got {} triangles", out.mesh.triangle_count()),
+        Ok(out) => panic!(
+            "{method}: expected a refusal, got {} triangles",
+            out.mesh.triangle_count()
+        ),
     }
 }
 
@@ -58,7 +66,10 @@ fn marching_cubes_refuses_over_max_memory_and_names_a_spacing_that_fits() {
     assert!(matches!(e, MeshError::ResourceLimit { .. }), "{m}");
     assert!(m.contains("refusing to run"), "{m}");
     assert!(m.contains("16 MiB (max_memory_mb)"), "{m}");
-    assert!(m.contains("larger grid spacing") && m.contains("raise max_memory_mb"), "{m}");
+    assert!(
+        m.contains("larger grid spacing") && m.contains("raise max_memory_mb"),
+        "{m}"
+    );
     assert!(dt < Duration::from_secs(20), "refusal took {dt:?}");
     println!("{m}");
 }
@@ -76,7 +87,9 @@ fn tiny_voxel_over_a_1e7_m_span_is_refused_by_every_grid_mesher() {
     ] {
         let f = registry::find(method).expect("registered");
         let t0 = Instant::now();
-        let r = f.create(&MesherSettings::new(1e-9)).and_then(|m| m.mesh(&input));
+        let r = f
+            .create(&MesherSettings::new(1e-9))
+            .and_then(|m| m.mesh(&input));
         let dt = t0.elapsed();
         match r {
             Err(e) => {
@@ -120,7 +133,11 @@ fn greedy_projection_refuses_32_bit_overflow_only_by_count() {
         .and_then(|m| m.mesh(&input))
         .expect("mesh");
     out.mesh.validate().expect("valid");
-    assert!(t0.elapsed() < Duration::from_secs(60), "took {:?}", t0.elapsed());
+    assert!(
+        t0.elapsed() < Duration::from_secs(60),
+        "took {:?}",
+        t0.elapsed()
+    );
 }
 
 #[test]
@@ -136,13 +153,29 @@ fn memory_guard_refuses_with_an_explanation() {
     .unwrap_err();
     let m = e.to_string();
     println!("{m}");
-    assert!(m.starts_with("refusing to eval: 2000000000 input points"), "{m}");
+    assert!(
+        m.starts_with("refusing to eval: 2000000000 input points"),
+        "{m}"
+    );
     assert!(m.contains("16384 MiB are available (MemAvailable)"), "{m}");
-    assert!(m.contains("subset") && m.contains("--quick") && m.contains(guard::LIMIT_ENV), "{m}");
+    assert!(
+        m.contains("subset") && m.contains("--quick") && m.contains(guard::LIMIT_ENV),
+        "{m}"
+    );
     // fits: passes; unknown memory: passes
-    guard::check_against(1000, 250, "eval", "x", Some((16 << 30, "MemAvailable".into()))).unwrap();
+    guard::check_against(
+        1000,
+        250,
+        "eval",
+        "x",
+        Some((16 << 30, "MemAvailable".into())),
+    )
+    .unwrap();
     guard::check_against(u64::MAX, 250, "eval", "x", None).unwrap();
-    assert!(guard::available_bytes().is_some_and(|(b, _)| b > 0), "/proc/meminfo readable");
+    assert!(
+        guard::available_bytes().is_some_and(|(b, _)| b > 0),
+        "/proc/meminfo readable"
+    );
 }
 
 #[test]
@@ -162,8 +195,14 @@ fn memory_guard_estimates_point_counts_from_headers_and_sizes() {
     std::fs::write(&xyz, "1.000 2.000 3.000\n".repeat(1000)).unwrap();
     assert_eq!(guard::estimate_points(&xyz).unwrap().0, 1000);
     let e = guard::check_input_memory(&ply, guard::EVAL_BYTES_PER_POINT, "eval");
-    assert!(e.is_err(), "a 1e12-vertex header must be refused on this machine");
-    let sample = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/3dtk-sample"));
+    assert!(
+        e.is_err(),
+        "a 1e12-vertex header must be refused on this machine"
+    );
+    let sample = Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../../shared/data/3dtk-sample"
+    ));
     if sample.is_dir() {
         let (n, how) = guard::estimate_points(sample).unwrap();
         println!("3dtk sample: {n} points estimated from {how} (true: 244,080)");
@@ -204,10 +243,16 @@ fn binary_refuses_a_header_claiming_1e12_vertices() {
         ],
     ] {
         let t0 = Instant::now();
-        let out = Command::new(env!("CARGO_BIN_EXE_meshbench")).args(&args).output().unwrap();
+        let out = Command::new(env!("CARGO_BIN_EXE_meshbench"))
+            .args(&args)
+            .output()
+            .unwrap();
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
-        assert!(err.contains("liar.ply") && err.contains("error"), "{args:?}: {err}");
+        assert!(
+            err.contains("liar.ply") && err.contains("error"),
+            "{args:?}: {err}"
+        );
         assert!(t0.elapsed() < Duration::from_secs(30));
         assert!(!dir.path().join("o.ply").exists());
     }
@@ -219,7 +264,10 @@ fn binary_refuses_a_header_claiming_1e12_vertices() {
 #[test]
 #[ignore = "until guard::check_input_memory is wired into eval::run"]
 fn eval_larger_than_memory_is_refused_end_to_end() {
-    let sample = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/3dtk-sample"));
+    let sample = Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../../shared/data/3dtk-sample"
+    ));
     if !sample.is_dir() {
         println!("skipping: {} is absent", sample.display());
         return;
@@ -233,5 +281,8 @@ fn eval_larger_than_memory_is_refused_end_to_end() {
         .unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{err}");
-    assert!(err.contains("refusing to eval") && err.contains(guard::LIMIT_ENV), "{err}");
+    assert!(
+        err.contains("refusing to eval") && err.contains(guard::LIMIT_ENV),
+        "{err}"
+    );
 }

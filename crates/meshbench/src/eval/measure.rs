@@ -6,7 +6,9 @@ use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
-use mb_core::{Ensemble, MeshOutput, MesherFactory, MesherSettings, PointCloud, Scan, TriangleMesh};
+use mb_core::{
+    Ensemble, MeshOutput, MesherFactory, MesherSettings, PointCloud, Scan, TriangleMesh,
+};
 use mb_eval::metrics::{self, Compression, MeshDistance, PointIndex};
 use nalgebra::Point3;
 
@@ -90,9 +92,7 @@ impl Runner {
             let p = commands::pool(Some(threads))?;
             self.pools.insert(threads, p);
         }
-        self.pools
-            .get(&threads)
-            .context("thread pool missing")
+        self.pools.get(&threads).context("thread pool missing")
     }
 
     fn push(&mut self, row: Row) -> Result<()> {
@@ -116,7 +116,11 @@ impl Runner {
                 plan.push(Unit::SingleThread(*f));
             }
         }
-        let vp = ctx.methods.iter().find(|f| f.name() == "voxel-planes").copied();
+        let vp = ctx
+            .methods
+            .iter()
+            .find(|f| f.name() == "voxel-planes")
+            .copied();
         if let (Some(vp), false) = (vp, skip("ablation")) {
             for w in WINDOWS {
                 plan.push(Unit::Ablation(vp, w));
@@ -131,7 +135,9 @@ impl Runner {
         }
         if !skip("incremental") {
             for f in &ctx.methods {
-                if f.create_incremental(&settings_for(ctx, *f, ctx.reference_size)).is_some() {
+                if f.create_incremental(&settings_for(ctx, *f, ctx.reference_size))
+                    .is_some()
+                {
                     plan.push(Unit::Incremental(*f));
                 }
             }
@@ -152,7 +158,14 @@ impl Runner {
                     vec![self.measure(ctx, f, ctx.reference_size, 1, "single-thread", None)?]
                 }
                 Unit::Ablation(f, w) => {
-                    vec![self.measure(ctx, f, ctx.reference_size, ctx.threads, "ablation", Some(("window", w)))?]
+                    vec![self.measure(
+                        ctx,
+                        f,
+                        ctx.reference_size,
+                        ctx.threads,
+                        "ablation",
+                        Some(("window", w)),
+                    )?]
                 }
                 Unit::Scaling(f, fr) => vec![self.scaling(ctx, f, fr)?],
                 Unit::Incremental(f) => self.incremental(ctx, f, check)?,
@@ -207,7 +220,14 @@ impl Runner {
             settings.values.insert(k.into(), v.into());
         }
         let input = &ctx.data.ensemble;
-        let timed = self.timed(f, &settings, input, threads, ctx.repeats, ctx.args.repeat_budget_s);
+        let timed = self.timed(
+            f,
+            &settings,
+            input,
+            threads,
+            ctx.repeats,
+            ctx.args.repeat_budget_s,
+        );
         let (out, times, peak, params) = match timed {
             Ok(t) => t,
             Err(e) => {
@@ -292,7 +312,13 @@ impl Runner {
         Ok((first, timings_only, peak, params))
     }
 
-    fn fill_metrics(&self, ctx: &EvalContext, row: &mut Row, mesh: &TriangleMesh, s: f64) -> Result<()> {
+    fn fill_metrics(
+        &self,
+        ctx: &EvalContext,
+        row: &mut Row,
+        mesh: &TriangleMesh,
+        s: f64,
+    ) -> Result<()> {
         row.vertices = Some(mesh.vertex_count());
         row.triangles = Some(mesh.triangle_count());
         let c = Compression::of(self.points.len(), mesh);
@@ -343,7 +369,12 @@ impl Runner {
         Ok(())
     }
 
-    fn scaling(&mut self, ctx: &EvalContext, f: &'static dyn MesherFactory, fraction: f64) -> Result<Row> {
+    fn scaling(
+        &mut self,
+        ctx: &EvalContext,
+        f: &'static dyn MesherFactory,
+        fraction: f64,
+    ) -> Result<Row> {
         let s = ctx.reference_size;
         let sub = subsample(&ctx.data.ensemble, fraction, ctx.args.seed);
         let mut row = self.base_row(ctx, "scaling", f.name(), s);
@@ -367,7 +398,14 @@ impl Runner {
             }
         }
         let settings = settings_for(ctx, f, s);
-        match self.timed(f, &settings, &sub, ctx.threads, ctx.repeats, ctx.args.repeat_budget_s) {
+        match self.timed(
+            f,
+            &settings,
+            &sub,
+            ctx.threads,
+            ctx.repeats,
+            ctx.args.repeat_budget_s,
+        ) {
             Ok((out, times, peak, params)) => {
                 row.params = params;
                 row.repeats = times.len();
@@ -530,7 +568,10 @@ fn median(sorted: &[f64]) -> f64 {
 /// One line for the log.
 fn summary(r: &Row) -> String {
     if r.status == "failed" {
-        return format!("{} {} s={}: FAILED: {}", r.experiment, r.method, r.voxel_size, r.error);
+        return format!(
+            "{} {} s={}: FAILED: {}",
+            r.experiment, r.method, r.voxel_size, r.error
+        );
     }
     let mut s = format!(
         "{} {} s={} t={}: {:.3} s",
@@ -567,8 +608,7 @@ pub fn fmt_size(s: f64) -> String {
 fn meshes_equal(a: &TriangleMesh, b: &TriangleMesh, tol: f64) -> bool {
     a.triangles == b.triangles
         && a.vertices.len() == b.vertices.len()
-        && a
-            .vertices
+        && a.vertices
             .iter()
             .zip(&b.vertices)
             .all(|(p, q)| (p - q).amax() <= tol)
@@ -598,10 +638,7 @@ fn subsample(e: &Ensemble, fraction: f64, seed: u64) -> Ensemble {
             let cloud: PointCloud = s
                 .cloud
                 .filter_by_index(|i| unit_hash(base + i as u64, seed ^ 0x5ca1) < fraction);
-            Scan {
-                cloud,
-                ..s.clone()
-            }
+            Scan { cloud, ..s.clone() }
         })
         .collect();
     Ensemble {
@@ -616,7 +653,9 @@ mod tests {
 
     #[test]
     fn subsample_is_seeded_and_proportional() {
-        let pts: Vec<Point3<f64>> = (0..10_000).map(|i| Point3::new(i as f64, 0.0, 0.0)).collect();
+        let pts: Vec<Point3<f64>> = (0..10_000)
+            .map(|i| Point3::new(i as f64, 0.0, 0.0))
+            .collect();
         let e = mb_core::synth::ensemble(pts, None);
         let a = subsample(&e, 0.25, 7);
         let b = subsample(&e, 0.25, 7);

@@ -92,7 +92,8 @@ impl Stop {
 
     fn check(&self) -> Result<()> {
         if self.flag.load(Ordering::SeqCst) {
-            let name = if self.which.load(Ordering::SeqCst) == signal_hook::consts::SIGTERM as usize {
+            let name = if self.which.load(Ordering::SeqCst) == signal_hook::consts::SIGTERM as usize
+            {
                 "SIGTERM"
             } else {
                 "SIGINT"
@@ -166,8 +167,14 @@ pub fn run(args: EvalArgs, params: BTreeMap<String, String>) -> Result<()> {
     if threads == 0 {
         bail!("--threads must be at least 1");
     }
-    let repeats = args.repeats.unwrap_or(if args.quick { 1 } else { 3 }).max(1);
-    let mut voxel_sizes = args.voxel_sizes.clone().unwrap_or_else(|| data.voxel_sizes.clone());
+    let repeats = args
+        .repeats
+        .unwrap_or(if args.quick { 1 } else { 3 })
+        .max(1);
+    let mut voxel_sizes = args
+        .voxel_sizes
+        .clone()
+        .unwrap_or_else(|| data.voxel_sizes.clone());
     if voxel_sizes.is_empty() {
         bail!("no voxel sizes: give --voxel-sizes (e.g. --voxel-sizes 0.05,0.1,0.2)");
     }

@@ -64,7 +64,10 @@ pub fn plots(ctx: &EvalContext, rows: &[Row]) -> Result<()> {
         let cats: Vec<String> = main_ref.iter().map(|r| r.method.clone()).collect();
         let mut time_series = vec![bar(
             format!("{} threads", ctx.threads),
-            main_ref.iter().map(|r| r.time_s.unwrap_or(f64::NAN)).collect(),
+            main_ref
+                .iter()
+                .map(|r| r.time_s.unwrap_or(f64::NAN))
+                .collect(),
         )];
         if !single.is_empty() {
             time_series.push(bar(
@@ -99,10 +102,7 @@ pub fn plots(ctx: &EvalContext, rows: &[Row]) -> Result<()> {
                 log_y: true,
                 categories: cats.clone(),
                 series: vec![
-                    bar(
-                        "mean",
-                        main_ref.iter().map(|r| mm(r.p2s_mean)).collect(),
-                    ),
+                    bar("mean", main_ref.iter().map(|r| mm(r.p2s_mean)).collect()),
                     bar(
                         "95th percentile",
                         main_ref.iter().map(|r| mm(r.p2s_p95)).collect(),
@@ -112,7 +112,7 @@ pub fn plots(ctx: &EvalContext, rows: &[Row]) -> Result<()> {
                         main_ref.iter().map(|r| mm(r.s2p_mean)).collect(),
                     ),
                 ],
-            ..BarChartSpec::default()
+                ..BarChartSpec::default()
             },
         )?;
         plots::bar_chart(
@@ -186,9 +186,12 @@ pub fn plots(ctx: &EvalContext, rows: &[Row]) -> Result<()> {
             y_label: "mean point-to-surface distance (mm, log)".into(),
             log_x: true,
             log_y: true,
-            series: series_by_method(rows, "main", |r| r.compression_bytes, |r| {
-                r.p2s_mean.map(|e| e * 1000.0)
-            }),
+            series: series_by_method(
+                rows,
+                "main",
+                |r| r.compression_bytes,
+                |r| r.p2s_mean.map(|e| e * 1000.0),
+            ),
             ..ChartSpec::default()
         },
     )?;
@@ -200,7 +203,12 @@ pub fn plots(ctx: &EvalContext, rows: &[Row]) -> Result<()> {
             y_label: "time per mesh (s, log)".into(),
             log_x: true,
             log_y: true,
-            series: series_by_method(rows, "scaling", |r| Some(r.input_points as f64), |r| r.time_s),
+            series: series_by_method(
+                rows,
+                "scaling",
+                |r| Some(r.input_points as f64),
+                |r| r.time_s,
+            ),
             ..ChartSpec::default()
         },
     )?;
@@ -246,7 +254,7 @@ pub fn plots(ctx: &EvalContext, rows: &[Row]) -> Result<()> {
                         ablation.iter().map(|r| mm(r.s2p_mean)).collect(),
                     ),
                 ],
-            ..BarChartSpec::default()
+                ..BarChartSpec::default()
             },
         )?;
     }
@@ -266,7 +274,11 @@ fn mm(v: Option<f64>) -> f64 {
 }
 
 /// Render each kept mesh and the input points from one camera, and the side-by-side pictures.
-pub fn renders(ctx: &EvalContext, points: &[Point3<f64>], meshes: &[RenderMesh]) -> Result<Renders> {
+pub fn renders(
+    ctx: &EvalContext,
+    points: &[Point3<f64>],
+    meshes: &[RenderMesh],
+) -> Result<Renders> {
     let dir = ctx.out.join("renders");
     std::fs::create_dir_all(&dir)?;
     let mut out = Renders::default();
@@ -294,7 +306,8 @@ pub fn renders(ctx: &EvalContext, points: &[Point3<f64>], meshes: &[RenderMesh])
     for (label, img) in &normal_panels {
         let rel = format!("renders/{}.png", label.replace(' ', "_"));
         render::save_png(&ctx.out.join(&rel), img)?;
-        out.images.push((format!("{label} (coloured by normal)"), rel));
+        out.images
+            .push((format!("{label} (coloured by normal)"), rel));
     }
     let side = render::compose_grid(&normal_panels, columns)?;
     render::save_png(&dir.join("side_by_side.png"), &side)?;

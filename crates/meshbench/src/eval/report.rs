@@ -48,7 +48,10 @@ fn machine() -> String {
 
 fn find<'a>(rows: &'a [Row], exp: &str, method: &str, s: f64) -> Option<&'a Row> {
     rows.iter().find(|r| {
-        r.experiment == exp && r.method == method && r.status == "ok" && (r.voxel_size - s).abs() < 1e-12
+        r.experiment == exp
+            && r.method == method
+            && r.status == "ok"
+            && (r.voxel_size - s).abs() < 1e-12
     })
 }
 
@@ -78,7 +81,9 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
         let _ = writeln!(
             md,
             "- simulated: seed {seed}, recipe version {}",
-            p.recipe_version.map(|v| v.to_string()).unwrap_or_else(|| "?".into())
+            p.recipe_version
+                .map(|v| v.to_string())
+                .unwrap_or_else(|| "?".into())
         );
     }
     if let Some(n) = &ctx.data.notice {
@@ -170,15 +175,23 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
             r.method,
             r.voxel_size,
             f(r.time_s, 3),
-            r.vertices.map(|v| v.to_string()).unwrap_or_else(|| "–".into()),
-            r.triangles.map(|v| v.to_string()).unwrap_or_else(|| "–".into()),
+            r.vertices
+                .map(|v| v.to_string())
+                .unwrap_or_else(|| "–".into()),
+            r.triangles
+                .map(|v| v.to_string())
+                .unwrap_or_else(|| "–".into()),
             f(r.compression_bytes, 1),
             mm(r.p2s_mean),
             mm(r.p2s_p95),
             mm(r.s2p_mean),
             f(r.coverage, 3),
             f(r.peak_mem_bytes.map(|b| b as f64 / 1e6), 0),
-            if r.status == "ok" { "ok".to_string() } else { format!("failed: {}", r.error) }
+            if r.status == "ok" {
+                "ok".to_string()
+            } else {
+                format!("failed: {}", r.error)
+            }
         );
     }
     if rows.iter().any(|r| r.gt_fscore.is_some()) {
@@ -188,7 +201,10 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
             "| method | s (m) | accuracy (mm) | completeness (mm) | Chamfer-L1 (mm) | precision | recall | F-score (τ = s) |"
         );
         let _ = writeln!(md, "|---|---|---|---|---|---|---|---|");
-        for r in rows.iter().filter(|r| r.experiment == "main" && r.gt_fscore.is_some()) {
+        for r in rows
+            .iter()
+            .filter(|r| r.experiment == "main" && r.gt_fscore.is_some())
+        {
             let _ = writeln!(
                 md,
                 "| {} | {} | {} | {} | {} | {} | {} | {} |",
@@ -203,10 +219,21 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
             );
         }
     }
-    let single: Vec<&Row> = rows.iter().filter(|r| r.experiment == "single-thread").collect();
+    let single: Vec<&Row> = rows
+        .iter()
+        .filter(|r| r.experiment == "single-thread")
+        .collect();
     if !single.is_empty() {
-        let _ = writeln!(md, "\n## One thread vs {} threads (s = {} m)\n", ctx.threads, ctx.reference_size);
-        let _ = writeln!(md, "| method | 1 thread (s) | {} threads (s) | speed-up |", ctx.threads);
+        let _ = writeln!(
+            md,
+            "\n## One thread vs {} threads (s = {} m)\n",
+            ctx.threads, ctx.reference_size
+        );
+        let _ = writeln!(
+            md,
+            "| method | 1 thread (s) | {} threads (s) | speed-up |",
+            ctx.threads
+        );
         let _ = writeln!(md, "|---|---|---|---|");
         for r in single {
             let multi = find(rows, "main", &r.method, ctx.reference_size).and_then(|m| m.time_s);
@@ -222,8 +249,15 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
     }
     let abl: Vec<&Row> = rows.iter().filter(|r| r.experiment == "ablation").collect();
     if !abl.is_empty() {
-        let _ = writeln!(md, "\n## Voxel-planes window ablation (s = {} m)\n", ctx.reference_size);
-        let _ = writeln!(md, "| parameters | time (s) | triangles | p2s mean (mm) | reverse mean (mm) | coverage |");
+        let _ = writeln!(
+            md,
+            "\n## Voxel-planes window ablation (s = {} m)\n",
+            ctx.reference_size
+        );
+        let _ = writeln!(
+            md,
+            "| parameters | time (s) | triangles | p2s mean (mm) | reverse mean (mm) | coverage |"
+        );
         let _ = writeln!(md, "|---|---|---|---|---|---|");
         for r in abl {
             let _ = writeln!(
@@ -231,16 +265,25 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
                 "| `{}` | {} | {} | {} | {} | {} |",
                 r.params,
                 f(r.time_s, 3),
-                r.triangles.map(|v| v.to_string()).unwrap_or_else(|| "–".into()),
+                r.triangles
+                    .map(|v| v.to_string())
+                    .unwrap_or_else(|| "–".into()),
                 mm(r.p2s_mean),
                 mm(r.s2p_mean),
                 f(r.coverage, 3)
             );
         }
     }
-    let inc: Vec<&Row> = rows.iter().filter(|r| r.experiment == "incremental").collect();
+    let inc: Vec<&Row> = rows
+        .iter()
+        .filter(|r| r.experiment == "incremental")
+        .collect();
     if !inc.is_empty() {
-        let _ = writeln!(md, "\n## Incremental updates (s = {} m)\n", ctx.reference_size);
+        let _ = writeln!(
+            md,
+            "\n## Incremental updates (s = {} m)\n",
+            ctx.reference_size
+        );
         let _ = writeln!(md, "| method | scans | median latency per scan (ms) | max (ms) | final mesh equals batch |");
         let _ = writeln!(md, "|---|---|---|---|---|");
         let mut names: Vec<&str> = inc.iter().map(|r| r.method.as_str()).collect();
@@ -281,7 +324,10 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
             ("error_per_method", "Error per method"),
             ("compression_per_method", "Compression per method"),
             ("error_vs_voxel_size", "Error against voxel size"),
-            ("compression_vs_voxel_size", "Compression against voxel size"),
+            (
+                "compression_vs_voxel_size",
+                "Compression against voxel size",
+            ),
             ("time_vs_voxel_size", "Time against voxel size"),
             ("error_vs_compression", "Error against compression"),
             ("time_vs_points", "Time against points (scaling)"),
@@ -289,7 +335,10 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
             ("window_ablation", "Window ablation"),
         ] {
             if plots_dir.join(format!("{name}.png")).exists() {
-                let _ = writeln!(md, "**{caption}** ([svg](plots/{name}.svg))\n\n![{caption}](plots/{name}.png)\n");
+                let _ = writeln!(
+                    md,
+                    "**{caption}** ([svg](plots/{name}.svg))\n\n![{caption}](plots/{name}.png)\n"
+                );
             }
         }
     }
@@ -298,6 +347,8 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
         "\nEvery number above is a row of [results.csv](results.csv); meshes are in `meshes/`."
     );
     let bytes = md.into_bytes();
-    mb_io::atomic_write(&ctx.out.join("report.md"), |w| std::io::Write::write_all(w, &bytes))?;
+    mb_io::atomic_write(&ctx.out.join("report.md"), |w| {
+        std::io::Write::write_all(w, &bytes)
+    })?;
     Ok(())
 }

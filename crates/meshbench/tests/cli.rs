@@ -1,0 +1,226 @@
+//! End-to-end tests of the `meshbench` binary: info, methods, mesh with every registered method,
+//! eval on a small cloud, and the error paths a user meets first.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use mb_core::synth::{self, PlanePatch, SplitMix64};
+use nalgebra::{Point3, Vector3};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_meshbench"))
+}
+
+fn sample_dir() -> Option<PathBuf> {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/3dtk-sample");
+    if p.join("scan000.3d").exists() {
+        Some(p)
+    } else {
+        eprintln!(
+            "NOTICE: {} is absent; skipping the test on the real 3DTK sample",
+            p.display()
+        );
+        None
+    }
+}
+
+/// A small two-plane cloud (a floor and a wall) written as binary PLY.
+fn small_cloud(dir: &Path) -> PathBuf {
+    let mut rng = SplitMix64::new(5);
+    let mut pts = PlanePatch {
+        center: Point3::new(0.0, 0.0, 0.0),
+        normal: Vector3::z_axis(),
+        size: 4.0,
+        spacing: 0.04,
+        jitter: 0.5,
+        noise: 0.002,
+    }
+    .sample(&mut rng);
+    pts.extend(
+        PlanePatch {
+            center: Point3::new(0.0, 2.0, 1.5),
+            normal: Vector3::y_axis(),
+            size: 3.0,
+            spacing: 0.04,
+            jitter: 0.5,
+            noise: 0.002,
+        }
+        .sample(&mut rng),
+    );
+    let e = synth::ensemble(pts, None);
+    let path = dir.join("cloud.ply");
+    mb_io::write_cloud_ply(&path, &e.scans[0].cloud, true).unwrap();
+    path
+}
+
+fn run_ok(cmd: &mut Command) -> (String, String) {
+    let out = cmd.output().unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert!(out.status.success(), "failed: {cmd:?}\n{stdout}\n{stderr}");
+    (stdout, stderr)
+}
+
+#[test]
+fn info_reports_the_real_sample() {
+    let Some(dir) = sample_dir() else { return };
+    let (out, _) = run_ok(bin().arg("info").arg(&dir));
+    assert!(out.contains("scans:       3"), "{out}");
+    assert!(out.contains("points:      244080"), "{out}");
+    assert!(out.contains("3dtk uos"), "{out}");
+    assert!(out.contains("spacing:"), "{out}");
+}
+
+#[test]
+fn methods_lists_every_registered_mesher_with_flags() {
+    let (out, _) = run_ok(bin().arg("methods"));
+    for f in meshbench::registry::FACTORIES {
+        assert!(out.contains(f.name()), "{} missing:\n{out}", f.name());
+        for p in f.params() {
+            assert!(
+                out.contains(&format!("--{}", p.name.replace('_', "-"))),
+                "{out}"
+            );
+        }
+    }
+}
+
+#[test]
+fn mesh_with_every_method_writes_a_valid_ply() {
+    let tmp = tempfile::tempdir().unwrap();
+    let cloud = small_cloud(tmp.path());
+    for f in meshbench::registry::FACTORIES {
+        let out = tmp.path().join(format!("{}.ply", f.name()));
+        run_ok(bin().arg("mesh").arg(&cloud).arg("-o").arg(&out).args([
+            "--method",
+            f.name(),
+            "--voxel-size",
+            "0.1",
+        ]));
+        let mesh = mb_io::read_mesh_ply(&out).unwrap();
+        assert!(
+            mesh.triangle_count() > 100,
+            "{}: {}",
+            f.name(),
+            mesh.triangle_count()
+        );
+        mesh.validate().unwrap();
+        // No temporary file is left next to the output.
+        let stray: Vec<_> = std::fs::read_dir(tmp.path())
+            .unwrap()
+            .filter_map(|e| e.ok())
+            .filter(|e| e.file_name().to_string_lossy().starts_with('.'))
+            .collect();
+        assert!(stray.is_empty(), "stray files: {stray:?}");
+    }
+    // OBJ too.
+    let obj = tmp.path().join("vp.obj");
+    run_ok(
+        bin()
+            .arg("mesh")
+            .arg(&cloud)
+            .arg("-o")
+            .arg(&obj)
+            .args(["--voxel-size", "0.1"]),
+    );
+    let text = std::fs::read_to_string(&obj).unwrap();
+    assert!(text.lines().any(|l| l.starts_with("f ")));
+}
+
+#[test]
+fn mesh_errors_are_clear() {
+    let tmp = tempfile::tempdir().unwrap();
+    let cloud = small_cloud(tmp.path());
+    let out = tmp.path().join("o.ply");
+    let check = |args: &[&str], expect: &str| {
+        let o = bin()
+            .arg("mesh")
+            .arg(&cloud)
+            .arg("-o")
+            .arg(&out)
+            .args(args)
+            .output()
+            .unwrap();
+        assert!(!o.status.success(), "{args:?} should fail");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            err.contains(expect),
+            "{args:?}: expected `{expect}` in:\n{err}"
+        );
+    };
+    check(
+        &["--method", "nope", "--voxel-size", "0.1"],
+        "unknown method `nope`",
+    );
+    check(&["--voxel-size", "0"], "voxel_size");
+    check(&["--voxel-size", "0.1", "--window", "diagonal"], "window");
+    check(
+        &["--voxel-size", "0.1", "--iso", "0.1"],
+        "no such parameter",
+    );
+    assert!(!out.exists(), "a failed run left {}", out.display());
+    let missing = bin()
+        .args(["mesh", "/nonexistent/cloud.ply", "-o"])
+        .arg(&out)
+        .args(["--voxel-size", "0.1"])
+        .output()
+        .unwrap();
+    assert!(!missing.status.success());
+    assert!(String::from_utf8_lossy(&missing.stderr).contains("/nonexistent/cloud.ply"));
+}
+
+#[test]
+fn eval_on_a_user_cloud_writes_csv_report_plots_and_renders() {
+    let tmp = tempfile::tempdir().unwrap();
+    let cloud = small_cloud(tmp.path());
+    let out = tmp.path().join("results");
+    run_ok(bin().arg("eval").arg(&cloud).arg("--out").arg(&out).args([
+        "--voxel-sizes",
+        "0.1,0.2",
+        "--repeats",
+        "1",
+    ]));
+    let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
+    let header = csv.lines().next().unwrap();
+    assert!(
+        header.starts_with("experiment,dataset,provenance,source,seed"),
+        "{header}"
+    );
+    let mut reader = csv::Reader::from_reader(csv.as_bytes());
+    let cols = reader.headers().unwrap().clone();
+    let col = |name: &str| cols.iter().position(|c| c == name).unwrap();
+    let rows: Vec<csv::StringRecord> = reader.records().map(|r| r.unwrap()).collect();
+    for f in meshbench::registry::FACTORIES {
+        let main: Vec<_> = rows
+            .iter()
+            .filter(|r| &r[col("experiment")] == "main" && &r[col("method")] == f.name())
+            .collect();
+        assert_eq!(main.len(), 2, "{} main rows", f.name());
+        for r in &main {
+            assert_eq!(
+                &r[col("status")],
+                "ok",
+                "{}: {}",
+                f.name(),
+                &r[col("error")]
+            );
+            assert_eq!(&r[col("provenance")], "user");
+            let e: f64 = r[col("p2s_mean")].parse().unwrap();
+            assert!(e.is_finite() && e >= 0.0);
+        }
+    }
+    assert!(rows
+        .iter()
+        .any(|r| &r[col("experiment")] == "incremental"
+            && &r[col("incremental_equals_batch")] == "true"));
+    for f in [
+        "report.md",
+        "plots/error_vs_voxel_size.png",
+        "plots/time_per_method.svg",
+        "renders/side_by_side.png",
+    ] {
+        assert!(out.join(f).exists(), "{f} missing");
+    }
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.contains("The paper's three claims"), "{report}");
+}
