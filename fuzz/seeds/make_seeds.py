@@ -92,7 +92,7 @@ def las(fmt, n, scale=0.01):
     struct.pack_into("<BB", hdr, 24, 1, 2)
     hdr[26:58] = b"make_seeds".ljust(32, b"\0")
     hdr[58:90] = b"fuzz".ljust(32, b"\0")
-    struct.pack_into("<HHIIBHI", hdr, 90, 1, 2024, 227, 227, fmt, rec, n)
+    struct.pack_into("<HHHIIBHI", hdr, 90, 1, 2024, 227, 227, 0, fmt, rec, n)
     struct.pack_into("<5I", hdr, 111, n, 0, 0, 0, 0)
     struct.pack_into("<3d", hdr, 131, scale, scale, scale)
     struct.pack_into("<3d", hdr, 155, 0, 0, 0)

@@ -162,8 +162,8 @@ impl Manifest {
         }
         let per_method: Vec<(&str, &Vec<f64>)> = self
             .method_voxel_sizes
-            .iter()
-            .map(|(_, v)| ("method_voxel_sizes", v))
+            .values()
+            .map(|v| ("method_voxel_sizes", v))
             .collect();
         for (field, v) in [
             ("voxel_sizes", &self.voxel_sizes),

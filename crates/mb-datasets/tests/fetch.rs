@@ -128,6 +128,7 @@ fn manifest(url: String, sha256: Option<String>, archive: ArchiveKind) -> Manife
         scan_count: 3,
         voxel_sizes: vec![0.1, 0.2],
         quick_voxel_sizes: vec![0.2],
+        method_voxel_sizes: Default::default(),
         read: ReadSettings {
             reflectance_is_temperature: true,
         },

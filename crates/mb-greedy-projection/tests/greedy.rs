@@ -539,7 +539,11 @@ mod prop {
             let out = mesher(0.075).mesh(&synth::ensemble(pts, Some(Point3::new(5.0, -3.0, 2.0) + normal.into_inner() * 3.0))).unwrap();
             let s = check::stats(&out.mesh.vertices, &out.mesh.triangles, 0.075, 10.0, 120.0);
             prop_assert_eq!((s.duplicates, s.nonmanifold_edges, s.edges_over), (0, 0, 0));
-            prop_assert!(out.mesh.triangle_count() as f64 > 1.8 * n as f64, "{} for {n}", out.mesh.triangle_count());
+            // A k x k grid triangulates into 2 (k - 1)^2 triangles; allow 3 % of it to be lost
+            // where the jittered border is ragged.
+            let k = (n as f64).sqrt();
+            let ideal = 2.0 * (k - 1.0) * (k - 1.0);
+            prop_assert!(out.mesh.triangle_count() as f64 > 0.97 * ideal, "{} for {n} points (ideal {ideal})", out.mesh.triangle_count());
         }
     }
 }

@@ -78,37 +78,56 @@ fn incremental(c: &mut Criterion) {
     }
     let params = MeshParams::default();
     map.update(&params);
-    // A 100k-point sector (36° of a 1M-point sweep) from a new pose.
-    let mut sc = SweepScanner::full(Point3::new(5.0, -6.0, 1.4), 1_000_000, 9);
-    sc.columns /= 10;
-    sc.azimuth = (1.0, 1.0 + std::f64::consts::TAU / 10.0);
-    let sector = sc.scan(&building_scene(), "sector");
-    eprintln!(
-        "incremental: map holds {} points in {} voxels; sector scan {} points",
-        map.point_count(),
-        map.len(),
-        sector.cloud.len()
-    );
+    // 100k-point sectors from a new pose, cut from full sweeps of two densities: from a
+    // 4M-point sweep (a 9° sector; dense, like a real terrestrial scan: ~15k voxels touched)
+    // and from a 1M-point sweep (a sparse 36° sector: ~31k voxels touched).
+    let sector = |density: usize| {
+        let mut sc = SweepScanner::full(Point3::new(5.0, -6.0, 1.4), density, 9);
+        let full = sc.columns;
+        sc.columns = 100_000usize.div_ceil(sc.rows);
+        sc.azimuth = (
+            1.0,
+            1.0 + std::f64::consts::TAU * sc.columns as f64 / full as f64,
+        );
+        sc.scan(&building_scene(), "sector")
+    };
     let p = pool(1);
     let mut g = c.benchmark_group("incremental");
     g.sample_size(20);
-    g.bench_function("insert_100k_into_3M_and_update_1_thread", |b| {
-        b.iter_custom(|iters| {
-            p.install(|| {
-                let mut total = Duration::ZERO;
-                for _ in 0..iters {
-                    let t0 = Instant::now();
-                    map.insert_scan(&sector).expect("insert");
-                    let d = map.update(&params);
-                    total += t0.elapsed();
-                    std::hint::black_box(d.changed.len());
-                    map.remove_scan(&sector).expect("remove");
-                    map.update(&params);
-                }
-                total
-            })
-        })
-    });
+    for (name, density) in [("dense_9deg", 4_000_000), ("sparse_36deg", 1_000_000)] {
+        let sector = sector(density);
+        map.insert_scan(&sector).expect("insert");
+        let d = map.update(&params);
+        eprintln!(
+            "incremental/{name}: map holds {} points in {} voxels; sector scan {} points, {} windows re-solved",
+            map.point_count(),
+            map.len(),
+            sector.cloud.len(),
+            d.recomputed
+        );
+        map.remove_scan(&sector).expect("remove");
+        map.update(&params);
+        g.bench_function(
+            format!("insert_100k_{name}_into_3M_and_update_1_thread"),
+            |b| {
+                b.iter_custom(|iters| {
+                    p.install(|| {
+                        let mut total = Duration::ZERO;
+                        for _ in 0..iters {
+                            let t0 = Instant::now();
+                            map.insert_scan(&sector).expect("insert");
+                            let d = map.update(&params);
+                            total += t0.elapsed();
+                            std::hint::black_box(d.changed.len());
+                            map.remove_scan(&sector).expect("remove");
+                            map.update(&params);
+                        }
+                        total
+                    })
+                })
+            },
+        );
+    }
     g.finish();
 }
 

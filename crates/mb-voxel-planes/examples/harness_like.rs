@@ -8,6 +8,23 @@ use mb_voxel_planes::scene::{building_scene, SweepScanner};
 use mb_voxel_planes::VoxelPlanesFactory;
 use nalgebra::Point3;
 
+/// CPU time of the whole process (all threads), from /proc/self/task/*/schedstat.
+fn cpu_s() -> f64 {
+    let mut ns = 0u64;
+    if let Ok(rd) = std::fs::read_dir("/proc/self/task") {
+        for t in rd.flatten() {
+            if let Ok(s) = std::fs::read_to_string(t.path().join("schedstat")) {
+                ns += s
+                    .split_whitespace()
+                    .next()
+                    .and_then(|v| v.parse::<u64>().ok())
+                    .unwrap_or(0);
+            }
+        }
+    }
+    ns as f64 * 1e-9
+}
+
 fn main() {
     let threads: usize = std::env::args()
         .nth(1)
@@ -34,13 +51,14 @@ fn main() {
         .unwrap();
     pool.install(|| {
         for _ in 0..3 {
-            let t0 = Instant::now();
+            let (c0, t0) = (cpu_s(), Instant::now());
             let out = mesher.mesh(&ens).unwrap();
             println!(
-                "{} points, {} voxels: {:.0} ms; {:?}",
+                "{} points, {} voxels: {:.0} ms wall, {:.0} ms cpu; {:?}",
                 ens.point_count(),
                 out.counters["occupied_voxels"],
                 t0.elapsed().as_secs_f64() * 1e3,
+                (cpu_s() - c0) * 1e3,
                 out.timings
                     .phases
                     .iter()

@@ -23,6 +23,18 @@ fn cpu_s() -> f64 {
     ns as f64 * 1e-9
 }
 
+/// 100k points of a sweep of `density` points: full columns over the matching azimuth span.
+fn sector_scan(scene: &[mb_voxel_planes::scene::SceneBox], density: usize) -> mb_core::Scan {
+    let mut sc = SweepScanner::full(Point3::new(5.0, -6.0, 1.4), density, 9);
+    let full = sc.columns;
+    sc.columns = 100_000usize.div_ceil(sc.rows);
+    sc.azimuth = (
+        1.0,
+        1.0 + std::f64::consts::TAU * sc.columns as f64 / full as f64,
+    );
+    sc.scan(scene, "sector")
+}
+
 fn main() {
     let scene = building_scene();
     let mut map = VoxelMap::new(0.1).unwrap();
@@ -37,10 +49,19 @@ fn main() {
     }
     let params = MeshParams::default();
     map.update(&params);
-    let mut sc = SweepScanner::full(Point3::new(5.0, -6.0, 1.4), 1_000_000, 9);
-    sc.columns /= 10;
-    sc.azimuth = (1.0, 1.0 + std::f64::consts::TAU / 10.0);
-    let sector = sc.scan(&scene, "sector");
+    // A 100k-point sector cut from a full sweep of `density` points (1M: the sparse 36° sector
+    // of the old bench; 4M: a denser 9° sector, like a real terrestrial scan).
+    let density: usize = std::env::args()
+        .nth(2)
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(4_000_000);
+    let sector = sector_scan(&scene, density);
+    println!(
+        "map: {} points, {} voxels; sector: {} points from a {density}-point sweep",
+        map.point_count(),
+        map.len(),
+        sector.cloud.len()
+    );
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(1)
         .build()

@@ -82,18 +82,6 @@ fn main() {
             let mut tm_ = mb_core::PhaseTimings::default();
             let polys = map.mesh_timed(&MeshParams::default(), &mut tm_);
             println!("{:?}", tm_.phases);
-            if std::env::var("VP_AB").is_ok() {
-                for _ in 0..3 {
-                    let c = cpu_s();
-                    let a = map.mesh_timed_old(&MeshParams::default(), &mut Default::default());
-                    let c_old = cpu_s() - c;
-                    let c = cpu_s();
-                    let b = map.mesh(&MeshParams::default());
-                    let c_new = cpu_s() - c;
-                    assert_eq!(a, b);
-                    println!("A/B cpu ms: old {:.1} new {:.1} ratio {:.2}", c_old * 1e3, c_new * 1e3, c_old / c_new);
-                }
-            }
             let tm = t1.elapsed();
             let cm = cpu_s() - c0 - ci;
             println!("cpu: ingest {:.1} ms = {:.1} M pts/s, mesh {:.1} ms = {:.2} M voxels/s", ci * 1e3, scan.cloud.len() as f64 / ci / 1e6, cm * 1e3, map.len() as f64 / cm / 1e6);

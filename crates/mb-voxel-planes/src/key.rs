@@ -80,52 +80,8 @@ pub(crate) fn floor_i32(v: f64) -> i32 {
     (t - i64::from((t as f64) > v)) as i32
 }
 
-/// Hasher for [`VoxelKey`] tables that keeps space coherent: the 64 voxels of one 4x4x4 brick
-/// get consecutive hash values (the brick's mixed hash plus the voxel's index in the brick,
-/// which is also xor-ed into the 7-bit tag so they stay distinguishable).
-/// Neighbouring voxels then sit in neighbouring table slots, so window lookups and scan-order
-/// inserts touch few cache lines. Keys are hashed from their three `write_i32` calls (the
-/// derived `Hash` of [`VoxelKey`]); any other input falls back to a multiplicative hash.
-#[derive(Debug, Default, Clone, Copy)]
-pub(crate) struct BrickHasher {
-    v: [u32; 3],
-    n: u8,
-    other: u64,
-}
-
-impl std::hash::Hasher for BrickHasher {
-    #[inline]
-    fn write(&mut self, bytes: &[u8]) {
-        for &b in bytes {
-            self.other = (self.other.rotate_left(5) ^ b as u64).wrapping_mul(0x517C_C1B7_2722_0A95);
-        }
-    }
-
-    #[inline(always)]
-    fn write_i32(&mut self, i: i32) {
-        if self.n < 3 {
-            self.v[self.n as usize] = i as u32;
-            self.n += 1;
-        } else {
-            self.write(&i.to_le_bytes());
-        }
-    }
-
-    #[inline(always)]
-    fn finish(&self) -> u64 {
-        let [x, y, z] = self.v;
-        let local = (((x & 3) << 4) | ((y & 3) << 2) | (z & 3)) as u64;
-        let b = ((x >> 2) as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)
-            ^ ((y >> 2) as u64).wrapping_mul(0xC2B2_AE3D_27D4_EB4F)
-            ^ ((z >> 2) as u64).wrapping_mul(0x1656_67B1_9E37_79F9);
-        let b = (b ^ (b >> 29)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        (b.wrapping_add(local) ^ (local << 57)) ^ self.other
-    }
-}
-
-/// A hash map keyed by voxel, with the space-coherent [`BrickHasher`].
-pub(crate) type KeyMap<V> =
-    std::collections::HashMap<VoxelKey, V, std::hash::BuildHasherDefault<BrickHasher>>;
+/// A hash map keyed by voxel (Fx hashing).
+pub(crate) type KeyMap<V> = std::collections::HashMap<VoxelKey, V, rustc_hash::FxBuildHasher>;
 
 /// Which of the map's shards a key lives in: a hash of its 8x8x8 block, so consecutive scan
 /// points usually land in one shard. The shard count is fixed ([`crate::map::SHARDS`]); it

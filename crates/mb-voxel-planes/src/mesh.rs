@@ -184,36 +184,94 @@ pub struct MeshDelta {
     pub full: bool,
 }
 
-/// Fan-triangulate polygons into one mesh.
+/// Fan-triangulate polygons into one mesh. Runs in parallel over fixed blocks of polygons,
+/// each writing its own slice of the output arrays (sizes known from a first counting pass),
+/// so the result does not depend on the thread count.
 pub fn polygons_to_mesh(polys: &[Polygon], intensity: bool, temperature: bool) -> TriangleMesh {
-    let nv: usize = polys.iter().map(|p| p.len as usize).sum();
-    let nt: usize = polys.iter().map(|p| p.len as usize - 2).sum();
+    const BLOCK: usize = 8192;
+    let counts: Vec<(usize, usize)> = polys
+        .par_chunks(BLOCK)
+        .map(|c| {
+            c.iter().fold((0, 0), |(v, t), p| {
+                let l = p.len as usize;
+                (v + l, t + l.saturating_sub(2))
+            })
+        })
+        .collect();
+    let nv: usize = counts.iter().map(|c| c.0).sum();
+    let nt: usize = counts.iter().map(|c| c.1).sum();
+    let fill = |n: usize, f: bool| -> Vec<f32> {
+        let mut v = Vec::with_capacity(if f { n } else { 0 });
+        if f {
+            v.par_extend((0..n).into_par_iter().map(|_| 0.0f32));
+        }
+        v
+    };
+    let mut vertices: Vec<Point3<f64>> = Vec::with_capacity(nv);
+    vertices.par_extend((0..nv).into_par_iter().map(|_| Point3::origin()));
+    let mut triangles: Vec<[u32; 3]> = Vec::with_capacity(nt);
+    triangles.par_extend((0..nt).into_par_iter().map(|_| [0u32; 3]));
+    let mut normals: Vec<Vector3<f32>> = Vec::with_capacity(nt);
+    normals.par_extend((0..nt).into_par_iter().map(|_| Vector3::zeros()));
+    let mut planarity = fill(nt, true);
+    let mut inten = fill(nt, intensity);
+    let mut temp = fill(nt, temperature);
+    {
+        let vl: Vec<usize> = counts.iter().map(|c| c.0).collect();
+        let tl: Vec<usize> = counts.iter().map(|c| c.1).collect();
+        let zl = vec![0; counts.len()];
+        let vs = split_lens(&mut vertices, &vl);
+        let ts = split_lens(&mut triangles, &tl);
+        let ns = split_lens(&mut normals, &tl);
+        let ps = split_lens(&mut planarity, &tl);
+        let is = split_lens(&mut inten, if intensity { &tl } else { &zl });
+        let es = split_lens(&mut temp, if temperature { &tl } else { &zl });
+        let mut base = 0u32;
+        let jobs: Vec<_> = polys
+            .chunks(BLOCK)
+            .zip(vs)
+            .zip(ts)
+            .zip(ns)
+            .zip(ps)
+            .zip(is)
+            .zip(es)
+            .zip(&vl)
+            .map(|(((((((c, v), t), n), p), i), e), &l)| {
+                let b = base;
+                base += l as u32;
+                (c, b, v, t, n, p, i, e)
+            })
+            .collect();
+        jobs.into_par_iter()
+            .for_each(|(c, mut base, v, t, n, p, i, e)| {
+                let (mut jv, mut jt) = (0, 0);
+                for poly in c {
+                    let l = poly.len as usize;
+                    v[jv..jv + l].copy_from_slice(poly.vertices());
+                    let nf = poly.normal.cast::<f32>();
+                    for k in 1..l.saturating_sub(1) as u32 {
+                        t[jt] = [base, base + k, base + k + 1];
+                        n[jt] = nf;
+                        p[jt] = poly.planarity;
+                        if intensity {
+                            i[jt] = poly.intensity.unwrap_or(f32::NAN);
+                        }
+                        if temperature {
+                            e[jt] = poly.temperature.unwrap_or(f32::NAN);
+                        }
+                        jt += 1;
+                    }
+                    jv += l;
+                    base += l as u32;
+                }
+            });
+    }
     let mut m = TriangleMesh {
-        vertices: Vec::with_capacity(nv),
-        triangles: Vec::with_capacity(nt),
-        face_normals: Some(Vec::with_capacity(nt)),
+        vertices,
+        triangles,
+        face_normals: Some(normals),
         ..TriangleMesh::default()
     };
-    let mut planarity = Vec::with_capacity(nt);
-    let mut inten = Vec::with_capacity(if intensity { nt } else { 0 });
-    let mut temp = Vec::with_capacity(if temperature { nt } else { 0 });
-    let normals = m.face_normals.get_or_insert_with(Vec::new);
-    for p in polys {
-        let base = m.vertices.len() as u32;
-        m.vertices.extend_from_slice(p.vertices());
-        let n = p.normal.cast::<f32>();
-        for i in 1..p.len as u32 - 1 {
-            m.triangles.push([base, base + i, base + i + 1]);
-            normals.push(n);
-            planarity.push(p.planarity);
-            if intensity {
-                inten.push(p.intensity.unwrap_or(f32::NAN));
-            }
-            if temperature {
-                temp.push(p.temperature.unwrap_or(f32::NAN));
-            }
-        }
-    }
     m.face_scalars.push(FaceScalar {
         name: "planarity".into(),
         values: planarity,
@@ -231,6 +289,18 @@ pub fn polygons_to_mesh(polys: &[Polygon], intensity: bool, temperature: bool) -
         });
     }
     m
+}
+
+/// Split a slice into consecutive pieces of the given lengths (which sum to at most its length).
+fn split_lens<'a, T>(mut s: &'a mut [T], lens: &[usize]) -> Vec<&'a mut [T]> {
+    let mut out = Vec::with_capacity(lens.len());
+    for &l in lens {
+        let n = l.min(s.len());
+        let (a, b) = std::mem::take(&mut s).split_at_mut(n);
+        out.push(a);
+        s = b;
+    }
+    out
 }
 
 /// Merge the window of a voxel from its own statistics and a neighbour accessor
@@ -707,61 +777,6 @@ const NO_POLYGON: Polygon = Polygon {
     temperature: None,
 };
 
-/// Windows of the sorted entries `a..b`, found with cursors on the neighbouring rows.
-fn old_windows_sorted(
-    entries: &[(VoxelKey, VoxelStats)],
-    a: usize,
-    b: usize,
-    mode: WindowMode,
-) -> Vec<VoxelStats> {
-    let mut out = Vec::with_capacity(b - a);
-    if mode == WindowMode::Single {
-        out.extend(entries[a..b].iter().map(|e| e.1));
-        return out;
-    }
-    let len = entries.len();
-    let k0 = entries[a].0;
-    let mut cur = [0usize; 9];
-    for (r, c) in cur.iter_mut().enumerate() {
-        let t = k0.offset(r as i32 / 3 - 1, r as i32 % 3 - 1, -1);
-        *c = entries.partition_point(|e| e.0 < t);
-    }
-    for (k, own) in &entries[a..b] {
-        let k = *k;
-        let (sx, sy, sz) = window_signs(mode, own);
-        // nb[ia][ib][ic]: the neighbour at (ia·sx, ib·sy, ic·sz).
-        let mut nb: [[[Option<&VoxelStats>; 2]; 2]; 2] = [[[None; 2]; 2]; 2];
-        for (ia, dx) in [0, sx].into_iter().enumerate() {
-            for (ib, dy) in [0, sy].into_iter().enumerate() {
-                let r = ((dx + 1) * 3 + (dy + 1)) as usize;
-                let t = k.offset(dx, dy, -1);
-                let mut c = cur[r];
-                while c < len && entries[c].0 < t {
-                    c += 1;
-                }
-                cur[r] = c;
-                let mut j = c;
-                while j < len {
-                    let e = entries[j].0;
-                    if e.x != t.x || e.y != t.y || e.z > k.z + 1 {
-                        break;
-                    }
-                    if e.z == k.z {
-                        nb[ia][ib][0] = Some(&entries[j].1);
-                    } else if e.z == k.z + sz {
-                        nb[ia][ib][1] = Some(&entries[j].1);
-                    }
-                    j += 1;
-                }
-            }
-        }
-        out.push(window_of(mode, own, |dx, dy, dz| {
-            nb[(dx != 0) as usize][(dy != 0) as usize][(dz != 0) as usize]
-        }));
-    }
-    out
-}
-
 const PAR_CHUNK: usize = 4096;
 
 impl VoxelMap {
@@ -846,76 +861,6 @@ impl VoxelMap {
         }
     }
 
-    #[doc(hidden)]
-    pub fn mesh_timed_old(&self, params: &MeshParams, timings: &mut PhaseTimings) -> VoxelPolygons {
-        let t_all = Instant::now();
-        let entries = self.sorted_voxels();
-        let t_sort = t_all.elapsed();
-        let ranges: Vec<(usize, usize)> = (0..entries.len())
-            .step_by(PAR_CHUNK)
-            .map(|a| (a, (a + PAR_CHUNK).min(entries.len())))
-            .collect();
-        let s = self.voxel_size();
-        let with_attrs = self.has_attributes() != (false, false);
-        let chunks: Vec<(Vec<Polygon>, [f64; 3])> = ranges
-            .par_iter()
-            .map(|&(a, b)| {
-                let t0 = Instant::now();
-                let windows = old_windows_sorted(&entries, a, b, params.window);
-                let t1 = Instant::now();
-                let fits: Vec<Option<Fit>> = windows.iter().map(|w| fit(w, params)).collect();
-                let t2 = Instant::now();
-                let polys: Vec<Polygon> = fits
-                    .iter()
-                    .enumerate()
-                    .filter_map(|(i, f)| {
-                        let (k, own) = &entries[a + i];
-                        let attrs = if with_attrs {
-                            self.attributes(*k)
-                        } else {
-                            None
-                        };
-                        make_polygon(*k, own, f.as_ref()?, s, attrs)
-                    })
-                    .collect();
-                let t3 = Instant::now();
-                (
-                    polys,
-                    [
-                        (t1 - t0).as_secs_f64(),
-                        (t2 - t1).as_secs_f64(),
-                        (t3 - t2).as_secs_f64(),
-                    ],
-                )
-            })
-            .collect();
-        let mut cpu = [0.0f64; 3];
-        let mut total = 0;
-        for (p, t) in &chunks {
-            total += p.len();
-            for i in 0..3 {
-                cpu[i] += t[i];
-            }
-        }
-        let mut polygons = Vec::with_capacity(total);
-        for (p, _) in chunks {
-            polygons.extend_from_slice(&p);
-        }
-        let (has_intensity, has_temperature) = self.has_attributes();
-        let out = VoxelPolygons {
-            polygons,
-            has_intensity,
-            has_temperature,
-        };
-        let wall = t_all.elapsed().saturating_sub(t_sort).as_secs_f64();
-        let sum: f64 = cpu.iter().sum::<f64>().max(1e-12);
-        let share = |i: usize| std::time::Duration::from_secs_f64(wall * cpu[i] / sum);
-        timings.push("window", t_sort + share(0));
-        timings.push("fit", share(1));
-        timings.push("cut", share(2));
-        out
-    }
-
     /// The polygon of one voxel computed from the map through hash lookups (bit-identical to
     /// the batch and incremental paths, which find the window with sorted cursors).
     pub fn polygon_at(&self, key: VoxelKey, params: &MeshParams) -> Option<Polygon> {
@@ -942,8 +887,6 @@ impl VoxelMap {
             _ => return self.update_full(params),
         };
         let (lo, hi) = params.window.affected_range();
-        let dbg = std::env::var("VP_DBG").is_ok();
-        let t0 = Instant::now();
         // Windows that may contain a changed voxel, and the voxels those windows may contain
         // (a window reaches as far from its voxel as the affected range, mirrored).
         let candidates = dilate3(&dirty, lo, hi);
@@ -954,7 +897,6 @@ impl VoxelMap {
             .par_chunks(4096)
             .flat_map_iter(|c| c.iter().filter_map(|&k| this.get(k).map(|st| (k, *st))))
             .collect();
-        let t1 = Instant::now();
         // Positions in `local` of the occupied candidates; dirty keys no longer occupied.
         let mut at = Vec::with_capacity(local.len());
         let mut gone = Vec::new();
@@ -995,13 +937,10 @@ impl VoxelMap {
                     .collect::<Vec<_>>()
             })
             .collect();
-        let t2 = Instant::now();
-        if dbg {
-            eprintln!("dirty {} cand {} region {} local {} | dilate+gather {:?} solve {:?}", dirty.len(), candidates.len(), region.len(), local.len(), t1 - t0, t2 - t1);
-        }
         drop(local);
         let mut delta = MeshDelta {
             recomputed: at.len(),
+            changed: Vec::with_capacity(at.len()),
             ..MeshDelta::default()
         };
         for (k, p) in computed.into_iter().flatten() {
@@ -1102,7 +1041,8 @@ fn dilate3(keys: &[VoxelKey], lo: i32, hi: i32) -> Vec<VoxelKey> {
     if lo == 0 && hi == 0 {
         return keys.to_vec();
     }
-    let m = (hi - lo + 1) as usize;
+    debug_assert!((-1..=1).contains(&lo) && (-1..=1).contains(&hi) && lo <= hi);
+    let m = ((hi - lo + 1) as usize).min(3);
     let mut z: Vec<u128> = Vec::with_capacity(keys.len() * 2);
     for &k in keys {
         let p = pack128(k);
@@ -1205,6 +1145,46 @@ mod tests {
                 "plane through an interior point must cut: {c:?} {n:?}"
             );
         }
+    }
+
+    #[test]
+    fn parallel_triangulation_matches_serial_fan() {
+        let mut rng = SplitMix64::new(3);
+        let mut polys = Vec::new();
+        for i in 0..20000 {
+            let c = [rng.uniform(), rng.uniform(), rng.uniform()];
+            let v = rng.unit_vector();
+            let (pts, len) = cut_unit_cube(c, [v.x, v.y, v.z]);
+            let mut p = NO_POLYGON;
+            p.key = VoxelKey::new(i, 0, 0);
+            p.len = len as u8;
+            for j in 0..len {
+                p.vertices_in_world[j] = Point3::new(pts[j][0] + i as f64, pts[j][1], pts[j][2]);
+            }
+            p.normal = v;
+            p.planarity = rng.uniform() as f32;
+            p.intensity = (i % 3 != 0).then_some(i as f32);
+            if len >= 3 {
+                polys.push(p);
+            }
+        }
+        let m = polygons_to_mesh(&polys, true, false);
+        let (mut v, mut t, mut inten) = (Vec::new(), Vec::new(), Vec::new());
+        for p in &polys {
+            let base = v.len() as u32;
+            v.extend_from_slice(p.vertices());
+            for i in 1..p.len as u32 - 1 {
+                t.push([base, base + i, base + i + 1]);
+                inten.push(p.intensity.unwrap_or(f32::NAN));
+            }
+        }
+        assert_eq!(m.vertices, v);
+        assert_eq!(m.triangles, t);
+        assert_eq!(m.face_normals.as_ref().unwrap().len(), t.len());
+        assert_eq!(m.face_scalars.len(), 2);
+        let got = &m.face_scalars[1].values;
+        assert!(got.iter().zip(&inten).all(|(a, b)| a.to_bits() == b.to_bits()));
+        assert!(m.validate().is_ok());
     }
 
     #[test]

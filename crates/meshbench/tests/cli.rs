@@ -1,5 +1,6 @@
 //! End-to-end tests of the `meshbench` binary: info, methods, mesh with every registered method,
 //! eval on a small cloud, and the error paths a user meets first.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use std::path::{Path, PathBuf};
 use std::process::Command;

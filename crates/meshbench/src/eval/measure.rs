@@ -4,7 +4,7 @@ use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use indicatif::{ProgressBar, ProgressStyle};
 use mb_core::{
     Ensemble, MeshOutput, MesherFactory, MesherSettings, PointCloud, Scan, TriangleMesh,
@@ -88,11 +88,12 @@ impl Runner {
     }
 
     fn pool(&mut self, threads: usize) -> Result<&rayon::ThreadPool> {
-        if !self.pools.contains_key(&threads) {
-            let p = commands::pool(Some(threads))?;
-            self.pools.insert(threads, p);
+        match self.pools.entry(threads) {
+            std::collections::btree_map::Entry::Occupied(e) => Ok(e.into_mut()),
+            std::collections::btree_map::Entry::Vacant(e) => {
+                Ok(e.insert(commands::pool(Some(threads))?))
+            }
         }
-        self.pools.get(&threads).context("thread pool missing")
     }
 
     fn push(&mut self, row: Row) -> Result<()> {
