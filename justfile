@@ -45,3 +45,8 @@ lint:
 # Install the reference peers (PCL, VTK, Open3D) into ../peers-build for side-by-side runs (root, 3-5 min)
 peers:
     rm -rf ../peers-build && cp -r ../shared/peers ../peers-build && chmod -R u+w ../peers-build && bash ../peers-build/setup.sh
+
+# Regenerate the README's pictures from a fresh `just eval thermogauss`
+docs: (eval "thermogauss")
+    mkdir -p docs
+    cp results/thermogauss/renders/side_by_side.png results/thermogauss/renders/side_by_side_temperature.png docs/

@@ -458,6 +458,22 @@ fn finish(path: &Path, loaded: &mut Loaded, detail: Option<&str>) -> Result<(), 
             },
         });
     }
+    // Finite coordinates can still span more than an f64 holds (±1e308, a corrupt LAS scale):
+    // the local-origin shift would turn them into infinities (found by fuzzing).
+    if let Some(b) = loaded.ensemble.bounds() {
+        let extent = b.extent();
+        if !(extent.x.is_finite() && extent.y.is_finite() && extent.z.is_finite()) {
+            return Err(IoError::Corrupt {
+                path: path.to_path_buf(),
+                offset: 0,
+                message: format!(
+                    "the coordinates span from ({:e}, {:e}, {:e}) to ({:e}, {:e}, {:e}), more \
+                     than a 64-bit float can hold; the file (or its LAS scale/offset) is corrupt",
+                    b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z
+                ),
+            });
+        }
+    }
     if let Some(off) = shift_to_local_origin(&mut loaded.ensemble) {
         loaded.warnings.push(format!(
             "{}: coordinates exceed {LARGE_COORDINATE} m; shifted to a local origin by \

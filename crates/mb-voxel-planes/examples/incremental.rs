@@ -1,4 +1,5 @@
-//! Incremental update timing: `cargo run --release -p mb-voxel-planes --example incremental`
+//! Incremental update timing: `cargo run --release -p mb-voxel-planes --example incremental -- [reps] [sweep points]`
+//! (a 100k-point sector cut from a sweep of `sweep points`, default 4M: dense, ~15k voxels touched).
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 use std::time::Instant;
 

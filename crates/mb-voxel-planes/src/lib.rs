@@ -57,32 +57,53 @@
 //! scanner data most voxels are too sparse for a plane of their own and the window rescues them.
 //! Zero-noise sphere and cylinder stay below 2 % of s with every mode (test).
 //!
-//! ## Performance (2-core shared VM, heavily loaded by other jobs; criterion medians)
-//! `cargo bench -p mb-voxel-planes --bench voxel_planes -- --warm-up-time 1 --measurement-time 3`
-//! on the simulated hall ([`scene`]: 40 × 24 × 8 m, pillars, crates; rotating line scanner,
-//! points in scan order), s = 0.1 m:
+//! ## Performance (2-core shared VM, load average 8–10 from other jobs during the runs)
+//! On this machine wall time is mostly waiting for a core, so figures are given as criterion
+//! medians (wall) *and* as CPU time of our process (examples, `/proc/self/task/*/schedstat`),
+//! which is what "one core" means here. Scene: the simulated hall ([`scene`]: 40 × 24 × 8 m,
+//! pillars, crates; rotating line scanner, points in scan order), s = 0.1 m.
 //!
-//! * **Ingest**, one thread: 18.5 M points/s on a 10M-point sweep, 10.6 M points/s on a
-//!   2M-point sweep (1.5 points per voxel run, so nearly every point is a hash lookup); CPU-time
-//!   figures from `--example profile` are 18–22 M points/s on the 2M sweep. Two threads gave no
-//!   gain in this run (the machine's second core was busy); the work is split over fixed shards
-//!   and chunks, so it scales where cores are free.
-//! * **Full mesh**, one thread: 0.78–1.1 M voxels/s wall in criterion (two runs), 1.4–1.8 M
-//!   voxels/s in CPU time (`--example profile`; 371k voxels: window 40 %, fit 20 %, cut 40 %).
-//! * **Incremental**: inserting a 100k-point, 36° sector from a new pose into a 3M-point map
-//!   (505k voxels) and updating: 123 ms wall (bench `incremental/…`; 5–10 ms of it the insert,
-//!   `--example incremental`); the sector is sparse (31k voxels touched, 52k windows re-solved, ≈ 1.8 µs each
-//!   under load). The cost follows the touched voxels only — nothing iterates over the map.
-//! * **Memory**: 88 bytes of statistics per voxel; the map measures 148 bytes per occupied voxel
-//!   ([`VoxelMap::map_bytes`]: 104-byte hash entries plus control bytes at the table's load
-//!   factor); 100 bytes per voxel on disk (124 with attributes).
+//! Commands: `cargo bench -p mb-voxel-planes --bench voxel_planes -- --warm-up-time 1
+//! --measurement-time 3 'ingest|mesh|incremental'`; `cargo run --release -p mb-voxel-planes
+//! --example profile -- 2000000 5`; `--example incremental -- 7 4000000` (dense sector) and
+//! `-- 7 1000000` (sparse sector); `--example harness_like -- 2`.
 //!
-//! Targets of the issue not met on this machine: ingest ≥ 20 M points/s (met only in CPU time at
-//! low density), full mesh ≥ 2 M voxels/s (1.4–1.8 in CPU time), incremental ≤ 10 ms (≈100 ms for
-//! this sparse sector), ≤ 96 bytes per voxel (148).
+//! | measure (one thread) | target | wall, criterion medians of two runs | CPU time, median (range) of 5–7 | met? |
+//! |---|---|---|---|---|
+//! | ingest, 2M-point sweep (1.5 points per voxel run) | ≥ 20 M points/s | 8.9 / 6.6 M points/s | 19.8 M points/s (13.6–20.6) | no (CPU: borderline) |
+//! | ingest, 10M-point sweep | ≥ 20 M points/s | 30 / 13.4 M points/s (first author: 19.1) | — | once, of two runs |
+//! | full mesh, 371k voxels | ≥ 2 M voxels/s | 1.29 / 0.87 M voxels/s (first author: 1.15) | 1.55 M voxels/s (1.28–1.76) | no |
+//! | incremental, dense 100k-point sector (9° of a 4M-point sweep; 14.7k voxels touched, 19k windows re-solved) into a 3M-point, 505k-voxel map | ≤ 10 ms | 29.8 / 26.2 ms | 4 ms insert + 20 ms update | no |
+//! | incremental, sparse 100k-point sector (36° of a 1M-point sweep; 31k voxels touched, 52k windows) — the first author's bench | ≤ 10 ms | 66 / 81 ms (first author: 116–123) | 8 ms insert + 51 ms update | no |
+//! | memory per occupied voxel | ≤ 96 bytes | 148 bytes ([`VoxelMap::map_bytes`]) | | no |
 //!
-//! * **Scaling** (whole `Mesher::mesh`, one thread, one sweep of the same hall): 1e5 points
-//!   76 ms (760 ns/point), 1e6 415 ms (415 ns/point), 1e7 1.14 s (114 ns/point). Time per point
+//! * **Ingest** code is unchanged by the performance pass; the spread between the two runs (30
+//!   vs 13.4 M points/s, same code) is the machine's load. CPU-time figures straddle the target.
+//! * **Full mesh** (phases of [`VoxelMap::mesh_timed`]): sort and gather ≈ 16–25 %, window
+//!   merge ≈ 30 %, fit ≈ 16 %, cut and output writes ≈ 30 %. The batch path gathers the voxels
+//!   into one key-sorted array (one pass over the tables, 2-pass 12-bit radix sort), merges
+//!   windows with row cursors, fits into a per-voxel slot array and writes every polygon
+//!   straight into the output array (no per-chunk vectors, no concatenation). Measured against the previous implementation in
+//!   the same process (9 alternating pairs, before the sort changes): 1.08× faster (median;
+//!   range 0.97–1.15×); the sort changes add a few percent (not A/B-tested).
+//! * **Incremental**: 1.4–1.8× faster than the first author's figure on the same sector (116 →
+//!   66–81 ms; separate runs, so only indicative here). `update` no longer does 8 hash lookups
+//!   per window: it dilates the changed keys (packed `u128` keys, linear
+//!   merges), looks every nearby voxel up once into a small sorted array, and solves the windows
+//!   with the batch path's cursors (0.35–0.55 µs per window). Dense sector, CPU: take changes
+//!   1 ms, dilate 3 ms, gather 11 ms (73k probes of a 505k-voxel table, ~150 ns each: cache
+//!   misses), solve 10 ms, merge into the polygon cache 6 ms. Nothing iterates over the map, so
+//!   the cost follows the scan, not the map; meeting 10 ms needs a spatially ordered store.
+//! * **Memory** is unchanged: a voxel needs its key (12 bytes) and statistics (88) = 100 bytes in
+//!   any per-voxel table, before hash slack; ≤ 96 needs a format change (packed 64-bit keys
+//!   relative to a map origin, or a compressed sensor-direction sum). 100 bytes per voxel on disk
+//!   (124 with attributes).
+//! * **Harness path** (`Mesher::mesh`, 3 sweeps, 3.6M points, 521k voxels, 2 threads; six runs
+//!   at different load): 0.71–1.65 s wall, 0.69–0.91 s CPU (wall is up to 2× CPU when the cores
+//!   are shared); accumulate 33–40 %, window + fit 30–39 %, cut 13–24 %, triangulate (now
+//!   parallel over fixed blocks) 7–13 % of wall.
+//! * **Scaling** (whole `Mesher::mesh`, one thread, one sweep of the same hall; first author's
+//!   run, not repeated): 1e5 points 76 ms (760 ns/point), 1e6 415 ms (415 ns/point), 1e7 1.14 s (114 ns/point). Time per point
 //!   *falls* with size rather than staying flat, because the scene is fixed: more points fill the
 //!   same voxels (22k → 371k voxels saturating), and the cost is linear in points plus voxels.
 //!   Nothing in the pipeline is superlinear except the radix sort's passes (fixed per map).

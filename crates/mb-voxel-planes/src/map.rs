@@ -164,40 +164,54 @@ impl VoxelMap {
     /// All voxels copied into one array sorted by key: sort references, then gather (the
     /// window stage then streams through memory instead of chasing hash-table slots).
     pub(crate) fn sorted_voxels(&self) -> Vec<(VoxelKey, VoxelStats)> {
-        let refs = self.sorted_refs();
-        let mut out = Vec::with_capacity(refs.len());
-        out.par_extend(refs.par_iter().map(|(k, s)| (*k, **s)));
+        let (v, order) = self.sorted_order();
+        let mut out = Vec::with_capacity(v.len());
+        match order {
+            Some(order) => out.par_extend(order.par_iter().map(|&i| {
+                let (k, s) = v[i as usize];
+                (k, *s)
+            })),
+            None => out.par_extend(v.par_iter().map(|(k, s)| (*k, **s))),
+        }
         out
     }
 
-    /// All voxels as references, sorted by key (deterministic: keys are unique). Keys are
-    /// packed into one `u64` by the extents of the map's bounding box and radix-sorted; a map
-    /// too wide for that (over 2^64 cells in its box) falls back to a comparison sort.
+    /// All voxels as references, sorted by key (deterministic: keys are unique).
     pub(crate) fn sorted_refs(&self) -> Vec<(VoxelKey, &VoxelStats)> {
-        let mut lo = [i32::MAX; 3];
-        let mut hi = [i32::MIN; 3];
-        for s in &self.shards {
-            for k in s.voxels.keys() {
-                let a = k.to_array();
-                for i in 0..3 {
-                    lo[i] = lo[i].min(a[i]);
-                    hi[i] = hi[i].max(a[i]);
-                }
-            }
+        match self.sorted_order() {
+            (v, Some(order)) => order.into_iter().map(|i| v[i as usize]).collect(),
+            (v, None) => v,
         }
+    }
+
+    /// All voxels as references in table order, and the permutation that sorts them by key
+    /// (`None` when they are already sorted). Keys are packed into one `u64` by the extents of
+    /// the map's bounding box and radix-sorted; a map too wide for that (over 2^64 cells in its
+    /// box) or small falls back to a comparison sort.
+    fn sorted_order(&self) -> (Vec<(VoxelKey, &VoxelStats)>, Option<Vec<u32>>) {
         let n = self.len();
         let mut v: Vec<(VoxelKey, &VoxelStats)> = Vec::with_capacity(n);
         for s in &self.shards {
             v.extend(s.voxels.iter().map(|(k, st)| (*k, st)));
         }
+        // Bounding box from the compact copy (one pass over the tables, not two).
+        let mut lo = [i32::MAX; 3];
+        let mut hi = [i32::MIN; 3];
+        for (k, _) in &v {
+            let a = k.to_array();
+            for i in 0..3 {
+                lo[i] = lo[i].min(a[i]);
+                hi[i] = hi[i].max(a[i]);
+            }
+        }
         if n == 0 {
-            return v;
+            return (v, None);
         }
         let bits = |i: usize| 64 - ((hi[i] as i64 - lo[i] as i64) as u64).leading_zeros();
         let (bx, by, bz) = (bits(0), bits(1), bits(2));
         if bx + by + bz > 64 || n < 2048 {
             v.par_sort_unstable_by_key(|e| e.0);
-            return v;
+            return (v, None);
         }
         let pack = |k: &VoxelKey| -> u64 {
             let x = (k.x as i64 - lo[0] as i64) as u64;
@@ -212,7 +226,8 @@ impl VoxelMap {
             .map(|(i, e)| (pack(&e.0), i as u32))
             .collect();
         radix_sort(&mut a, bx + by + bz);
-        a.into_iter().map(|(_, i)| v[i as usize]).collect()
+        let order = a.into_iter().map(|(_, i)| i).collect();
+        (v, Some(order))
     }
 
     /// Bytes of heap memory held by the map's voxel tables (statistics, keys, attribute sums,
@@ -671,16 +686,18 @@ fn accumulate_chunk(
     }
 }
 
-/// Stable LSD radix sort of `(key, payload)` pairs on the low `bits` bits of the key, 11-bit
-/// digits.
+/// Stable LSD radix sort of `(key, payload)` pairs on the low `bits` bits of the key, in as
+/// few passes of at most 12-bit digits as cover them (24 bits: 2 passes of 12).
 fn radix_sort(a: &mut Vec<(u64, u32)>, bits: u32) {
-    const D: u32 = 11;
+    let passes = bits.div_ceil(12).max(1);
+    let d = bits.div_ceil(passes).max(1);
     let mut tmp = vec![(0u64, 0u32); a.len()];
     let mut shift = 0;
     while shift < bits {
-        let mut count = vec![0usize; 1 << D];
+        let mask = (1u64 << d) - 1;
+        let mut count = vec![0usize; 1 << d];
         for e in a.iter() {
-            count[((e.0 >> shift) & ((1 << D) - 1)) as usize] += 1;
+            count[((e.0 >> shift) & mask) as usize] += 1;
         }
         let mut sum = 0;
         for c in count.iter_mut() {
@@ -689,12 +706,12 @@ fn radix_sort(a: &mut Vec<(u64, u32)>, bits: u32) {
             sum += t;
         }
         for e in a.iter() {
-            let d = ((e.0 >> shift) & ((1 << D) - 1)) as usize;
-            tmp[count[d]] = *e;
-            count[d] += 1;
+            let b = ((e.0 >> shift) & mask) as usize;
+            tmp[count[b]] = *e;
+            count[b] += 1;
         }
         std::mem::swap(a, &mut tmp);
-        shift += D;
+        shift += d;
     }
 }
 

@@ -1158,8 +1158,8 @@ mod tests {
             let mut p = NO_POLYGON;
             p.key = VoxelKey::new(i, 0, 0);
             p.len = len as u8;
-            for j in 0..len {
-                p.vertices_in_world[j] = Point3::new(pts[j][0] + i as f64, pts[j][1], pts[j][2]);
+            for (dst, src) in p.vertices_in_world.iter_mut().zip(&pts[..len]) {
+                *dst = Point3::new(src[0] + i as f64, src[1], src[2]);
             }
             p.normal = v;
             p.planarity = rng.uniform() as f32;
@@ -1183,7 +1183,10 @@ mod tests {
         assert_eq!(m.face_normals.as_ref().unwrap().len(), t.len());
         assert_eq!(m.face_scalars.len(), 2);
         let got = &m.face_scalars[1].values;
-        assert!(got.iter().zip(&inten).all(|(a, b)| a.to_bits() == b.to_bits()));
+        assert!(got
+            .iter()
+            .zip(&inten)
+            .all(|(a, b)| a.to_bits() == b.to_bits()));
         assert!(m.validate().is_ok());
     }
 

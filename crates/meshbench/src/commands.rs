@@ -221,7 +221,14 @@ pub fn mesh(job: MeshJob) -> Result<()> {
     let loaded = load(&job.input, &job.read)?;
     let pool = pool(job.threads)?;
     let out = pool.install(|| mesher.mesh(&loaded.ensemble))?;
-    let bytes = mb_io::write_mesh(&job.output, &out.mesh, format)?;
+    let bytes = mb_io::write_mesh_with(
+        &job.output,
+        &out.mesh,
+        format,
+        &mb_io::WriteOptions {
+            georef_offset: loaded.ensemble.georef_offset,
+        },
+    )?;
     let phases: Vec<String> = out
         .timings
         .phases

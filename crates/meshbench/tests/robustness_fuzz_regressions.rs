@@ -315,3 +315,45 @@ fn hostile_headers_are_refused_quickly_with_located_errors() {
     }
     assert!(bad.is_empty(), "{}", bad.join("\n"));
 }
+
+/// Regression (fuzz target `las`, saved as `fuzz_regressions/las/local_origin_shift_overflows_to_inf`):
+/// coordinates of ±1e308 are finite, but the shift to a local origin (any coordinate beyond
+/// 100 km) subtracted the floored minimum and produced `inf`, so a reader returned a
+/// non-finite point. The same through PLY (double coordinates) must be a clear error too.
+#[test]
+fn local_origin_shift_never_produces_infinite_points() {
+    let dir = tempfile::tempdir().unwrap();
+    let ply = dir.path().join("span.ply");
+    std::fs::write(
+        &ply,
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\nproperty double z\nend_header\n\
+         -1.7e308 0 0\n1.7e308 0 0\n0 1 0\n",
+    )
+    .unwrap();
+    match read_input(&ply, &ReadOptions::default()) {
+        Ok(l) => check_loaded(&l),
+        Err(e) => {
+            let m = e.to_string();
+            assert!(m.contains("span.ply") && m.contains("span"), "{m}");
+        }
+    }
+    let saved = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fuzz_regressions/las/local_origin_shift_overflows_to_inf");
+    let r = replay_guarded("las", &std::fs::read(saved).unwrap());
+    assert!(matches!(r, Ok(Err(_)) | Ok(Ok(()))), "{r:?}");
+}
+
+/// Regression (fuzz target `las`, saved as
+/// `fuzz_regressions/las/header_point_count_times_record_length_overflows`): las 0.11.2
+/// overflows `u64` in `Header::offset_to_end_of_points` on a header whose point count times
+/// record length exceeds 2^64 (a panic in overflow-checked builds, a wrapped size otherwise).
+/// mb-io catches it: the user gets a LAS error naming the file, never a crash.
+#[test]
+fn las_header_size_overflow_is_a_clear_error() {
+    let saved = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fuzz_regressions/las/header_point_count_times_record_length_overflows");
+    match replay_guarded("las", &std::fs::read(saved).unwrap()) {
+        Ok(Err(m)) => assert!(m.contains("in.las") && m.contains("LAS"), "{m}"),
+        other => panic!("expected a LAS error, got {other:?}"),
+    }
+}

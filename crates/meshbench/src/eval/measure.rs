@@ -246,10 +246,13 @@ impl Runner {
         };
         let rel = if experiment == "main" {
             let rel = format!("meshes/{tag}.ply");
-            row.ply_bytes = Some(mb_io::write_mesh(
+            row.ply_bytes = Some(mb_io::write_mesh_with(
                 &ctx.out.join(&rel),
                 &out.mesh,
                 mb_io::MeshFormat::PlyBinary,
+                &mb_io::WriteOptions {
+                    georef_offset: ctx.data.ensemble.georef_offset,
+                },
             )?);
             rel
         } else {

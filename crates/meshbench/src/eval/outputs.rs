@@ -306,8 +306,12 @@ pub fn renders(
     for (label, img) in &normal_panels {
         let rel = format!("renders/{}.png", label.replace(' ', "_"));
         render::save_png(&ctx.out.join(&rel), img)?;
-        out.images
-            .push((format!("{label} (coloured by normal)"), rel));
+        let how = if label == "input points" {
+            "shaded by depth"
+        } else {
+            "coloured by normal"
+        };
+        out.images.push((format!("{label} ({how})"), rel));
     }
     let side = render::compose_grid(&normal_panels, columns)?;
     render::save_png(&dir.join("side_by_side.png"), &side)?;
