@@ -60,7 +60,8 @@ pub use registry::{
     default_cache_dir, default_manifest_dir, DatasetState, DatasetStatus, Registry,
 };
 pub use resolve::{
-    resolve, simulate_into_cache, GroundTruth, Provenance, ProvenanceKind, Resolved, SimulatedSet,
+    resolve, resolve_with, simulate_into_cache, GroundTruth, Provenance, ProvenanceKind, Resolved,
+    SimulatedSet,
 };
 
 /// Errors of the registry, fetch and resolution.

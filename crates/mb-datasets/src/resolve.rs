@@ -336,12 +336,30 @@ pub fn resolve(
     cache_dir: &Path,
     quick: bool,
 ) -> Result<Resolved, DatasetError> {
+    resolve_with(
+        name_or_path,
+        registry,
+        cache_dir,
+        quick,
+        &mb_io::ReadOptions::default(),
+    )
+}
+
+/// [`resolve`] with reader options for a user path (format, column spec, scan range, ...);
+/// registered datasets use their manifest's own settings.
+pub fn resolve_with(
+    name_or_path: &str,
+    registry: &Registry,
+    cache_dir: &Path,
+    quick: bool,
+    read_options: &mb_io::ReadOptions,
+) -> Result<Resolved, DatasetError> {
     if let Some(m) = registry.get(name_or_path) {
         return resolve_manifest(m, cache_dir, quick);
     }
     let path = Path::new(name_or_path);
     if path.exists() {
-        let loaded = read(path, &mb_io::ReadOptions::default())?;
+        let loaded = read(path, read_options)?;
         let dataset = path.file_stem().map_or_else(
             || name_or_path.to_string(),
             |s| s.to_string_lossy().into_owned(),

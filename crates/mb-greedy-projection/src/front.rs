@@ -26,7 +26,7 @@ use nalgebra::{Point3, Vector3};
 use rayon::prelude::*;
 
 use crate::builder::{Rejections, TriangleSink};
-use crate::knn::{Neighbor, NeighborIndex};
+use crate::knn::{Neighbor, NeighborIndex, NeighborTable};
 use crate::normals::unit_orthogonal;
 
 const NONE: u32 = u32::MAX;
@@ -182,6 +182,7 @@ struct Front<'a> {
     pts: &'a [Point3<f64>],
     nrm: &'a [Vector3<f64>],
     index: &'a NeighborIndex,
+    table: Option<&'a NeighborTable>,
     cfg: FrontConfig,
     sqr_mu: f64,
     sqr_max_edge: f64,
@@ -226,6 +227,19 @@ pub fn triangulate(
     index: &NeighborIndex,
     cfg: &FrontConfig,
 ) -> FrontResult {
+    triangulate_with_table(points_in_world, normals, index, None, cfg)
+}
+
+/// As [`triangulate`], reading neighbour lists from a precomputed table when given (identical
+/// result; the sequential front then runs no tree query). A table with rows shorter than
+/// `max_nearest_neighbors` (capped at the point count) is ignored.
+pub fn triangulate_with_table(
+    points_in_world: &[Point3<f64>],
+    normals: &[Option<Vector3<f64>>],
+    index: &NeighborIndex,
+    table: Option<&NeighborTable>,
+    cfg: &FrontConfig,
+) -> FrontResult {
     let n = points_in_world.len();
     let nrm: Vec<Vector3<f64>> = normals
         .iter()
@@ -238,10 +252,12 @@ pub fn triangulate(
         }
     }
     let nnn = cfg.max_nearest_neighbors.min(n);
+    let table = table.filter(|t| t.k() >= nnn);
     let mut f = Front {
         pts: points_in_world,
         nrm: &nrm,
         index,
+        table,
         cfg: *cfg,
         sqr_mu: cfg.mu * cfg.mu,
         sqr_max_edge: cfg.search_radius * cfg.search_radius,
@@ -370,7 +386,10 @@ impl<'a> Front<'a> {
     /// batch, which is where extra threads pay off.
     fn load_neighbors(&mut self, r: u32, fq: Option<usize>) {
         let mut nn = std::mem::take(&mut self.nn);
-        if !self.cache.take(r, &mut nn) {
+        if let Some(table) = self.table {
+            table.neighbors(self.index, r, self.nnn, &mut nn);
+            self.knn_queries += 1;
+        } else if !self.cache.take(r, &mut nn) {
             if let Some(fq) = fq {
                 self.prefetch(fq);
             }

@@ -8,6 +8,81 @@ use std::num::NonZeroUsize;
 
 use kiddo::{ImmutableKdTree, SquaredEuclidean};
 use nalgebra::Point3;
+use rayon::prelude::*;
+
+/// Largest [`NeighborTable`] built up front (bytes): 512 MiB, i.e. about 1.3 million points at
+/// k = 100. Larger clouds fall back to lists computed ahead of the front in bounded batches.
+pub const TABLE_BUDGET_BYTES: usize = 512 << 20;
+
+/// Queries per parallel task when filling a [`NeighborTable`] (consecutive points, so the
+/// radius hint of one query suits the next).
+const TABLE_CHUNK: usize = 256;
+
+/// Squared distance computed exactly as kiddo's `SquaredEuclidean` does (same operation order,
+/// so the value is bit-identical to the one a tree query reports).
+#[inline]
+fn kiddo_sqr_dist(a: &[f64; 3], b: &[f64; 3]) -> f64 {
+    let (dx, dy, dz) = (a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+    0.0 + dx * dx + dy * dy + dz * dz
+}
+
+/// The `k` nearest neighbours of every input point, computed once in parallel and stored as
+/// indices only (4 bytes per entry; distances are recomputed on read, bit-identically).
+///
+/// Row `i` is [`NeighborIndex::knn_of_point`]`(i, k)`; because that order is canonical, its
+/// first `j` entries are the `j` nearest neighbours for every `j <= k`, so one table serves the
+/// normals (k = 20) and the triangulation (k = 100).
+pub struct NeighborTable {
+    k: usize,
+    indices: Vec<u32>,
+}
+
+impl NeighborTable {
+    /// Fill the table for all points of `index` (parallel over chunks of consecutive points).
+    /// `None` when it would exceed `budget_bytes` (the caller then queries on demand).
+    pub fn build(index: &NeighborIndex, k: usize, budget_bytes: usize) -> Option<Self> {
+        let n = index.len();
+        let k = k.min(n);
+        let bytes = n.checked_mul(k)?.checked_mul(std::mem::size_of::<u32>())?;
+        if k == 0 || bytes > budget_bytes {
+            return None;
+        }
+        let mut indices = vec![0u32; n * k];
+        indices
+            .par_chunks_mut(k * TABLE_CHUNK)
+            .enumerate()
+            .for_each(|(c, rows)| {
+                let mut buf = Vec::with_capacity(2 * k);
+                let mut hint = f64::INFINITY;
+                for (j, row) in rows.chunks_mut(k).enumerate() {
+                    let q = (c * TABLE_CHUNK + j) as u32;
+                    index.knn_of_point_hinted(q, k, &mut buf, &mut hint);
+                    for (dst, nb) in row.iter_mut().zip(&buf) {
+                        *dst = nb.index;
+                    }
+                }
+            });
+        Some(Self { k, indices })
+    }
+
+    /// Neighbours per row.
+    pub fn k(&self) -> usize {
+        self.k
+    }
+
+    /// The first `k` (at most [`NeighborTable::k`]) neighbours of point `query` with their
+    /// squared distances, into `out`: identical to `index.knn_of_point(query, k, out)`.
+    pub fn neighbors(&self, index: &NeighborIndex, query: u32, k: usize, out: &mut Vec<Neighbor>) {
+        out.clear();
+        let k = k.min(self.k);
+        let start = query as usize * self.k;
+        let q = &index.points_in_world[query as usize];
+        out.extend(self.indices[start..start + k].iter().map(|&i| Neighbor {
+            index: i,
+            sqr_dist: kiddo_sqr_dist(q, &index.points_in_world[i as usize]),
+        }));
+    }
+}
 
 /// One neighbour: index into the input points and squared distance in m².
 #[derive(Debug, Clone, Copy, PartialEq)]

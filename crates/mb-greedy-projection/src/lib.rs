@@ -188,17 +188,25 @@ impl Mesher for GreedyProjection {
         let mut out = MeshOutput::default();
         let pts = &cloud.positions;
 
-        let (index, normals) = out.timings.time("normals", || {
+        let normal_k = self.params.normal_k;
+        let (index, table) = out.timings.time("neighbors", || {
             let index = knn::NeighborIndex::new(pts);
-            let normals = normals::estimate_normals(&index, pts, self.params.normal_k, &|i| {
-                origins[i].unwrap_or_else(Point3::origin)
-            });
-            (index, normals)
+            // One parallel pass for the normals' and the front's neighbour lists when they fit
+            // in memory; otherwise both query the tree on demand (bounded look-ahead batches).
+            let k_all = normal_k.max(3).max(self.params.maximum_nearest_neighbors);
+            let table = knn::NeighborTable::build(&index, k_all, knn::TABLE_BUDGET_BYTES);
+            (index, table)
+        });
+        let viewpoint_of = |i: usize| origins[i].unwrap_or_else(Point3::origin);
+        let normals = out.timings.time("normals", || match &table {
+            Some(t) => normals::estimate_normals_from_table(&index, t, pts, normal_k, &viewpoint_of),
+            None => normals::estimate_normals(&index, pts, normal_k, &viewpoint_of),
         });
         let cfg = self.front_config();
         let res = out.timings.time("triangulate", || {
-            front::triangulate(pts, &normals, &index, &cfg)
+            front::triangulate_with_table(pts, &normals, &index, table.as_ref(), &cfg)
         });
+        drop(table);
 
         let mut mesh = TriangleMesh {
             vertices: cloud.positions.clone(),

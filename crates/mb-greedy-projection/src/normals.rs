@@ -10,7 +10,7 @@
 use nalgebra::{Matrix3, Point3, Vector3};
 use rayon::prelude::*;
 
-use crate::knn::{Neighbor, NeighborIndex};
+use crate::knn::{Neighbor, NeighborIndex, NeighborTable};
 
 /// Unit normals (or `None`) for every point, computed in parallel.
 ///
@@ -34,6 +34,32 @@ pub fn estimate_normals(
                 Some(if towards.dot(&n) < 0.0 { -n } else { n })
             },
         )
+        .collect()
+}
+
+/// As [`estimate_normals`], reading the neighbourhoods from a precomputed table (the first `k`
+/// entries of each row; identical result, no tree queries). Falls back to tree queries when the
+/// table's rows are shorter than `k`.
+pub fn estimate_normals_from_table(
+    index: &NeighborIndex,
+    table: &NeighborTable,
+    points_in_world: &[Point3<f64>],
+    k: usize,
+    viewpoint_of: &(dyn Fn(usize) -> Point3<f64> + Sync),
+) -> Vec<Option<Vector3<f64>>> {
+    let k = k.max(3);
+    if table.k() < k.min(index.len()) {
+        return estimate_normals(index, points_in_world, k, viewpoint_of);
+    }
+    (0..points_in_world.len())
+        .into_par_iter()
+        .map_init(Vec::new, |nn: &mut Vec<Neighbor>, i| {
+            table.neighbors(index, i as u32, k, nn);
+            let p = points_in_world[i];
+            let n = pca_normal(nn.iter().map(|n| points_in_world[n.index as usize] - p))?;
+            let towards = viewpoint_of(i) - p;
+            Some(if towards.dot(&n) < 0.0 { -n } else { n })
+        })
         .collect()
 }
 

@@ -63,6 +63,9 @@ pub struct EvalArgs {
     /// Seed for every sampled quantity (subsamples, mesh samples)
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
+    /// How to read a user path (ignored for registered datasets, which carry their own settings)
+    #[command(flatten)]
+    pub read: crate::ReadArgs,
 }
 
 /// Returned when SIGINT/SIGTERM stopped the run between measurements.
@@ -148,8 +151,14 @@ pub fn run(args: EvalArgs, params: BTreeMap<String, String>) -> Result<()> {
     let t0 = Instant::now();
     let registry = mb_datasets::Registry::load(&commands::datasets_dir())?;
     let cache = commands::cache_dir(args.cache.clone());
-    let data = mb_datasets::resolve(&args.target, &registry, &cache, args.quick)
-        .with_context(|| format!("cannot resolve `{}`", args.target))?;
+    let data = mb_datasets::resolve_with(
+        &args.target,
+        &registry,
+        &cache,
+        args.quick,
+        &args.read.options(),
+    )
+    .with_context(|| format!("cannot resolve `{}`", args.target))?;
     for w in &data.warnings {
         eprintln!("warning: {w}");
     }
