@@ -50,3 +50,13 @@ peers:
 docs: (eval "thermogauss")
     mkdir -p docs
     cp results/thermogauss/renders/side_by_side.png results/thermogauss/renders/side_by_side_temperature.png docs/
+
+# Fuzz every reader (PLY, PCD, XYZ, LAS, 3DTK, voxel maps) for `seconds` each; crashes go to fuzz/artifacts/ (needs `cargo install cargo-fuzz --locked`)
+fuzz seconds="60":
+    cd fuzz && python3 seeds/make_seeds.py ../../shared/data/3dtk-sample
+    cd fuzz && for t in $(cargo fuzz list); do echo "== fuzz $t for {{seconds}} s"; RUSTC_BOOTSTRAP=1 cargo fuzz run -O "$t" -- -max_total_time={{seconds}} -rss_limit_mb=2048 -timeout=10 || { echo "fuzz $t found a crash: see fuzz/artifacts/$t/"; exit 1; }; done
+
+# Fuzz one reader: `just fuzz-target pcd_compressed 600`
+fuzz-target target seconds="60":
+    cd fuzz && python3 seeds/make_seeds.py ../../shared/data/3dtk-sample
+    cd fuzz && RUSTC_BOOTSTRAP=1 cargo fuzz run -O {{target}} -- -max_total_time={{seconds}} -rss_limit_mb=2048 -timeout=10

@@ -104,6 +104,16 @@ def las(fmt, n, scale=0.01):
         if fmt in (2, 3): r += struct.pack("<HHH", 65535, 0, 256 * i)
         body += r
     return bytes(hdr) + bytes(body)
+def las14(n, evlr_len=16):
+    hdr = bytearray(las(0, 0)[:227]) + bytearray(375 - 227)
+    struct.pack_into("<BB", hdr, 24, 1, 4)
+    struct.pack_into("<HII", hdr, 94, 375, 375, 0)
+    struct.pack_into("<I", hdr, 107, n)
+    body = b"".join(struct.pack("<iiiHBBbBH", i * 100, i * 50, i * 25, i, 0x11, 2, 0, 0, 0) for i in range(n))
+    struct.pack_into("<QIQ", hdr, 235, 375 + len(body), 1, n)
+    evlr = struct.pack("<H16sHQ32s", 0, b"fuzz", 1, evlr_len, b"seed") + bytes(evlr_len)
+    return bytes(hdr) + body + evlr
+put("las", "las14_evlr", las14(4))
 put("las", "fmt0", las(0, 5))
 put("las", "fmt2", las(2, 4))
 put("las", "fmt3", las(3, 3))

@@ -63,7 +63,8 @@ pub struct FrontConfig {
     pub max_angle: f64,
     /// Normals consistently oriented (if false, normals at more than 90° count as flipped).
     pub normal_consistency: bool,
-    /// Fringe points whose neighbour lists are computed together (in parallel) ahead of use.
+    /// Fringe points whose neighbour lists are computed together (in parallel) ahead of use
+    /// (only without a precomputed [`NeighborTable`]).
     pub prefetch: usize,
 }
 
@@ -185,6 +186,8 @@ struct Front<'a> {
     table: Option<&'a NeighborTable>,
     cfg: FrontConfig,
     sqr_mu: f64,
+    /// `cos(max_surface_angle)`, for the fast path of the surface test.
+    cos_max_surface: f64,
     sqr_max_edge: f64,
     nnn: usize,
     state: Vec<u8>,
@@ -260,6 +263,7 @@ pub fn triangulate_with_table(
         table,
         cfg: *cfg,
         sqr_mu: cfg.mu * cfg.mu,
+        cos_max_surface: cfg.max_surface_angle.clamp(0.0, std::f64::consts::PI).cos(),
         sqr_max_edge: cfg.search_radius * cfg.search_radius,
         nnn,
         state: st,
@@ -540,11 +544,7 @@ impl<'a> Front<'a> {
                     vis = true;
                 }
                 let cos = nr.dot(&self.nrm[q as usize]).clamp(-1.0, 1.0);
-                let mut a = cos.acos();
-                if !self.cfg.normal_consistency && a > std::f64::consts::FRAC_PI_2 {
-                    a = std::f64::consts::PI - a;
-                }
-                if a > self.cfg.max_surface_angle {
+                if self.across_surface(cos) {
                     vis = false;
                     same_side = false;
                 }
@@ -598,6 +598,30 @@ impl<'a> Front<'a> {
                 uv,
             });
         }
+    }
+
+    /// Do two normals with this cosine lie more than `max_surface_angle` apart (PCL's test on
+    /// `acos`, mirrored at 90° without `normal_consistency`)? Decided on the cosine unless it
+    /// lies within 1e-9 of the threshold's, where the exact `acos` comparison is kept, so the
+    /// answer is always the one of the `acos` test.
+    fn across_surface(&self, cos: f64) -> bool {
+        const BAND: f64 = 1e-9;
+        let c = if self.cfg.normal_consistency {
+            cos
+        } else {
+            cos.abs()
+        };
+        if c < self.cos_max_surface - BAND {
+            return true;
+        }
+        if c > self.cos_max_surface + BAND {
+            return false;
+        }
+        let mut a = cos.acos();
+        if !self.cfg.normal_consistency && a > std::f64::consts::FRAC_PI_2 {
+            a = std::f64::consts::PI - a;
+        }
+        a > self.cfg.max_surface_angle
     }
 
     /// Process fringe point `r` (queue position `fq`).

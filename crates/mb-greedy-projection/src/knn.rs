@@ -18,6 +18,9 @@ pub const TABLE_BUDGET_BYTES: usize = 512 << 20;
 /// radius hint of one query suits the next).
 const TABLE_CHUNK: usize = 256;
 
+/// Factor from the last k-th squared distance to the next query's search radius (squared).
+const HINT_GROWTH: f64 = 1.44;
+
 /// Squared distance computed exactly as kiddo's `SquaredEuclidean` does (same operation order,
 /// so the value is bit-identical to the one a tree query reports).
 #[inline]
@@ -34,35 +37,45 @@ fn kiddo_sqr_dist(a: &[f64; 3], b: &[f64; 3]) -> f64 {
 /// normals (k = 20) and the triangulation (k = 100).
 pub struct NeighborTable {
     k: usize,
+    /// Row of each point (rows are in Z-order, so consecutive queries are spatial neighbours
+    /// and the radius hint carried from one to the next fits).
+    row_of: Vec<u32>,
     indices: Vec<u32>,
 }
 
 impl NeighborTable {
-    /// Fill the table for all points of `index` (parallel over chunks of consecutive points).
+    /// Fill the table for all points of `index` (parallel over chunks of points in Z-order).
     /// `None` when it would exceed `budget_bytes` (the caller then queries on demand).
     pub fn build(index: &NeighborIndex, k: usize, budget_bytes: usize) -> Option<Self> {
         let n = index.len();
         let k = k.min(n);
-        let bytes = n.checked_mul(k)?.checked_mul(std::mem::size_of::<u32>())?;
+        let bytes = n
+            .checked_mul(k)?
+            .checked_add(2 * n)?
+            .checked_mul(std::mem::size_of::<u32>())?;
         if k == 0 || bytes > budget_bytes {
             return None;
+        }
+        let order = z_order(&index.points_in_world);
+        let mut row_of = vec![0u32; n];
+        for (row, &p) in order.iter().enumerate() {
+            row_of[p as usize] = row as u32;
         }
         let mut indices = vec![0u32; n * k];
         indices
             .par_chunks_mut(k * TABLE_CHUNK)
-            .enumerate()
-            .for_each(|(c, rows)| {
+            .zip(order.par_chunks(TABLE_CHUNK))
+            .for_each(|(rows, queries)| {
                 let mut buf = Vec::with_capacity(2 * k);
                 let mut hint = f64::INFINITY;
-                for (j, row) in rows.chunks_mut(k).enumerate() {
-                    let q = (c * TABLE_CHUNK + j) as u32;
+                for (row, &q) in rows.chunks_mut(k).zip(queries) {
                     index.knn_of_point_hinted(q, k, &mut buf, &mut hint);
                     for (dst, nb) in row.iter_mut().zip(&buf) {
                         *dst = nb.index;
                     }
                 }
             });
-        Some(Self { k, indices })
+        Some(Self { k, row_of, indices })
     }
 
     /// Neighbours per row.
@@ -75,7 +88,7 @@ impl NeighborTable {
     pub fn neighbors(&self, index: &NeighborIndex, query: u32, k: usize, out: &mut Vec<Neighbor>) {
         out.clear();
         let k = k.min(self.k);
-        let start = query as usize * self.k;
+        let start = self.row_of[query as usize] as usize * self.k;
         let q = &index.points_in_world[query as usize];
         out.extend(self.indices[start..start + k].iter().map(|&i| Neighbor {
             index: i,
@@ -176,29 +189,33 @@ impl NeighborIndex {
             }
             r2 *= 4.0;
         }
+        // Canonical order by integer keys: squared distances are non-negative, so their bit
+        // patterns order like the values (`total_cmp`), and ties go by index.
+        let key = |n: &Neighbor| (n.sqr_dist.to_bits(), n.index);
         if out.len() > k {
-            out.select_nth_unstable_by(k - 1, |a, b| {
-                a.sqr_dist
-                    .total_cmp(&b.sqr_dist)
-                    .then(a.index.cmp(&b.index))
-            });
+            out.select_nth_unstable_by_key(k - 1, key);
             out.truncate(k);
         }
-        let kth = out.iter().map(|n| n.sqr_dist).fold(0.0, f64::max);
+        out.sort_unstable_by_key(key);
+        let kth = out.last().map_or(0.0, |n| n.sqr_dist);
         // 1.2² × the k-th distance: usually enough for the next (nearby) query.
-        *hint = if kth > 0.0 { kth * 1.44 } else { r2 };
-        canonicalise(out, query);
-        // More than k points coincide with the query and the tree returned others: keep the
-        // query first anyway (callers rely on entry 0 being the point itself).
-        if out.first().map(|n| n.index) != Some(query) {
-            out.pop();
-            out.insert(
-                0,
-                Neighbor {
-                    index: query,
-                    sqr_dist: 0.0,
-                },
-            );
+        *hint = if kth > 0.0 { kth * HINT_GROWTH } else { r2 };
+        // The query itself first (callers rely on entry 0 being the point itself), the rest in
+        // (distance, index) order; if more than k points coincide with the query and the
+        // selection left it out, it replaces the last one.
+        match out.iter().position(|n| n.index == query) {
+            Some(0) => {}
+            Some(pos) => out[..=pos].rotate_right(1),
+            None => {
+                out.pop();
+                out.insert(
+                    0,
+                    Neighbor {
+                        index: query,
+                        sqr_dist: 0.0,
+                    },
+                );
+            }
         }
     }
 
@@ -237,6 +254,51 @@ fn canonicalise(out: &mut [Neighbor], query: u32) {
             .then(a.sqr_dist.total_cmp(&b.sqr_dist))
             .then(a.index.cmp(&b.index))
     });
+}
+
+/// Point indices sorted by their Morton (Z-order) code on a 2^21 grid over the bounding box
+/// (ties by index): a cheap locality-preserving order for batched queries.
+fn z_order(points: &[[f64; 3]]) -> Vec<u32> {
+    let (mut lo, mut hi) = ([f64::MAX; 3], [f64::MIN; 3]);
+    for p in points {
+        for i in 0..3 {
+            lo[i] = lo[i].min(p[i]);
+            hi[i] = hi[i].max(p[i]);
+        }
+    }
+    let scale: Vec<f64> = (0..3)
+        .map(|i| {
+            let e = hi[i] - lo[i];
+            if e > 0.0 {
+                ((1u64 << 21) - 1) as f64 / e
+            } else {
+                0.0
+            }
+        })
+        .collect();
+    // Spread the low 21 bits of `v` to every third bit.
+    fn spread(v: u64) -> u64 {
+        let mut x = v & 0x1f_ffff;
+        x = (x | x << 32) & 0x1f_0000_0000_ffff;
+        x = (x | x << 16) & 0x1f_0000_ff00_00ff;
+        x = (x | x << 8) & 0x100f_00f0_0f00_f00f;
+        x = (x | x << 4) & 0x10c3_0c30_c30c_30c3;
+        x = (x | x << 2) & 0x1249_2492_4924_9249;
+        x
+    }
+    let mut keyed: Vec<(u64, u32)> = points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let c = |a: usize| ((p[a] - lo[a]) * scale[a]) as u64;
+            (
+                spread(c(0)) | spread(c(1)) << 1 | spread(c(2)) << 2,
+                i as u32,
+            )
+        })
+        .collect();
+    keyed.par_sort_unstable();
+    keyed.into_iter().map(|(_, i)| i).collect()
 }
 
 /// Brute-force oracle with the same ordering contract (for tests).

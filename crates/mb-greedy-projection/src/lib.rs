@@ -14,8 +14,11 @@
 //!    (normals more than `maximum_surface_angle` apart) or hidden behind front edges, sorts the
 //!    rest by angle and fans triangles on its free side, obeying `minimum_angle` (where a point
 //!    can be skipped) and `maximum_angle` (wider openings stay holes). The front is sequential
-//!    and deterministic; the k-nearest-neighbour lists of upcoming fringe points are computed
-//!    ahead in parallel batches, which is where threads help.
+//!    and deterministic. Its neighbour lists come from one parallel pass over all points
+//!    ([`knn::NeighborTable`], points in Z-order; the normals read the first `normal_k` entries
+//!    of the same rows), which is where threads help; clouds whose table would exceed
+//!    [`knn::TABLE_BUDGET_BYTES`] instead compute the lists of upcoming fringe points ahead in
+//!    bounded parallel batches. Both paths give the identical mesh.
 //! 3. **Guard** ([`builder`]): duplicate, non-manifold, folded, zero-area and over-long
 //!    triangles are refused (PCL emits them now and then), so the mesh is edge-manifold and no
 //!    edge exceeds `search_radius`.
@@ -44,24 +47,45 @@
 //! | jittered plane (0.01) | 10,201 | 20,084 | 20,083 | 0 / 0 | 3.808 / 3.810 mm | 0 / 0 |
 //! | noisy sphere (0.02) | 40,000 | 68,802 | 68,674 | 45.6 / 45.8 µm | 7.000 / 7.002 mm | 25 / 0 |
 //! | 3DTK scan000 (0.05) | 81,360 | 125,291 | 124,162 | 0.2496 / 0.2496 m | 17.915 / 17.909 mm | 31 / 0 |
-//! | jittered plane (0.01) | 100,489 | 199,962 | 199,948 | 0 / 0 | 2.664 / 2.665 mm | 0 / 0 |
+//! | jittered plane (0.01) | 100,489 | 199,962 | 199,949 | 0 / 0 | 2.664 / 2.665 mm | 0 / 0 |
 //!
 //! Triangle counts agree within 1 %, errors within 0.5 % (p95s likewise: scan p2s p95 2.887 /
 //! 2.894 mm). The small deficit is what the guard refuses: PCL's output on the scan has 55
 //! duplicate triangles, 31 non-manifold edges and 23 edges longer than the search radius.
-//! Wall time (`mesh_s`: normals + triangulation, no I/O), medians of 3: 100k-point plane PCL
-//! 2.34 s, ours 1.65 s (1 thread) / 1.62 s (2 threads); scan000 PCL 2.00 s, ours 2.56 s (1
-//! thread) / 3.02 s (2 threads). Criterion: `cargo bench -p mb-greedy-projection --bench greedy
-//! -- --warm-up-time 1 --measurement-time 3` (100k plane, 1 vs 2 threads). 65 % of the time is
-//! kiddo's k-nearest-neighbour queries (100 per fringe point); the front itself is sequential.
+//!
+//! **Speed.** Wall time `mesh_s` (neighbour table + normals + triangulation, no I/O), medians
+//! of 3 runs interleaved in one session, 2-core shared VM under load average 6–9 (so only the
+//! ratios within the run mean much); PCL's `mesh_s` likewise excludes I/O and is single-threaded:
+//!
+//! | cloud | points | PCL 1.13 | ours, 1 thread | ours, 2 threads |
+//! |---|---|---|---|---|
+//! | jittered plane (0.01) | 100,489 | 2.35 s | 2.29 s | 2.58 s |
+//! | 3DTK scan000 (0.05) | 81,360 | 2.78 s | 2.09 s | 1.85 s |
+//! | jittered plane (0.01), `gp_ply synth bigplane` | 1,002,001 | 17.9 s | 28.2 s | 24.0 s |
+//!
+//! (Before the shared neighbour table, the same session measured 3.23 / 3.36 s on the plane
+//! and 3.61 / 4.56 s on the scan; the 10^6 row is a single run.) So the target "at least as
+//! fast as PCL on one core, faster with threads" is met on the 10^5-point clouds (on the plane
+//! only at parity, 2.29 vs 2.35 s) and **missed at 10^6 points** (1.6× slower on one core, 1.3×
+//! with two). About half of our time is the neighbour pass (kiddo range queries, 14 µs per point
+//! at 10^6), the rest the sequential front; a second thread only shortens the neighbour pass,
+//! and on this saturated VM a second core is rarely free.
+//! Per-phase times are in `gp_ply`'s output (`phases`). Commands: `gp_ply mesh IN.ply OUT.ply
+//! --cell H --viewpoint 0 0 0 --threads N` and `/work/peers/build/pcl_peer gp3 IN.ply OUT.ply
+//! --cell H --orient viewpoint --viewpoint 0 0 0 --normal-k 20`; criterion: `cargo bench -p
+//! mb-greedy-projection --bench greedy -- --warm-up-time 1 --measurement-time 3` (100k plane,
+//! 1 vs 2 threads: 1.71 s / 1.65 s median in this session). Neighbour-query micro-benchmark:
+//! `cargo run --release -p mb-greedy-projection --example knn_speed [-- CLOUD.ply]`.
 
 //! **Caveats.** `minimum_angle` is a preference, as in PCL (documented there as "will have to be
 //! violated from time to time"); `maximum_angle` bounds the fan angle at the fringe point, not
 //! every corner of every triangle. Normals are oriented towards each scan's
 //! `sensor_origin_in_world`; scans without one are oriented towards the world origin (PCL's
 //! default viewpoint). Triangles are wound counter-clockwise around the oriented normal of their
-//! first corner. Memory: about 100 bytes per point plus 8 × `maximum_nearest_neighbors` bytes
-//! per prefetched fringe point (4096 at a time).
+//! first corner. Memory: about 100 bytes per point plus the neighbour table, 4 ×
+//! max(`maximum_nearest_neighbors`, `normal_k`) bytes per point (400 MB for 10^6 points at the
+//! default 100), capped at 512 MiB; above that, 16 × `maximum_nearest_neighbors` bytes per
+//! prefetched fringe point (4096 at a time).
 //!
 //! ```
 //! use mb_core::{synth, Mesher, MesherFactory, MesherSettings};
@@ -199,7 +223,9 @@ impl Mesher for GreedyProjection {
         });
         let viewpoint_of = |i: usize| origins[i].unwrap_or_else(Point3::origin);
         let normals = out.timings.time("normals", || match &table {
-            Some(t) => normals::estimate_normals_from_table(&index, t, pts, normal_k, &viewpoint_of),
+            Some(t) => {
+                normals::estimate_normals_from_table(&index, t, pts, normal_k, &viewpoint_of)
+            }
             None => normals::estimate_normals(&index, pts, normal_k, &viewpoint_of),
         });
         let cfg = self.front_config();

@@ -547,3 +547,69 @@ mod prop {
         }
     }
 }
+
+#[test]
+fn neighbor_table_matches_tree_queries_bit_for_bit() {
+    let mut rng = synth::SplitMix64::new(11);
+    let mut pts: Vec<Point3<f64>> = (0..2500)
+        .map(|_| {
+            Point3::new(
+                rng.range(-1.0, 1.0) * 1e3,
+                rng.range(-1.0, 1.0),
+                rng.range(-0.1, 0.1),
+            )
+        })
+        .collect();
+    // Coincident points and far outliers exercise the tie and fallback paths.
+    pts.extend(std::iter::repeat_n(Point3::new(0.5, 0.5, 0.0), 30));
+    pts.push(Point3::new(1e6, 0.0, 0.0));
+    let idx = knn::NeighborIndex::new(&pts);
+    let table = knn::NeighborTable::build(&idx, 100, usize::MAX).unwrap();
+    assert_eq!(table.k(), 100);
+    assert!(
+        knn::NeighborTable::build(&idx, 100, 1000).is_none(),
+        "budget respected"
+    );
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    for q in 0..pts.len() as u32 {
+        for k in [20, 100] {
+            idx.knn_of_point(q, k, &mut a);
+            table.neighbors(&idx, q, k, &mut b);
+            assert_eq!(a.len(), b.len());
+            for (x, y) in a.iter().zip(&b) {
+                assert_eq!(x.index, y.index, "query {q}, k {k}");
+                assert_eq!(
+                    x.sqr_dist.to_bits(),
+                    y.sqr_dist.to_bits(),
+                    "query {q}, k {k}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn table_and_on_demand_queries_give_the_same_mesh() {
+    let pts = plane_points(8, 0.02, 1.0, 0.6);
+    let idx = knn::NeighborIndex::new(&pts);
+    let view = |_: usize| Point3::new(0.0, 0.0, 9.0);
+    let nrm = normals::estimate_normals(&idx, &pts, 20, &view);
+    let table = knn::NeighborTable::build(&idx, 100, usize::MAX).unwrap();
+    let nrm_t = normals::estimate_normals_from_table(&idx, &table, &pts, 20, &view);
+    assert_eq!(nrm, nrm_t);
+    let cfg = front::FrontConfig {
+        search_radius: 0.06,
+        mu: 2.5,
+        max_nearest_neighbors: 100,
+        max_surface_angle: 45f64.to_radians(),
+        min_angle: 10f64.to_radians(),
+        max_angle: 120f64.to_radians(),
+        normal_consistency: false,
+        prefetch: 64,
+    };
+    let on_demand = front::triangulate(&pts, &nrm, &idx, &cfg);
+    let from_table = front::triangulate_with_table(&pts, &nrm, &idx, Some(&table), &cfg);
+    assert!(on_demand.triangles.len() > pts.len());
+    assert_eq!(on_demand.triangles, from_table.triangles);
+    assert_eq!(on_demand.states, from_table.states);
+}

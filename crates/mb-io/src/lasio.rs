@@ -48,6 +48,49 @@ where
     }
 }
 
+/// las 0.11 sizes an extended VLR's buffer from its 64-bit length field before reading it, so
+/// a 600-byte file claiming a 70 TB EVLR aborted the process on allocation (found by fuzzing;
+/// no `catch_unwind` stops that). Check every EVLR header against the file length first, then
+/// rewind.
+fn check_evlrs<R: std::io::Read + std::io::Seek>(
+    path: &Path,
+    source: &mut R,
+    file_len: u64,
+) -> Result<(), IoError> {
+    use std::io::SeekFrom;
+    let io = |source: std::io::Error| IoError::Read {
+        path: path.to_path_buf(),
+        source,
+    };
+    let raw = las::raw::Header::read_from(&mut *source).map_err(|e| las_err(path, e))?;
+    if let Some(evlr) = raw.evlr {
+        let mut pos = evlr.start_of_first_evlr;
+        for i in 0..evlr.number_of_evlrs {
+            // 60-byte EVLR header: reserved u16, user id [u8; 16], record id u16, length u64, ..
+            if pos.saturating_add(60) > file_len {
+                return Err(las_err(
+                    path,
+                    format!("extended VLR {i} at byte {pos} lies beyond the end of the file ({file_len} bytes); the header is corrupt"),
+                ));
+            }
+            source.seek(SeekFrom::Start(pos + 20)).map_err(io)?;
+            let mut w = [0u8; 8];
+            source.read_exact(&mut w).map_err(io)?;
+            let len = u64::from_le_bytes(w);
+            let end = (pos + 60).saturating_add(len);
+            if end > file_len {
+                return Err(las_err(
+                    path,
+                    format!("extended VLR {i} at byte {pos} claims {len} bytes but the file has only {file_len}; the header is corrupt"),
+                ));
+            }
+            pos = end;
+        }
+    }
+    source.seek(SeekFrom::Start(0)).map_err(io)?;
+    Ok(())
+}
+
 fn read_inner<R>(
     path: &Path,
     source: R,
@@ -57,6 +100,8 @@ fn read_inner<R>(
 where
     R: std::io::Read + std::io::Seek + Send + Sync + 'static,
 {
+    let mut source = source;
+    check_evlrs(path, &mut source, file_len)?;
     let mut reader = las::Reader::new(source).map_err(|e| las_err(path, e))?;
     let header = reader.header().clone();
     let fmt = header.point_format();

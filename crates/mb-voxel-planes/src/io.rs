@@ -163,6 +163,13 @@ impl VoxelMap {
                 "voxel size {voxel_size} is not a positive number"
             )));
         }
+        // Every voxel corner (key ± 2) must be a finite world coordinate: a voxel size near
+        // f64::MAX passed the check above and meshed to infinite vertices (found by fuzzing).
+        if !((MAX_KEY + 2) as f64 * voxel_size).is_finite() {
+            return Err(corrupt(format!(
+                "voxel size {voxel_size:e} m is too large: voxel corners would overflow"
+            )));
+        }
         let mut voxels = Vec::with_capacity(count as usize);
         let mut prev: Option<VoxelKey> = None;
         let mut total: u64 = 0;

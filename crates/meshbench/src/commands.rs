@@ -218,6 +218,7 @@ pub fn mesh(job: MeshJob) -> Result<()> {
     };
     // Build the mesher before reading, so a bad parameter fails fast.
     let mesher = factory.create(&settings)?;
+    crate::guard::check_input_memory(&job.input, crate::guard::MESH_BYTES_PER_POINT, "mesh")?;
     let loaded = load(&job.input, &job.read)?;
     let pool = pool(job.threads)?;
     let out = pool.install(|| mesher.mesh(&loaded.ensemble))?;

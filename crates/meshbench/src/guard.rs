@@ -185,7 +185,12 @@ pub fn check_input_memory(
     what: &str,
 ) -> Result<(), Box<MemoryRefusal>> {
     match estimate_points(path) {
-        Some((n, source)) => check(n, per_point, what, &source),
+        Some((n, source)) => check(
+            n,
+            per_point,
+            what,
+            &format!("{source} of {}", path.display()),
+        ),
         None => Ok(()),
     }
 }

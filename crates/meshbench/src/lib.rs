@@ -5,6 +5,7 @@
 pub mod alloc;
 pub mod commands;
 pub mod eval;
+pub mod guard;
 pub mod params;
 pub mod registry;
 

@@ -13,9 +13,6 @@ use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 #[global_allocator]
 static GLOBAL: alloc::CountingAlloc = alloc::CountingAlloc;
 
-/// Exit code when a run was interrupted by SIGINT/SIGTERM (128 + SIGINT).
-pub const EXIT_INTERRUPTED: u8 = 130;
-
 #[derive(Parser, Debug)]
 #[command(
     name = "meshbench",
@@ -139,9 +136,9 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            if let Some(eval::Interrupted(sig)) = e.downcast_ref::<eval::Interrupted>() {
+            if let Some(eval::Interrupted(sig, code)) = e.downcast_ref::<eval::Interrupted>() {
                 eprintln!("meshbench: interrupted by {sig}; results written so far are intact");
-                return ExitCode::from(EXIT_INTERRUPTED);
+                return ExitCode::from(*code);
             }
             eprintln!("meshbench: error: {e:#}");
             ExitCode::FAILURE

@@ -353,6 +353,10 @@ fn bad_voxel_sizes_are_a_clear_error() {
         f64::INFINITY,
         f64::NEG_INFINITY,
         f64::MIN_POSITIVE / 4.0,
+        1e30,
+        1e300,
+        f64::MAX / 2.0,
+        f64::MAX,
     ] {
         for f in FACTORIES {
             match run(*f, &MesherSettings::new(s), &input) {

@@ -490,11 +490,11 @@ fn eval_interrupted_by_sigint_keeps_results_and_reruns() {
     assert!(assert_intact(&out) > rows);
 }
 
-/// SIGTERM is reported as such; the binary exits 130 for it too (EXIT_INTERRUPTED in main.rs).
+/// SIGTERM is reported as such and exits 143 (128 + 15).
 #[test]
 fn eval_interrupted_by_sigterm_keeps_results_and_reruns() {
     let (code, e, out, tmp) = interrupted_eval("TERM", false);
-    assert_eq!(code, Some(130), "{e}");
+    assert_eq!(code, Some(143), "{e}");
     assert!(e.contains("interrupted by SIGTERM"), "{e}");
     let rows = assert_intact(&out);
     assert!(rows >= 2);

@@ -357,3 +357,115 @@ fn las_header_size_overflow_is_a_clear_error() {
         other => panic!("expected a LAS error, got {other:?}"),
     }
 }
+
+/// Regression (fuzz target `las`, saved as `fuzz_regressions/las/evlr_length_70_terabytes`): a
+/// 600-byte LAS 1.4 file whose extended VLR claims 0x3f847ae147ae bytes made las 0.11.2
+/// `Vec::resize` to 70 TB inside `Reader::new` — an allocation failure aborts the process,
+/// which no `catch_unwind` can stop. mb-io now checks every EVLR header against the file
+/// length before handing the file to the las crate.
+#[test]
+fn las_evlr_claiming_terabytes_is_refused_before_allocating() {
+    let saved = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fuzz_regressions/las/evlr_length_70_terabytes");
+    match replay_guarded("las", &std::fs::read(saved).unwrap()) {
+        Ok(Err(m)) => assert!(m.contains("in.las"), "{m}"),
+        other => panic!("expected a LAS error, got {other:?}"),
+    }
+}
+
+/// A LAS 1.4 file: `n` points of format 0, then one extended VLR whose length field says
+/// `evlr_claim` bytes (of which `evlr_len` are present).
+fn las14(n: u32, evlr_claim: u64, evlr_len: usize) -> Vec<u8> {
+    let mut h = vec![0u8; 375];
+    h[..4].copy_from_slice(b"LASF");
+    h[24] = 1;
+    h[25] = 4;
+    h[94..96].copy_from_slice(&375u16.to_le_bytes()); // header size
+    h[96..100].copy_from_slice(&375u32.to_le_bytes()); // offset to point data
+    h[105..107].copy_from_slice(&20u16.to_le_bytes()); // point format 0, 20 bytes
+    h[107..111].copy_from_slice(&n.to_le_bytes());
+    for k in 0..3 {
+        h[131 + 8 * k..139 + 8 * k].copy_from_slice(&0.01f64.to_le_bytes());
+    }
+    let evlr_at = 375 + 20 * u64::from(n);
+    h[235..243].copy_from_slice(&evlr_at.to_le_bytes()); // start of first EVLR
+    h[243..247].copy_from_slice(&1u32.to_le_bytes()); // one EVLR
+    h[247..255].copy_from_slice(&u64::from(n).to_le_bytes());
+    for i in 0..n as i32 {
+        let mut r = [0u8; 20];
+        r[..4].copy_from_slice(&(100 * i).to_le_bytes());
+        r[4..8].copy_from_slice(&(50 * i).to_le_bytes());
+        r[8..12].copy_from_slice(&(25 * i).to_le_bytes());
+        r[14] = 0x11;
+        h.extend_from_slice(&r);
+    }
+    let mut evlr = vec![0u8; 60];
+    evlr[2..6].copy_from_slice(b"test");
+    evlr[20..28].copy_from_slice(&evlr_claim.to_le_bytes());
+    h.extend_from_slice(&evlr);
+    h.extend(std::iter::repeat_n(7u8, evlr_len));
+    h
+}
+
+/// The deterministic form of `las_evlr_claiming_terabytes_is_refused_before_allocating`: a
+/// well-formed LAS 1.4 header followed by one extended VLR that claims 64 GiB (without the
+/// EVLR check, las 0.11.2 tries to allocate the 64 GiB and the process aborts). A valid EVLR
+/// still reads.
+#[test]
+fn las14_evlr_claiming_64_gib_is_refused_before_allocating() {
+    let t0 = Instant::now();
+    match replay_guarded("las", &las14(0, 64 << 30, 0)) {
+        Ok(Err(m)) => {
+            println!("{m}");
+            assert!(m.contains("in.las") && m.contains("extended VLR"), "{m}");
+        }
+        other => panic!("expected a LAS error, got {other:?}"),
+    }
+    assert!(t0.elapsed() < Duration::from_secs(5));
+    assert_eq!(replay_guarded("las", &las14(3, 16, 16)), Ok(Ok(())));
+    assert!(matches!(
+        replay_guarded("las", &las14(3, 17, 16)),
+        Ok(Err(_))
+    ));
+}
+
+/// Regression (fuzz target `voxel_map`, saved as `fuzz_regressions/voxel_map/voxel_size_9e307_*`):
+/// a map file with a valid checksum and a voxel size of 9e307 m loaded, and meshing it
+/// produced infinite vertices (the corner of voxel key 1 is 2 × 9e307 = inf). A loaded map
+/// must mesh to finite vertices or be refused as corrupt.
+#[test]
+fn voxel_map_with_an_absurd_voxel_size_is_refused_or_meshes_finite() {
+    for name in ["voxel_size_9e307_infinite_vertices", "voxel_size_9e307_b"] {
+        let saved = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/fuzz_regressions/voxel_map")
+            .join(name);
+        let r = replay_guarded("voxel_map", &std::fs::read(saved).unwrap());
+        match &r {
+            Ok(Err(m)) => assert!(m.contains("too large"), "{name}: {m}"),
+            other => panic!("{name}: expected a refusal, got {other:?}"),
+        }
+    }
+    // a real map, then with its voxel size patched to 1e300 (checksum fixed by the replay)
+    let mut map = VoxelMap::new(0.5).unwrap();
+    let mut rng = mb_core::synth::SplitMix64::new(2);
+    let pts: Vec<_> = (0..400)
+        .map(|_| {
+            mb_core::nalgebra::Point3::new(
+                rng.range(0.0, 2.0),
+                rng.range(0.0, 2.0),
+                0.3 + 0.001 * rng.normal(),
+            )
+        })
+        .collect();
+    let scan = mb_core::Scan::from_world_cloud("s", mb_core::PointCloud::from_positions(pts));
+    map.insert_scan(&scan).unwrap();
+    let mut bytes = map.to_bytes();
+    bytes.truncate(bytes.len() - 8);
+    assert_eq!(
+        replay_guarded("voxel_map", &[&[1u8][..], &bytes].concat()),
+        Ok(Ok(()))
+    );
+    bytes[16..24].copy_from_slice(&1e300f64.to_le_bytes());
+    let r = replay_guarded("voxel_map", &[&[1u8][..], &bytes].concat());
+    assert!(matches!(&r, Ok(Err(m)) if m.contains("too large")), "{r:?}");
+}

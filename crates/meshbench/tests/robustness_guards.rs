@@ -262,7 +262,6 @@ fn binary_refuses_a_header_claiming_1e12_vertices() {
 /// loading, with the guard's message. Ignored until `guard` is wired into `eval::run` (see the
 /// module doc of crates/meshbench/src/guard.rs); run with `cargo test -- --ignored`.
 #[test]
-#[ignore = "until guard::check_input_memory is wired into eval::run"]
 fn eval_larger_than_memory_is_refused_end_to_end() {
     let sample = Path::new(concat!(
         env!("CARGO_MANIFEST_DIR"),

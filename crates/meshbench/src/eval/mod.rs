@@ -68,10 +68,11 @@ pub struct EvalArgs {
     pub read: crate::ReadArgs,
 }
 
-/// Returned when SIGINT/SIGTERM stopped the run between measurements.
+/// Returned when SIGINT/SIGTERM stopped the run between measurements: the signal's name and
+/// the exit code to use (128 + signal number: 130 for SIGINT, 143 for SIGTERM).
 #[derive(Debug, thiserror::Error)]
 #[error("interrupted by {0}")]
-pub struct Interrupted(pub &'static str);
+pub struct Interrupted(pub &'static str, pub u8);
 
 /// Signal state: set by the handlers, polled between measurements.
 struct Stop {
@@ -95,13 +96,13 @@ impl Stop {
 
     fn check(&self) -> Result<()> {
         if self.flag.load(Ordering::SeqCst) {
-            let name = if self.which.load(Ordering::SeqCst) == signal_hook::consts::SIGTERM as usize
-            {
-                "SIGTERM"
+            let term = self.which.load(Ordering::SeqCst) == signal_hook::consts::SIGTERM as usize;
+            let (name, sig) = if term {
+                ("SIGTERM", signal_hook::consts::SIGTERM)
             } else {
-                "SIGINT"
+                ("SIGINT", signal_hook::consts::SIGINT)
             };
-            return Err(Interrupted(name).into());
+            return Err(Interrupted(name, (128 + sig) as u8).into());
         }
         Ok(())
     }
@@ -151,6 +152,10 @@ pub fn run(args: EvalArgs, params: BTreeMap<String, String>) -> Result<()> {
     let t0 = Instant::now();
     let registry = mb_datasets::Registry::load(&commands::datasets_dir())?;
     let cache = commands::cache_dir(args.cache.clone());
+    let target = std::path::Path::new(&args.target);
+    if registry.get(&args.target).is_none() && target.exists() {
+        crate::guard::check_input_memory(target, crate::guard::EVAL_BYTES_PER_POINT, "eval")?;
+    }
     let data = mb_datasets::resolve_with(
         &args.target,
         &registry,
@@ -162,6 +167,11 @@ pub fn run(args: EvalArgs, params: BTreeMap<String, String>) -> Result<()> {
     for w in &data.warnings {
         eprintln!("warning: {w}");
     }
+    crate::guard::check_points_memory(
+        data.ensemble.point_count() as u64,
+        crate::guard::EVAL_BYTES_PER_POINT,
+        "eval",
+    )?;
     if let Some(n) = &data.notice {
         eprintln!("note: {n}");
     }
