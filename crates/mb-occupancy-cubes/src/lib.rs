@@ -11,9 +11,10 @@
 //! the harness (`crates/meshbench/src/registry.rs`) make it appear in `meshbench methods`,
 //! `meshbench mesh --method occupancy-cubes` and every `meshbench eval` output.
 //!
-//! Performance (2-core shared VM, release): about 10 M points/s to bin and 5 M voxels/s to emit
-//! faces, measured with `cargo run --release -p meshbench -- mesh
-//! ../shared/data/3dtk-sample -o /tmp/occ.ply --method occupancy-cubes --voxel-size 0.1`.
+//! Performance (2-core shared VM, release, single-threaded code): 0.31 s for the 3,587,688
+//! points of the simulated thermogauss set at s = 0.2 m (988,212 triangles), about 11 M points/s
+//! end to end; 1.33 s at s = 0.1 m (4.0 M triangles). Measured by `just eval thermogauss`
+//! (rows `main,thermogauss,…,occupancy-cubes` of `results/thermogauss/results.csv`).
 //!
 //! ```
 //! use mb_core::{synth, Mesher, MesherFactory, MesherSettings};

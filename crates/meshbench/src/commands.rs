@@ -218,10 +218,15 @@ pub fn mesh(job: MeshJob) -> Result<()> {
     };
     // Build the mesher before reading, so a bad parameter fails fast.
     let mesher = factory.create(&settings)?;
+    // Ctrl-C / SIGTERM stop between steps (a second one stops at once): the output is written
+    // completely or not at all.
+    let stop = crate::eval::Stop::install()?;
     crate::guard::check_input_memory(&job.input, crate::guard::MESH_BYTES_PER_POINT, "mesh")?;
     let loaded = load(&job.input, &job.read)?;
+    stop.check()?;
     let pool = pool(job.threads)?;
     let out = pool.install(|| mesher.mesh(&loaded.ensemble))?;
+    stop.check()?;
     let bytes = mb_io::write_mesh_with(
         &job.output,
         &out.mesh,

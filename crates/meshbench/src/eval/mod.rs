@@ -74,14 +74,17 @@ pub struct EvalArgs {
 #[error("interrupted by {0}")]
 pub struct Interrupted(pub &'static str, pub u8);
 
-/// Signal state: set by the handlers, polled between measurements.
-struct Stop {
+/// Signal state: set by the handlers, polled between units of work (measurements, or the
+/// steps of `meshbench mesh`), so a run stops where every file on disk is complete.
+pub struct Stop {
     flag: Arc<AtomicBool>,
     which: Arc<AtomicUsize>,
 }
 
 impl Stop {
-    fn install() -> Result<Self> {
+    /// Register SIGINT/SIGTERM: the first sets a flag polled by [`Stop::check`], a second one
+    /// while the first is pending terminates at once.
+    pub fn install() -> Result<Self> {
         let flag = Arc::new(AtomicBool::new(false));
         let which = Arc::new(AtomicUsize::new(0));
         for sig in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
@@ -94,7 +97,8 @@ impl Stop {
         Ok(Self { flag, which })
     }
 
-    fn check(&self) -> Result<()> {
+    /// `Err(Interrupted)` once a signal has arrived.
+    pub fn check(&self) -> Result<()> {
         if self.flag.load(Ordering::SeqCst) {
             let term = self.which.load(Ordering::SeqCst) == signal_hook::consts::SIGTERM as usize;
             let (name, sig) = if term {
