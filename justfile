@@ -31,7 +31,7 @@ fetch name:
 
 # Run every test (the command CI runs)
 test:
-    cargo test --workspace
+    cargo test --workspace --locked
 
 # Criterion benchmarks (all crates, or e.g. `just bench -p mb-voxel-planes`)
 bench *args:
