@@ -112,6 +112,31 @@ impl PointCloud {
         self.positions.is_empty()
     }
 
+    /// Append one point; each attribute value is stored only when the cloud carries that
+    /// attribute (the others are ignored), so the vectors stay aligned.
+    pub fn push_point(
+        &mut self,
+        position: Point3<f64>,
+        intensity: f32,
+        temperature: f32,
+        color: Rgb,
+        normal: Vector3<f32>,
+    ) {
+        self.positions.push(position);
+        if let Some(v) = self.intensity.as_mut() {
+            v.push(intensity);
+        }
+        if let Some(v) = self.temperature.as_mut() {
+            v.push(temperature);
+        }
+        if let Some(v) = self.color.as_mut() {
+            v.push(color);
+        }
+        if let Some(v) = self.normals.as_mut() {
+            v.push(normal);
+        }
+    }
+
     /// Which attributes are present.
     pub fn attributes(&self) -> AttributeSet {
         AttributeSet {

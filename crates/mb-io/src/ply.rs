@@ -714,19 +714,13 @@ pub(crate) fn read_cloud_bytes(
             dropped += 1;
             return Ok(());
         }
-        cloud.positions.push(Point3::new(xyz[0], xyz[1], xyz[2]));
-        if let Some(v) = cloud.intensity.as_mut() {
-            v.push(inten);
-        }
-        if let Some(v) = cloud.temperature.as_mut() {
-            v.push(temp);
-        }
-        if let Some(v) = cloud.color.as_mut() {
-            v.push(rgb);
-        }
-        if let Some(v) = cloud.normals.as_mut() {
-            v.push(Vector3::new(nrm[0], nrm[1], nrm[2]));
-        }
+        cloud.push_point(
+            Point3::new(xyz[0], xyz[1], xyz[2]),
+            inten,
+            temp,
+            rgb,
+            Vector3::new(nrm[0], nrm[1], nrm[2]),
+        );
         Ok(())
     };
     match (h.encoding, el.fixed_size()) {
