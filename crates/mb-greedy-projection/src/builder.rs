@@ -11,7 +11,7 @@
 //! `search_radius` long; refusals are counted (`rejected_triangles`).
 
 use nalgebra::{Point3, Vector3};
-use rustc_hash::{FxHashMap, FxHashSet};
+use rustc_hash::FxHashMap;
 
 /// Why a triangle was refused.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -42,7 +42,6 @@ pub struct TriangleSink<'a> {
     sqr_max_edge: f64,
     /// Edge (lo, hi) → the (up to two) triangles using it.
     edges: FxHashMap<(u32, u32), [u32; 2]>,
-    seen: FxHashSet<[u32; 3]>,
     /// Accepted triangles.
     pub triangles: Vec<[u32; 3]>,
     /// Per accepted triangle: the fringe point whose fan made it (its angle there is below
@@ -60,8 +59,9 @@ impl<'a> TriangleSink<'a> {
             normals,
             // A hair of slack for the rounding of squared distances.
             sqr_max_edge: max_edge * max_edge * (1.0 + 1e-9),
-            edges: FxHashMap::default(),
-            seen: FxHashSet::default(),
+            // About 3 edges per point on a surface mesh (2 triangles per point), reserved so
+            // that the map does not rehash as it grows.
+            edges: FxHashMap::with_capacity_and_hasher(3 * points.len() + 16, Default::default()),
             triangles: Vec::new(),
             apex: Vec::new(),
             rejected: Rejections::default(),
@@ -94,11 +94,22 @@ impl<'a> TriangleSink<'a> {
             self.rejected.degenerate += 1;
             return false;
         }
+        // An earlier triangle on the same three vertices is one of the (at most two) kept
+        // triangles on edge a–b.
         let mut key = [a, b, c];
         key.sort_unstable();
-        if self.seen.contains(&key) {
-            self.rejected.duplicate += 1;
-            return false;
+        if let Some(on_ab) = self.edges.get(&edge_key(a, b)) {
+            let same = |t: u32| {
+                t != NONE && {
+                    let mut v = self.triangles[t as usize];
+                    v.sort_unstable();
+                    v == key
+                }
+            };
+            if same(on_ab[0]) || same(on_ab[1]) {
+                self.rejected.duplicate += 1;
+                return false;
+            }
         }
         let tri_edges = [(a, b), (b, c), (c, a)];
         if tri_edges.iter().any(|&(u, v)| {
@@ -116,7 +127,6 @@ impl<'a> TriangleSink<'a> {
                 .and_modify(|t| t[1] = id)
                 .or_insert([id, NONE]);
         }
-        self.seen.insert(key);
         let n = self.normals[a as usize];
         self.triangles.push(if n.dot(&cross) >= 0.0 {
             [a, b, c]

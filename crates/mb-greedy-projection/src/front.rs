@@ -22,6 +22,9 @@
 //! front neighbours); front points without front neighbours are treated as boundary instead of
 //! being dereferenced; and every triangle passes the [`crate::builder::TriangleSink`] guard.
 
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{channel, Sender};
+
 use nalgebra::{Point3, Vector3};
 use rayon::prelude::*;
 
@@ -97,6 +100,16 @@ struct Cand {
     nn_index: usize,
     visible: bool,
     uv: [f64; 2],
+}
+
+/// The angle of a candidate in the tangent plane (`atan2(v, u)`), computed here when it was
+/// left unset (`NaN`: candidates hidden before sorting).
+fn angle_of(c: &Cand) -> f64 {
+    if c.angle.is_nan() {
+        c.uv[1].atan2(c.uv[0])
+    } else {
+        c.angle
+    }
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -221,6 +234,10 @@ struct Front<'a> {
     touched: usize,
     knn_queries: usize,
     hint: f64,
+    /// Where to send the table chunks the front will need soon (overlapped runs).
+    lookahead: Option<Sender<u32>>,
+    /// Per table chunk: already sent.
+    requested: Vec<bool>,
 }
 
 /// Triangulate `points_in_world` with the given unit normals (`None`: the point is skipped).
@@ -242,6 +259,68 @@ pub fn triangulate_with_table(
     index: &NeighborIndex,
     table: Option<&NeighborTable>,
     cfg: &FrontConfig,
+) -> FrontResult {
+    run_front(points_in_world, normals, index, table, cfg, None)
+}
+
+/// As [`triangulate_with_table`] with a table that may still be partly empty
+/// ([`NeighborTable::lazy`]): while the (sequential) front runs, a second task of the current
+/// rayon pool fills the chunks holding the neighbour lists of newly queued fringe points (the
+/// newest first), so that they are ready when the front gets there, and any other empty chunk
+/// when it has no request; lists it has not got to yet the front computes itself, a row at a
+/// time. Identical result; with a one-thread pool it is simply
+/// [`triangulate_with_table`].
+pub fn triangulate_overlapped(
+    points_in_world: &[Point3<f64>],
+    normals: &[Option<Vector3<f64>>],
+    index: &NeighborIndex,
+    table: &NeighborTable,
+    cfg: &FrontConfig,
+) -> FrontResult {
+    if rayon::current_num_threads() < 2 {
+        return triangulate_with_table(points_in_world, normals, index, Some(table), cfg);
+    }
+    let (tx, rx) = channel::<u32>();
+    let done = &AtomicBool::new(false);
+    let (res, ()) = rayon::join(
+        || {
+            let res = run_front(points_in_world, normals, index, Some(table), cfg, Some(tx));
+            done.store(true, Ordering::Relaxed);
+            res
+        },
+        move || {
+            // Newest request first: the front reaches it last, so the two rarely meet on one
+            // chunk (rows the front needs before they are ready it computes itself). Without
+            // requests, the chunks still empty in row order. Ends when the front has finished
+            // or every chunk is filled.
+            let mut stack: Vec<u32> = Vec::new();
+            let mut sweep = 0;
+            while !done.load(Ordering::Relaxed) {
+                stack.extend(rx.try_iter());
+                if let Some(c) = stack.pop() {
+                    table.ensure_chunk(index, c as usize);
+                    continue;
+                }
+                while sweep < table.chunk_count() && table.is_filled(sweep) {
+                    sweep += 1;
+                }
+                if sweep == table.chunk_count() {
+                    break;
+                }
+                table.ensure_chunk(index, sweep);
+            }
+        },
+    );
+    res
+}
+
+fn run_front(
+    points_in_world: &[Point3<f64>],
+    normals: &[Option<Vector3<f64>>],
+    index: &NeighborIndex,
+    table: Option<&NeighborTable>,
+    cfg: &FrontConfig,
+    lookahead: Option<Sender<u32>>,
 ) -> FrontResult {
     let n = points_in_world.len();
     let nrm: Vec<Vector3<f64>> = normals
@@ -293,6 +372,11 @@ pub fn triangulate_with_table(
         touched: 0,
         knn_queries: 0,
         hint: f64::INFINITY,
+        requested: match (&lookahead, table) {
+            (Some(_), Some(t)) => vec![false; t.chunk_count()],
+            _ => Vec::new(),
+        },
+        lookahead,
     };
     if nnn >= 3 {
         f.run();
@@ -373,6 +457,16 @@ impl<'a> Front<'a> {
     fn add_fringe(&mut self, v: u32, s: u32) {
         self.source[v as usize] = s;
         self.queue.push(v);
+        if let (Some(tx), Some(table)) = (&self.lookahead, self.table) {
+            // Ask the helper thread for the chunk of this point's neighbour list now: the
+            // queue ahead of it will take a while to reach it.
+            let c = table.chunk_of(v);
+            if !self.requested[c] {
+                self.requested[c] = true;
+                // A helper that has stopped listening only means the front fills it itself.
+                let _ = tx.send(c as u32);
+            }
+        }
     }
 
     /// A triangle without an apex bound (seed, stitching).
@@ -391,7 +485,14 @@ impl<'a> Front<'a> {
     fn load_neighbors(&mut self, r: u32, fq: Option<usize>) {
         let mut nn = std::mem::take(&mut self.nn);
         if let Some(table) = self.table {
-            table.neighbors(self.index, r, self.nnn, &mut nn);
+            if self.lookahead.is_none() {
+                table.neighbors(self.index, r, self.nnn, &mut nn);
+            } else if !table.try_neighbors(self.index, r, self.nnn, &mut nn) {
+                // The helper has not got there (or is busy on that chunk): this one row now,
+                // rather than waiting or filling the whole chunk (identical list).
+                self.index
+                    .knn_of_point_hinted(r, self.nnn, &mut nn, &mut self.hint);
+            }
             self.knn_queries += 1;
         } else if !self.cache.take(r, &mut nn) {
             if let Some(fq) = fq {
@@ -535,30 +636,38 @@ impl<'a> Front<'a> {
         for i in 1..self.nn.len() {
             let Neighbor { index: q, sqr_dist } = self.nn[i];
             let uv = self.uv(q);
-            let angle = uv[1].atan2(uv[0]);
             let s = self.st(q);
             let mut vis = !(s == COMPLETED || s == BOUNDARY || s == state::NONE || sqr_dist > thr);
             let mut same_side = true;
+            let on_front = s == FRINGE || s == BOUNDARY;
             if surface_test {
                 if q == f1r || q == f2r {
                     vis = true;
                 }
-                let cos = nr.dot(&self.nrm[q as usize]).clamp(-1.0, 1.0);
-                if self.across_surface(cos) {
-                    vis = false;
-                    same_side = false;
+                // The test only matters for a point that is visible so far or on the front.
+                if vis || on_front {
+                    let cos = nr.dot(&self.nrm[q as usize]).clamp(-1.0, 1.0);
+                    if self.across_surface(cos) {
+                        vis = false;
+                        same_side = false;
+                    }
                 }
             }
-            let (qf1, qf2) = (self.fn1[q as usize], self.fn2[q as usize]);
-            if same_side && (s == FRINGE || s == BOUNDARY) && qf1 != NONE && qf2 != NONE {
+            let (qf1, qf2) = if on_front {
+                (self.fn1[q as usize], self.fn2[q as usize])
+            } else {
+                (NONE, NONE)
+            };
+            if same_side && on_front && qf1 != NONE && qf2 != NONE {
                 let e = FrontEdge {
                     nn_index: i,
                     first: self.uv(qf1),
                     second: self.uv(qf2),
                 };
                 self.edges.push(e);
-                if surface_test && s == FRINGE && q != f1r && q != f2r {
+                if vis && surface_test && s == FRINGE && q != f1r && q != f2r {
                     // Hide fringe points whose free side faces away from r.
+                    let angle = uv[1].atan2(uv[0]);
                     let a1 = (e.first[1] - uv[1]).atan2(e.first[0] - uv[0]);
                     let a2 = (e.second[1] - uv[1]).atan2(e.second[0] - uv[0]);
                     let (amin, amax) = if a1 < a2 { (a1, a2) } else { (a2, a1) };
@@ -591,7 +700,8 @@ impl<'a> Front<'a> {
                 }
             }
             self.cand.push(Cand {
-                angle,
+                // Set for the visible ones once visibility is final (see `advance`).
+                angle: f64::NAN,
                 index: q,
                 nn_index: i,
                 visible: vis,
@@ -678,13 +788,33 @@ impl<'a> Front<'a> {
             self.cand[i].visible = vis;
         }
 
-        // Visible first, then by angle (ties by neighbour rank, for determinism).
-        self.cand.sort_unstable_by(|a, b| {
+        // Visible first, then by angle (ties by neighbour rank, for determinism). Only the
+        // visible ones need their angle and their order: the rest is read by index (and its
+        // angles on demand, `angle_of`), unless fewer than two are visible (`two_visible`
+        // reads the first two entries), where all are sorted as one list.
+        let mut n_vis = 0;
+        for i in 0..k {
+            if self.cand[i].visible {
+                let uv = self.cand[i].uv;
+                self.cand[i].angle = uv[1].atan2(uv[0]);
+                self.cand.swap(i, n_vis);
+                n_vis += 1;
+            }
+        }
+        let by_angle = |a: &Cand, b: &Cand| {
             b.visible
                 .cmp(&a.visible)
                 .then(a.angle.total_cmp(&b.angle))
                 .then(a.nn_index.cmp(&b.nn_index))
-        });
+        };
+        if n_vis >= 2 {
+            self.cand[..n_vis].sort_unstable_by(by_angle);
+        } else {
+            for c in &mut self.cand {
+                c.angle = angle_of(c);
+            }
+            self.cand.sort_unstable_by(by_angle);
+        }
 
         if !self.cand[2].visible {
             self.two_visible(r);
@@ -794,7 +924,8 @@ impl<'a> Front<'a> {
             .then(|| c.iter().position(|x| x.index == src))
             .flatten()
         {
-            return c[start].angle < c[sp].angle && c[sp].angle < c[end].angle;
+            let a_sp = angle_of(&c[sp]);
+            return c[start].angle < a_sp && a_sp < c[end].angle;
         }
         // The source is out of sight: use a visible free neighbour, or the nearest
         // completed/boundary one.
@@ -830,7 +961,8 @@ impl<'a> Front<'a> {
             for (i, x) in c.iter().enumerate() {
                 let s = self.st(x.index);
                 if (s == COMPLETED || s == BOUNDARY) && i != start && i != end {
-                    if c[start].angle <= x.angle && x.angle <= c[end].angle {
+                    let a_x = angle_of(x);
+                    if c[start].angle <= a_x && a_x <= c[end].angle {
                         inside = true;
                         if outside {
                             break;
@@ -851,13 +983,15 @@ impl<'a> Front<'a> {
                 span_lt_pi
             }
         } else {
-            c[ncb].angle > c[start].angle && c[ncb].angle < c[end].angle
+            let a_ncb = angle_of(&c[ncb]);
+            a_ncb > c[start].angle && a_ncb < c[end].angle
         }
     }
 
     /// Build and emit the fan of `r` from sorted position `start` to `end`.
     fn fan(&mut self, r: u32, start: usize, end: usize, last_visible: usize) {
-        let k = self.cand.len();
+        // Only the visible candidates (sorted positions up to `last_visible`) take part.
+        let k = last_visible + 1;
         let mut gaps = vec![false; k];
         let mut skinny = vec![false; k];
         let mut dif = vec![0.0f64; k];
@@ -904,10 +1038,13 @@ impl<'a> Front<'a> {
         self.set(r, if is_boundary { BOUNDARY } else { COMPLETED });
 
         // With more than one gap, keep only the parts before the first and after the last.
-        let gap_pos: Vec<usize> = (0..order.len() - 1).filter(|&p| gaps[order[p]]).collect();
-        if gap_pos.len() > 1 {
-            let (first, last) = (gap_pos[0], gap_pos[gap_pos.len() - 1]);
-            order.drain(first + 1..last + 1);
+        let is_gap = |p: &usize| gaps[order[*p]];
+        let first_gap = (0..order.len() - 1).find(is_gap);
+        let last_gap = (0..order.len() - 1).rev().find(is_gap);
+        if let (Some(first), Some(last)) = (first_gap, last_gap) {
+            if first < last {
+                order.drain(first + 1..last + 1);
+            }
         }
 
         if is_skinny {

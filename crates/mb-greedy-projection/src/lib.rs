@@ -14,11 +14,15 @@
 //!    (normals more than `maximum_surface_angle` apart) or hidden behind front edges, sorts the
 //!    rest by angle and fans triangles on its free side, obeying `minimum_angle` (where a point
 //!    can be skipped) and `maximum_angle` (wider openings stay holes). The front is sequential
-//!    and deterministic. Its neighbour lists come from one parallel pass over all points
-//!    ([`knn::NeighborTable`], points in Z-order; the normals read the first `normal_k` entries
-//!    of the same rows), which is where threads help; clouds whose table would exceed
+//!    and deterministic. Its neighbour lists come from a table ([`knn::NeighborTable`], rows in
+//!    Z-order, exact grid kNN, see [`knn`]): on one thread it is filled in one pass before the
+//!    normals, which read the first `normal_k` entries of its rows; with more threads the
+//!    normals query their k = 20 neighbours directly and the table is filled *while the front
+//!    runs* (a helper task computes the chunks of newly queued fringe points, newest first,
+//!    then any other; the front computes a list that is not ready yet itself), so the second
+//!    thread hides most of the neighbour work. Clouds whose table would exceed
 //!    [`knn::TABLE_BUDGET_BYTES`] instead compute the lists of upcoming fringe points ahead in
-//!    bounded parallel batches. Both paths give the identical mesh.
+//!    bounded parallel batches. Every path gives the identical mesh.
 //! 3. **Guard** ([`builder`]): duplicate, non-manifold, folded, zero-area and over-long
 //!    triangles are refused (PCL emits them now and then), so the mesh is edge-manifold and no
 //!    edge exceeds `search_radius`.
@@ -53,39 +57,62 @@
 //! 2.894 mm). The small deficit is what the guard refuses: PCL's output on the scan has 55
 //! duplicate triangles, 31 non-manifold edges and 23 edges longer than the search radius.
 //!
-//! **Speed.** Wall time `mesh_s` (neighbour table + normals + triangulation, no I/O), medians
-//! of 3 runs interleaved in one session, 2-core shared VM under load average 6–9 (so only the
-//! ratios within the run mean much); PCL's `mesh_s` likewise excludes I/O and is single-threaded:
+//! **Speed.** Wall time `mesh_s` (neighbour index + table + normals + triangulation, no I/O) and
+//! process CPU time (user + system, PLY I/O included), medians of 3 runs interleaved in one
+//! session (PCL, ours on 1 thread, ours on 2 threads, the previous version on 1 and 2 threads,
+//! per cloud per round); 2-core VM shared with other builds and benchmarks (load average
+//! 2–2.5), so only the ratios within the run mean much. PCL's `mesh_s` likewise excludes I/O and
+//! is single-threaded. The mesh is bit-for-bit the previous version's (output PLY files compared
+//! byte for byte on these clouds and the sphere at 1 and 2 threads, the smaller ones also at 3),
+//! so the fidelity table above still holds.
 //!
-//! | cloud | points | PCL 1.13 | ours, 1 thread | ours, 2 threads |
-//! |---|---|---|---|---|
-//! | jittered plane (0.01) | 100,489 | 2.35 s | 2.29 s | 2.58 s |
-//! | 3DTK scan000 (0.05) | 81,360 | 2.78 s | 2.09 s | 1.85 s |
-//! | jittered plane (0.01), `gp_ply synth bigplane` | 1,002,001 | 17.9 s | 28.2 s | 24.0 s |
+//! | cloud | points | PCL 1.13 | ours, 1 thread | ours, 2 threads | before, 1 / 2 threads |
+//! |---|---|---|---|---|---|
+//! | jittered plane (0.01) | 100,489 | 1.60 s (cpu 1.68) | 0.70 s (cpu 0.69) | 0.64 s (cpu 0.99) | 1.86 / 1.71 s |
+//! | 3DTK scan000 (0.05) | 81,360 | 1.72 s (cpu 1.91) | 0.86 s (cpu 0.83) | 0.70 s (cpu 1.14) | 1.52 / 1.26 s |
+//! | jittered plane (0.01), `gp_ply synth bigplane` | 1,002,001 | 18.9 s (cpu 18.3) | 9.49 s (cpu 8.82) | 9.79 s (cpu 10.2) | 19.6 / 20.9 s |
 //!
-//! (Before the shared neighbour table, the same session measured 3.23 / 3.36 s on the plane
-//! and 3.61 / 4.56 s on the scan; the 10^6 row is a single run.) So the target "at least as
-//! fast as PCL on one core, faster with threads" is met on the 10^5-point clouds (on the plane
-//! only at parity, 2.29 vs 2.35 s) and **missed at 10^6 points** (1.6× slower on one core, 1.3×
-//! with two). About half of our time is the neighbour pass (kiddo range queries, 14 µs per point
-//! at 10^6), the rest the sequential front; a second thread only shortens the neighbour pass,
-//! and on this saturated VM a second core is rarely free.
-//! Per-phase times are in `gp_ply`'s output (`phases`). Commands: `gp_ply mesh IN.ply OUT.ply
-//! --cell H --viewpoint 0 0 0 --threads N` and `/work/peers/build/pcl_peer gp3 IN.ply OUT.ply
-//! --cell H --orient viewpoint --viewpoint 0 0 0 --normal-k 20`; criterion: `cargo bench -p
-//! mb-greedy-projection --bench greedy -- --warm-up-time 1 --measurement-time 3` (100k plane,
-//! 1 vs 2 threads: 1.71 s / 1.65 s median in this session). Neighbour-query micro-benchmark:
-//! `cargo run --release -p mb-greedy-projection --example knn_speed [-- CLOUD.ply]`.
+//! A second session on the 10^6 plane alone (PCL / 1 thread / 2 threads): 18.8 / 8.54 / 9.77 s,
+//! cpu 17.7 / 8.71 / 9.77 s. In both sessions the other builds mostly held one core, so most
+//! 2-thread runs got about one core (cpu ≈ wall); the runs that found the second core free took
+//! 5.37 s (cpu 9.42) against 8.5 s on one thread, and `gp_speed` in a quiet moment gave 4.88 s
+//! vs 8.63 s. So the target is **met at 10^5 and 10^6 points on one core** (2.0–2.2× faster than
+//! PCL at 10^6, 1 thread) and **faster with threads when a second core is free** (1.6–1.8× over
+//! one thread at 10^6); on a core already busy the 2-thread mode costs about 1 s more CPU at 10^6
+//! (the normals' own k = 20 queries and rows the front computes itself), so it then only ties.
+//! Peak memory at 10^6 points: 771 MB (was 829 MB; PCL 499 MB).
+//!
+//! What changed (the previous version spent half its time in kiddo range queries, 11–14 µs per
+//! k = 100 query at 10^6, and a sixth in `atan2`): exact kNN on a uniform grid with chord-trimmed
+//! row scans and a counting-sort selection (~3 µs per query; the tree only answers queries in
+//! sparse parts); the front computes `atan2` only for candidates still visible after pruning
+//! (the others' angles on demand) and sorts only those, skips the normal test where it cannot
+//! change anything, and allocates its fan buffers for the visible part only; the guard finds
+//! duplicates through its edge map (no triangle set) with the map reserved up front; with more
+//! than one thread the table is filled by a helper task while the front runs (see above). At
+//! 10^6 points on one thread the phases now take about 3.4 s (index and table), 0.5 s
+//! (normals) and 3.9 s (front), against 11.0 / 0.5 / 8.4 s before.
+//!
+//! Commands: `gp_ply mesh IN.ply OUT.ply --cell H --viewpoint 0 0 0 --threads N` (per-phase
+//! times under `phases`) and `/work/peers/build/pcl_peer gp3 IN.ply OUT.ply --cell H --orient
+//! viewpoint --viewpoint 0 0 0 --normal-k 20`; 10^6 timings, 1 vs 2 threads interleaved, medians
+//! of 3: `cargo run --release -p mb-greedy-projection --example gp_speed [-- bigplane]`;
+//! criterion: `cargo bench -p mb-greedy-projection --bench greedy -- --warm-up-time 1
+//! --measurement-time 3` (100k plane, 1 vs 2 threads: 711 ms / 554 ms median, against
+//! 1.71 s / 1.65 s for the previous version in its own session; `GP_BENCH_1M=1` adds the 10^6
+//! plane, about 3 minutes).
+//! Neighbour-query micro-benchmark: `cargo run --release -p mb-greedy-projection --example
+//! knn_speed [-- CLOUD.ply]`.
 
 //! **Caveats.** `minimum_angle` is a preference, as in PCL (documented there as "will have to be
 //! violated from time to time"); `maximum_angle` bounds the fan angle at the fringe point, not
 //! every corner of every triangle. Normals are oriented towards each scan's
 //! `sensor_origin_in_world`; scans without one are oriented towards the world origin (PCL's
 //! default viewpoint). Triangles are wound counter-clockwise around the oriented normal of their
-//! first corner. Memory: about 100 bytes per point plus the neighbour table, 4 ×
-//! max(`maximum_nearest_neighbors`, `normal_k`) bytes per point (400 MB for 10^6 points at the
-//! default 100), capped at 512 MiB; above that, 16 × `maximum_nearest_neighbors` bytes per
-//! prefetched fringe point (4096 at a time).
+//! first corner. Memory: about 100 bytes per point (index, states, guard) plus the neighbour
+//! table, 4 × max(`maximum_nearest_neighbors`, `normal_k`) bytes per point (400 MB for 10^6
+//! points at the default 100), capped at 512 MiB; above that, 16 × `maximum_nearest_neighbors`
+//! bytes per prefetched fringe point (4096 at a time).
 //!
 //! ```
 //! use mb_core::{synth, Mesher, MesherFactory, MesherSettings};
@@ -213,24 +240,34 @@ impl Mesher for GreedyProjection {
         let pts = &cloud.positions;
 
         let normal_k = self.params.normal_k;
+        // With more than one thread, the table is filled by helper threads while the front
+        // runs (and by the front itself where it gets ahead); the normals then query their
+        // k = 20 neighbours directly. With one thread it is filled up front and also serves
+        // the normals.
+        let overlap = rayon::current_num_threads() > 1;
         let (index, table) = out.timings.time("neighbors", || {
             let index = knn::NeighborIndex::new(pts);
-            // One parallel pass for the normals' and the front's neighbour lists when they fit
-            // in memory; otherwise both query the tree on demand (bounded look-ahead batches).
+            // One table for the normals' and the front's neighbour lists when it fits in
+            // memory; otherwise both query the index on demand (bounded look-ahead batches).
             let k_all = normal_k.max(3).max(self.params.maximum_nearest_neighbors);
-            let table = knn::NeighborTable::build(&index, k_all, knn::TABLE_BUDGET_BYTES);
+            let table = if overlap {
+                knn::NeighborTable::lazy(&index, k_all, knn::TABLE_BUDGET_BYTES)
+            } else {
+                knn::NeighborTable::build(&index, k_all, knn::TABLE_BUDGET_BYTES)
+            };
             (index, table)
         });
         let viewpoint_of = |i: usize| origins[i].unwrap_or_else(Point3::origin);
         let normals = out.timings.time("normals", || match &table {
-            Some(t) => {
+            Some(t) if !overlap => {
                 normals::estimate_normals_from_table(&index, t, pts, normal_k, &viewpoint_of)
             }
-            None => normals::estimate_normals(&index, pts, normal_k, &viewpoint_of),
+            _ => normals::estimate_normals(&index, pts, normal_k, &viewpoint_of),
         });
         let cfg = self.front_config();
-        let res = out.timings.time("triangulate", || {
-            front::triangulate_with_table(pts, &normals, &index, table.as_ref(), &cfg)
+        let res = out.timings.time("triangulate", || match &table {
+            Some(t) if overlap => front::triangulate_overlapped(pts, &normals, &index, t, &cfg),
+            _ => front::triangulate_with_table(pts, &normals, &index, table.as_ref(), &cfg),
         });
         drop(table);
 

@@ -613,3 +613,102 @@ fn table_and_on_demand_queries_give_the_same_mesh() {
     assert_eq!(on_demand.triangles, from_table.triangles);
     assert_eq!(on_demand.states, from_table.states);
 }
+
+#[test]
+fn grid_neighbours_match_brute_force_on_uneven_clouds() {
+    let mut rng = synth::SplitMix64::new(21);
+    // A dense cluster, sparse far points (queries there go to the k-d tree), a line and a
+    // sheet, then the same cloud far from the origin.
+    let mut pts: Vec<Point3<f64>> = (0..2000)
+        .map(|_| {
+            Point3::new(
+                rng.range(0.0, 0.1),
+                rng.range(0.0, 0.1),
+                rng.range(0.0, 0.1),
+            )
+        })
+        .collect();
+    pts.extend((0..300).map(|_| {
+        Point3::new(
+            rng.range(-50.0, 50.0),
+            rng.range(-50.0, 50.0),
+            rng.range(-5.0, 5.0),
+        )
+    }));
+    pts.extend((0..400).map(|i| Point3::new(1.0 + i as f64 * 0.003, 2.0, -1.0)));
+    pts.extend(plane_points(5, 0.02, 1.0, 0.5));
+    let far: Vec<Point3<f64>> = pts
+        .iter()
+        .map(|p| p + Vector3::new(3.0e5, -1.0e5, 42.0))
+        .collect();
+    for cloud in [&pts, &far] {
+        let idx = knn::NeighborIndex::new(cloud);
+        let (mut out, mut hinted) = (Vec::new(), Vec::new());
+        for k in [1, 7, 20, 100] {
+            let mut hint = f64::INFINITY;
+            for q in (0..cloud.len() as u32).step_by(13) {
+                let bf = knn::brute_force_knn(cloud, q, k);
+                idx.knn_of_point(q, k, &mut out);
+                assert_eq!(out, bf, "query {q}, k {k}");
+                idx.knn_of_point_hinted(q, k, &mut hinted, &mut hint);
+                assert_eq!(hinted, bf, "hinted query {q}, k {k}");
+            }
+        }
+        // Arbitrary locations: (distance, index) order, nothing moved to the front.
+        for q in [cloud[5], cloud[2100] + Vector3::new(0.3, -0.2, 0.1)] {
+            let mut bf: Vec<knn::Neighbor> = cloud
+                .iter()
+                .enumerate()
+                .map(|(i, p)| knn::Neighbor {
+                    index: i as u32,
+                    sqr_dist: (p - q).norm_squared(),
+                })
+                .collect();
+            bf.sort_by(|a, b| {
+                a.sqr_dist
+                    .total_cmp(&b.sqr_dist)
+                    .then(a.index.cmp(&b.index))
+            });
+            bf.truncate(50);
+            assert_eq!(idx.knn(&q, 50), bf);
+        }
+    }
+}
+
+#[test]
+fn lazy_table_and_overlapped_front_match_the_eager_table() {
+    let pts = plane_points(12, 0.02, 1.5, 0.6);
+    let idx = knn::NeighborIndex::new(&pts);
+    let view = |_: usize| Point3::new(0.0, 0.0, 9.0);
+    let eager = knn::NeighborTable::build(&idx, 100, usize::MAX).unwrap();
+    let nrm = normals::estimate_normals_from_table(&idx, &eager, &pts, 20, &view);
+    let cfg = front::FrontConfig {
+        search_radius: 0.06,
+        mu: 2.5,
+        max_nearest_neighbors: 100,
+        max_surface_angle: 45f64.to_radians(),
+        min_angle: 10f64.to_radians(),
+        max_angle: 120f64.to_radians(),
+        normal_consistency: false,
+        prefetch: 64,
+    };
+    let want = front::triangulate_with_table(&pts, &nrm, &idx, Some(&eager), &cfg);
+    assert!(want.triangles.len() > pts.len());
+    for threads in [1, 2, 3] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        let lazy = knn::NeighborTable::lazy(&idx, 100, usize::MAX).unwrap();
+        let got = pool.install(|| front::triangulate_overlapped(&pts, &nrm, &idx, &lazy, &cfg));
+        assert_eq!(got.triangles, want.triangles, "{threads} threads");
+        assert_eq!(got.states, want.states, "{threads} threads");
+        // Every row, in scattered order, as the eager table has it.
+        let (mut a, mut b) = (Vec::new(), Vec::new());
+        for q in (0..pts.len() as u32).rev().step_by(7) {
+            lazy.neighbors(&idx, q, 100, &mut a);
+            eager.neighbors(&idx, q, 100, &mut b);
+            assert_eq!(a, b, "query {q}");
+        }
+    }
+}

@@ -154,5 +154,57 @@ fn scaling(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, ingest, mesh, incremental, scaling);
+/// Scaling at constant density: `n / 10^5` copies of the hall side by side (50 m apart), each
+/// with its own 10^5-point sweep, so voxels grow with points (the fixed-scene series above
+/// saturates its voxels and so flatters large inputs).
+fn scaling_constant_density(c: &mut Criterion) {
+    let mut g = c.benchmark_group("scaling_constant_density_1_thread");
+    g.sample_size(10);
+    let p = pool(1);
+    let mesher = VoxelPlanesFactory
+        .create(&MesherSettings::new(S))
+        .expect("mesher");
+    let top: usize = std::env::var("VP_SCALING_MAX")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(10_000_000);
+    let tiles: Vec<Scan> = (0..8)
+        .map(|i| sweep(100_000, Point3::new(1.0, 0.5, 1.5), 10 + i))
+        .collect();
+    let mut n = 100_000;
+    while n <= top {
+        let scans: Vec<Scan> = (0..n / 100_000)
+            .map(|t| {
+                let mut s = tiles[t % tiles.len()].clone();
+                let dx = 50.0 * t as f64;
+                for q in &mut s.cloud.positions {
+                    q.x += dx;
+                }
+                s.sensor_origin_in_world = s
+                    .sensor_origin_in_world
+                    .map(|o| o + nalgebra::Vector3::new(dx, 0.0, 0.0));
+                s
+            })
+            .collect();
+        let ens = Ensemble {
+            scans,
+            ..Ensemble::default()
+        };
+        g.throughput(Throughput::Elements(ens.point_count() as u64));
+        g.bench_with_input(BenchmarkId::from_parameter(n), &ens, |b, ens| {
+            b.iter(|| p.install(|| mesher.mesh(ens).expect("mesh").mesh.triangle_count()))
+        });
+        n *= 10;
+    }
+    g.finish();
+}
+
+criterion_group!(
+    benches,
+    ingest,
+    mesh,
+    incremental,
+    scaling,
+    scaling_constant_density
+);
 criterion_main!(benches);

@@ -244,7 +244,17 @@ pub fn sym3_min_eigen(a: &[f64; 6]) -> Option<SymEigen3> {
         return sym3_eigen(a);
     }
     let scale = xx.abs().max(yy.abs()).max(zz.abs()).max(off.sqrt());
-    let mut x = 0.0f64;
+    // A is positive semi-definite (all coefficients non-negative), so 0 bounds λ₀ from below.
+    // Newton runs on the characteristic cubic of B = A − qI (q the mean eigenvalue), whose
+    // coefficients scale with the spread of the eigenvalues rather than their size: with
+    // clustered eigenvalues the cubic of A itself cancels to ~eps·‖A‖³ and would place λ₀
+    // only to ~1e-10·‖A‖.
+    let q = c2 / 3.0;
+    let (xx, yy, zz) = (xx - q, yy - q, zz - q);
+    let c2 = xx + yy + zz;
+    let c1 = xx * yy + xx * zz + yy * zz - off;
+    let c0 = xx * (yy * zz - yz * yz) - xy * (xy * zz - yz * xz) + xz * (xy * yz - yy * xz);
+    let mut x = -q;
     let mut ok = false;
     for _ in 0..24 {
         let p = ((x - c2) * x + c1) * x - c0;
@@ -265,6 +275,7 @@ pub fn sym3_min_eigen(a: &[f64; 6]) -> Option<SymEigen3> {
     if !(ok && dpx > 1e-8 * scale * scale && x <= xx.min(yy).min(zz) + 1e-15 * scale) {
         return sym3_eigen(a);
     }
+    // Back from B's eigenvalues to A's at the end; the eigenvector is the same.
     let s = c2 - x;
     let p = c1 - x * s;
     let sq = (s * s - 4.0 * p).max(0.0).sqrt();
@@ -289,7 +300,7 @@ pub fn sym3_min_eigen(a: &[f64; 6]) -> Option<SymEigen3> {
     }
     let inv = 1.0 / norms[best].sqrt();
     Some(SymEigen3 {
-        values: [x, l1, l2],
+        values: [(x + q).max(0.0), l1 + q, l2 + q],
         min_vector: c[best].map(|v| v * inv),
     })
 }

@@ -2,7 +2,8 @@
 //!
 //! Layout (little-endian): a 40-byte header — magic `MBVOXMAP`, format version (u32), flags
 //! (u32: bit 0 intensity, bit 1 temperature), voxel size (f64), voxel count (u64), point count
-//! (u64) — then one record per voxel sorted by key — key (3×i32), count (u32), sensor sum
+//! (u64) — then one record per voxel sorted by key (block-major, [`VoxelKey`]'s order;
+//! version 1 files, also read, are sorted by `(x, y, z)`) — key (3×i32), count (u32), sensor sum
 //! (3×f32), Σu (3×f64), Σuuᵀ (6×f64): 100 bytes; plus 24 bytes of attribute sums (2×f64,
 //! 2×u32) when a flag is set — and a trailing 64-bit checksum of everything before it.
 //! The count is checked against the file length before anything is allocated.
@@ -17,8 +18,9 @@ use crate::stats::{AttrSums, VoxelStats};
 
 /// First eight bytes of every map file.
 pub const MAGIC: &[u8; 8] = b"MBVOXMAP";
-/// The format version this build writes and reads.
-pub const FORMAT_VERSION: u32 = 1;
+/// The format version this build writes. It also reads version 1, whose records are the same
+/// but sorted by `(x, y, z)` instead of block-major.
+pub const FORMAT_VERSION: u32 = 2;
 const HEADER: usize = 40;
 const RECORD: usize = 100;
 const ATTR_RECORD: usize = 24;
@@ -129,7 +131,7 @@ impl VoxelMap {
         };
         let f64_at = |o: usize| f64::from_bits(u64_at(o));
         let version = u32_at(8);
-        if version != FORMAT_VERSION {
+        if version != FORMAT_VERSION && version != 1 {
             return Err(VoxelMapError::UnsupportedVersion {
                 path: p(),
                 found: version,
@@ -179,7 +181,14 @@ impl VoxelMap {
             if key.to_array().iter().any(|&v| (v as i64).abs() >= MAX_KEY) {
                 return Err(corrupt(format!("voxel {i} has key {key:?} out of range")));
             }
-            if prev.is_some_and(|q| q >= key) {
+            let in_order = |q: VoxelKey| {
+                if version == 1 {
+                    q.cmp_xyz(&key).is_lt()
+                } else {
+                    q < key
+                }
+            };
+            if prev.is_some_and(|q| !in_order(q)) {
                 return Err(corrupt(format!(
                     "voxel {i} ({key:?}) is not in increasing key order"
                 )));
@@ -223,5 +232,55 @@ impl VoxelMap {
             )));
         }
         VoxelMap::from_parts(voxel_size, points, hi, ht, voxels)
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+    use nalgebra::Point3;
+
+    #[test]
+    fn reads_version_1_files_sorted_by_xyz() {
+        let mut rng = mb_core::synth::SplitMix64::new(12);
+        let pts: Vec<Point3<f64>> = (0..5000)
+            .map(|_| {
+                Point3::new(
+                    rng.range(-3.0, 3.0),
+                    rng.range(-3.0, 3.0),
+                    rng.range(-1.0, 1.0),
+                )
+            })
+            .collect();
+        let mut map = VoxelMap::new(0.25).unwrap();
+        map.insert(&pts, None, crate::PointAttributes::default())
+            .unwrap();
+        let v2 = map.to_bytes();
+        let n = map.len();
+        let mut recs: Vec<&[u8]> = (0..n)
+            .map(|i| &v2[HEADER + i * RECORD..HEADER + (i + 1) * RECORD])
+            .collect();
+        let key = |r: &[u8]| {
+            let i = |o: usize| i32::from_le_bytes([r[o], r[o + 1], r[o + 2], r[o + 3]]);
+            (i(0), i(4), i(8))
+        };
+        recs.sort_by_key(|r| key(r));
+        let mut v1 = v2[..HEADER].to_vec();
+        v1[8..12].copy_from_slice(&1u32.to_le_bytes());
+        for r in &recs {
+            v1.extend_from_slice(r);
+        }
+        let c = checksum(&v1);
+        v1.extend_from_slice(&c.to_le_bytes());
+        let back = VoxelMap::from_bytes(&v1, Path::new("old.vmap")).unwrap();
+        assert_eq!(back.voxels(), map.voxels());
+        // The same records in version-1 order are out of order for version 2.
+        v1[8..12].copy_from_slice(&2u32.to_le_bytes());
+        let l = v1.len() - 8;
+        let c = checksum(&v1[..l]);
+        v1[l..].copy_from_slice(&c.to_le_bytes());
+        let e = VoxelMap::from_bytes(&v1, Path::new("old.vmap")).unwrap_err();
+        assert!(e.to_string().contains("increasing key order"), "{e}");
     }
 }

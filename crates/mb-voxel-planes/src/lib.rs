@@ -7,7 +7,11 @@
 //!   Each voxel keeps the sufficient statistics of its points ([`VoxelStats`]: count, Σu, Σuuᵀ
 //!   in f64, *relative to the voxel's own corner, in voxel units*, so a 5·10⁶ m offset costs no
 //!   precision), a running sum of unit directions towards the sensor (orientation), and
-//!   attribute sums ([`AttrSums`]: intensity, temperature) when scans carry them. Scans are
+//!   attribute sums ([`AttrSums`]: intensity, temperature) when scans carry them. Voxels are
+//!   stored in blocks of 8×8×8: per occupied block a 512-bit occupancy mask and the occupied
+//!   voxels' statistics packed in local order, so keys are implicit (94 bytes per voxel on the
+//!   hall below, statistics included) and a voxel's 26 neighbours are a mask test and a
+//!   popcount away. Scans are
 //!   [inserted](VoxelMap::insert_scan) and [removed](VoxelMap::remove_scan) exactly (sums are
 //!   additive), [coarsened](VoxelMap::coarsen) to `2s` by merging 2x2x2 blocks, and
 //!   [saved](VoxelMap::save)/[loaded](VoxelMap::load) in a compact versioned binary format
@@ -31,13 +35,14 @@
 //! ## How it differs from its neighbours
 //! Marching cubes (mb-marching-cubes) contours a distance field sampled on a grid; greedy
 //! projection (mb-greedy-projection) keeps every input point as a vertex. Voxel planes keeps no
-//! points at all — 88 bytes of statistics per voxel — and emits one polygon per voxel, so its
+//! points at all — about 94 bytes per voxel — and emits one polygon per voxel, so its
 //! output size follows the surface area, not the point count, and its state can be updated,
 //! corrected (remove a scan, re-insert it with a new pose) and merged at any time.
 //!
 //! ## Determinism
 //! Points are accumulated in fixed chunks of 32,768 points, merged into 32 fixed shards in chunk
-//! order, and meshed over voxels sorted by key; no float sum depends on the rayon thread count.
+//! order, and meshed block by block in key order (block-major, [`VoxelKey`]'s `Ord`: the
+//! storage order); no float sum depends on the rayon thread count.
 //! The mesh is byte-identical for 1, 2 and 8 threads (tested), and sorted by voxel key.
 //!
 //! ## Default window
@@ -152,6 +157,7 @@
 //! # Ok::<(), mb_voxel_planes::VoxelMapError>(())
 //! ```
 
+mod block;
 pub mod eigen;
 pub mod error;
 pub mod io;

@@ -3,9 +3,10 @@
 use nalgebra::Point3;
 use rayon::prelude::*;
 
+use crate::block::{key_at, local_of, mask_iter, Block, PendingVoxel};
 use crate::error::VoxelMapError;
-use crate::key::{floor_i32, shard_of, KeyMap, VoxelKey, MAX_KEY};
-use crate::mesh::{MeshParams, Polygon};
+use crate::key::{floor_i32, shard_of_block, KeyMap, VoxelKey, MAX_KEY};
+use crate::mesh::{MeshParams, PolyBlock};
 use crate::stats::{AttrSums, VoxelStats};
 
 /// Fixed number of shards (independent of the thread count, so results are too).
@@ -33,11 +34,106 @@ impl<'a> PointAttributes<'a> {
     }
 }
 
+/// One of the map's fixed shards: the blocks whose key hashes to it.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Shard {
-    pub voxels: KeyMap<VoxelStats>,
-    pub attrs: KeyMap<AttrSums>,
+    /// Occupied blocks with their keys, in no particular order.
+    pub blocks: Vec<(VoxelKey, Block)>,
+    /// Position in `blocks` by block key (a compact table: 16-byte slots).
+    pub index: KeyMap<u32>,
+    /// Occupied voxels in these blocks.
+    pub voxels: usize,
+    /// Voxels touched since the last update (with repeats; one entry per voxel and chunk).
     pub dirty: Vec<VoxelKey>,
+}
+
+impl Shard {
+    #[inline]
+    fn get(&self, k: VoxelKey) -> Option<&VoxelStats> {
+        self.block(k.block())?.get(local_of(k))
+    }
+
+    /// The block of key `b`.
+    #[inline]
+    pub fn block(&self, b: VoxelKey) -> Option<&Block> {
+        let i = *self.index.get(&b)?;
+        self.blocks.get(i as usize).map(|e| &e.1)
+    }
+
+    /// Position of block `b` in `blocks`, created empty if absent.
+    fn slot_or_insert(&mut self, b: VoxelKey) -> usize {
+        let blocks = &mut self.blocks;
+        *self.index.entry(b).or_insert_with(|| {
+            blocks.push((b, Block::default()));
+            (blocks.len() - 1) as u32
+        }) as usize
+    }
+
+    /// Remove block `b` (swapping the last block into its place).
+    fn remove_block(&mut self, b: VoxelKey) {
+        let Some(i) = self.index.remove(&b) else {
+            return;
+        };
+        self.blocks.swap_remove(i as usize);
+        if let Some((moved, _)) = self.blocks.get(i as usize) {
+            self.index.insert(*moved, i);
+        }
+    }
+
+    /// Merge new voxels (any order; equal keys merged in their order) into the blocks.
+    /// Returns a voxel whose count would overflow, if any (that voxel's new points are dropped).
+    fn insert_pending(&mut self, pending: &[PendingVoxel], with_attrs: bool) -> Option<VoxelKey> {
+        // Group by block in first-seen order (a stable counting sort on a group id), then sort
+        // each group by local index, stably: equal keys keep their order.
+        let mut group_of: KeyMap<u32> =
+            KeyMap::with_capacity_and_hasher(pending.len() / 16 + 4, Default::default());
+        let mut firsts: Vec<u32> = Vec::new();
+        let mut counts: Vec<u32> = Vec::new();
+        let gid: Vec<u32> = pending
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                let g = *group_of.entry(p.block).or_insert_with(|| {
+                    firsts.push(i as u32);
+                    counts.push(0);
+                    (firsts.len() - 1) as u32
+                });
+                counts[g as usize] += 1;
+                g
+            })
+            .collect();
+        drop(group_of);
+        let mut start: Vec<u32> = Vec::with_capacity(counts.len() + 1);
+        let mut acc = 0;
+        start.push(0);
+        for c in &counts {
+            acc += c;
+            start.push(acc);
+        }
+        let mut next = start.clone();
+        let mut order = vec![0u32; pending.len()];
+        for (i, &g) in gid.iter().enumerate() {
+            order[next[g as usize] as usize] = i as u32;
+            next[g as usize] += 1;
+        }
+        drop(gid);
+        self.index.reserve(firsts.len());
+        self.blocks.reserve(firsts.len());
+        let mut overflow = None;
+        for (g, &first) in firsts.iter().enumerate() {
+            let idx = &mut order[start[g] as usize..start[g + 1] as usize];
+            idx.sort_by_key(|&i| pending[i as usize].local);
+            let bk = pending[first as usize].block;
+            let slot = self.slot_or_insert(bk);
+            let blk = &mut self.blocks[slot].1;
+            let before = blk.len();
+            if let Some(l) = blk.insert_new(idx, pending, with_attrs) {
+                overflow = overflow.or(Some(key_at(bk, l)));
+            }
+            self.voxels += blk.len() - before;
+        }
+        overflow
+    }
 }
 
 /// How normals are oriented for one inserted scan.
@@ -51,14 +147,23 @@ enum Orient {
 
 /// The statistics of one chunk of points, bucketed by shard.
 struct ChunkPartial {
+    /// Voxels of the chunk in first-seen order, with their statistics.
     entries: Vec<(VoxelKey, VoxelStats)>,
+    /// Attribute sums parallel to `entries` (empty without attributes).
     attrs: Vec<AttrSums>,
+    /// Indices into `entries`, grouped by shard.
+    order: Vec<u32>,
     offsets: [u32; SHARDS + 1],
+    /// Every point finite and within the key range (otherwise the partial is garbage).
+    in_range: bool,
 }
 
 impl ChunkPartial {
-    fn bucket(&self, s: usize) -> std::ops::Range<usize> {
-        self.offsets[s] as usize..self.offsets[s + 1] as usize
+    /// Indices into `entries` of the voxels of shard `s`.
+    fn bucket(&self, s: usize) -> impl Iterator<Item = usize> + '_ {
+        self.order[self.offsets[s] as usize..self.offsets[s + 1] as usize]
+            .iter()
+            .map(|&i| i as usize)
     }
 }
 
@@ -80,7 +185,8 @@ pub struct VoxelMap {
     /// Set when the dirty lists are incomplete (load, coarsen, tracking off): the next update
     /// re-meshes everything.
     pub(crate) all_dirty: bool,
-    pub(crate) cache: KeyMap<Polygon>,
+    /// Polygons of the last update, by block.
+    pub(crate) cache: KeyMap<PolyBlock>,
     pub(crate) cache_params: Option<MeshParams>,
 }
 
@@ -122,7 +228,7 @@ impl VoxelMap {
 
     /// Number of occupied voxels.
     pub fn len(&self) -> usize {
-        self.shards.iter().map(|s| s.voxels.len()).sum()
+        self.shards.iter().map(|s| s.voxels).sum()
     }
 
     /// True when no voxel is occupied.
@@ -148,90 +254,48 @@ impl VoxelMap {
     /// The statistics of one voxel.
     #[inline]
     pub fn get(&self, key: VoxelKey) -> Option<&VoxelStats> {
-        self.shards[shard_of(key, SHARDS)].voxels.get(&key)
+        self.block(key.block())?.get(local_of(key))
     }
 
     /// The attribute sums of one voxel.
     pub fn attributes(&self, key: VoxelKey) -> Option<&AttrSums> {
-        self.shards[shard_of(key, SHARDS)].attrs.get(&key)
+        let b = self.block(key.block())?;
+        b.attrs.get(b.index_of(local_of(key))?)
     }
 
-    /// All voxels with their statistics, sorted by key.
+    /// The block of key `b` (block units), if occupied.
+    #[inline]
+    pub(crate) fn block(&self, b: VoxelKey) -> Option<&Block> {
+        self.shards[shard_of_block(b, SHARDS)].block(b)
+    }
+
+    /// All voxels with their statistics, sorted by key (block-major, see [`VoxelKey`]).
     pub fn voxels(&self) -> Vec<(VoxelKey, VoxelStats)> {
-        self.sorted_voxels()
-    }
-
-    /// All voxels copied into one array sorted by key: sort references, then gather (the
-    /// window stage then streams through memory instead of chasing hash-table slots).
-    pub(crate) fn sorted_voxels(&self) -> Vec<(VoxelKey, VoxelStats)> {
-        let (v, order) = self.sorted_order();
-        let mut out = Vec::with_capacity(v.len());
-        match order {
-            Some(order) => out.par_extend(order.par_iter().map(|&i| {
-                let (k, s) = v[i as usize];
-                (k, *s)
-            })),
-            None => out.par_extend(v.par_iter().map(|(k, s)| (*k, **s))),
+        let mut out = Vec::with_capacity(self.len());
+        for (bk, b) in self.sorted_blocks() {
+            out.extend(
+                mask_iter(&b.occ)
+                    .zip(&b.stats)
+                    .map(|(l, s)| (key_at(bk, l), *s)),
+            );
         }
         out
     }
 
-    /// All voxels as references, sorted by key (deterministic: keys are unique).
-    pub(crate) fn sorted_refs(&self) -> Vec<(VoxelKey, &VoxelStats)> {
-        match self.sorted_order() {
-            (v, Some(order)) => order.into_iter().map(|i| v[i as usize]).collect(),
-            (v, None) => v,
-        }
-    }
-
-    /// All voxels as references in table order, and the permutation that sorts them by key
-    /// (`None` when they are already sorted). Keys are packed into one `u64` by the extents of
-    /// the map's bounding box and radix-sorted; a map too wide for that (over 2^64 cells in its
-    /// box) or small falls back to a comparison sort.
-    fn sorted_order(&self) -> (Vec<(VoxelKey, &VoxelStats)>, Option<Vec<u32>>) {
-        let n = self.len();
-        let mut v: Vec<(VoxelKey, &VoxelStats)> = Vec::with_capacity(n);
+    /// All blocks sorted by block key (`(x, y, z)` lexicographically), which puts their voxels
+    /// in key order.
+    pub(crate) fn sorted_blocks(&self) -> Vec<(VoxelKey, &Block)> {
+        let mut v: Vec<(VoxelKey, &Block)> =
+            Vec::with_capacity(self.shards.iter().map(|s| s.blocks.len()).sum());
         for s in &self.shards {
-            v.extend(s.voxels.iter().map(|(k, st)| (*k, st)));
+            v.extend(s.blocks.iter().map(|(k, b)| (*k, b)));
         }
-        // Bounding box from the compact copy (one pass over the tables, not two).
-        let mut lo = [i32::MAX; 3];
-        let mut hi = [i32::MIN; 3];
-        for (k, _) in &v {
-            let a = k.to_array();
-            for i in 0..3 {
-                lo[i] = lo[i].min(a[i]);
-                hi[i] = hi[i].max(a[i]);
-            }
-        }
-        if n == 0 {
-            return (v, None);
-        }
-        let bits = |i: usize| 64 - ((hi[i] as i64 - lo[i] as i64) as u64).leading_zeros();
-        let (bx, by, bz) = (bits(0), bits(1), bits(2));
-        if bx + by + bz > 64 || n < 2048 {
-            v.par_sort_unstable_by_key(|e| e.0);
-            return (v, None);
-        }
-        let pack = |k: &VoxelKey| -> u64 {
-            let x = (k.x as i64 - lo[0] as i64) as u64;
-            let y = (k.y as i64 - lo[1] as i64) as u64;
-            let z = (k.z as i64 - lo[2] as i64) as u64;
-            // Shifts by 64 cannot occur: bx + by + bz ≤ 64 and a width-0 axis contributes 0.
-            (x.checked_shl(by + bz).unwrap_or(0)) | (y.checked_shl(bz).unwrap_or(0)) | z
-        };
-        let mut a: Vec<(u64, u32)> = v
-            .iter()
-            .enumerate()
-            .map(|(i, e)| (pack(&e.0), i as u32))
-            .collect();
-        radix_sort(&mut a, bx + by + bz);
-        let order = a.into_iter().map(|(_, i)| i).collect();
-        (v, Some(order))
+        v.par_sort_unstable_by(|a, b| a.0.cmp_xyz(&b.0));
+        v
     }
 
-    /// Bytes of heap memory held by the map's voxel tables (statistics, keys, attribute sums,
-    /// hash-table control bytes and slack, pending change lists), excluding the polygon cache.
+    /// Bytes of heap memory held by the map (block tables with their control bytes and slack,
+    /// statistics and attribute arrays, pending change lists), excluding the polygon cache.
     pub fn map_bytes(&self) -> usize {
         fn table<V>(m: &KeyMap<V>) -> usize {
             let cap = m.capacity();
@@ -248,25 +312,32 @@ impl VoxelMap {
         self.shards
             .iter()
             .map(|s| {
-                table(&s.voxels)
-                    + table(&s.attrs)
+                table(&s.index)
+                    + s.blocks.capacity() * std::mem::size_of::<(VoxelKey, Block)>()
+                    + s.blocks.iter().map(|b| b.1.heap_bytes()).sum::<usize>()
                     + s.dirty.capacity() * std::mem::size_of::<VoxelKey>()
             })
             .sum::<usize>()
             + std::mem::size_of::<Self>()
+            + self.shards.capacity() * std::mem::size_of::<Shard>()
     }
 
     /// Bytes held by the polygon cache of incremental meshing.
     pub fn cache_bytes(&self) -> usize {
         let cap = self.cache.capacity();
-        (cap * 8 / 7 + 1) * (std::mem::size_of::<(VoxelKey, Polygon)>() + 1)
+        (cap * 8 / 7 + 1) * (std::mem::size_of::<(VoxelKey, PolyBlock)>() + 1)
+            + self
+                .cache
+                .values()
+                .map(PolyBlock::heap_bytes)
+                .sum::<usize>()
     }
 
     /// Release slack capacity of the tables.
     pub fn shrink_to_fit(&mut self) {
         for s in &mut self.shards {
-            s.voxels.shrink_to_fit();
-            s.attrs.shrink_to_fit();
+            s.blocks.shrink_to_fit();
+            s.index.shrink_to_fit();
             s.dirty.shrink_to_fit();
         }
     }
@@ -317,29 +388,49 @@ impl VoxelMap {
             .enumerate()
             .map(|(s, shard)| {
                 let mut overflow = None;
-                if shard.voxels.is_empty() {
-                    let n: usize = partials.iter().map(|p| p.bucket(s).len()).sum();
-                    shard.voxels.reserve(n);
-                }
+                let mut pending = Vec::new();
+                // The last block looked up and its position (blocks are not created in this
+                // loop, so positions stay valid).
+                let mut last = (VoxelKey::new(i32::MIN, i32::MIN, i32::MIN), usize::MAX);
                 for p in &partials {
                     for i in p.bucket(s) {
                         let (k, st) = &p.entries[i];
-                        let v = shard.voxels.entry(*k).or_default();
-                        if v.n as u64 + st.n as u64 >= 1 << 31 {
-                            overflow = overflow.or(Some(*k));
-                            continue;
+                        let (bk, l) = (k.block(), local_of(*k));
+                        let pa = p.attrs.get(i).copied().unwrap_or_default();
+                        if bk != last.0 {
+                            last = (bk, shard.index.get(&bk).map_or(usize::MAX, |&i| i as usize));
                         }
-                        v.merge(st);
-                        if with_attrs {
-                            let a = shard.attrs.entry(*k).or_default();
-                            if let Some(pa) = p.attrs.get(i) {
-                                a.merge(pa);
+                        let found = shard.blocks.get_mut(last.1).and_then(|(_, b)| {
+                            let j = b.index_of(l)?;
+                            Some((b, j))
+                        });
+                        match found {
+                            Some((b, j)) => {
+                                if b.stats[j].n as u64 + st.n as u64 >= 1 << 31 {
+                                    overflow = overflow.or(Some(*k));
+                                    continue;
+                                }
+                                b.stats[j].merge(st);
+                                if with_attrs {
+                                    b.ensure_attrs();
+                                    b.attrs[j].merge(&pa);
+                                }
                             }
+                            None => pending.push(PendingVoxel {
+                                block: bk,
+                                local: l,
+                                stats: *st,
+                                attrs: pa,
+                            }),
                         }
                         if track {
                             shard.dirty.push(*k);
                         }
                     }
+                }
+                if !pending.is_empty() {
+                    let o = shard.insert_pending(&pending, with_attrs);
+                    overflow = overflow.or(o);
                 }
                 overflow
             })
@@ -376,7 +467,7 @@ impl VoxelMap {
                 }
                 need.into_iter()
                     .filter_map(|(k, n)| {
-                        let held = shard.voxels.get(&k).map_or(0, |v| v.n);
+                        let held = shard.get(k).map_or(0, |v| v.n);
                         (n > held as u64).then_some((k, held, n.min(u32::MAX as u64) as u32))
                     })
                     .min()
@@ -390,23 +481,38 @@ impl VoxelMap {
             .par_iter_mut()
             .enumerate()
             .for_each(|(s, shard)| {
+                let mut emptied: Vec<VoxelKey> = Vec::new();
                 for p in &partials {
                     for i in p.bucket(s) {
                         let (k, st) = &p.entries[i];
-                        let mut empty = false;
-                        if let Some(v) = shard.voxels.get_mut(k) {
-                            v.subtract(st);
-                            empty = v.n == 0;
-                        }
-                        if let (Some(a), Some(pa)) = (shard.attrs.get_mut(k), p.attrs.get(i)) {
-                            a.subtract(pa);
-                        }
-                        if empty {
-                            shard.voxels.remove(k);
-                            shard.attrs.remove(k);
+                        let (bk, l) = (k.block(), local_of(*k));
+                        let slot = shard.index.get(&bk).map_or(usize::MAX, |&i| i as usize);
+                        if let Some((_, b)) = shard.blocks.get_mut(slot) {
+                            if let Some(j) = b.index_of(l) {
+                                b.stats[j].subtract(st);
+                                if let (Some(a), Some(pa)) = (b.attrs.get_mut(j), p.attrs.get(i)) {
+                                    a.subtract(pa);
+                                }
+                                if b.stats[j].n == 0 {
+                                    emptied.push(bk);
+                                }
+                            }
                         }
                         if track {
                             shard.dirty.push(*k);
+                        }
+                    }
+                }
+                emptied.sort_unstable_by(VoxelKey::cmp_xyz);
+                emptied.dedup();
+                for bk in emptied {
+                    let slot = shard.index.get(&bk).map_or(usize::MAX, |&i| i as usize);
+                    if let Some((_, b)) = shard.blocks.get_mut(slot) {
+                        let before = b.len();
+                        b.drop_empty();
+                        shard.voxels -= before - b.len();
+                        if b.len() == 0 {
+                            shard.remove_block(bk);
                         }
                     }
                 }
@@ -453,20 +559,6 @@ impl VoxelMap {
             }
             Ok(())
         };
-        // Fast vectorisable pass first; locate the culprit only on failure.
-        let ok = points.par_chunks(CHUNK).all(|c| {
-            c.iter().fold(true, |ok, p| {
-                ok & (p.x.abs() < limit) & (p.y.abs() < limit) & (p.z.abs() < limit)
-            })
-        });
-        if !ok {
-            for (i, p) in points.iter().enumerate() {
-                check(i, p)?;
-            }
-        }
-        if let Some(o) = &sensor {
-            check(usize::MAX, o)?;
-        }
         let orient = match sensor {
             Some(o) => Orient::Towards([o.x, o.y, o.z]),
             None => {
@@ -485,7 +577,7 @@ impl VoxelMap {
             }
         };
         let inv = self.inv;
-        Ok(points
+        let partials: Vec<ChunkPartial> = points
             .par_chunks(CHUNK)
             .enumerate()
             .map(|(ci, pts)| {
@@ -493,12 +585,24 @@ impl VoxelMap {
                 accumulate_chunk(
                     pts,
                     inv,
+                    limit,
                     orient,
                     attributes.intensity.map(|a| &a[r.clone()]),
                     attributes.temperature.map(|a| &a[r]),
                 )
             })
-            .collect())
+            .collect();
+        // The chunks flag points out of range (or not finite) as they go; locate the culprit
+        // only then. Nothing has touched the map yet.
+        if partials.iter().any(|p| !p.in_range) {
+            for (i, p) in points.iter().enumerate() {
+                check(i, p)?;
+            }
+        }
+        if let Some(o) = &sensor {
+            check(usize::MAX, o)?;
+        }
+        Ok(partials)
     }
 
     /// A map of edge `2s` made by merging 2x2x2 blocks of voxels. Equals (up to rounding) the
@@ -518,23 +622,31 @@ impl VoxelMap {
             cache_params: None,
         };
         let with_attrs = self.has_intensity || self.has_temperature;
-        for (k, st) in self.sorted_refs() {
-            let p = k.parent();
-            let o = [
-                (k.x - 2 * p.x) as f64,
-                (k.y - 2 * p.y) as f64,
-                (k.z - 2 * p.z) as f64,
-            ];
-            let moved = st.shifted(o).scaled(0.5);
-            let shard = &mut out.shards[shard_of(p, SHARDS)];
-            shard.voxels.entry(p).or_default().merge(&moved);
-            if with_attrs {
-                let a = shard.attrs.entry(p).or_default();
-                if let Some(fa) = self.attributes(k) {
-                    a.merge(fa);
-                }
+        let mut pending: Vec<Vec<PendingVoxel>> = vec![Vec::new(); SHARDS];
+        for (bk, b) in self.sorted_blocks() {
+            for ((l, st), j) in mask_iter(&b.occ).zip(&b.stats).zip(0..) {
+                let k = key_at(bk, l);
+                let p = k.parent();
+                let o = [
+                    (k.x - 2 * p.x) as f64,
+                    (k.y - 2 * p.y) as f64,
+                    (k.z - 2 * p.z) as f64,
+                ];
+                let pb = p.block();
+                pending[shard_of_block(pb, SHARDS)].push(PendingVoxel {
+                    block: pb,
+                    local: local_of(p),
+                    stats: st.shifted(o).scaled(0.5),
+                    attrs: b.attrs.get(j).copied().unwrap_or_default(),
+                });
             }
         }
+        out.shards
+            .par_iter_mut()
+            .zip(pending)
+            .for_each(|(shard, p)| {
+                shard.insert_pending(&p, with_attrs);
+            });
         out
     }
 
@@ -551,17 +663,24 @@ impl VoxelMap {
         m.has_intensity = has_intensity;
         m.has_temperature = has_temperature;
         m.all_dirty = true;
-        for (k, st, a) in voxels {
-            let shard = &mut m.shards[shard_of(k, SHARDS)];
-            shard.voxels.insert(k, st);
-            if let Some(a) = a {
-                shard.attrs.insert(k, a);
-            }
+        let with_attrs = has_intensity || has_temperature;
+        let mut pending: Vec<Vec<PendingVoxel>> = vec![Vec::new(); SHARDS];
+        for (k, stats, a) in voxels {
+            let block = k.block();
+            pending[shard_of_block(block, SHARDS)].push(PendingVoxel {
+                block,
+                local: local_of(k),
+                stats,
+                attrs: a.unwrap_or_default(),
+            });
+        }
+        for (shard, p) in m.shards.iter_mut().zip(pending) {
+            shard.insert_pending(&p, with_attrs);
         }
         Ok(m)
     }
 
-    /// Take the pending change lists (sorted, deduplicated); `None` when everything must be
+    /// Take the pending change lists (unsorted, with repeats); `None` when everything must be
     /// re-meshed.
     pub(crate) fn take_dirty(&mut self) -> Option<Vec<VoxelKey>> {
         let all = self.all_dirty;
@@ -578,8 +697,6 @@ impl VoxelMap {
         for l in &mut lists {
             v.append(l);
         }
-        v.par_sort_unstable();
-        v.dedup();
         Some(v)
     }
 }
@@ -587,14 +704,15 @@ impl VoxelMap {
 fn accumulate_chunk(
     points: &[Point3<f64>],
     inv: f64,
+    limit: f64,
     orient: Orient,
     intensity: Option<&[f32]>,
     temperature: Option<&[f32]>,
 ) -> ChunkPartial {
     let with_attrs = intensity.is_some() || temperature.is_some();
     let mut index: KeyMap<u32> =
-        KeyMap::with_capacity_and_hasher(points.len() / 8 + 16, Default::default());
-    let mut entries: Vec<(VoxelKey, VoxelStats)> = Vec::with_capacity(points.len() / 8 + 16);
+        KeyMap::with_capacity_and_hasher(points.len() / 4 + 16, Default::default());
+    let mut entries: Vec<(VoxelKey, VoxelStats)> = Vec::with_capacity(points.len() / 4 + 16);
     let mut attrs: Vec<AttrSums> = Vec::new();
     let (o, sign) = match orient {
         Orient::Towards(o) => (o, 1.0),
@@ -602,22 +720,38 @@ fn accumulate_chunk(
     };
     let o_scaled = [o[0] * inv, o[1] * inv, o[2] * inv];
 
+    const RECENT_BITS: u32 = 12;
+    let mut recent = vec![u32::MAX; 1 << RECENT_BITS];
     let mut cur_key = VoxelKey::new(i32::MIN, i32::MIN, i32::MIN);
     let mut cur = 0usize;
+    let mut in_range = true;
     for (i, p) in points.iter().enumerate() {
+        in_range &= (p.x.abs() < limit) & (p.y.abs() < limit) & (p.z.abs() < limit);
         let vx = p.x * inv;
         let vy = p.y * inv;
         let vz = p.z * inv;
         let k = VoxelKey::new(floor_i32(vx), floor_i32(vy), floor_i32(vz));
         if k != cur_key {
             cur_key = k;
-            cur = *index.entry(k).or_insert_with(|| {
-                entries.push((k, VoxelStats::default()));
-                if with_attrs {
-                    attrs.push(AttrSums::default());
+            // A direct-mapped cache of recent voxels in front of the hash map: scan lines
+            // revisit the voxels of the previous line.
+            let h = (k.x as u32).wrapping_mul(0x9E37_79B1)
+                ^ (k.y as u32).wrapping_mul(0x85EB_CA77)
+                ^ (k.z as u32).wrapping_mul(0xC2B2_AE3D);
+            let slot = &mut recent[(h >> (32 - RECENT_BITS)) as usize];
+            match entries.get(*slot as usize) {
+                Some(e) if e.0 == k => cur = *slot as usize,
+                _ => {
+                    cur = *index.entry(k).or_insert_with(|| {
+                        entries.push((k, VoxelStats::default()));
+                        if with_attrs {
+                            attrs.push(AttrSums::default());
+                        }
+                        (entries.len() - 1) as u32
+                    }) as usize;
+                    *slot = cur as u32;
                 }
-                (entries.len() - 1) as u32
-            }) as usize;
+            }
         }
         entries[cur]
             .1
@@ -655,7 +789,7 @@ fn accumulate_chunk(
     let mut counts = [0u32; SHARDS + 1];
     let shard_ids: Vec<u8> = entries
         .iter()
-        .map(|(k, _)| shard_of(*k, SHARDS) as u8)
+        .map(|(k, _)| shard_of_block(k.block(), SHARDS) as u8)
         .collect();
     for &s in &shard_ids {
         counts[s as usize + 1] += 1;
@@ -665,53 +799,17 @@ fn accumulate_chunk(
     }
     let offsets = counts;
     let mut next = counts;
-    let mut sorted = vec![(VoxelKey::default(), VoxelStats::default()); entries.len()];
-    let mut sorted_attrs = if with_attrs {
-        vec![AttrSums::default(); entries.len()]
-    } else {
-        Vec::new()
-    };
+    let mut order = vec![0u32; entries.len()];
     for (i, &s) in shard_ids.iter().enumerate() {
-        let j = next[s as usize] as usize;
+        order[next[s as usize] as usize] = i as u32;
         next[s as usize] += 1;
-        sorted[j] = entries[i];
-        if with_attrs {
-            sorted_attrs[j] = attrs[i];
-        }
     }
     ChunkPartial {
-        entries: sorted,
-        attrs: sorted_attrs,
+        entries,
+        attrs,
+        order,
         offsets,
-    }
-}
-
-/// Stable LSD radix sort of `(key, payload)` pairs on the low `bits` bits of the key, in as
-/// few passes of at most 12-bit digits as cover them (24 bits: 2 passes of 12).
-fn radix_sort(a: &mut Vec<(u64, u32)>, bits: u32) {
-    let passes = bits.div_ceil(12).max(1);
-    let d = bits.div_ceil(passes).max(1);
-    let mut tmp = vec![(0u64, 0u32); a.len()];
-    let mut shift = 0;
-    while shift < bits {
-        let mask = (1u64 << d) - 1;
-        let mut count = vec![0usize; 1 << d];
-        for e in a.iter() {
-            count[((e.0 >> shift) & mask) as usize] += 1;
-        }
-        let mut sum = 0;
-        for c in count.iter_mut() {
-            let t = *c;
-            *c = sum;
-            sum += t;
-        }
-        for e in a.iter() {
-            let b = ((e.0 >> shift) & mask) as usize;
-            tmp[count[b]] = *e;
-            count[b] += 1;
-        }
-        std::mem::swap(a, &mut tmp);
-        shift += d;
+        in_range,
     }
 }
 
@@ -719,30 +817,72 @@ fn radix_sort(a: &mut Vec<(u64, u32)>, bits: u32) {
 #[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
+    use std::collections::HashMap;
 
+    /// The block store against a plain hash map of per-voxel statistics, under inserts and
+    /// removals straddling block boundaries and negative coordinates.
     #[test]
-    fn radix_sorted_refs_match_comparison_sort() {
-        let mut rng = mb_core::synth::SplitMix64::new(4);
-        for spread in [3.0, 50.0, 4000.0] {
-            let pts: Vec<Point3<f64>> = (0..20000)
-                .map(|_| {
-                    Point3::new(
-                        rng.range(-spread, spread),
-                        rng.range(-1.0, spread),
-                        rng.range(-spread, 2.0),
-                    )
-                })
-                .collect();
-            let mut m = VoxelMap::new(0.1).unwrap();
-            m.insert(&pts, None, PointAttributes::default()).unwrap();
-            let got: Vec<VoxelKey> = m.sorted_refs().iter().map(|e| e.0).collect();
-            let mut want: Vec<VoxelKey> = m
-                .shards
-                .iter()
-                .flat_map(|s| s.voxels.keys().copied())
-                .collect();
-            want.sort();
-            assert_eq!(got, want);
+    fn block_store_matches_hash_map_oracle() {
+        let mut rng = mb_core::synth::SplitMix64::new(21);
+        let s = 0.1;
+        let scans: Vec<Vec<Point3<f64>>> = (0..6)
+            .map(|_| {
+                (0..20_000)
+                    .map(|_| {
+                        Point3::new(
+                            rng.range(-1.7, 1.3),
+                            rng.range(-0.9, 0.85),
+                            rng.range(-0.4, 0.45),
+                        )
+                    })
+                    .collect()
+            })
+            .collect();
+        let mut map = VoxelMap::new(s).unwrap();
+        let mut live = vec![false; scans.len()];
+        for step in 0..14 {
+            let i = (rng.next_u64() % scans.len() as u64) as usize;
+            if live[i] {
+                map.remove(&scans[i], None, PointAttributes::default())
+                    .unwrap();
+            } else {
+                map.insert(&scans[i], None, PointAttributes::default())
+                    .unwrap();
+            }
+            live[i] = !live[i];
+            let mut oracle: HashMap<VoxelKey, (u32, [f64; 3])> = HashMap::new();
+            for (scan, _) in scans.iter().zip(&live).filter(|e| *e.1) {
+                for p in scan {
+                    let k = map.key_of(p);
+                    let e = oracle.entry(k).or_default();
+                    e.0 += 1;
+                    e.1[0] += p.x / s - k.x as f64;
+                    e.1[1] += p.y / s - k.y as f64;
+                    e.1[2] += p.z / s - k.z as f64;
+                }
+            }
+            assert_eq!(map.len(), oracle.len(), "step {step}");
+            let all = map.voxels();
+            assert!(
+                all.windows(2).all(|w| w[0].0 < w[1].0),
+                "voxels() not sorted"
+            );
+            for (k, st) in &all {
+                let (n, s1) = oracle[k];
+                assert_eq!(st.n, n, "{k:?}");
+                for (got, want) in st.s1.iter().zip(s1) {
+                    assert!((got - want).abs() < 1e-9, "{k:?}");
+                }
+                assert_eq!(map.get(*k), Some(st));
+            }
+            for _ in 0..2000 {
+                let k = VoxelKey::new(
+                    (rng.next_u64() % 40) as i32 - 20,
+                    (rng.next_u64() % 24) as i32 - 12,
+                    (rng.next_u64() % 12) as i32 - 6,
+                );
+                assert_eq!(map.get(k).is_some(), oracle.contains_key(&k), "{k:?}");
+            }
         }
     }
 }

@@ -1,12 +1,12 @@
 //! Meshing the map: sliding window, plane fit, plane–cube cut, incremental updates.
 
-use std::borrow::Borrow;
 use std::time::Instant;
 
 use mb_core::{FaceScalar, PhaseTimings, TriangleMesh};
 use nalgebra::{Point3, Vector3};
 use rayon::prelude::*;
 
+use crate::block::{dilate_axis, key_at, local_of, mask_iter, split_local, Block, Mask};
 use crate::eigen::sym3_min_eigen;
 use crate::key::{KeyMap, VoxelKey};
 use crate::map::VoxelMap;
@@ -306,29 +306,61 @@ fn split_lens<'a, T>(mut s: &'a mut [T], lens: &[usize]) -> Vec<&'a mut [T]> {
 /// Merge the window of a voxel from its own statistics and a neighbour accessor
 /// (`nb(dx, dy, dz)`), in a fixed order, in the voxel's own frame. The same function serves
 /// batch and incremental meshing, so both give bit-identical windows.
+///
+/// Rather than shifting each neighbour into the own frame ([`VoxelStats::shifted`]), the raw
+/// sums are added and the shift terms collected per axis: with neighbour offsets `o = s ∘ b`
+/// (`s` the window's signs, `b ∈ {0,1}³`), `Σ shifted = Σ raw + (s_a N_a)` for the first
+/// moments and `+ s_a T_ab + s_b T_ba + s_a s_b N_ab` for the second, where `N_a`, `N_ab` count
+/// the points of neighbours offset along `a` (and `b`) and `T_ab` sums their `Σu_b`.
 #[inline]
 pub(crate) fn window_of<'a>(
     mode: WindowMode,
     own: &VoxelStats,
-    nb: impl Fn(i32, i32, i32) -> Option<&'a VoxelStats>,
+    mut nb: impl FnMut(i32, i32, i32) -> Option<&'a VoxelStats>,
 ) -> VoxelStats {
     let (sx, sy, sz) = window_signs(mode, own);
     let mut w = *own;
     if mode == WindowMode::Single {
         return w;
     }
-    for ax in [0, sx] {
-        for ay in [0, sy] {
-            for az in [0, sz] {
-                if ax == 0 && ay == 0 && az == 0 {
-                    continue;
-                }
-                if let Some(s) = nb(ax, ay, az) {
-                    w.merge(&s.shifted([ax as f64, ay as f64, az as f64]));
+    let mut na = [0.0f64; 3];
+    let mut nab = [0.0f64; 3]; // xy, xz, yz
+    let mut t = [[0.0f64; 3]; 3];
+    for bits in 1..8u32 {
+        let (bx, by, bz) = (bits >> 2 & 1, bits >> 1 & 1, bits & 1);
+        let Some(s) = nb(bx as i32 * sx, by as i32 * sy, bz as i32 * sz) else {
+            continue;
+        };
+        w.merge(s);
+        let n = s.n as f64;
+        for (a, on) in [bx, by, bz].into_iter().enumerate() {
+            if on == 1 {
+                na[a] += n;
+                for (tb, v) in t[a].iter_mut().zip(s.s1) {
+                    *tb += v;
                 }
             }
         }
+        if bx & by == 1 {
+            nab[0] += n;
+        }
+        if bx & bz == 1 {
+            nab[1] += n;
+        }
+        if by & bz == 1 {
+            nab[2] += n;
+        }
     }
+    let o = [sx as f64, sy as f64, sz as f64];
+    for a in 0..3 {
+        w.s1[a] += o[a] * na[a];
+    }
+    w.s2[0] += 2.0 * o[0] * t[0][0] + na[0];
+    w.s2[1] += o[0] * t[0][1] + o[1] * t[1][0] + o[0] * o[1] * nab[0];
+    w.s2[2] += o[0] * t[0][2] + o[2] * t[2][0] + o[0] * o[2] * nab[1];
+    w.s2[3] += 2.0 * o[1] * t[1][1] + na[1];
+    w.s2[4] += o[1] * t[1][2] + o[2] * t[2][1] + o[1] * o[2] * nab[2];
+    w.s2[5] += 2.0 * o[2] * t[2][2] + na[2];
     w
 }
 
@@ -410,20 +442,6 @@ pub(crate) fn fit(w: &VoxelStats, params: &MeshParams) -> Option<Fit> {
 /// face yields that face.
 #[inline]
 pub(crate) fn cut_unit_cube(c: [f64; 3], n: [f64; 3]) -> ([[f64; 3]; MAX_POLYGON_VERTICES], usize) {
-    const EDGES: [(usize, usize, usize); 12] = [
-        (0, 1, 0),
-        (2, 3, 0),
-        (4, 5, 0),
-        (6, 7, 0),
-        (0, 2, 1),
-        (1, 3, 1),
-        (4, 6, 1),
-        (5, 7, 1),
-        (0, 4, 2),
-        (1, 5, 2),
-        (2, 6, 2),
-        (3, 7, 2),
-    ];
     let d = n[0] * c[0] + n[1] * c[1] + n[2] * c[2];
     let mut f = [0.0f64; 8];
     for (i, fi) in f.iter_mut().enumerate() {
@@ -432,6 +450,157 @@ pub(crate) fn cut_unit_cube(c: [f64; 3], n: [f64; 3]) -> ([[f64; 3]; MAX_POLYGON
         let z = ((i >> 2) & 1) as f64;
         *fi = n[0] * x + n[1] * y + n[2] * z - d;
     }
+    // Fast path: no corner within 1e-9 of the plane, so no two cut points can coincide and the
+    // corner signs alone fix the cut edges and their order (table).
+    let mut mask = 0usize;
+    let mut clear = true;
+    for (i, fi) in f.iter().enumerate() {
+        mask |= usize::from(*fi > 0.0) << i;
+        clear &= fi.abs() >= 1e-9;
+    }
+    let case = &CUT_TABLE[mask];
+    if clear && case.len >= 3 {
+        let mut out = [[0.0; 3]; MAX_POLYGON_VERTICES];
+        for (o, &e) in out.iter_mut().zip(&case.edges[..case.len as usize]) {
+            let (a, b, axis) = EDGES[e as usize];
+            let t = (f[a] / (f[a] - f[b])).clamp(0.0, 1.0);
+            let mut p = [(a & 1) as f64, ((a >> 1) & 1) as f64, ((a >> 2) & 1) as f64];
+            p[axis] = t;
+            *o = p;
+        }
+        return (out, case.len as usize);
+    }
+    cut_unit_cube_general(&f, n)
+}
+
+/// The cube's 12 edges as (corner a, corner b, axis); corner `i` is `(i&1, i>>1&1, i>>2&1)`.
+const EDGES: [(usize, usize, usize); 12] = [
+    (0, 1, 0),
+    (2, 3, 0),
+    (4, 5, 0),
+    (6, 7, 0),
+    (0, 2, 1),
+    (1, 3, 1),
+    (4, 6, 1),
+    (5, 7, 1),
+    (0, 4, 2),
+    (1, 5, 2),
+    (2, 6, 2),
+    (3, 7, 2),
+];
+
+/// The cut edges of a corner-sign configuration, in counter-clockwise order around the normal
+/// (which points to the positive corners); `len` 0 for configurations no plane produces.
+#[derive(Debug, Clone, Copy)]
+struct CutCase {
+    len: u8,
+    edges: [u8; MAX_POLYGON_VERTICES],
+}
+
+/// [`CutCase`] by corner-sign mask (bit `i` set when corner `i` is on the positive side).
+static CUT_TABLE: std::sync::LazyLock<[CutCase; 256]> = std::sync::LazyLock::new(cut_table);
+
+/// Build the cut table: the cut edges are those whose corners differ in sign; consecutive cut
+/// edges share a cube face (each face a plane crosses has exactly two); the orientation makes
+/// the polygon of edge midpoints counter-clockwise around the direction from the negative to
+/// the positive corners.
+fn cut_table() -> [CutCase; 256] {
+    let mut table = [CutCase {
+        len: 0,
+        edges: [0; MAX_POLYGON_VERTICES],
+    }; 256];
+    let corner = |c: usize| [(c & 1) as f64, ((c >> 1) & 1) as f64, ((c >> 2) & 1) as f64];
+    // Face f: axis f / 2 at side f % 2; an edge lies on it when both corners do.
+    let on_face = |e: usize, f: usize| {
+        let (a, b, _) = EDGES[e];
+        let (ax, side) = (f / 2, f % 2);
+        (a >> ax) & 1 == side && (b >> ax) & 1 == side
+    };
+    'masks: for (m, slot) in table.iter_mut().enumerate() {
+        let pos = |c: usize| (m >> c) & 1 == 1;
+        // Only configurations some plane produces (separable by an integer normal with
+        // components in -3..=3, which covers every threshold function of three variables).
+        let separable = (0..343).any(|i: i32| {
+            let w = [i % 7 - 3, (i / 7) % 7 - 3, i / 49 - 3];
+            let h = |c: usize| {
+                w[0] * (c & 1) as i32 + w[1] * ((c >> 1) & 1) as i32 + w[2] * ((c >> 2) & 1) as i32
+            };
+            let lo = (0..8).filter(|&c| pos(c)).map(h).min().unwrap_or(i32::MAX);
+            let hi = (0..8).filter(|&c| !pos(c)).map(h).max().unwrap_or(i32::MIN);
+            hi < lo
+        });
+        if !separable {
+            continue;
+        }
+        let cut: Vec<usize> = (0..12)
+            .filter(|&e| pos(EDGES[e].0) != pos(EDGES[e].1))
+            .collect();
+        if cut.len() < 3 || cut.len() > MAX_POLYGON_VERTICES {
+            continue;
+        }
+        for f in 0..6 {
+            let c = cut.iter().filter(|&&e| on_face(e, f)).count();
+            if c != 0 && c != 2 {
+                continue 'masks;
+            }
+        }
+        let mut cycle = vec![cut[0]];
+        let mut came = usize::MAX;
+        loop {
+            let cur = cycle[cycle.len() - 1];
+            let Some(f) = (0..6).find(|&f| f != came && on_face(cur, f)) else {
+                continue 'masks;
+            };
+            let Some(&next) = cut.iter().find(|&&e| e != cur && on_face(e, f)) else {
+                continue 'masks;
+            };
+            if next == cycle[0] {
+                break;
+            }
+            if cycle.contains(&next) {
+                continue 'masks;
+            }
+            cycle.push(next);
+            came = f;
+        }
+        if cycle.len() != cut.len() {
+            continue;
+        }
+        let mid = |e: usize| {
+            let (a, _, axis) = EDGES[e];
+            let mut p = corner(a);
+            p[axis] = 0.5;
+            p
+        };
+        let mut normal = [0.0; 3];
+        for i in 0..cycle.len() {
+            let (p, q) = (mid(cycle[i]), mid(cycle[(i + 1) % cycle.len()]));
+            normal[0] += p[1] * q[2] - p[2] * q[1];
+            normal[1] += p[2] * q[0] - p[0] * q[2];
+            normal[2] += p[0] * q[1] - p[1] * q[0];
+        }
+        let np = m.count_ones() as f64;
+        let mut dir = [0.0; 3];
+        for c in 0..8 {
+            let s = if pos(c) { 1.0 / np } else { -1.0 / (8.0 - np) };
+            for (d, v) in dir.iter_mut().zip(corner(c)) {
+                *d += s * v;
+            }
+        }
+        if normal[0] * dir[0] + normal[1] * dir[1] + normal[2] * dir[2] < 0.0 {
+            cycle.reverse();
+        }
+        slot.len = cycle.len() as u8;
+        for (d, e) in slot.edges.iter_mut().zip(&cycle) {
+            *d = *e as u8;
+        }
+    }
+    table
+}
+
+/// The general cut (planes through or near a corner): all cut points, ordered by angle
+/// around `n`, near-duplicates removed.
+fn cut_unit_cube_general(f: &[f64; 8], n: [f64; 3]) -> ([[f64; 3]; MAX_POLYGON_VERTICES], usize) {
     let mut pts = [[0.0f64; 3]; 12];
     let mut m = 0;
     for pass in 0..2 {
@@ -705,64 +874,6 @@ pub(crate) fn make_polygon(
     })
 }
 
-/// Windows of the sorted `entries` at the strictly increasing positions `at`, found with
-/// cursors on the neighbouring rows (no hash lookups), appended to `out`.
-fn windows_sorted<S: Borrow<VoxelStats>>(
-    entries: &[(VoxelKey, S)],
-    at: &[usize],
-    mode: WindowMode,
-    out: &mut Vec<VoxelStats>,
-) {
-    if mode == WindowMode::Single {
-        out.extend(at.iter().map(|&i| *entries[i].1.borrow()));
-        return;
-    }
-    let Some(&first) = at.first() else {
-        return;
-    };
-    let len = entries.len();
-    let k0 = entries[first].0;
-    let mut cur = [0usize; 9];
-    for (r, c) in cur.iter_mut().enumerate() {
-        let t = k0.offset(r as i32 / 3 - 1, r as i32 % 3 - 1, -1);
-        *c = entries.partition_point(|e| e.0 < t);
-    }
-    for &i in at {
-        let k = entries[i].0;
-        let own = entries[i].1.borrow();
-        let (sx, sy, sz) = window_signs(mode, own);
-        // nb[ia][ib][ic]: the neighbour at (ia·sx, ib·sy, ic·sz).
-        let mut nb: [[[Option<&VoxelStats>; 2]; 2]; 2] = [[[None; 2]; 2]; 2];
-        for (ia, dx) in [0, sx].into_iter().enumerate() {
-            for (ib, dy) in [0, sy].into_iter().enumerate() {
-                let r = ((dx + 1) * 3 + (dy + 1)) as usize;
-                let t = k.offset(dx, dy, -1);
-                let mut c = cur[r];
-                while c < len && entries[c].0 < t {
-                    c += 1;
-                }
-                cur[r] = c;
-                let mut j = c;
-                while j < len {
-                    let e = entries[j].0;
-                    if e.x != t.x || e.y != t.y || e.z > k.z + 1 {
-                        break;
-                    }
-                    if e.z == k.z {
-                        nb[ia][ib][0] = Some(entries[j].1.borrow());
-                    } else if e.z == k.z + sz {
-                        nb[ia][ib][1] = Some(entries[j].1.borrow());
-                    }
-                    j += 1;
-                }
-            }
-        }
-        out.push(window_of(mode, own, |dx, dy, dz| {
-            nb[(dx != 0) as usize][(dy != 0) as usize][(dz != 0) as usize]
-        }));
-    }
-}
-
 /// A polygon with no vertices: the placeholder of a voxel without a surface while the batch
 /// path writes one slot per voxel (removed before returning).
 const NO_POLYGON: Polygon = Polygon {
@@ -777,7 +888,305 @@ const NO_POLYGON: Polygon = Polygon {
     temperature: None,
 };
 
-const PAR_CHUNK: usize = 4096;
+/// The polygons of one block kept by incremental meshing: which voxels have one, and the
+/// polygons in local order.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct PolyBlock {
+    has: Mask,
+    polys: Vec<Polygon>,
+}
+
+impl PolyBlock {
+    /// Heap bytes of the polygon array.
+    pub(crate) fn heap_bytes(&self) -> usize {
+        self.polys.capacity() * std::mem::size_of::<Polygon>()
+    }
+
+    fn index_of(&self, l: u16) -> Option<usize> {
+        let (w, b) = split_local(l);
+        if (self.has[w] >> b) & 1 == 0 {
+            return None;
+        }
+        let r = self.has[..w].iter().map(|v| v.count_ones()).sum::<u32>()
+            + (self.has[w] & ((1u64 << b) - 1)).count_ones();
+        Some(r as usize)
+    }
+
+    fn get(&self, l: u16) -> Option<&Polygon> {
+        self.polys.get(self.index_of(l)?)
+    }
+
+    fn push(&mut self, l: u16, p: Polygon) {
+        let (w, b) = split_local(l);
+        self.has[w] |= 1 << b;
+        self.polys.push(p);
+    }
+}
+
+/// Updates one block's cached polygons with freshly solved ones (given in local order): in
+/// place where a voxel keeps a polygon, by one merge where voxels gain or lose one.
+struct CacheUpdate {
+    block: PolyBlock,
+    /// Voxels whose polygon is new or different (increasing).
+    changed: Vec<u16>,
+    /// Voxels that lost their polygon (increasing).
+    deleted: Vec<u16>,
+    /// Gains (`Some`) and losses (`None`), applied by [`CacheUpdate::finish`].
+    structural: Vec<(u16, Option<Polygon>)>,
+}
+
+impl CacheUpdate {
+    fn new(block: PolyBlock) -> Self {
+        Self {
+            block,
+            changed: Vec::new(),
+            deleted: Vec::new(),
+            structural: Vec::new(),
+        }
+    }
+
+    /// The new result for voxel `l`.
+    fn put(&mut self, l: u16, p: Option<Polygon>) {
+        match (self.block.index_of(l), p) {
+            (Some(i), Some(p)) => {
+                if self.block.polys[i] != p {
+                    self.block.polys[i] = p;
+                    self.changed.push(l);
+                }
+            }
+            (Some(_), None) => {
+                self.structural.push((l, None));
+                self.deleted.push(l);
+            }
+            (None, Some(p)) => {
+                self.structural.push((l, Some(p)));
+                self.changed.push(l);
+            }
+            (None, None) => {}
+        }
+    }
+
+    /// Apply the gains and losses.
+    fn finish(mut self) -> Self {
+        if self.structural.is_empty() {
+            return self;
+        }
+        let old = std::mem::take(&mut self.block);
+        let gains = self.structural.iter().filter(|e| e.1.is_some()).count();
+        self.block.polys.reserve_exact(old.polys.len() + gains);
+        let mut s = self.structural.iter().peekable();
+        for (l, p) in mask_iter(&old.has).zip(&old.polys) {
+            while let Some((sl, sp)) = s.next_if(|e| e.0 < l) {
+                if let Some(sp) = sp {
+                    self.block.push(*sl, *sp);
+                }
+            }
+            if s.next_if(|e| e.0 == l).is_none() {
+                self.block.push(l, *p);
+            }
+        }
+        for (sl, sp) in s {
+            if let Some(sp) = sp {
+                self.block.push(*sl, *sp);
+            }
+        }
+        self
+    }
+}
+
+/// The 27 blocks around one block, each looked up in the map on first use.
+struct Neighbourhood<'a> {
+    map: &'a VoxelMap,
+    key: VoxelKey,
+    centre: &'a Block,
+    around: [Option<Option<&'a Block>>; 27],
+}
+
+impl<'a> Neighbourhood<'a> {
+    fn new(map: &'a VoxelMap, key: VoxelKey, centre: &'a Block) -> Self {
+        Self {
+            map,
+            key,
+            centre,
+            around: [None; 27],
+        }
+    }
+
+    /// The statistics of the voxel at `(x, y, z)` in the centre block's local coordinates
+    /// (each in `-8..16`).
+    #[inline(always)]
+    fn stats(&mut self, x: i32, y: i32, z: i32) -> Option<&'a VoxelStats> {
+        let (ox, oy, oz) = (x >> 3, y >> 3, z >> 3);
+        let l = (((x & 7) << 6) | ((y & 7) << 3) | (z & 7)) as u16;
+        let b = if (ox | oy | oz) == 0 {
+            self.centre
+        } else {
+            let slot = &mut self.around[((ox + 1) * 9 + (oy + 1) * 3 + (oz + 1)) as usize];
+            let b = match *slot {
+                Some(b) => b,
+                None => {
+                    let b = self.map.block(self.key.offset(ox, oy, oz));
+                    *slot = Some(b);
+                    b
+                }
+            };
+            b?
+        };
+        b.get(l)
+    }
+}
+
+/// The changed-voxel masks of the 27 blocks around one block, looked up on first use.
+struct DirtyAround<'a> {
+    masks: &'a KeyMap<Mask>,
+    key: VoxelKey,
+    around: [Option<Option<&'a Mask>>; 27],
+}
+
+impl<'a> DirtyAround<'a> {
+    fn new(masks: &'a KeyMap<Mask>, key: VoxelKey) -> Self {
+        Self {
+            masks,
+            key,
+            around: [None; 27],
+        }
+    }
+
+    /// Whether the voxel at `(x, y, z)` (centre block's local coordinates, each in `-8..16`)
+    /// changed.
+    #[inline(always)]
+    fn changed(&mut self, x: i32, y: i32, z: i32) -> bool {
+        let (ox, oy, oz) = (x >> 3, y >> 3, z >> 3);
+        let slot = &mut self.around[((ox + 1) * 9 + (oy + 1) * 3 + (oz + 1)) as usize];
+        let m = match *slot {
+            Some(m) => m,
+            None => {
+                let m = self.masks.get(&self.key.offset(ox, oy, oz));
+                *slot = Some(m);
+                m
+            }
+        };
+        m.is_some_and(|m| (m[(x & 7) as usize] >> (((y & 7) << 3) | (z & 7))) & 1 == 1)
+    }
+}
+
+/// Per-thread scratch space of [`solve_block`].
+#[derive(Default)]
+struct SolveBufs {
+    windows: Vec<(u16, usize, VoxelStats)>,
+    fits: Vec<Option<Fit>>,
+}
+
+/// Solve the windows of the voxels of block `bk` selected by `mask` (local order): merge the
+/// window (neighbours found through the block masks), fit, cut. Calls `emit(local, polygon)`
+/// for every selected local index (`None` for an unoccupied one or one without a surface) and
+/// adds the CPU time of the three phases to `times`. With `changed`, a selected voxel is
+/// skipped (no `emit`) unless it or a voxel of its window changed. Returns the number of
+/// windows solved.
+#[allow(clippy::too_many_arguments)]
+fn solve_block(
+    map: &VoxelMap,
+    bk: VoxelKey,
+    block: &Block,
+    mask: &Mask,
+    params: &MeshParams,
+    mut changed: Option<&mut DirtyAround<'_>>,
+    bufs: &mut SolveBufs,
+    times: &mut [f64; 3],
+    mut emit: impl FnMut(u16, Option<Polygon>),
+) -> usize {
+    let t0 = Instant::now();
+    let mut nh = Neighbourhood::new(map, bk, block);
+    bufs.windows.clear();
+    for l in mask_iter(mask) {
+        let (w, b) = split_local(l);
+        if (block.occ[w] >> b) & 1 == 0 {
+            bufs.windows.push((l, usize::MAX, VoxelStats::default()));
+            continue;
+        }
+        let i = block.rank[w] as usize + (block.occ[w] & ((1u64 << b) - 1)).count_ones() as usize;
+        let own = &block.stats[i];
+        let (x, y, z) = ((l >> 6) as i32, ((l >> 3) & 7) as i32, (l & 7) as i32);
+        if let Some(d) = changed.as_deref_mut() {
+            let (sx, sy, sz) = window_signs(params.window, own);
+            let touched = [0, sx].into_iter().any(|dx| {
+                [0, sy].into_iter().any(|dy| {
+                    [0, sz]
+                        .into_iter()
+                        .any(|dz| d.changed(x + dx, y + dy, z + dz))
+                })
+            });
+            if !touched {
+                continue;
+            }
+        }
+        let win = window_of(params.window, own, |dx, dy, dz| {
+            nh.stats(x + dx, y + dy, z + dz)
+        });
+        bufs.windows.push((l, i, win));
+    }
+    let t1 = Instant::now();
+    bufs.fits.clear();
+    bufs.fits.extend(bufs.windows.iter().map(|(_, i, w)| {
+        if *i == usize::MAX {
+            None
+        } else {
+            fit(w, params)
+        }
+    }));
+    let t2 = Instant::now();
+    let s = map.voxel_size();
+    for ((l, i, _), f) in bufs.windows.iter().zip(&bufs.fits) {
+        let p = f.as_ref().and_then(|f| {
+            make_polygon(key_at(bk, *l), &block.stats[*i], f, s, block.attrs.get(*i))
+        });
+        emit(*l, p);
+    }
+    let t3 = Instant::now();
+    times[0] += (t1 - t0).as_secs_f64();
+    times[1] += (t2 - t1).as_secs_f64();
+    times[2] += (t3 - t2).as_secs_f64();
+    bufs.fits.len() - bufs.windows.iter().filter(|w| w.1 == usize::MAX).count()
+}
+
+/// The blocks (sorted) whose voxels' windows may contain a voxel of `dirty` (sorted blocks
+/// with masks): the masks dilated by the window's reach, mirrored (a voxel `v` is affected by
+/// `d` when `v − d` lies in [`WindowMode::affected_range`]).
+fn affected(dirty: Vec<(VoxelKey, Mask)>, mode: WindowMode) -> Vec<(VoxelKey, Mask)> {
+    let (lo, hi) = mode.affected_range();
+    // v = d + o with o in lo..=hi: spreading towards minus when lo < 0, towards plus when hi > 0.
+    let (down, up) = (lo < 0, hi > 0);
+    if !down && !up {
+        return dirty;
+    }
+    let mut cur = dirty;
+    for axis in 0..3 {
+        let mut out: KeyMap<Mask> =
+            KeyMap::with_capacity_and_hasher(cur.len() * 2, Default::default());
+        let step = |k: VoxelKey, d: i32| match axis {
+            0 => k.offset(d, 0, 0),
+            1 => k.offset(0, d, 0),
+            _ => k.offset(0, 0, d),
+        };
+        let mut or = |k: VoxelKey, m: &Mask| {
+            if m.iter().any(|&w| w != 0) {
+                let e = out.entry(k).or_insert([0; 8]);
+                for (a, b) in e.iter_mut().zip(m) {
+                    *a |= *b;
+                }
+            }
+        };
+        for (k, m) in &cur {
+            let (inner, below, above) = dilate_axis(m, axis, down, up);
+            or(*k, &inner);
+            or(step(*k, -1), &below);
+            or(step(*k, 1), &above);
+        }
+        cur = out.into_iter().collect();
+        cur.sort_unstable_by(|a, b| a.0.cmp_xyz(&b.0));
+    }
+    cur
+}
 
 impl VoxelMap {
     /// Mesh the whole map (batch). Does not touch the incremental cache.
@@ -785,75 +1194,47 @@ impl VoxelMap {
         self.mesh_timed(params, &mut PhaseTimings::default())
     }
 
-    /// [`VoxelMap::mesh`] recording the phases `window` (sort + window merge), `fit`
-    /// (eigen-solve, classify, orient) and `cut` (plane–cube polygons). Window and fit run
-    /// fused per chunk of 4096 voxels on all threads and are reported as their shares of CPU
-    /// time times the wall time of that pass; the cut is a second pass that writes every
-    /// polygon straight into the output array.
+    /// [`VoxelMap::mesh`] recording the phases `window` (block sort + window merge), `fit`
+    /// (eigen-solve, classify, orient) and `cut` (plane–cube polygons, written straight into
+    /// the output array). The three run block by block on all threads; each is reported as its
+    /// share of the CPU time times the wall time of the pass.
     pub fn mesh_timed(&self, params: &MeshParams, timings: &mut PhaseTimings) -> VoxelPolygons {
         let t_all = Instant::now();
-        let entries = self.sorted_voxels();
+        let blocks = self.sorted_blocks();
         let t_sort = t_all.elapsed();
-        let n = entries.len();
-        let s = self.voxel_size();
-        let with_attrs = self.has_attributes() != (false, false);
-        // Pass 1: windows and fits, one slot per voxel.
         let t1 = Instant::now();
-        let mut fits: Vec<Option<Fit>> = Vec::with_capacity(n);
-        fits.par_extend((0..n).into_par_iter().map(|_| None));
-        let cpu: Vec<[f64; 2]> = fits
-            .par_chunks_mut(PAR_CHUNK)
-            .enumerate()
-            .map_init(
-                || (Vec::new(), Vec::new()),
-                |(wbuf, at), (ci, slots)| {
-                    let a = ci * PAR_CHUNK;
-                    let t0 = Instant::now();
-                    at.clear();
-                    at.extend(a..a + slots.len());
-                    wbuf.clear();
-                    windows_sorted(&entries, at, params.window, wbuf);
-                    let t1 = Instant::now();
-                    for (slot, w) in slots.iter_mut().zip(wbuf.iter()) {
-                        *slot = fit(w, params);
-                    }
-                    [(t1 - t0).as_secs_f64(), t1.elapsed().as_secs_f64()]
-                },
-            )
-            .collect();
-        let pass1 = t1.elapsed();
-        // Pass 2: cut, written in place (one slot per voxel), then compacted.
-        let t2 = Instant::now();
+        let lens: Vec<usize> = blocks.iter().map(|(_, b)| b.len()).collect();
+        let n: usize = lens.iter().sum();
         let mut polygons: Vec<Polygon> = Vec::with_capacity(n);
-        polygons.par_extend(
-            entries
-                .par_iter()
-                .zip(fits.par_iter())
-                .with_min_len(256)
-                .map(|((k, own), f)| {
-                    let Some(f) = f else {
-                        return NO_POLYGON;
-                    };
-                    let attrs = if with_attrs {
-                        self.attributes(*k)
-                    } else {
-                        None
-                    };
-                    make_polygon(*k, own, f, s, attrs).unwrap_or(NO_POLYGON)
-                }),
-        );
-        drop(fits);
+        polygons.par_extend((0..n).into_par_iter().map(|_| NO_POLYGON));
+        let slots = split_lens(&mut polygons, &lens);
+        let cpu: Vec<[f64; 3]> = blocks
+            .par_iter()
+            .zip(slots)
+            .with_min_len(4)
+            .map_init(SolveBufs::default, |bufs, ((bk, b), out)| {
+                let mut t = [0.0; 3];
+                let mut i = 0;
+                let _ = solve_block(self, *bk, b, &b.occ, params, None, bufs, &mut t, |_, p| {
+                    if let (Some(p), Some(slot)) = (p, out.get_mut(i)) {
+                        *slot = p;
+                    }
+                    i += 1;
+                });
+                t
+            })
+            .collect();
         polygons.retain(|p| p.len > 0);
-        let pass2 = t2.elapsed();
-        let (has_intensity, has_temperature) = self.has_attributes();
-        let (cw, cf) = cpu
+        let pass = t1.elapsed().as_secs_f64();
+        let c = cpu
             .iter()
-            .fold((0.0, 0.0), |(a, b), t| (a + t[0], b + t[1]));
-        let share = pass1.as_secs_f64() * cw / (cw + cf).max(1e-12);
-        let share = std::time::Duration::from_secs_f64(share);
-        timings.push("window", t_sort + share);
-        timings.push("fit", pass1.saturating_sub(share));
-        timings.push("cut", pass2);
+            .fold([0.0; 3], |a, t| [a[0] + t[0], a[1] + t[1], a[2] + t[2]]);
+        let total = (c[0] + c[1] + c[2]).max(1e-12);
+        let share = |i: usize| std::time::Duration::from_secs_f64(pass * c[i] / total);
+        timings.push("window", t_sort + share(0));
+        timings.push("fit", share(1));
+        timings.push("cut", share(2));
+        let (has_intensity, has_temperature) = self.has_attributes();
         VoxelPolygons {
             polygons,
             has_intensity,
@@ -862,7 +1243,7 @@ impl VoxelMap {
     }
 
     /// The polygon of one voxel computed from the map through hash lookups (bit-identical to
-    /// the batch and incremental paths, which find the window with sorted cursors).
+    /// the batch and incremental paths, which find the window through the block masks).
     pub fn polygon_at(&self, key: VoxelKey, params: &MeshParams) -> Option<Polygon> {
         let own = self.get(key)?;
         let w = window_of(params.window, own, |dx, dy, dz| {
@@ -876,9 +1257,9 @@ impl VoxelMap {
     /// one with different parameters, or after `load`/`coarsen`) re-meshes everything. After
     /// it, [`VoxelMap::polygons`] equals `self.mesh(params).polygons` exactly.
     ///
-    /// Only the voxels near a changed one are looked up (once each): the occupied voxels of the
-    /// changed keys dilated by twice the window reach are gathered into a small sorted array,
-    /// and the affected windows are merged from it with the batch path's row cursors.
+    /// Only the windows that may contain a changed voxel are re-solved: the changed voxels
+    /// become per-block bit masks, dilated by the window's reach with word shifts, and each
+    /// affected block is solved like the batch path does, against its cached polygons.
     pub fn update(&mut self, params: &MeshParams) -> MeshDelta {
         let dirty = self.take_dirty();
         let same_params = self.cache_params.as_ref() == Some(params);
@@ -886,90 +1267,64 @@ impl VoxelMap {
             Some(d) if same_params && d.len() * 4 <= self.len() => d,
             _ => return self.update_full(params),
         };
-        let (lo, hi) = params.window.affected_range();
-        // Windows that may contain a changed voxel, and the voxels those windows may contain
-        // (a window reaches as far from its voxel as the affected range, mirrored).
-        let candidates = dilate3(&dirty, lo, hi);
-        let (rlo, rhi) = (-hi, -lo);
-        let region = dilate3(&candidates, rlo, rhi);
-        let this = &*self;
-        let local: Vec<(VoxelKey, VoxelStats)> = region
-            .par_chunks(4096)
-            .flat_map_iter(|c| c.iter().filter_map(|&k| this.get(k).map(|st| (k, *st))))
-            .collect();
-        // Positions in `local` of the occupied candidates; dirty keys no longer occupied.
-        let mut at = Vec::with_capacity(local.len());
-        let mut gone = Vec::new();
-        {
-            let (mut ci, mut di) = (0, 0);
-            for (i, (k, _)) in local.iter().enumerate() {
-                while ci < candidates.len() && candidates[ci] < *k {
-                    ci += 1;
-                }
-                if ci < candidates.len() && candidates[ci] == *k {
-                    at.push(i);
-                }
-                while di < dirty.len() && dirty[di] < *k {
-                    gone.push(dirty[di]);
-                    di += 1;
-                }
-                if di < dirty.len() && dirty[di] == *k {
-                    di += 1;
-                }
-            }
-            gone.extend_from_slice(&dirty[di..]);
+        let mut masks: KeyMap<Mask> =
+            KeyMap::with_capacity_and_hasher(dirty.len() / 16 + 16, Default::default());
+        for k in &dirty {
+            let (w, b) = split_local(local_of(*k));
+            masks.entry(k.block()).or_insert([0; 8])[w] |= 1 << b;
         }
-        let s = self.voxel_size();
-        let computed: Vec<Vec<(VoxelKey, Option<Polygon>)>> = at
-            .par_chunks(1024)
-            .map_init(Vec::new, |wbuf, c| {
-                wbuf.clear();
-                windows_sorted(&local, c, params.window, wbuf);
-                c.iter()
-                    .zip(wbuf.iter())
-                    .map(|(&i, w)| {
-                        let (k, own) = &local[i];
-                        let p = fit(w, params)
-                            .and_then(|f| make_polygon(*k, own, &f, s, this.attributes(*k)));
-                        let k = *k;
-                        (k, p)
-                    })
-                    .collect::<Vec<_>>()
+        drop(dirty);
+        let mut blocks: Vec<(VoxelKey, Mask)> = masks.iter().map(|(k, m)| (*k, *m)).collect();
+        blocks.sort_unstable_by(|a, b| a.0.cmp_xyz(&b.0));
+        let jobs: Vec<(VoxelKey, Mask, PolyBlock)> = affected(blocks, params.window)
+            .into_iter()
+            .map(|(bk, m)| {
+                let cached = self.cache.remove(&bk).unwrap_or_default();
+                (bk, m, cached)
             })
             .collect();
-        drop(local);
+        let this = &*self;
+        let masks = &masks;
+        let empty = Block::default();
+        let done: Vec<(VoxelKey, usize, CacheUpdate)> = jobs
+            .into_par_iter()
+            .map_init(SolveBufs::default, |bufs, (bk, m, cached)| {
+                let block = this.block(bk).unwrap_or(&empty);
+                let mut up = CacheUpdate::new(cached);
+                let mut dirty = DirtyAround::new(masks, bk);
+                let mut t = [0.0; 3];
+                let solved = solve_block(
+                    this,
+                    bk,
+                    block,
+                    &m,
+                    params,
+                    Some(&mut dirty),
+                    bufs,
+                    &mut t,
+                    |l, p| up.put(l, p),
+                );
+                (bk, solved, up.finish())
+            })
+            .collect();
         let mut delta = MeshDelta {
-            recomputed: at.len(),
-            changed: Vec::with_capacity(at.len()),
+            changed: Vec::with_capacity(done.iter().map(|d| d.2.changed.len()).sum()),
             ..MeshDelta::default()
         };
-        for (k, p) in computed.into_iter().flatten() {
-            match p {
-                Some(p) => match self.cache.entry(k) {
-                    std::collections::hash_map::Entry::Occupied(mut e) => {
-                        if *e.get() != p {
-                            e.insert(p);
-                            delta.changed.push((k, p));
-                        }
-                    }
-                    std::collections::hash_map::Entry::Vacant(e) => {
-                        e.insert(p);
-                        delta.changed.push((k, p));
-                    }
-                },
-                None => {
-                    if self.cache.remove(&k).is_some() {
-                        delta.deleted.push(k);
-                    }
-                }
+        for (bk, solved, up) in done {
+            delta.recomputed += solved;
+            delta.changed.extend(
+                up.changed
+                    .iter()
+                    .filter_map(|&l| Some((key_at(bk, l), *up.block.get(l)?))),
+            );
+            delta
+                .deleted
+                .extend(up.deleted.iter().map(|&l| key_at(bk, l)));
+            if !up.block.polys.is_empty() {
+                self.cache.insert(bk, up.block);
             }
         }
-        for k in gone {
-            if self.cache.remove(&k).is_some() {
-                delta.deleted.push(k);
-            }
-        }
-        delta.deleted.sort_unstable();
         delta
     }
 
@@ -980,20 +1335,31 @@ impl VoxelMap {
             full: true,
             ..MeshDelta::default()
         };
-        let mut cache: KeyMap<Polygon> =
-            KeyMap::with_capacity_and_hasher(polys.len(), Default::default());
-        for p in polys {
-            if self.cache.get(&p.key) != Some(&p) {
-                delta.changed.push((p.key, p));
+        let mut cache: KeyMap<PolyBlock> = KeyMap::default();
+        for group in polys.chunk_by(|a, b| a.key.block() == b.key.block()) {
+            let bk = group[0].key.block();
+            let old = self.cache.get(&bk);
+            let mut pb = PolyBlock {
+                has: [0; 8],
+                polys: Vec::with_capacity(group.len()),
+            };
+            for p in group {
+                let l = local_of(p.key);
+                if old.and_then(|o| o.get(l)) != Some(p) {
+                    delta.changed.push((p.key, *p));
+                }
+                pb.push(l, *p);
             }
-            cache.insert(p.key, p);
+            cache.insert(bk, pb);
         }
-        delta.deleted = self
-            .cache
-            .keys()
-            .filter(|k| !cache.contains_key(k))
-            .copied()
-            .collect();
+        for (bk, old) in &self.cache {
+            let new = cache.get(bk);
+            for l in mask_iter(&old.has) {
+                if new.and_then(|n| n.get(l)).is_none() {
+                    delta.deleted.push(key_at(*bk, l));
+                }
+            }
+        }
         delta.deleted.sort_unstable();
         self.cache = cache;
         self.cache_params = Some(*params);
@@ -1002,8 +1368,12 @@ impl VoxelMap {
 
     /// The current polygons (as of the last [`VoxelMap::update`]), sorted by key.
     pub fn polygons(&self) -> VoxelPolygons {
-        let mut polygons: Vec<Polygon> = self.cache.values().copied().collect();
-        polygons.par_sort_unstable_by_key(|p| p.key);
+        let mut blocks: Vec<(&VoxelKey, &PolyBlock)> = self.cache.iter().collect();
+        blocks.sort_unstable_by(|a, b| a.0.cmp_xyz(b.0));
+        let mut polygons = Vec::with_capacity(blocks.iter().map(|b| b.1.polys.len()).sum());
+        for (_, b) in blocks {
+            polygons.extend_from_slice(&b.polys);
+        }
         let (has_intensity, has_temperature) = self.has_attributes();
         VoxelPolygons {
             polygons,
@@ -1016,72 +1386,6 @@ impl VoxelMap {
     pub fn current_mesh(&self) -> TriangleMesh {
         self.polygons().to_triangle_mesh()
     }
-}
-
-/// A key packed into one `u128` whose order is the key order: each index offset by 2^31 into
-/// its own 32-bit field (`x` high). Shifting a key by `o` along an axis is adding `o` to its
-/// field, with no carry between fields (indices stay within ±(2^30 + 4)).
-#[inline(always)]
-fn pack128(k: VoxelKey) -> u128 {
-    let f = |v: i32| (v as u32 ^ 0x8000_0000) as u128;
-    (f(k.x) << 64) | (f(k.y) << 32) | f(k.z)
-}
-
-#[inline(always)]
-fn unpack128(p: u128) -> VoxelKey {
-    let f = |v: u128| ((v as u32) ^ 0x8000_0000) as i32;
-    VoxelKey::new(f(p >> 64), f(p >> 32), f(p))
-}
-
-/// Dilate a sorted set of keys by offsets `lo..=hi` (each in `-1..=1`) on every axis: the
-/// sorted, deduplicated set of `k + (dx, dy, dz)`. Along z a linear sweep (the shifted
-/// intervals of consecutive keys overlap in order); along y and x a merge of the (at most 3)
-/// shifted copies, each of which is sorted.
-fn dilate3(keys: &[VoxelKey], lo: i32, hi: i32) -> Vec<VoxelKey> {
-    if lo == 0 && hi == 0 {
-        return keys.to_vec();
-    }
-    debug_assert!((-1..=1).contains(&lo) && (-1..=1).contains(&hi) && lo <= hi);
-    let m = ((hi - lo + 1) as usize).min(3);
-    let mut z: Vec<u128> = Vec::with_capacity(keys.len() * 2);
-    for &k in keys {
-        let p = pack128(k);
-        for o in lo..=hi {
-            let c = p.wrapping_add(o as i128 as u128);
-            if z.last().is_none_or(|&l| l < c) {
-                z.push(c);
-            }
-        }
-    }
-    let merge = |a: &[u128], shift: u32| -> Vec<u128> {
-        let mut d = [0u128; 3];
-        for (j, o) in (lo..=hi).enumerate() {
-            d[j] = ((o as i128) << shift) as u128;
-        }
-        let mut idx = [0usize; 3];
-        let mut out = Vec::with_capacity(a.len() * 2);
-        loop {
-            let mut best = u128::MAX;
-            for j in 0..m {
-                if let Some(&v) = a.get(idx[j]) {
-                    best = best.min(v.wrapping_add(d[j]));
-                }
-            }
-            if best == u128::MAX {
-                break;
-            }
-            out.push(best);
-            for j in 0..m {
-                if a.get(idx[j]).is_some_and(|&v| v.wrapping_add(d[j]) == best) {
-                    idx[j] += 1;
-                }
-            }
-        }
-        out
-    };
-    let y = merge(&z, 32);
-    drop(z);
-    merge(&y, 64).into_iter().map(unpack128).collect()
 }
 
 #[cfg(test)]
@@ -1148,6 +1452,46 @@ mod tests {
     }
 
     #[test]
+    fn cut_table_matches_the_general_cut() {
+        let mut rng = SplitMix64::new(11);
+        let mut fast = 0;
+        for _ in 0..50000 {
+            let c = [
+                rng.range(-0.2, 1.2),
+                rng.range(-0.2, 1.2),
+                rng.range(-0.2, 1.2),
+            ];
+            let v = rng.unit_vector();
+            let n = [v.x, v.y, v.z];
+            let d = n[0] * c[0] + n[1] * c[1] + n[2] * c[2];
+            let mut f = [0.0f64; 8];
+            for (i, fi) in f.iter_mut().enumerate() {
+                let p = [(i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64];
+                *fi = n[0] * p[0] + n[1] * p[1] + n[2] * p[2] - d;
+            }
+            let (a, la) = cut_unit_cube(c, n);
+            let (b, lb) = cut_unit_cube_general(&f, n);
+            assert!(same_cycle(&a[..la], &b[..lb]), "{c:?} {n:?}");
+            let mask = f
+                .iter()
+                .enumerate()
+                .fold(0, |m, (i, v)| m | (usize::from(*v > 0.0) << i));
+            if lb >= 3 && f.iter().all(|v| v.abs() >= 1e-9) {
+                assert!(
+                    CUT_TABLE[mask].len as usize == lb,
+                    "mask {mask:#010b} not in the table"
+                );
+                fast += 1;
+            }
+        }
+        assert!(fast > 20000);
+        // The table holds exactly the configurations planes produce: the 104 threshold functions
+        // of three variables minus the two constants.
+        let cases = CUT_TABLE.iter().filter(|c| c.len >= 3).count();
+        assert_eq!(cases, 102);
+    }
+
+    #[test]
     fn parallel_triangulation_matches_serial_fan() {
         let mut rng = SplitMix64::new(3);
         let mut polys = Vec::new();
@@ -1188,34 +1532,5 @@ mod tests {
             .zip(&inten)
             .all(|(a, b)| a.to_bits() == b.to_bits()));
         assert!(m.validate().is_ok());
-    }
-
-    #[test]
-    fn dilation_matches_brute_force() {
-        let mut rng = SplitMix64::new(2);
-        let mut keys: Vec<VoxelKey> = (0..500)
-            .map(|_| {
-                let r = |rng: &mut SplitMix64| (rng.next_u64() % 12) as i32 - 6;
-                VoxelKey::new(r(&mut rng), r(&mut rng), r(&mut rng))
-            })
-            .collect();
-        keys.sort();
-        keys.dedup();
-        for (lo, hi) in [(-1, 1), (-1, 0), (0, 1), (0, 0)] {
-            let got = dilate3(&keys, lo, hi);
-            let mut want = Vec::new();
-            for k in &keys {
-                for dx in lo..=hi {
-                    for dy in lo..=hi {
-                        for dz in lo..=hi {
-                            want.push(k.offset(dx, dy, dz));
-                        }
-                    }
-                }
-            }
-            want.sort();
-            want.dedup();
-            assert_eq!(got, want);
-        }
     }
 }
