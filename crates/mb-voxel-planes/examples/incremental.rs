@@ -49,7 +49,6 @@ fn main() {
         .unwrap();
     }
     let params = MeshParams::default();
-    map.update(&params);
     // A 100k-point sector cut from a full sweep of `density` points (1M: the sparse 36° sector
     // of the old bench; 4M: a denser 9° sector, like a real terrestrial scan).
     let density: usize = std::env::args()
@@ -72,6 +71,7 @@ fn main() {
         .and_then(|v| v.parse().ok())
         .unwrap_or(5);
     pool.install(|| {
+        map.update(&params);
         for _ in 0..reps {
             let (c0, t0) = (cpu_s(), Instant::now());
             map.insert_scan(&sector).unwrap();
@@ -90,7 +90,14 @@ fn main() {
                 d.full
             );
             map.remove_scan(&sector).unwrap();
-            map.update(&params);
+            let d = map.update(&params);
+            println!(
+                "  (remove + update: recomputed {}, changed {}, deleted {}, full {})",
+                d.recomputed,
+                d.changed.len(),
+                d.deleted.len(),
+                d.full
+            );
         }
     });
 }

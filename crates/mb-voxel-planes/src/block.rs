@@ -13,17 +13,17 @@ use crate::stats::{AttrSums, VoxelStats};
 /// A 512-bit set of local voxel positions: word `lx`, bit `ly·8 + lz`.
 pub(crate) type Mask = [u64; 8];
 
-/// A voxel to be added to a block: its block key, local index, statistics and attributes.
+/// A voxel to be added to a block: its block key, local index, and where the caller keeps its
+/// statistics and attributes (read through the caller's source function, so the 100-odd
+/// bytes are not copied into the pending list).
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct PendingVoxel {
     /// Block key (block units).
     pub block: VoxelKey,
     /// Local index in the block.
     pub local: u16,
-    /// Statistics to merge.
-    pub stats: VoxelStats,
-    /// Attribute sums to merge.
-    pub attrs: AttrSums,
+    /// Location of the statistics, as the caller's source function understands it.
+    pub src: [u32; 2],
 }
 
 /// One occupied block.
@@ -111,13 +111,14 @@ impl Block {
     }
 
     /// Merge the voxels `all[i]` for `i` in `order` (sorted by local index; equal indices
-    /// merged in their order) into the block; an index already occupied is merged into the
+    /// merged in their order; statistics read through `src`) into the block; an index already occupied is merged into the
     /// existing voxel. Attributes are kept when `with_attrs`. Returns a local index whose count
     /// would reach 2³¹ (its excess is dropped), if any.
-    pub fn insert_new(
+    pub fn insert_new<'s>(
         &mut self,
         order: &[u32],
         all: &[PendingVoxel],
+        src: &impl Fn([u32; 2]) -> (&'s VoxelStats, AttrSums),
         with_attrs: bool,
     ) -> Option<u16> {
         let pick = |i: usize| order.get(i).map(|&j| &all[j as usize]);
@@ -157,11 +158,12 @@ impl Block {
             }
             let Some(l) = l else { break };
             while let Some(e) = pick(i).filter(|e| e.local == l) {
-                if st.n as u64 + e.stats.n as u64 >= 1 << 31 {
+                let (es, ea) = src(e.src);
+                if st.n as u64 + es.n as u64 >= 1 << 31 {
                     overflow = overflow.or(Some(l));
                 } else {
-                    st.merge(&e.stats);
-                    at.merge(&e.attrs);
+                    st.merge(es);
+                    at.merge(&ea);
                 }
                 i += 1;
             }

@@ -139,6 +139,16 @@ pub fn sym3_eigen(a: &[f64; 6]) -> Option<SymEigen3> {
     } else {
         trig_values(a)
     };
+    Some(vectors_for(a, values))
+}
+
+/// The eigenvectors for eigenvalues `values` (ascending) of `a`: the most isolated eigenvalue's
+/// vector from the null space of `A − λI` (well conditioned: its gap is at least half the
+/// spread), the other two from the exact 2x2 problem in the orthogonal plane.
+fn vectors_for(a: &[f64; 6], values: [f64; 3]) -> SymEigen3 {
+    let [xx, xy, xz, yy, yz, zz] = *a;
+    let off = xy * xy + xz * xz + yz * yz;
+    let c2 = xx + yy + zz;
     let q = c2 / 3.0;
     let p2 = (xx - q).powi(2) + (yy - q).powi(2) + (zz - q).powi(2) + 2.0 * off;
     // The trigonometric roots lose accuracy (to ~sqrt(eps)) at a repeated root, so only the
@@ -147,10 +157,10 @@ pub fn sym3_eigen(a: &[f64; 6]) -> Option<SymEigen3> {
     // from the exact 2x2 problem in the orthogonal plane. All eigenvalues end up accurate to
     // ~eps·‖A‖, as with an iterative solver.
     if p2 <= 0.0 {
-        return Some(SymEigen3 {
+        return SymEigen3 {
             values,
             min_vector: [0.0, 0.0, 1.0],
-        });
+        };
     }
     let low_isolated = values[1] - values[0] >= values[2] - values[1];
     let li = if low_isolated { values[0] } else { values[2] };
@@ -224,7 +234,7 @@ pub fn sym3_eigen(a: &[f64; 6]) -> Option<SymEigen3> {
         ([lo, hi, l_iso], u)
     };
     let values = sort3(values);
-    Some(SymEigen3 { values, min_vector })
+    SymEigen3 { values, min_vector }
 }
 
 /// Fast variant for plane fitting: the smallest eigenvalue and its unit eigenvector to full
@@ -281,7 +291,9 @@ pub fn sym3_min_eigen(a: &[f64; 6]) -> Option<SymEigen3> {
     let sq = (s * s - 4.0 * p).max(0.0).sqrt();
     let (l1, l2) = (0.5 * (s - sq), 0.5 * (s + sq));
     if l1 - x < l2 - l1 {
-        return sym3_eigen(a);
+        // λ₂ is the isolated one (a strip of a plane, or a line): its vector first, then the
+        // 2x2 problem, whose norm is ~λ₁, keeps λ₀'s vector accurate to ~eps·λ₁/(λ₁−λ₀).
+        return Some(vectors_for(a, [(x + q).max(0.0), l1 + q, l2 + q]));
     }
     let r0 = [xx - x, xy, xz];
     let r1 = [xy, yy - x, yz];

@@ -62,56 +62,57 @@
 //! scanner data most voxels are too sparse for a plane of their own and the window rescues them.
 //! Zero-noise sphere and cylinder stay below 2 % of s with every mode (test).
 //!
-//! ## Performance (2-core shared VM, load average 8–10 from other jobs during the runs)
-//! On this machine wall time is mostly waiting for a core, so figures are given as criterion
-//! medians (wall) *and* as CPU time of our process (examples, `/proc/self/task/*/schedstat`),
-//! which is what "one core" means here. Scene: the simulated hall ([`scene`]: 40 × 24 × 8 m,
-//! pillars, crates; rotating line scanner, points in scan order), s = 0.1 m.
+//! ## Performance (2-core shared VM; no other job ran during these measurements)
+//! Scene: the simulated hall ([`scene`]: 40 × 24 × 8 m, pillars, crates; rotating line scanner,
+//! points in scan order), s = 0.1 m. Wall-time figures on this VM swing by up to 1.5× between
+//! runs of the same binary, so each row gives criterion's median and interval, and changes
+//! are quoted as ratios measured in one session against the previous implementation (built from
+//! the parent commit into its own target directory, runs interleaved).
 //!
 //! Commands: `cargo bench -p mb-voxel-planes --bench voxel_planes -- --warm-up-time 1
-//! --measurement-time 3 'ingest|mesh|incremental'`; `cargo run --release -p mb-voxel-planes
-//! --example profile -- 2000000 5`; `--example incremental -- 7 4000000` (dense sector) and
-//! `-- 7 1000000` (sparse sector); `--example harness_like -- 2`.
+//! --measurement-time 4 'ingest|mesh|incremental'` (and `scaling`, 10 samples per size);
+//! `cargo run --release -p mb-voxel-planes --example incremental -- 15 4000000` (medians of 15,
+//! insert and update timed apart); `--example profile -- 2000000 5`; `--example harness_like -- 2`.
 //!
-//! | measure (one thread) | target | wall, criterion medians of two runs | CPU time, median (range) of 5–7 | met? |
-//! |---|---|---|---|---|
-//! | ingest, 2M-point sweep (1.5 points per voxel run) | ≥ 20 M points/s | 8.9 / 6.6 M points/s | 19.8 M points/s (13.6–20.6) | no (CPU: borderline) |
-//! | ingest, 10M-point sweep | ≥ 20 M points/s | 30 / 13.4 M points/s (first author: 19.1) | — | once, of two runs |
-//! | full mesh, 371k voxels | ≥ 2 M voxels/s | 1.29 / 0.87 M voxels/s (first author: 1.15) | 1.55 M voxels/s (1.28–1.76) | no |
-//! | incremental, dense 100k-point sector (9° of a 4M-point sweep; 14.7k voxels touched, 19k windows re-solved) into a 3M-point, 505k-voxel map | ≤ 10 ms | 29.8 / 26.2 ms | 4 ms insert + 20 ms update | no |
-//! | incremental, sparse 100k-point sector (36° of a 1M-point sweep; 31k voxels touched, 52k windows) — the first author's bench | ≤ 10 ms | 66 / 81 ms (first author: 116–123) | 8 ms insert + 51 ms update | no |
-//! | memory per occupied voxel | ≤ 96 bytes | 148 bytes ([`VoxelMap::map_bytes`]) | | no |
+//! | measure (one thread unless said) | target | measured (criterion median, interval in brackets) | met? |
+//! |---|---|---|---|
+//! | ingest, 10M-point sweep into a fresh map | ≥ 20 M points/s | 33.8 M points/s [30.8–36.3]; 2 threads 61.7 M/s (1.83×) | yes |
+//! | ingest, 2M-point sweep into a fresh map (1.5 points per voxel run, every voxel new) | ≥ 20 M points/s | 16.6 M points/s [15.2–17.8]; 2 threads 30.4 M/s (1.83×) | no: new voxels cost more than points |
+//! | full mesh, 371k voxels | ≥ 2 M voxels/s | 2.34 M voxels/s [2.26–2.43] | yes |
+//! | incremental: dense 100k-point sector (9° of a 4M-point sweep; 14.7k voxels touched, 17.7k windows re-solved) into a 3M-point, 505k-voxel map, insert + update | ≤ 10 ms | 12.0 ms [10.5–13.5]; example medians 10.4–10.8 ms (insert 3.4 + update 7.1); previous implementation 19.2–21.5 ms in the same session | no, by ~5 % |
+//! | incremental: sparse 100k-point sector (36° of a 1M-point sweep; 31k voxels touched, 50k windows) | ≤ 10 ms | 29.6 ms [26.6–33.2] (was 66–81 ms) | no |
+//! | memory per occupied voxel | ≤ 96 bytes | 92 bytes ([`VoxelMap::map_bytes`]; was 148) | yes |
+//! | time per point, 10⁵ → 10⁷ points at constant density (`Mesher::mesh`) | flat within 1.3× | 403 → 454 → 464 ns/point (1.15×) | yes |
 //!
-//! * **Ingest** code is unchanged by the performance pass; the spread between the two runs (30
-//!   vs 13.4 M points/s, same code) is the machine's load. CPU-time figures straddle the target.
-//! * **Full mesh** (phases of [`VoxelMap::mesh_timed`]): sort and gather ≈ 16–25 %, window
-//!   merge ≈ 30 %, fit ≈ 16 %, cut and output writes ≈ 30 %. The batch path gathers the voxels
-//!   into one key-sorted array (one pass over the tables, 2-pass 12-bit radix sort), merges
-//!   windows with row cursors, fits into a per-voxel slot array and writes every polygon
-//!   straight into the output array (no per-chunk vectors, no concatenation). Measured against the previous implementation in
-//!   the same process (9 alternating pairs, before the sort changes): 1.08× faster (median;
-//!   range 0.97–1.15×); the sort changes add a few percent (not A/B-tested).
-//! * **Incremental**: 1.4–1.8× faster than the first author's figure on the same sector (116 →
-//!   66–81 ms; separate runs, so only indicative here). `update` no longer does 8 hash lookups
-//!   per window: it dilates the changed keys (packed `u128` keys, linear
-//!   merges), looks every nearby voxel up once into a small sorted array, and solves the windows
-//!   with the batch path's cursors (0.35–0.55 µs per window). Dense sector, CPU: take changes
-//!   1 ms, dilate 3 ms, gather 11 ms (73k probes of a 505k-voxel table, ~150 ns each: cache
-//!   misses), solve 10 ms, merge into the polygon cache 6 ms. Nothing iterates over the map, so
-//!   the cost follows the scan, not the map; meeting 10 ms needs a spatially ordered store.
-//! * **Memory** is unchanged: a voxel needs its key (12 bytes) and statistics (88) = 100 bytes in
-//!   any per-voxel table, before hash slack; ≤ 96 needs a format change (packed 64-bit keys
-//!   relative to a map origin, or a compressed sensor-direction sum). 100 bytes per voxel on disk
-//!   (124 with attributes).
-//! * **Harness path** (`Mesher::mesh`, 3 sweeps, 3.6M points, 521k voxels, 2 threads; six runs
-//!   at different load): 0.71–1.65 s wall, 0.69–0.91 s CPU (wall is up to 2× CPU when the cores
-//!   are shared); accumulate 33–40 %, window + fit 30–39 %, cut 13–24 %, triangulate (now
-//!   parallel over fixed blocks) 7–13 % of wall.
-//! * **Scaling** (whole `Mesher::mesh`, one thread, one sweep of the same hall; first author's
-//!   run, not repeated): 1e5 points 76 ms (760 ns/point), 1e6 415 ms (415 ns/point), 1e7 1.14 s (114 ns/point). Time per point
-//!   *falls* with size rather than staying flat, because the scene is fixed: more points fill the
-//!   same voxels (22k → 371k voxels saturating), and the cost is linear in points plus voxels.
-//!   Nothing in the pipeline is superlinear except the radix sort's passes (fixed per map).
+//! * **Storage** ([`VoxelKey`] order, module `block`): voxels live in 8×8×8 blocks — a 512-bit
+//!   occupancy mask, per-word ranks and the occupied voxels' statistics packed in local order
+//!   — held in a `Vec` per shard with a compact key → position table (16-byte slots). The key
+//!   is implicit, so a voxel costs its 88 bytes of statistics plus a share of its block (92 in
+//!   all on the hall); a neighbour is a mask test and a popcount, across a block face one
+//!   lookup per block and neighbour, cached.
+//! * **Ingest**: per 32,768-point chunk, runs of points in one voxel are summed in place (a
+//!   direct-mapped cache of recent voxels in front of the chunk's hash table; validation fused
+//!   into the same pass; an exact branch-free `floor`). Points in existing voxels merge in
+//!   place; new voxels are grouped per block by a counting sort and each touched block is
+//!   rebuilt once. A fresh map pays for every voxel once, hence the 2M-point row.
+//! * **Full mesh**: blocks sorted by key, solved block by block on all threads (window merge
+//!   with shift terms collected per axis, closed-form eigen-solve, plane–cube cut by a
+//!   256-case table of edge cycles, fallback to the general cut only within 1e-9 of a corner),
+//!   each polygon written straight into its slot of the output. Same session, CPU-time medians
+//!   of 5 (`--example profile`), three interleaved pairs: 140–144 ms against 200–236 ms for the
+//!   previous implementation (sorted gather + row cursors), 1.4–1.6×.
+//! * **Incremental**: changed voxels become per-block bit masks, dilated by the window's reach
+//!   with word shifts (no per-voxel set operations); a window is re-solved only if its voxel or
+//!   one of its neighbours in the window changed; each affected block's cached polygons are
+//!   updated in place (rebuilt only when voxels gain or lose a polygon). Nothing iterates over
+//!   the map, so the cost follows the scan. What remains is ~0.3 µs of window + fit + cut per
+//!   re-solved window and ~30 ns per inserted point; meeting 10 ms on the dense sector needs
+//!   about 5 % more.
+//! * **Harness path** (`Mesher::mesh`, 3 sweeps, 3.6M points, 521k voxels, 2 threads): 0.63 s
+//!   wall (was 0.71–1.65 s).
+//! * **Scaling**: the constant-density series tiles copies of the hall 50 m apart, one 10⁵-point
+//!   sweep each, so voxels grow with points; the older fixed-scene series (one ever denser
+//!   sweep of one hall: 309 → 244 → 83 ns/point) saturates its voxels and flatters large inputs.
 //!
 //! ## Caveats
 //! * Points must be finite and within 2^30 voxels of the origin (shift georeferenced clouds,

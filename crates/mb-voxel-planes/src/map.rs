@@ -82,7 +82,12 @@ impl Shard {
 
     /// Merge new voxels (any order; equal keys merged in their order) into the blocks.
     /// Returns a voxel whose count would overflow, if any (that voxel's new points are dropped).
-    fn insert_pending(&mut self, pending: &[PendingVoxel], with_attrs: bool) -> Option<VoxelKey> {
+    fn insert_pending<'s>(
+        &mut self,
+        pending: &[PendingVoxel],
+        src: &impl Fn([u32; 2]) -> (&'s VoxelStats, AttrSums),
+        with_attrs: bool,
+    ) -> Option<VoxelKey> {
         // Group by block in first-seen order (a stable counting sort on a group id), then sort
         // each group by local index, stably: equal keys keep their order.
         let mut group_of: KeyMap<u32> =
@@ -127,7 +132,7 @@ impl Shard {
             let slot = self.slot_or_insert(bk);
             let blk = &mut self.blocks[slot].1;
             let before = blk.len();
-            if let Some(l) = blk.insert_new(idx, pending, with_attrs) {
+            if let Some(l) = blk.insert_new(idx, pending, src, with_attrs) {
                 overflow = overflow.or(Some(key_at(bk, l)));
             }
             self.voxels += blk.len() - before;
@@ -392,7 +397,7 @@ impl VoxelMap {
                 // The last block looked up and its position (blocks are not created in this
                 // loop, so positions stay valid).
                 let mut last = (VoxelKey::new(i32::MIN, i32::MIN, i32::MIN), usize::MAX);
-                for p in &partials {
+                for (pi, p) in partials.iter().enumerate() {
                     for i in p.bucket(s) {
                         let (k, st) = &p.entries[i];
                         let (bk, l) = (k.block(), local_of(*k));
@@ -419,8 +424,7 @@ impl VoxelMap {
                             None => pending.push(PendingVoxel {
                                 block: bk,
                                 local: l,
-                                stats: *st,
-                                attrs: pa,
+                                src: [pi as u32, i as u32],
                             }),
                         }
                         if track {
@@ -429,7 +433,12 @@ impl VoxelMap {
                     }
                 }
                 if !pending.is_empty() {
-                    let o = shard.insert_pending(&pending, with_attrs);
+                    let src = |[c, i]: [u32; 2]| {
+                        let p = &partials[c as usize];
+                        let at = p.attrs.get(i as usize).copied().unwrap_or_default();
+                        (&p.entries[i as usize].1, at)
+                    };
+                    let o = shard.insert_pending(&pending, &src, with_attrs);
                     overflow = overflow.or(o);
                 }
                 overflow
@@ -623,6 +632,7 @@ impl VoxelMap {
         };
         let with_attrs = self.has_intensity || self.has_temperature;
         let mut pending: Vec<Vec<PendingVoxel>> = vec![Vec::new(); SHARDS];
+        let mut moved: Vec<Vec<(VoxelStats, AttrSums)>> = vec![Vec::new(); SHARDS];
         for (bk, b) in self.sorted_blocks() {
             for ((l, st), j) in mask_iter(&b.occ).zip(&b.stats).zip(0..) {
                 let k = key_at(bk, l);
@@ -633,19 +643,27 @@ impl VoxelMap {
                     (k.z - 2 * p.z) as f64,
                 ];
                 let pb = p.block();
-                pending[shard_of_block(pb, SHARDS)].push(PendingVoxel {
+                let sh = shard_of_block(pb, SHARDS);
+                pending[sh].push(PendingVoxel {
                     block: pb,
                     local: local_of(p),
-                    stats: st.shifted(o).scaled(0.5),
-                    attrs: b.attrs.get(j).copied().unwrap_or_default(),
+                    src: [0, moved[sh].len() as u32],
                 });
+                moved[sh].push((
+                    st.shifted(o).scaled(0.5),
+                    b.attrs.get(j).copied().unwrap_or_default(),
+                ));
             }
         }
         out.shards
             .par_iter_mut()
-            .zip(pending)
-            .for_each(|(shard, p)| {
-                shard.insert_pending(&p, with_attrs);
+            .zip(pending.into_par_iter().zip(moved))
+            .for_each(|(shard, (p, m))| {
+                shard.insert_pending(
+                    &p,
+                    &|[_, i]| (&m[i as usize].0, m[i as usize].1),
+                    with_attrs,
+                );
             });
         out
     }
@@ -665,17 +683,20 @@ impl VoxelMap {
         m.all_dirty = true;
         let with_attrs = has_intensity || has_temperature;
         let mut pending: Vec<Vec<PendingVoxel>> = vec![Vec::new(); SHARDS];
-        for (k, stats, a) in voxels {
+        for (i, (k, _, _)) in voxels.iter().enumerate() {
             let block = k.block();
             pending[shard_of_block(block, SHARDS)].push(PendingVoxel {
                 block,
-                local: local_of(k),
-                stats,
-                attrs: a.unwrap_or_default(),
+                local: local_of(*k),
+                src: [0, i as u32],
             });
         }
+        let src = |[_, i]: [u32; 2]| {
+            let (_, st, a) = &voxels[i as usize];
+            (st, a.unwrap_or_default())
+        };
         for (shard, p) in m.shards.iter_mut().zip(pending) {
-            shard.insert_pending(&p, with_attrs);
+            shard.insert_pending(&p, &src, with_attrs);
         }
         Ok(m)
     }

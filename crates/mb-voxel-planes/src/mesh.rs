@@ -312,16 +312,28 @@ fn split_lens<'a, T>(mut s: &'a mut [T], lens: &[usize]) -> Vec<&'a mut [T]> {
 /// (`s` the window's signs, `b ∈ {0,1}³`), `Σ shifted = Σ raw + (s_a N_a)` for the first
 /// moments and `+ s_a T_ab + s_b T_ba + s_a s_b N_ab` for the second, where `N_a`, `N_ab` count
 /// the points of neighbours offset along `a` (and `b`) and `T_ab` sums their `Σu_b`.
-#[inline]
 pub(crate) fn window_of<'a>(
     mode: WindowMode,
     own: &VoxelStats,
-    mut nb: impl FnMut(i32, i32, i32) -> Option<&'a VoxelStats>,
+    nb: impl FnMut(i32, i32, i32) -> Option<&'a VoxelStats>,
 ) -> VoxelStats {
+    let mut w = VoxelStats::default();
+    window_into(mode, own, nb, &mut w);
+    w
+}
+
+/// [`window_of`] writing into `w`.
+#[inline]
+pub(crate) fn window_into<'a>(
+    mode: WindowMode,
+    own: &VoxelStats,
+    mut nb: impl FnMut(i32, i32, i32) -> Option<&'a VoxelStats>,
+    w: &mut VoxelStats,
+) {
     let (sx, sy, sz) = window_signs(mode, own);
-    let mut w = *own;
+    *w = *own;
     if mode == WindowMode::Single {
-        return w;
+        return;
     }
     let mut na = [0.0f64; 3];
     let mut nab = [0.0f64; 3]; // xy, xz, yz
@@ -361,7 +373,6 @@ pub(crate) fn window_of<'a>(
     w.s2[3] += 2.0 * o[1] * t[1][1] + na[1];
     w.s2[4] += o[1] * t[1][2] + o[2] * t[2][1] + o[1] * o[2] * nab[2];
     w.s2[5] += 2.0 * o[2] * t[2][2] + na[2];
-    w
 }
 
 #[inline]
@@ -839,7 +850,6 @@ fn close(a: [f64; 3], b: [f64; 3]) -> bool {
 }
 
 /// Build the polygon of a voxel from its fit.
-#[inline]
 pub(crate) fn make_polygon(
     key: VoxelKey,
     own: &VoxelStats,
@@ -847,31 +857,48 @@ pub(crate) fn make_polygon(
     voxel_size: f64,
     attrs: Option<&crate::stats::AttrSums>,
 ) -> Option<Polygon> {
-    let c = own.mean()?;
+    let mut p = NO_POLYGON;
+    make_polygon_into(&mut p, key, own, fit, voxel_size, attrs).then_some(p)
+}
+
+/// [`make_polygon`] writing into `out` (no 200-byte temporaries on the hot paths); `false`
+/// when the voxel has no surface (`out` is then unspecified).
+#[inline]
+pub(crate) fn make_polygon_into(
+    out: &mut Polygon,
+    key: VoxelKey,
+    own: &VoxelStats,
+    fit: &Fit,
+    voxel_size: f64,
+    attrs: Option<&crate::stats::AttrSums>,
+) -> bool {
+    let Some(c) = own.mean() else {
+        return false;
+    };
     let (v, len) = cut_unit_cube(c, fit.normal);
     if len < 3 {
-        return None;
+        return false;
     }
     let k = [key.x as f64, key.y as f64, key.z as f64];
-    let mut vertices_in_world = [Point3::origin(); MAX_POLYGON_VERTICES];
-    for i in 0..len {
-        vertices_in_world[i] = Point3::new(
-            (k[0] + v[i][0]) * voxel_size,
-            (k[1] + v[i][1]) * voxel_size,
-            (k[2] + v[i][2]) * voxel_size,
+    for (dst, src) in out.vertices_in_world.iter_mut().zip(&v) {
+        *dst = Point3::new(
+            (k[0] + src[0]) * voxel_size,
+            (k[1] + src[1]) * voxel_size,
+            (k[2] + src[2]) * voxel_size,
         );
     }
-    Some(Polygon {
-        key,
-        len: len as u8,
-        vertices_in_world,
-        normal: Vector3::new(fit.normal[0], fit.normal[1], fit.normal[2]),
-        planarity: fit.planarity,
-        class: fit.class,
-        window_points: fit.window_points,
-        intensity: attrs.and_then(|a| a.mean_intensity()),
-        temperature: attrs.and_then(|a| a.mean_temperature()),
-    })
+    for dst in &mut out.vertices_in_world[len..] {
+        *dst = Point3::origin();
+    }
+    out.key = key;
+    out.len = len as u8;
+    out.normal = Vector3::new(fit.normal[0], fit.normal[1], fit.normal[2]);
+    out.planarity = fit.planarity;
+    out.class = fit.class;
+    out.window_points = fit.window_points;
+    out.intensity = attrs.and_then(|a| a.mean_intensity());
+    out.temperature = attrs.and_then(|a| a.mean_temperature());
+    true
 }
 
 /// A polygon with no vertices: the placeholder of a voxel without a surface while the batch
@@ -946,11 +973,11 @@ impl CacheUpdate {
     }
 
     /// The new result for voxel `l`.
-    fn put(&mut self, l: u16, p: Option<Polygon>) {
+    fn put(&mut self, l: u16, p: Option<&Polygon>) {
         match (self.block.index_of(l), p) {
             (Some(i), Some(p)) => {
-                if self.block.polys[i] != p {
-                    self.block.polys[i] = p;
+                if self.block.polys[i] != *p {
+                    self.block.polys[i] = *p;
                     self.changed.push(l);
                 }
             }
@@ -959,7 +986,7 @@ impl CacheUpdate {
                 self.deleted.push(l);
             }
             (None, Some(p)) => {
-                self.structural.push((l, Some(p)));
+                self.structural.push((l, Some(*p)));
                 self.changed.push(l);
             }
             (None, None) => {}
@@ -1073,7 +1100,10 @@ impl<'a> DirtyAround<'a> {
 /// Per-thread scratch space of [`solve_block`].
 #[derive(Default)]
 struct SolveBufs {
-    windows: Vec<(u16, usize, VoxelStats)>,
+    /// Selected voxels: local index and position in the block (`usize::MAX`: unoccupied).
+    at: Vec<(u16, usize)>,
+    /// Their windows (unused for unoccupied ones).
+    windows: Vec<VoxelStats>,
     fits: Vec<Option<Fit>>,
 }
 
@@ -1093,15 +1123,16 @@ fn solve_block(
     mut changed: Option<&mut DirtyAround<'_>>,
     bufs: &mut SolveBufs,
     times: &mut [f64; 3],
-    mut emit: impl FnMut(u16, Option<Polygon>),
+    mut emit: impl FnMut(u16, Option<&Polygon>),
 ) -> usize {
     let t0 = Instant::now();
     let mut nh = Neighbourhood::new(map, bk, block);
-    bufs.windows.clear();
+    bufs.at.clear();
+    let mut used = 0;
     for l in mask_iter(mask) {
         let (w, b) = split_local(l);
         if (block.occ[w] >> b) & 1 == 0 {
-            bufs.windows.push((l, usize::MAX, VoxelStats::default()));
+            bufs.at.push((l, usize::MAX));
             continue;
         }
         let i = block.rank[w] as usize + (block.occ[w] & ((1u64 << b) - 1)).count_ones() as usize;
@@ -1120,33 +1151,42 @@ fn solve_block(
                 continue;
             }
         }
-        let win = window_of(params.window, own, |dx, dy, dz| {
-            nh.stats(x + dx, y + dy, z + dz)
-        });
-        bufs.windows.push((l, i, win));
+        if bufs.windows.len() <= used {
+            bufs.windows.push(VoxelStats::default());
+        }
+        window_into(
+            params.window,
+            own,
+            |dx, dy, dz| nh.stats(x + dx, y + dy, z + dz),
+            &mut bufs.windows[used],
+        );
+        used += 1;
+        bufs.at.push((l, i));
     }
     let t1 = Instant::now();
     bufs.fits.clear();
-    bufs.fits.extend(bufs.windows.iter().map(|(_, i, w)| {
-        if *i == usize::MAX {
-            None
-        } else {
-            fit(w, params)
-        }
-    }));
+    let mut wins = bufs.windows.iter();
+    for (_, i) in &bufs.at {
+        bufs.fits.push(match *i {
+            usize::MAX => None,
+            _ => wins.next().and_then(|w| fit(w, params)),
+        });
+    }
     let t2 = Instant::now();
     let s = map.voxel_size();
-    for ((l, i, _), f) in bufs.windows.iter().zip(&bufs.fits) {
-        let p = f.as_ref().and_then(|f| {
-            make_polygon(key_at(bk, *l), &block.stats[*i], f, s, block.attrs.get(*i))
+    let mut poly = NO_POLYGON;
+    for ((l, i), f) in bufs.at.iter().zip(&bufs.fits) {
+        let made = f.as_ref().is_some_and(|f| {
+            let own = &block.stats[*i];
+            make_polygon_into(&mut poly, key_at(bk, *l), own, f, s, block.attrs.get(*i))
         });
-        emit(*l, p);
+        emit(*l, made.then_some(&poly));
     }
     let t3 = Instant::now();
     times[0] += (t1 - t0).as_secs_f64();
     times[1] += (t2 - t1).as_secs_f64();
     times[2] += (t3 - t2).as_secs_f64();
-    bufs.fits.len() - bufs.windows.iter().filter(|w| w.1 == usize::MAX).count()
+    used
 }
 
 /// The blocks (sorted) whose voxels' windows may contain a voxel of `dirty` (sorted blocks
@@ -1217,7 +1257,7 @@ impl VoxelMap {
                 let mut i = 0;
                 let _ = solve_block(self, *bk, b, &b.occ, params, None, bufs, &mut t, |_, p| {
                     if let (Some(p), Some(slot)) = (p, out.get_mut(i)) {
-                        *slot = p;
+                        *slot = *p;
                     }
                     i += 1;
                 });
