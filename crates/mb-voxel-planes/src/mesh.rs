@@ -335,34 +335,21 @@ pub(crate) fn window_into<'a>(
     if mode == WindowMode::Single {
         return;
     }
-    let mut na = [0.0f64; 3];
-    let mut nab = [0.0f64; 3]; // xy, xz, yz
-    let mut t = [[0.0f64; 3]; 3];
-    for bits in 1..8u32 {
-        let (bx, by, bz) = (bits >> 2 & 1, bits >> 1 & 1, bits & 1);
-        let Some(s) = nb(bx as i32 * sx, by as i32 * sy, bz as i32 * sz) else {
-            continue;
-        };
-        w.merge(s);
-        let n = s.n as f64;
-        for (a, on) in [bx, by, bz].into_iter().enumerate() {
-            if on == 1 {
-                na[a] += n;
-                for (tb, v) in t[a].iter_mut().zip(s.s1) {
-                    *tb += v;
-                }
-            }
-        }
-        if bx & by == 1 {
-            nab[0] += n;
-        }
-        if bx & bz == 1 {
-            nab[1] += n;
-        }
-        if by & bz == 1 {
-            nab[2] += n;
-        }
-    }
+    // The seven neighbours in a fixed order (offset bits x·4 + y·2 + z = 1..7), unrolled so
+    // each one's axis terms are known at compile time.
+    let mut acc = ShiftTerms {
+        na: [0.0; 3],
+        nab: [0.0; 3],
+        t: [[0.0; 3]; 3],
+    };
+    acc.add::<false, false, true>(w, nb(0, 0, sz));
+    acc.add::<false, true, false>(w, nb(0, sy, 0));
+    acc.add::<false, true, true>(w, nb(0, sy, sz));
+    acc.add::<true, false, false>(w, nb(sx, 0, 0));
+    acc.add::<true, false, true>(w, nb(sx, 0, sz));
+    acc.add::<true, true, false>(w, nb(sx, sy, 0));
+    acc.add::<true, true, true>(w, nb(sx, sy, sz));
+    let ShiftTerms { na, nab, t } = acc;
     let o = [sx as f64, sy as f64, sz as f64];
     for a in 0..3 {
         w.s1[a] += o[a] * na[a];
@@ -373,6 +360,50 @@ pub(crate) fn window_into<'a>(
     w.s2[3] += 2.0 * o[1] * t[1][1] + na[1];
     w.s2[4] += o[1] * t[1][2] + o[2] * t[2][1] + o[1] * o[2] * nab[2];
     w.s2[5] += 2.0 * o[2] * t[2][2] + na[2];
+}
+
+/// The shift terms of a window collected per axis (see [`window_of`]).
+struct ShiftTerms {
+    /// Points of the neighbours offset along each axis.
+    na: [f64; 3],
+    /// Points of the neighbours offset along x and y, x and z, y and z.
+    nab: [f64; 3],
+    /// `t[a][b]`: Σu_b of the neighbours offset along `a`.
+    t: [[f64; 3]; 3],
+}
+
+impl ShiftTerms {
+    /// Merge neighbour `s` (offset along x, y, z as the flags say) into the raw sums `w` and
+    /// collect its shift terms.
+    #[inline(always)]
+    fn add<const BX: bool, const BY: bool, const BZ: bool>(
+        &mut self,
+        w: &mut VoxelStats,
+        s: Option<&VoxelStats>,
+    ) {
+        let Some(s) = s else {
+            return;
+        };
+        w.merge(s);
+        let n = s.n as f64;
+        for (a, on) in [BX, BY, BZ].into_iter().enumerate() {
+            if on {
+                self.na[a] += n;
+                for (tb, v) in self.t[a].iter_mut().zip(s.s1) {
+                    *tb += v;
+                }
+            }
+        }
+        if BX && BY {
+            self.nab[0] += n;
+        }
+        if BX && BZ {
+            self.nab[1] += n;
+        }
+        if BY && BZ {
+            self.nab[2] += n;
+        }
+    }
 }
 
 #[inline]
@@ -410,9 +441,10 @@ pub(crate) fn fit(w: &VoxelStats, params: &MeshParams) -> Option<Fit> {
     if l2.is_nan() || l2 <= 1e-24 || l1 <= 1e-10 * l2 {
         return None; // identical points, or collinear: the plane is undefined
     }
-    let planarity = ((l1 - l0) / l2).clamp(0.0, 1.0);
-    let linearity = (l2 - l1) / l2;
-    let scattering = l0 / l2;
+    let inv_l2 = 1.0 / l2;
+    let planarity = ((l1 - l0) * inv_l2).clamp(0.0, 1.0);
+    let linearity = (l2 - l1) * inv_l2;
+    let scattering = l0 * inv_l2;
     let class = if planarity >= params.planarity_min {
         PlanarityClass::Planar
     } else if linearity >= scattering {
@@ -426,8 +458,8 @@ pub(crate) fn fit(w: &VoxelStats, params: &MeshParams) -> Option<Fit> {
     let mut n = e.min_vector;
     let d = [w.sensor[0] as f64, w.sensor[1] as f64, w.sensor[2] as f64];
     let dn = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
-    let dl = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-    let flip = if dl > 0.0 && dn.abs() > 1e-6 * dl {
+    let dl2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    let flip = if dl2 > 0.0 && dn * dn > 1e-12 * dl2 {
         dn < 0.0
     } else if n[2].abs() > 1e-9 {
         n[2] < 0.0
@@ -454,12 +486,13 @@ pub(crate) fn fit(w: &VoxelStats, params: &MeshParams) -> Option<Fit> {
 #[inline]
 pub(crate) fn cut_unit_cube(c: [f64; 3], n: [f64; 3]) -> ([[f64; 3]; MAX_POLYGON_VERTICES], usize) {
     let d = n[0] * c[0] + n[1] * c[1] + n[2] * c[2];
+    // f_i = n·corner_i − d, summed in the order (x·n₀ + y·n₁) + z·n₂ − d with the products
+    // exact (0 or n): the same values as the dot product, without the multiplications.
+    let xy = [0.0, n[0], n[1], n[0] + n[1]];
     let mut f = [0.0f64; 8];
     for (i, fi) in f.iter_mut().enumerate() {
-        let x = (i & 1) as f64;
-        let y = ((i >> 1) & 1) as f64;
-        let z = ((i >> 2) & 1) as f64;
-        *fi = n[0] * x + n[1] * y + n[2] * z - d;
+        let z = if i & 4 == 0 { 0.0 } else { n[2] };
+        *fi = (xy[i & 3] + z) - d;
     }
     // Fast path: no corner within 1e-9 of the plane, so no two cut points can coincide and the
     // corner signs alone fix the cut edges and their order (table).
@@ -475,7 +508,7 @@ pub(crate) fn cut_unit_cube(c: [f64; 3], n: [f64; 3]) -> ([[f64; 3]; MAX_POLYGON
         for (o, &e) in out.iter_mut().zip(&case.edges[..case.len as usize]) {
             let (a, b, axis) = EDGES[e as usize];
             let t = (f[a] / (f[a] - f[b])).clamp(0.0, 1.0);
-            let mut p = [(a & 1) as f64, ((a >> 1) & 1) as f64, ((a >> 2) & 1) as f64];
+            let mut p = CORNERS[a];
             p[axis] = t;
             *o = p;
         }
@@ -484,7 +517,19 @@ pub(crate) fn cut_unit_cube(c: [f64; 3], n: [f64; 3]) -> ([[f64; 3]; MAX_POLYGON
     cut_unit_cube_general(&f, n)
 }
 
-/// The cube's 12 edges as (corner a, corner b, axis); corner `i` is `(i&1, i>>1&1, i>>2&1)`.
+/// The cube's corners: corner `i` is `(i&1, i>>1&1, i>>2&1)`.
+const CORNERS: [[f64; 3]; 8] = [
+    [0.0, 0.0, 0.0],
+    [1.0, 0.0, 0.0],
+    [0.0, 1.0, 0.0],
+    [1.0, 1.0, 0.0],
+    [0.0, 0.0, 1.0],
+    [1.0, 0.0, 1.0],
+    [0.0, 1.0, 1.0],
+    [1.0, 1.0, 1.0],
+];
+
+/// The cube's 12 edges as (corner a, corner b, axis); corners as in [`CORNERS`].
 const EDGES: [(usize, usize, usize); 12] = [
     (0, 1, 0),
     (2, 3, 0),
