@@ -597,16 +597,7 @@ fn table_and_on_demand_queries_give_the_same_mesh() {
     let table = knn::NeighborTable::build(&idx, 100, usize::MAX).unwrap();
     let nrm_t = normals::estimate_normals_from_table(&idx, &table, &pts, 20, &view);
     assert_eq!(nrm, nrm_t);
-    let cfg = front::FrontConfig {
-        search_radius: 0.06,
-        mu: 2.5,
-        max_nearest_neighbors: 100,
-        max_surface_angle: 45f64.to_radians(),
-        min_angle: 10f64.to_radians(),
-        max_angle: 120f64.to_radians(),
-        normal_consistency: false,
-        prefetch: 64,
-    };
+    let cfg = plane_front_config();
     let on_demand = front::triangulate(&pts, &nrm, &idx, &cfg);
     let from_table = front::triangulate_with_table(&pts, &nrm, &idx, Some(&table), &cfg);
     assert!(on_demand.triangles.len() > pts.len());
@@ -682,16 +673,7 @@ fn lazy_table_and_overlapped_front_match_the_eager_table() {
     let view = |_: usize| Point3::new(0.0, 0.0, 9.0);
     let eager = knn::NeighborTable::build(&idx, 100, usize::MAX).unwrap();
     let nrm = normals::estimate_normals_from_table(&idx, &eager, &pts, 20, &view);
-    let cfg = front::FrontConfig {
-        search_radius: 0.06,
-        mu: 2.5,
-        max_nearest_neighbors: 100,
-        max_surface_angle: 45f64.to_radians(),
-        min_angle: 10f64.to_radians(),
-        max_angle: 120f64.to_radians(),
-        normal_consistency: false,
-        prefetch: 64,
-    };
+    let cfg = plane_front_config();
     let want = front::triangulate_with_table(&pts, &nrm, &idx, Some(&eager), &cfg);
     assert!(want.triangles.len() > pts.len());
     for threads in [1, 2, 3] {
@@ -710,5 +692,20 @@ fn lazy_table_and_overlapped_front_match_the_eager_table() {
             eager.neighbors(&idx, q, 100, &mut b);
             assert_eq!(a, b, "query {q}");
         }
+    }
+}
+
+/// PCL's recommended front settings for the 2 cm jittered planes of these tests (search radius
+/// 3 × spacing, look-ahead 64).
+fn plane_front_config() -> front::FrontConfig {
+    front::FrontConfig {
+        search_radius: 0.06,
+        mu: 2.5,
+        max_nearest_neighbors: 100,
+        max_surface_angle: 45f64.to_radians(),
+        min_angle: 10f64.to_radians(),
+        max_angle: 120f64.to_radians(),
+        normal_consistency: false,
+        prefetch: 64,
     }
 }

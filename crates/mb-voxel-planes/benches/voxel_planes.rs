@@ -131,8 +131,10 @@ fn incremental(c: &mut Criterion) {
     g.finish();
 }
 
-fn scaling(c: &mut Criterion) {
-    let mut g = c.benchmark_group("scaling_full_pipeline_1_thread");
+/// Time the whole `Mesher::mesh` on one thread for 10^5, 10^6, ... points up to
+/// `VP_SCALING_MAX` (default 10^7), on the ensemble `make(n)`.
+fn scaling_series(c: &mut Criterion, group: &str, make: impl Fn(usize) -> Ensemble) {
+    let mut g = c.benchmark_group(group);
     g.sample_size(10);
     let p = pool(1);
     let mesher = VoxelPlanesFactory
@@ -144,7 +146,7 @@ fn scaling(c: &mut Criterion) {
         .unwrap_or(10_000_000);
     let mut n = 100_000;
     while n <= top {
-        let ens = Ensemble::single(sweep(n, Point3::new(1.0, 0.5, 1.5), 3));
+        let ens = make(n);
         g.throughput(Throughput::Elements(ens.point_count() as u64));
         g.bench_with_input(BenchmarkId::from_parameter(n), &ens, |b, ens| {
             b.iter(|| p.install(|| mesher.mesh(ens).expect("mesh").mesh.triangle_count()))
@@ -154,26 +156,22 @@ fn scaling(c: &mut Criterion) {
     g.finish();
 }
 
+/// Scaling over one ever denser sweep of one hall (voxels saturate, so time per point falls).
+fn scaling(c: &mut Criterion) {
+    scaling_series(c, "scaling_full_pipeline_1_thread", |n| {
+        Ensemble::single(sweep(n, Point3::new(1.0, 0.5, 1.5), 3))
+    });
+}
+
 /// Scaling at constant density: `n / 10^5` copies of the hall side by side (50 m apart), each
 /// with its own 10^5-point sweep, so voxels grow with points (the fixed-scene series above
 /// saturates its voxels and so flatters large inputs).
 fn scaling_constant_density(c: &mut Criterion) {
-    let mut g = c.benchmark_group("scaling_constant_density_1_thread");
-    g.sample_size(10);
-    let p = pool(1);
-    let mesher = VoxelPlanesFactory
-        .create(&MesherSettings::new(S))
-        .expect("mesher");
-    let top: usize = std::env::var("VP_SCALING_MAX")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(10_000_000);
     let tiles: Vec<Scan> = (0..8)
         .map(|i| sweep(100_000, Point3::new(1.0, 0.5, 1.5), 10 + i))
         .collect();
-    let mut n = 100_000;
-    while n <= top {
-        let scans: Vec<Scan> = (0..n / 100_000)
+    scaling_series(c, "scaling_constant_density_1_thread", |n| {
+        let scans = (0..n / 100_000)
             .map(|t| {
                 let mut s = tiles[t % tiles.len()].clone();
                 let dx = 50.0 * t as f64;
@@ -186,17 +184,11 @@ fn scaling_constant_density(c: &mut Criterion) {
                 s
             })
             .collect();
-        let ens = Ensemble {
+        Ensemble {
             scans,
             ..Ensemble::default()
-        };
-        g.throughput(Throughput::Elements(ens.point_count() as u64));
-        g.bench_with_input(BenchmarkId::from_parameter(n), &ens, |b, ens| {
-            b.iter(|| p.install(|| mesher.mesh(ens).expect("mesh").mesh.triangle_count()))
-        });
-        n *= 10;
-    }
-    g.finish();
+        }
+    });
 }
 
 criterion_group!(

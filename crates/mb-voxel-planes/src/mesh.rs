@@ -1066,80 +1066,75 @@ impl CacheUpdate {
     }
 }
 
-/// The 27 blocks around one block, each looked up in the map on first use.
-struct Neighbourhood<'a> {
-    map: &'a VoxelMap,
+/// Something kept per block (a block, a change mask) for the 27 blocks around one block,
+/// each looked up once, on first use.
+struct Around<'a, T, F: Fn(VoxelKey) -> Option<&'a T>> {
     key: VoxelKey,
-    centre: &'a Block,
-    around: [Option<Option<&'a Block>>; 27],
+    lookup: F,
+    cache: [Option<Option<&'a T>>; 27],
 }
 
-impl<'a> Neighbourhood<'a> {
-    fn new(map: &'a VoxelMap, key: VoxelKey, centre: &'a Block) -> Self {
+impl<'a, T, F: Fn(VoxelKey) -> Option<&'a T>> Around<'a, T, F> {
+    fn new(key: VoxelKey, lookup: F) -> Self {
         Self {
-            map,
             key,
-            centre,
-            around: [None; 27],
+            lookup,
+            cache: [None; 27],
         }
     }
 
-    /// The statistics of the voxel at `(x, y, z)` in the centre block's local coordinates
-    /// (each in `-8..16`).
+    /// The item of the block at offset `(ox, oy, oz)` (each in `-1..=1`).
     #[inline(always)]
-    fn stats(&mut self, x: i32, y: i32, z: i32) -> Option<&'a VoxelStats> {
-        let (ox, oy, oz) = (x >> 3, y >> 3, z >> 3);
-        let l = (((x & 7) << 6) | ((y & 7) << 3) | (z & 7)) as u16;
-        let b = if (ox | oy | oz) == 0 {
-            self.centre
-        } else {
-            let slot = &mut self.around[((ox + 1) * 9 + (oy + 1) * 3 + (oz + 1)) as usize];
-            let b = match *slot {
-                Some(b) => b,
-                None => {
-                    let b = self.map.block(self.key.offset(ox, oy, oz));
-                    *slot = Some(b);
-                    b
-                }
-            };
-            b?
-        };
-        b.get(l)
-    }
-}
-
-/// The changed-voxel masks of the 27 blocks around one block, looked up on first use.
-struct DirtyAround<'a> {
-    masks: &'a KeyMap<Mask>,
-    key: VoxelKey,
-    around: [Option<Option<&'a Mask>>; 27],
-}
-
-impl<'a> DirtyAround<'a> {
-    fn new(masks: &'a KeyMap<Mask>, key: VoxelKey) -> Self {
-        Self {
-            masks,
-            key,
-            around: [None; 27],
-        }
-    }
-
-    /// Whether the voxel at `(x, y, z)` (centre block's local coordinates, each in `-8..16`)
-    /// changed.
-    #[inline(always)]
-    fn changed(&mut self, x: i32, y: i32, z: i32) -> bool {
-        let (ox, oy, oz) = (x >> 3, y >> 3, z >> 3);
-        let slot = &mut self.around[((ox + 1) * 9 + (oy + 1) * 3 + (oz + 1)) as usize];
-        let m = match *slot {
-            Some(m) => m,
+    fn get(&mut self, ox: i32, oy: i32, oz: i32) -> Option<&'a T> {
+        let slot = &mut self.cache[((ox + 1) * 9 + (oy + 1) * 3 + (oz + 1)) as usize];
+        match *slot {
+            Some(v) => v,
             None => {
-                let m = self.masks.get(&self.key.offset(ox, oy, oz));
-                *slot = Some(m);
-                m
+                let v = (self.lookup)(self.key.offset(ox, oy, oz));
+                *slot = Some(v);
+                v
             }
-        };
-        m.is_some_and(|m| (m[(x & 7) as usize] >> (((y & 7) << 3) | (z & 7))) & 1 == 1)
+        }
     }
+}
+
+/// The local index and block offset of `(x, y, z)` given in a block's local coordinates
+/// (each in `-8..16`).
+#[inline(always)]
+fn locate(x: i32, y: i32, z: i32) -> ((i32, i32, i32), u16) {
+    let l = (((x & 7) << 6) | ((y & 7) << 3) | (z & 7)) as u16;
+    ((x >> 3, y >> 3, z >> 3), l)
+}
+
+/// The statistics of the voxel at `(x, y, z)` in `centre`'s local coordinates.
+#[inline(always)]
+fn stats_near<'a>(
+    centre: &'a Block,
+    around: &mut Around<'a, Block, impl Fn(VoxelKey) -> Option<&'a Block>>,
+    x: i32,
+    y: i32,
+    z: i32,
+) -> Option<&'a VoxelStats> {
+    let ((ox, oy, oz), l) = locate(x, y, z);
+    let b = if (ox | oy | oz) == 0 {
+        centre
+    } else {
+        around.get(ox, oy, oz)?
+    };
+    b.get(l)
+}
+
+/// Whether the voxel at `(x, y, z)` (a block's local coordinates) is set in the change masks.
+#[inline(always)]
+fn changed_near<'a>(
+    masks: &mut Around<'a, Mask, impl Fn(VoxelKey) -> Option<&'a Mask>>,
+    x: i32,
+    y: i32,
+    z: i32,
+) -> bool {
+    let ((ox, oy, oz), l) = locate(x, y, z);
+    let (w, b) = split_local(l);
+    masks.get(ox, oy, oz).is_some_and(|m| (m[w] >> b) & 1 == 1)
 }
 
 /// Per-thread scratch space of [`solve_block`].
@@ -1165,13 +1160,14 @@ fn solve_block(
     block: &Block,
     mask: &Mask,
     params: &MeshParams,
-    mut changed: Option<&mut DirtyAround<'_>>,
+    changed: Option<&KeyMap<Mask>>,
     bufs: &mut SolveBufs,
     times: &mut [f64; 3],
     mut emit: impl FnMut(u16, Option<&Polygon>),
 ) -> usize {
     let t0 = Instant::now();
-    let mut nh = Neighbourhood::new(map, bk, block);
+    let mut nh = Around::new(bk, |k| map.block(k));
+    let mut dirty = changed.map(|m| Around::new(bk, move |k| m.get(&k)));
     bufs.at.clear();
     let mut used = 0;
     for l in mask_iter(mask) {
@@ -1183,13 +1179,13 @@ fn solve_block(
         let i = block.rank[w] as usize + (block.occ[w] & ((1u64 << b) - 1)).count_ones() as usize;
         let own = &block.stats[i];
         let (x, y, z) = ((l >> 6) as i32, ((l >> 3) & 7) as i32, (l & 7) as i32);
-        if let Some(d) = changed.as_deref_mut() {
+        if let Some(d) = dirty.as_mut() {
             let (sx, sy, sz) = window_signs(params.window, own);
             let touched = [0, sx].into_iter().any(|dx| {
                 [0, sy].into_iter().any(|dy| {
                     [0, sz]
                         .into_iter()
-                        .any(|dz| d.changed(x + dx, y + dy, z + dz))
+                        .any(|dz| changed_near(d, x + dx, y + dy, z + dz))
                 })
             });
             if !touched {
@@ -1202,7 +1198,7 @@ fn solve_block(
         window_into(
             params.window,
             own,
-            |dx, dy, dz| nh.stats(x + dx, y + dy, z + dz),
+            |dx, dy, dz| stats_near(block, &mut nh, x + dx, y + dy, z + dz),
             &mut bufs.windows[used],
         );
         used += 1;
@@ -1376,7 +1372,6 @@ impl VoxelMap {
             .map_init(SolveBufs::default, |bufs, (bk, m, cached)| {
                 let block = this.block(bk).unwrap_or(&empty);
                 let mut up = CacheUpdate::new(cached);
-                let mut dirty = DirtyAround::new(masks, bk);
                 let mut t = [0.0; 3];
                 let solved = solve_block(
                     this,
@@ -1384,7 +1379,7 @@ impl VoxelMap {
                     block,
                     &m,
                     params,
-                    Some(&mut dirty),
+                    Some(masks),
                     bufs,
                     &mut t,
                     |l, p| up.put(l, p),
