@@ -20,7 +20,15 @@ fuzz_target!(|data: &[u8]| {
         if let Err(e) = mesh.validate() {
             panic!("mesh of a loaded map is invalid: {e}");
         }
-        // round trip: a loaded map saves to the same bytes
-        assert_eq!(map.to_bytes(), bytes, "map does not round-trip");
+        // round trip: a loaded map saves to the same bytes (version 2), or, read from an older
+        // version, to bytes that load back to the same voxels
+        let saved = map.to_bytes();
+        if bytes.get(8..12) == Some(&mb_voxel_planes::io::FORMAT_VERSION.to_le_bytes()[..]) {
+            assert_eq!(saved, bytes, "map does not round-trip");
+        } else {
+            let back = VoxelMap::from_bytes(&saved, Path::new("fuzz.vmap"))
+                .unwrap_or_else(|e| panic!("a saved map does not load: {e}"));
+            assert_eq!(back.voxels(), map.voxels(), "an old-version map changes on re-saving");
+        }
     }
 });

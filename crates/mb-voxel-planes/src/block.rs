@@ -143,7 +143,11 @@ impl Block {
                 (o, e) => (o.copied(), e.map(|e| e.local)),
             };
             let (mut st, mut at) = (VoxelStats::default(), AttrSums::default());
+            // A new voxel starts as a copy of its first part (not 0 + part: that would turn a
+            // stored −0.0 into +0.0, and a loaded map would not save to the same bytes).
+            let mut fresh = true;
             if let Some(o) = o.filter(|&o| l.is_none_or(|l| o <= l)) {
+                fresh = false;
                 old.next();
                 st = self.stats[j];
                 at = self.attrs.get(j).copied().unwrap_or_default();
@@ -159,7 +163,10 @@ impl Block {
             let Some(l) = l else { break };
             while let Some(e) = pick(i).filter(|e| e.local == l) {
                 let (es, ea) = src(e.src);
-                if st.n as u64 + es.n as u64 >= 1 << 31 {
+                if fresh {
+                    (st, at) = (*es, ea);
+                    fresh = false;
+                } else if st.n as u64 + es.n as u64 >= 1 << 31 {
                     overflow = overflow.or(Some(l));
                 } else {
                     st.merge(es);

@@ -192,7 +192,19 @@ fn replay(dir: &Path, target: &str, data: &[u8]) -> Result<(), String> {
                 Ok(map) => {
                     let mesh = map.mesh(&MeshParams::default()).to_triangle_mesh();
                     mesh.validate().map_err(|e| format!("INVALID MESH {e}"))?;
-                    assert_eq!(map.to_bytes(), b, "map does not round-trip");
+                    let saved = map.to_bytes();
+                    if b.get(8..12) == Some(&mb_voxel_planes::io::FORMAT_VERSION.to_le_bytes()[..])
+                    {
+                        assert_eq!(saved, b, "map does not round-trip");
+                    } else {
+                        let back = VoxelMap::from_bytes(&saved, Path::new("fuzz.vmap"))
+                            .map_err(|e| format!("SAVED MAP DOES NOT LOAD {e}"))?;
+                        assert_eq!(
+                            back.voxels(),
+                            map.voxels(),
+                            "old-version map changes on re-saving"
+                        );
+                    }
                     Ok(())
                 }
                 Err(e) => Err(e.to_string()),
