@@ -9,7 +9,7 @@
 //!   precision), a running sum of unit directions towards the sensor (orientation), and
 //!   attribute sums ([`AttrSums`]: intensity, temperature) when scans carry them. Voxels are
 //!   stored in blocks of 8×8×8: per occupied block a 512-bit occupancy mask and the occupied
-//!   voxels' statistics packed in local order, so keys are implicit (94 bytes per voxel on the
+//!   voxels' statistics packed in local order, so keys are implicit (92 bytes per voxel on the
 //!   hall below, statistics included) and a voxel's 26 neighbours are a mask test and a
 //!   popcount away. Scans are
 //!   [inserted](VoxelMap::insert_scan) and [removed](VoxelMap::remove_scan) exactly (sums are
@@ -35,7 +35,7 @@
 //! ## How it differs from its neighbours
 //! Marching cubes (mb-marching-cubes) contours a distance field sampled on a grid; greedy
 //! projection (mb-greedy-projection) keeps every input point as a vertex. Voxel planes keeps no
-//! points at all — about 94 bytes per voxel — and emits one polygon per voxel, so its
+//! points at all — about 92 bytes per voxel — and emits one polygon per voxel, so its
 //! output size follows the surface area, not the point count, and its state can be updated,
 //! corrected (remove a scan, re-insert it with a new pose) and merged at any time.
 //!
