@@ -1,15 +1,9 @@
 //! Micro-benchmark of the eigen-solver and the cut: `cargo run --release -p mb-voxel-planes --example eigen_speed`
 #![allow(clippy::unwrap_used, clippy::expect_used)]
-use std::time::Instant;
 
-fn cpu_s() -> f64 {
-    let s = std::fs::read_to_string("/proc/thread-self/schedstat").unwrap_or_default();
-    s.split_whitespace()
-        .next()
-        .and_then(|v| v.parse::<f64>().ok())
-        .unwrap_or(0.0)
-        * 1e-9
-}
+mod common;
+use common::cpu_s;
+use std::time::Instant;
 
 fn main() {
     let mut rng = mb_core::synth::SplitMix64::new(1);

@@ -1,29 +1,15 @@
 //! The harness's batch path (`Mesher::mesh`) on three 1.2M-point sweeps of the simulated hall,
 //! phase by phase: `cargo run --release -p mb-voxel-planes --example harness_like -- [threads]`
 #![allow(clippy::unwrap_used, clippy::expect_used)]
+
+mod common;
+use common::cpu_s;
 use std::time::Instant;
 
 use mb_core::{Ensemble, MesherFactory, MesherSettings};
 use mb_voxel_planes::scene::{building_scene, SweepScanner};
 use mb_voxel_planes::VoxelPlanesFactory;
 use nalgebra::Point3;
-
-/// CPU time of the whole process (all threads), from /proc/self/task/*/schedstat.
-fn cpu_s() -> f64 {
-    let mut ns = 0u64;
-    if let Ok(rd) = std::fs::read_dir("/proc/self/task") {
-        for t in rd.flatten() {
-            if let Ok(s) = std::fs::read_to_string(t.path().join("schedstat")) {
-                ns += s
-                    .split_whitespace()
-                    .next()
-                    .and_then(|v| v.parse::<u64>().ok())
-                    .unwrap_or(0);
-            }
-        }
-    }
-    ns as f64 * 1e-9
-}
 
 fn main() {
     let threads: usize = std::env::args()

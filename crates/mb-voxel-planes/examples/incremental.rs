@@ -1,28 +1,14 @@
 //! Incremental update timing: `cargo run --release -p mb-voxel-planes --example incremental -- [reps] [sweep points]`
 //! (a 100k-point sector cut from a sweep of `sweep points`, default 4M: dense, ~15k voxels touched).
 #![allow(clippy::unwrap_used, clippy::expect_used)]
+
+mod common;
+use common::cpu_s;
 use std::time::Instant;
 
 use mb_voxel_planes::scene::{building_scene, SweepScanner};
 use mb_voxel_planes::{MeshParams, VoxelMap};
 use nalgebra::Point3;
-
-/// CPU time of the whole process (all threads), from /proc/self/task/*/schedstat.
-fn cpu_s() -> f64 {
-    let mut ns = 0u64;
-    if let Ok(rd) = std::fs::read_dir("/proc/self/task") {
-        for t in rd.flatten() {
-            if let Ok(s) = std::fs::read_to_string(t.path().join("schedstat")) {
-                ns += s
-                    .split_whitespace()
-                    .next()
-                    .and_then(|v| v.parse::<u64>().ok())
-                    .unwrap_or(0);
-            }
-        }
-    }
-    ns as f64 * 1e-9
-}
 
 /// 100k points of a sweep of `density` points: full columns over the matching azimuth span.
 fn sector_scan(scene: &[mb_voxel_planes::scene::SceneBox], density: usize) -> mb_core::Scan {

@@ -654,6 +654,30 @@ fn cut_table() -> [CutCase; 256] {
     table
 }
 
+/// An orthonormal basis `(e1, e2)` of the plane of unit normal `n`, with `e1 × e2 = n`.
+fn plane_basis(n: [f64; 3]) -> ([f64; 3], [f64; 3]) {
+    let helper = if n[0].abs() < 0.6 {
+        [1.0, 0.0, 0.0]
+    } else {
+        [0.0, 1.0, 0.0]
+    };
+    let e1 = {
+        let v = [
+            n[1] * helper[2] - n[2] * helper[1],
+            n[2] * helper[0] - n[0] * helper[2],
+            n[0] * helper[1] - n[1] * helper[0],
+        ];
+        let l = 1.0 / (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        v.map(|x| x * l)
+    };
+    let e2 = [
+        n[1] * e1[2] - n[2] * e1[1],
+        n[2] * e1[0] - n[0] * e1[2],
+        n[0] * e1[1] - n[1] * e1[0],
+    ];
+    (e1, e2)
+}
+
 /// The general cut (planes through or near a corner): all cut points, ordered by angle
 /// around `n`, near-duplicates removed.
 fn cut_unit_cube_general(f: &[f64; 8], n: [f64; 3]) -> ([[f64; 3]; MAX_POLYGON_VERTICES], usize) {
@@ -684,25 +708,7 @@ fn cut_unit_cube_general(f: &[f64; 8], n: [f64; 3]) -> ([[f64; 3]; MAX_POLYGON_V
         return (out, 0);
     }
     // Order by pseudo-angle around n in the basis (e1, e2), e1 × e2 = n.
-    let helper = if n[0].abs() < 0.6 {
-        [1.0, 0.0, 0.0]
-    } else {
-        [0.0, 1.0, 0.0]
-    };
-    let e1 = {
-        let v = [
-            n[1] * helper[2] - n[2] * helper[1],
-            n[2] * helper[0] - n[0] * helper[2],
-            n[0] * helper[1] - n[1] * helper[0],
-        ];
-        let l = 1.0 / (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-        v.map(|x| x * l)
-    };
-    let e2 = [
-        n[1] * e1[2] - n[2] * e1[1],
-        n[2] * e1[0] - n[0] * e1[2],
-        n[0] * e1[1] - n[1] * e1[0],
-    ];
+    let (e1, e2) = plane_basis(n);
     let mut mean = [0.0; 3];
     for p in &pts[..m] {
         for a in 0..3 {
@@ -777,25 +783,7 @@ pub(crate) fn cut_unit_cube_clip(
     c: [f64; 3],
     n: [f64; 3],
 ) -> ([[f64; 3]; MAX_POLYGON_VERTICES], usize) {
-    let helper = if n[0].abs() < 0.6 {
-        [1.0, 0.0, 0.0]
-    } else {
-        [0.0, 1.0, 0.0]
-    };
-    let e1 = {
-        let v = [
-            n[1] * helper[2] - n[2] * helper[1],
-            n[2] * helper[0] - n[0] * helper[2],
-            n[0] * helper[1] - n[1] * helper[0],
-        ];
-        let l = 1.0 / (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-        v.map(|x| x * l)
-    };
-    let e2 = [
-        n[1] * e1[2] - n[2] * e1[1],
-        n[2] * e1[0] - n[0] * e1[2],
-        n[0] * e1[1] - n[1] * e1[0],
-    ];
+    let (e1, e2) = plane_basis(n);
     const R: f64 = 2.0;
     let corner = |a: f64, b: f64| {
         [
