@@ -79,7 +79,7 @@
 //! | ingest, 10M-point sweep into a fresh map | ≥ 20 M points/s | 33.8 M points/s [30.8–36.3]; 2 threads 61.7 M/s (1.83×) | yes |
 //! | ingest, 2M-point sweep into a fresh map (1.5 points per voxel run, every voxel new) | ≥ 20 M points/s | 16.6 M points/s [15.2–17.8]; 2 threads 30.4 M/s (1.83×) | no: new voxels cost more than points |
 //! | full mesh, 371k voxels | ≥ 2 M voxels/s | 2.34 M voxels/s [2.26–2.43] | yes |
-//! | incremental: dense 100k-point sector (9° of a 4M-point sweep; 14.7k voxels touched, 17.7k windows re-solved) into a 3M-point, 505k-voxel map, insert + update | ≤ 10 ms | 10.6 ms [10.1–11.2]; example medians of 50, four runs: 9.8–10.6 ms (insert 3.1–3.6 + update 6.7–7.4); previous implementation 19.2–21.5 ms (15 repeats, same session) | no: at the target, not under it |
+//! | incremental: dense 100k-point sector (9° of a 4M-point sweep; 14.7k voxels touched, 17.7k windows re-solved) into a 3M-point, 505k-voxel map, insert + update | ≤ 10 ms | 10.6 ms [10.1–11.2]; example medians of 40–50, seven runs: 9.8–10.6 ms (insert 3.1–3.6 + update 6.7–7.4; the plane-record cache took the update from 7.0–7.5 to 6.9–7.1 ms in three interleaved pairs); previous implementation 19.2–21.5 ms (15 repeats, same session) | no: at the target, not under it |
 //! | incremental: sparse 100k-point sector (36° of a 1M-point sweep; 31k voxels touched, 50k windows) | ≤ 10 ms | 31.2 ms [27.5–35.6] (was 66–81 ms) | no |
 //! | memory per occupied voxel | ≤ 96 bytes | 92 bytes ([`VoxelMap::map_bytes`]; was 148) | yes |
 //! | time per point, 10⁵ → 10⁷ points at constant density (`Mesher::mesh`) | flat within 1.3× | 403 → 454 → 464 ns/point (1.15×) | yes |
@@ -103,9 +103,10 @@
 //!   previous implementation (sorted gather + row cursors), 1.4–1.6×.
 //! * **Incremental**: changed voxels become per-block bit masks, dilated by the window's reach
 //!   with word shifts (no per-voxel set operations); a window is re-solved only if its voxel or
-//!   one of its neighbours in the window changed; each affected block's cached polygons are
-//!   updated in place (rebuilt only when voxels gain or lose a polygon). Nothing iterates over
-//!   the map, so the cost follows the scan. What remains is ~0.3 µs of window + fit + cut per
+//!   one of its neighbours in the window changed; the cache keeps per voxel the 64-byte plane
+//!   record a polygon is cut from (equal records, identical polygons), updated in place per
+//!   block (rebuilt only when voxels gain or lose a polygon), and [`VoxelMap::polygons`] cuts
+//!   the polygons from it. Nothing iterates over the map, so the cost follows the scan. What remains is ~0.3 µs of window + fit + cut per
 //!   re-solved window (about 2,000 instructions: callgrind) and ~30 ns per inserted point;
 //!   the dense sector sits at 10 ms ± the VM's noise, the sparse one (3× the windows) at 30.
 //! * **Harness path** (`Mesher::mesh`, 3 sweeps, 3.6M points, 521k voxels, 2 threads): 0.63 s

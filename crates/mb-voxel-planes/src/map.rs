@@ -327,7 +327,7 @@ impl VoxelMap {
             + self.shards.capacity() * std::mem::size_of::<Shard>()
     }
 
-    /// Bytes held by the polygon cache of incremental meshing.
+    /// Bytes held by the cache of incremental meshing (a 64-byte plane record per polygon).
     pub fn cache_bytes(&self) -> usize {
         let cap = self.cache.capacity();
         (cap * 8 / 7 + 1) * (std::mem::size_of::<(VoxelKey, PolyBlock)>() + 1)

@@ -483,9 +483,20 @@ pub(crate) fn fit(w: &VoxelStats, params: &MeshParams) -> Option<Fit> {
 /// intersections with the cube's 12 edges, ordered by angle around `n`. Returns the vertices
 /// counter-clockwise around `n` and their count (0 when fewer than 3). A plane lying in a cube
 /// face yields that face.
-#[inline]
+#[cfg(test)]
 pub(crate) fn cut_unit_cube(c: [f64; 3], n: [f64; 3]) -> ([[f64; 3]; MAX_POLYGON_VERTICES], usize) {
-    let d = n[0] * c[0] + n[1] * c[1] + n[2] * c[2];
+    cut_unit_cube_plane(n, plane_offset(n, c))
+}
+
+/// The offset `d = n·c` of the plane through `c` of normal `n` (voxel units).
+#[inline(always)]
+fn plane_offset(n: [f64; 3], c: [f64; 3]) -> f64 {
+    n[0] * c[0] + n[1] * c[1] + n[2] * c[2]
+}
+
+/// [`cut_unit_cube`] for the plane `n·u = d`.
+#[inline]
+fn cut_unit_cube_plane(n: [f64; 3], d: f64) -> ([[f64; 3]; MAX_POLYGON_VERTICES], usize) {
     // f_i = n·corner_i − d, summed in the order (x·n₀ + y·n₁) + z·n₂ − d with the products
     // exact (0 or n): the same values as the dot product, without the multiplications.
     let xy = [0.0, n[0], n[1], n[0] + n[1]];
@@ -905,33 +916,87 @@ pub(crate) fn make_polygon_into(
     voxel_size: f64,
     attrs: Option<&crate::stats::AttrSums>,
 ) -> bool {
-    let Some(c) = own.mean() else {
-        return false;
-    };
-    let (v, len) = cut_unit_cube(c, fit.normal);
-    if len < 3 {
-        return false;
+    PlaneRec::new(own, fit, attrs).is_some_and(|r| r.write_polygon(out, key, voxel_size))
+}
+
+/// Everything a voxel's polygon is made from: the plane `n·u = d` (voxel units, relative to
+/// the voxel's corner) and the values the polygon carries. The incremental cache keeps these
+/// 64 bytes per voxel instead of the 200-byte polygon; equal records give identical polygons.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct PlaneRec {
+    normal: [f64; 3],
+    d: f64,
+    planarity: f32,
+    class: PlanarityClass,
+    window_points: u32,
+    intensity: Option<f32>,
+    temperature: Option<f32>,
+}
+
+impl PlaneRec {
+    /// The record of a voxel with statistics `own`, window fit `fit` and attribute sums.
+    #[inline]
+    fn new(own: &VoxelStats, fit: &Fit, attrs: Option<&crate::stats::AttrSums>) -> Option<Self> {
+        let c = own.mean()?;
+        Some(Self {
+            normal: fit.normal,
+            d: plane_offset(fit.normal, c),
+            planarity: fit.planarity,
+            class: fit.class,
+            window_points: fit.window_points,
+            intensity: attrs.and_then(|a| a.mean_intensity()),
+            temperature: attrs.and_then(|a| a.mean_temperature()),
+        })
     }
-    let k = [key.x as f64, key.y as f64, key.z as f64];
-    for (dst, src) in out.vertices_in_world.iter_mut().zip(&v) {
-        *dst = Point3::new(
-            (k[0] + src[0]) * voxel_size,
-            (k[1] + src[1]) * voxel_size,
-            (k[2] + src[2]) * voxel_size,
-        );
+
+    /// The record of a polygon made by [`make_polygon_into`] from a voxel with statistics `own`.
+    fn of_polygon(p: &Polygon, own: &VoxelStats) -> Option<Self> {
+        let normal = [p.normal.x, p.normal.y, p.normal.z];
+        Some(Self {
+            normal,
+            d: plane_offset(normal, own.mean()?),
+            planarity: p.planarity,
+            class: p.class,
+            window_points: p.window_points,
+            intensity: p.intensity,
+            temperature: p.temperature,
+        })
     }
-    for dst in &mut out.vertices_in_world[len..] {
-        *dst = Point3::origin();
+
+    /// Write the polygon of voxel `key` into `out`; `false` when the plane misses the cube.
+    #[inline]
+    fn write_polygon(&self, out: &mut Polygon, key: VoxelKey, voxel_size: f64) -> bool {
+        let (v, len) = cut_unit_cube_plane(self.normal, self.d);
+        if len < 3 {
+            return false;
+        }
+        let k = [key.x as f64, key.y as f64, key.z as f64];
+        for (dst, src) in out.vertices_in_world.iter_mut().zip(&v) {
+            *dst = Point3::new(
+                (k[0] + src[0]) * voxel_size,
+                (k[1] + src[1]) * voxel_size,
+                (k[2] + src[2]) * voxel_size,
+            );
+        }
+        for dst in &mut out.vertices_in_world[len..] {
+            *dst = Point3::origin();
+        }
+        out.key = key;
+        out.len = len as u8;
+        out.normal = Vector3::new(self.normal[0], self.normal[1], self.normal[2]);
+        out.planarity = self.planarity;
+        out.class = self.class;
+        out.window_points = self.window_points;
+        out.intensity = self.intensity;
+        out.temperature = self.temperature;
+        true
     }
-    out.key = key;
-    out.len = len as u8;
-    out.normal = Vector3::new(fit.normal[0], fit.normal[1], fit.normal[2]);
-    out.planarity = fit.planarity;
-    out.class = fit.class;
-    out.window_points = fit.window_points;
-    out.intensity = attrs.and_then(|a| a.mean_intensity());
-    out.temperature = attrs.and_then(|a| a.mean_temperature());
-    true
+
+    /// The polygon of voxel `key`.
+    fn polygon(&self, key: VoxelKey, voxel_size: f64) -> Option<Polygon> {
+        let mut p = NO_POLYGON;
+        self.write_polygon(&mut p, key, voxel_size).then_some(p)
+    }
 }
 
 /// A polygon with no vertices: the placeholder of a voxel without a surface while the batch
@@ -948,18 +1013,18 @@ const NO_POLYGON: Polygon = Polygon {
     temperature: None,
 };
 
-/// The polygons of one block kept by incremental meshing: which voxels have one, and the
-/// polygons in local order.
+/// The polygons of one block kept by incremental meshing: which voxels have one, and their
+/// plane records in local order.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct PolyBlock {
     has: Mask,
-    polys: Vec<Polygon>,
+    recs: Vec<PlaneRec>,
 }
 
 impl PolyBlock {
-    /// Heap bytes of the polygon array.
+    /// Heap bytes of the record array.
     pub(crate) fn heap_bytes(&self) -> usize {
-        self.polys.capacity() * std::mem::size_of::<Polygon>()
+        self.recs.capacity() * std::mem::size_of::<PlaneRec>()
     }
 
     fn index_of(&self, l: u16) -> Option<usize> {
@@ -972,32 +1037,34 @@ impl PolyBlock {
         Some(r as usize)
     }
 
-    fn get(&self, l: u16) -> Option<&Polygon> {
-        self.polys.get(self.index_of(l)?)
+    fn get(&self, l: u16) -> Option<&PlaneRec> {
+        self.recs.get(self.index_of(l)?)
     }
 
-    fn push(&mut self, l: u16, p: Polygon) {
+    fn push(&mut self, l: u16, r: PlaneRec) {
         let (w, b) = split_local(l);
         self.has[w] |= 1 << b;
-        self.polys.push(p);
+        self.recs.push(r);
     }
 }
 
-/// Updates one block's cached polygons with freshly solved ones (given in local order): in
-/// place where a voxel keeps a polygon, by one merge where voxels gain or lose one.
+/// Updates one block's cached plane records with freshly solved ones (given in local order):
+/// in place where a voxel keeps a polygon, by one merge where voxels gain or lose one.
 struct CacheUpdate {
+    key: VoxelKey,
     block: PolyBlock,
-    /// Voxels whose polygon is new or different (increasing).
-    changed: Vec<u16>,
+    /// Voxels whose polygon is new or different, with the new polygon (increasing).
+    changed: Vec<(VoxelKey, Polygon)>,
     /// Voxels that lost their polygon (increasing).
-    deleted: Vec<u16>,
+    deleted: Vec<VoxelKey>,
     /// Gains (`Some`) and losses (`None`), applied by [`CacheUpdate::finish`].
-    structural: Vec<(u16, Option<Polygon>)>,
+    structural: Vec<(u16, Option<PlaneRec>)>,
 }
 
 impl CacheUpdate {
-    fn new(block: PolyBlock) -> Self {
+    fn new(key: VoxelKey, block: PolyBlock) -> Self {
         Self {
+            key,
             block,
             changed: Vec::new(),
             deleted: Vec::new(),
@@ -1005,22 +1072,22 @@ impl CacheUpdate {
         }
     }
 
-    /// The new result for voxel `l`.
-    fn put(&mut self, l: u16, p: Option<&Polygon>) {
+    /// The new result for voxel `l`: its plane record and polygon, if it has one.
+    fn put(&mut self, l: u16, p: Option<(&PlaneRec, &Polygon)>) {
         match (self.block.index_of(l), p) {
-            (Some(i), Some(p)) => {
-                if self.block.polys[i] != *p {
-                    self.block.polys[i] = *p;
-                    self.changed.push(l);
+            (Some(i), Some((r, p))) => {
+                if self.block.recs[i] != *r {
+                    self.block.recs[i] = *r;
+                    self.changed.push((p.key, *p));
                 }
             }
             (Some(_), None) => {
                 self.structural.push((l, None));
-                self.deleted.push(l);
+                self.deleted.push(key_at(self.key, l));
             }
-            (None, Some(p)) => {
-                self.structural.push((l, Some(*p)));
-                self.changed.push(l);
+            (None, Some((r, p))) => {
+                self.structural.push((l, Some(*r)));
+                self.changed.push((p.key, *p));
             }
             (None, None) => {}
         }
@@ -1033,21 +1100,21 @@ impl CacheUpdate {
         }
         let old = std::mem::take(&mut self.block);
         let gains = self.structural.iter().filter(|e| e.1.is_some()).count();
-        self.block.polys.reserve_exact(old.polys.len() + gains);
+        self.block.recs.reserve_exact(old.recs.len() + gains);
         let mut s = self.structural.iter().peekable();
-        for (l, p) in mask_iter(&old.has).zip(&old.polys) {
-            while let Some((sl, sp)) = s.next_if(|e| e.0 < l) {
-                if let Some(sp) = sp {
-                    self.block.push(*sl, *sp);
+        for (l, r) in mask_iter(&old.has).zip(&old.recs) {
+            while let Some((sl, sr)) = s.next_if(|e| e.0 < l) {
+                if let Some(sr) = sr {
+                    self.block.push(*sl, *sr);
                 }
             }
             if s.next_if(|e| e.0 == l).is_none() {
-                self.block.push(l, *p);
+                self.block.push(l, *r);
             }
         }
-        for (sl, sp) in s {
-            if let Some(sp) = sp {
-                self.block.push(*sl, *sp);
+        for (sl, sr) in s {
+            if let Some(sr) = sr {
+                self.block.push(*sl, *sr);
             }
         }
         self
@@ -1151,7 +1218,7 @@ fn solve_block(
     changed: Option<&KeyMap<Mask>>,
     bufs: &mut SolveBufs,
     times: &mut [f64; 3],
-    mut emit: impl FnMut(u16, Option<&Polygon>),
+    mut emit: impl FnMut(u16, Option<(&PlaneRec, &Polygon)>),
 ) -> usize {
     let t0 = Instant::now();
     let mut nh = Around::new(bk, |k| map.block(k));
@@ -1205,11 +1272,13 @@ fn solve_block(
     let s = map.voxel_size();
     let mut poly = NO_POLYGON;
     for ((l, i), f) in bufs.at.iter().zip(&bufs.fits) {
-        let made = f.as_ref().is_some_and(|f| {
-            let own = &block.stats[*i];
-            make_polygon_into(&mut poly, key_at(bk, *l), own, f, s, block.attrs.get(*i))
-        });
-        emit(*l, made.then_some(&poly));
+        let rec = f
+            .as_ref()
+            .and_then(|f| PlaneRec::new(&block.stats[*i], f, block.attrs.get(*i)));
+        let made = rec
+            .as_ref()
+            .filter(|r| r.write_polygon(&mut poly, key_at(bk, *l), s));
+        emit(*l, made.map(|r| (r, &poly)));
     }
     let t3 = Instant::now();
     times[0] += (t1 - t0).as_secs_f64();
@@ -1285,7 +1354,7 @@ impl VoxelMap {
                 let mut t = [0.0; 3];
                 let mut i = 0;
                 let _ = solve_block(self, *bk, b, &b.occ, params, None, bufs, &mut t, |_, p| {
-                    if let (Some(p), Some(slot)) = (p, out.get_mut(i)) {
+                    if let (Some((_, p)), Some(slot)) = (p, out.get_mut(i)) {
                         *slot = *p;
                     }
                     i += 1;
@@ -1328,7 +1397,7 @@ impl VoxelMap {
     ///
     /// Only the windows that may contain a changed voxel are re-solved: the changed voxels
     /// become per-block bit masks, dilated by the window's reach with word shifts, and each
-    /// affected block is solved like the batch path does, against its cached polygons.
+    /// affected block is solved like the batch path does, against its cached plane records.
     pub fn update(&mut self, params: &MeshParams) -> MeshDelta {
         let dirty = self.take_dirty();
         let same_params = self.cache_params.as_ref() == Some(params);
@@ -1359,7 +1428,7 @@ impl VoxelMap {
             .into_par_iter()
             .map_init(SolveBufs::default, |bufs, (bk, m, cached)| {
                 let block = this.block(bk).unwrap_or(&empty);
-                let mut up = CacheUpdate::new(cached);
+                let mut up = CacheUpdate::new(bk, cached);
                 let mut t = [0.0; 3];
                 let solved = solve_block(
                     this,
@@ -1379,17 +1448,11 @@ impl VoxelMap {
             changed: Vec::with_capacity(done.iter().map(|d| d.2.changed.len()).sum()),
             ..MeshDelta::default()
         };
-        for (bk, solved, up) in done {
+        for (bk, solved, mut up) in done {
             delta.recomputed += solved;
-            delta.changed.extend(
-                up.changed
-                    .iter()
-                    .filter_map(|&l| Some((key_at(bk, l), *up.block.get(l)?))),
-            );
-            delta
-                .deleted
-                .extend(up.deleted.iter().map(|&l| key_at(bk, l)));
-            if !up.block.polys.is_empty() {
+            delta.changed.append(&mut up.changed);
+            delta.deleted.append(&mut up.deleted);
+            if !up.block.recs.is_empty() {
                 self.cache.insert(bk, up.block);
             }
         }
@@ -1407,16 +1470,21 @@ impl VoxelMap {
         for group in polys.chunk_by(|a, b| a.key.block() == b.key.block()) {
             let bk = group[0].key.block();
             let old = self.cache.get(&bk);
+            let stats = self.block(bk);
             let mut pb = PolyBlock {
                 has: [0; 8],
-                polys: Vec::with_capacity(group.len()),
+                recs: Vec::with_capacity(group.len()),
             };
             for p in group {
                 let l = local_of(p.key);
-                if old.and_then(|o| o.get(l)) != Some(p) {
+                let own = stats.and_then(|b| b.get(l));
+                let Some(r) = own.and_then(|own| PlaneRec::of_polygon(p, own)) else {
+                    continue; // cannot happen: every polygon's voxel is occupied
+                };
+                if old.and_then(|o| o.get(l)) != Some(&r) {
                     delta.changed.push((p.key, *p));
                 }
-                pb.push(l, *p);
+                pb.push(l, r);
             }
             cache.insert(bk, pb);
         }
@@ -1434,14 +1502,21 @@ impl VoxelMap {
         delta
     }
 
-    /// The current polygons (as of the last [`VoxelMap::update`]), sorted by key.
+    /// The current polygons (as of the last [`VoxelMap::update`]), sorted by key: cut from the
+    /// cached plane records, in parallel over blocks (identical to `mesh()` of the same map).
     pub fn polygons(&self) -> VoxelPolygons {
         let mut blocks: Vec<(&VoxelKey, &PolyBlock)> = self.cache.iter().collect();
         blocks.sort_unstable_by(|a, b| a.0.cmp_xyz(b.0));
-        let mut polygons = Vec::with_capacity(blocks.iter().map(|b| b.1.polys.len()).sum());
-        for (_, b) in blocks {
-            polygons.extend_from_slice(&b.polys);
-        }
+        let s = self.voxel_size();
+        let polygons: Vec<Polygon> = blocks
+            .par_iter()
+            .with_min_len(16)
+            .flat_map_iter(|(bk, b)| {
+                mask_iter(&b.has)
+                    .zip(&b.recs)
+                    .filter_map(move |(l, r)| r.polygon(key_at(**bk, l), s))
+            })
+            .collect();
         let (has_intensity, has_temperature) = self.has_attributes();
         VoxelPolygons {
             polygons,
