@@ -56,18 +56,5 @@ pub fn check_loaded(loaded: &mb_io::Loaded) {
     }
 }
 
-/// The voxel-map file checksum (a copy of the private one in mb-voxel-planes/src/io.rs), so
-/// the map target can get past it and reach the record checks.
-pub fn map_checksum(bytes: &[u8]) -> u64 {
-    let mut h: u64 = 0x243F_6A88_85A3_08D3;
-    let mut chunks = bytes.chunks_exact(8);
-    for c in &mut chunks {
-        let mut w = [0u8; 8];
-        w.copy_from_slice(c);
-        h = (h.rotate_left(5) ^ u64::from_le_bytes(w)).wrapping_mul(0x9E37_79B9_7F4A_7C15);
-    }
-    for &b in chunks.remainder() {
-        h = (h.rotate_left(5) ^ b as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
-    }
-    h ^ (h >> 29)
-}
+/// The voxel-map file checksum, so the map target can get past it and reach the record checks.
+pub use mb_voxel_planes::io::checksum as map_checksum;

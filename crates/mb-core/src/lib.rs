@@ -44,6 +44,7 @@
 pub mod cloud;
 pub mod mesh;
 pub mod mesher;
+pub mod order;
 pub mod synth;
 
 pub use cloud::{Aabb, AttributeSet, CloudError, Ensemble, PointCloud, Rgb, Scan};

@@ -677,16 +677,7 @@ fn z_order(points: &[[f64; 3]]) -> Vec<u32> {
             }
         })
         .collect();
-    // Spread the low 21 bits of `v` to every third bit.
-    fn spread(v: u64) -> u64 {
-        let mut x = v & 0x1f_ffff;
-        x = (x | x << 32) & 0x1f_0000_0000_ffff;
-        x = (x | x << 16) & 0x1f_0000_ff00_00ff;
-        x = (x | x << 8) & 0x100f_00f0_0f00_f00f;
-        x = (x | x << 4) & 0x10c3_0c30_c30c_30c3;
-        x = (x | x << 2) & 0x1249_2492_4924_9249;
-        x
-    }
+    use mb_core::order::morton_spread21 as spread;
     let mut keyed: Vec<(u64, u32)> = points
         .iter()
         .enumerate()

@@ -25,7 +25,9 @@ const HEADER: usize = 40;
 const RECORD: usize = 100;
 const ATTR_RECORD: usize = 24;
 
-fn checksum(bytes: &[u8]) -> u64 {
+/// The 64-bit checksum a map file ends with, over every byte before it (exposed so tools that
+/// edit or fuzz map files can re-seal them).
+pub fn checksum(bytes: &[u8]) -> u64 {
     let mut h: u64 = 0x243F_6A88_85A3_08D3;
     let mut chunks = bytes.chunks_exact(8);
     for c in &mut chunks {

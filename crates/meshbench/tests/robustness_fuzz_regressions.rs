@@ -43,20 +43,7 @@ fn read_checked(path: &Path, format: InputFormat, options: ReadOptions) -> Resul
     }
 }
 
-/// Copy of `map_checksum` in fuzz/src/lib.rs (the private checksum of mb-voxel-planes io.rs).
-fn map_checksum(bytes: &[u8]) -> u64 {
-    let mut h: u64 = 0x243F_6A88_85A3_08D3;
-    let mut chunks = bytes.chunks_exact(8);
-    for c in &mut chunks {
-        let mut w = [0u8; 8];
-        w.copy_from_slice(c);
-        h = (h.rotate_left(5) ^ u64::from_le_bytes(w)).wrapping_mul(0x9E37_79B9_7F4A_7C15);
-    }
-    for &b in chunks.remainder() {
-        h = (h.rotate_left(5) ^ b as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
-    }
-    h ^ (h >> 29)
-}
+use mb_voxel_planes::io::checksum as map_checksum;
 
 /// What fuzz target `target` does with `data`; `Err` is the reader's error message.
 fn replay(dir: &Path, target: &str, data: &[u8]) -> Result<(), String> {
