@@ -125,9 +125,20 @@ impl Shard {
         self.index.reserve(firsts.len());
         self.blocks.reserve(firsts.len());
         let mut overflow = None;
+        let mut keyed: Vec<u64> = Vec::new();
         for (g, &first) in firsts.iter().enumerate() {
             let idx = &mut order[start[g] as usize..start[g + 1] as usize];
-            idx.sort_by_key(|&i| pending[i as usize].local);
+            // A group's indices are increasing, so sorting (local, index) pairs as integers
+            // is the stable sort by local index, without indirection in the comparisons.
+            keyed.clear();
+            keyed.extend(
+                idx.iter()
+                    .map(|&i| (u64::from(pending[i as usize].local) << 32) | u64::from(i)),
+            );
+            keyed.sort_unstable();
+            for (o, k) in idx.iter_mut().zip(&keyed) {
+                *o = *k as u32;
+            }
             let bk = pending[first as usize].block;
             let slot = self.slot_or_insert(bk);
             let blk = &mut self.blocks[slot].1;
@@ -752,7 +763,8 @@ fn accumulate_chunk(
         let vy = p.y * inv;
         let vz = p.z * inv;
         let k = VoxelKey::new(floor_i32(vx), floor_i32(vy), floor_i32(vz));
-        if k != cur_key {
+        // Branch-free key comparison: one well-predicted branch per point.
+        if ((k.x ^ cur_key.x) | (k.y ^ cur_key.y) | (k.z ^ cur_key.z)) != 0 {
             cur_key = k;
             // A direct-mapped cache of recent voxels in front of the hash map: scan lines
             // revisit the voxels of the previous line.

@@ -322,12 +322,26 @@ pub(crate) fn window_of<'a>(
     w
 }
 
+/// A voxel's neighbours at offsets `(dx, dy, dz)`: any closure, or the block-mask lookup of
+/// the batch and incremental paths (a type of its own, so its lookup is inlined into the
+/// window merge).
+pub(crate) trait Neighbours<'a> {
+    fn at(&mut self, dx: i32, dy: i32, dz: i32) -> Option<&'a VoxelStats>;
+}
+
+impl<'a, F: FnMut(i32, i32, i32) -> Option<&'a VoxelStats>> Neighbours<'a> for F {
+    #[inline(always)]
+    fn at(&mut self, dx: i32, dy: i32, dz: i32) -> Option<&'a VoxelStats> {
+        self(dx, dy, dz)
+    }
+}
+
 /// [`window_of`] writing into `w`.
 #[inline]
 pub(crate) fn window_into<'a>(
     mode: WindowMode,
     own: &VoxelStats,
-    mut nb: impl FnMut(i32, i32, i32) -> Option<&'a VoxelStats>,
+    mut nb: impl Neighbours<'a>,
     w: &mut VoxelStats,
 ) {
     let (sx, sy, sz) = window_signs(mode, own);
@@ -342,13 +356,13 @@ pub(crate) fn window_into<'a>(
         nab: [0.0; 3],
         t: [[0.0; 3]; 3],
     };
-    acc.add::<false, false, true>(w, nb(0, 0, sz));
-    acc.add::<false, true, false>(w, nb(0, sy, 0));
-    acc.add::<false, true, true>(w, nb(0, sy, sz));
-    acc.add::<true, false, false>(w, nb(sx, 0, 0));
-    acc.add::<true, false, true>(w, nb(sx, 0, sz));
-    acc.add::<true, true, false>(w, nb(sx, sy, 0));
-    acc.add::<true, true, true>(w, nb(sx, sy, sz));
+    acc.add::<false, false, true>(w, nb.at(0, 0, sz));
+    acc.add::<false, true, false>(w, nb.at(0, sy, 0));
+    acc.add::<false, true, true>(w, nb.at(0, sy, sz));
+    acc.add::<true, false, false>(w, nb.at(sx, 0, 0));
+    acc.add::<true, false, true>(w, nb.at(sx, 0, sz));
+    acc.add::<true, true, false>(w, nb.at(sx, sy, 0));
+    acc.add::<true, true, true>(w, nb.at(sx, sy, sz));
     let ShiftTerms { na, nab, t } = acc;
     let o = [sx as f64, sy as f64, sz as f64];
     for a in 0..3 {
@@ -1049,54 +1063,64 @@ impl PolyBlock {
 }
 
 /// Updates one block's cached plane records with freshly solved ones (given in local order):
-/// in place where a voxel keeps a polygon, by one merge where voxels gain or lose one.
-struct CacheUpdate {
+/// in place where a voxel keeps a polygon, by one merge where voxels gain or lose one. The
+/// block's changes are appended to the delta being built (blocks in increasing order).
+struct CacheUpdate<'d> {
     key: VoxelKey,
+    voxel_size: f64,
     block: PolyBlock,
-    /// Voxels whose polygon is new or different, with the new polygon (increasing).
-    changed: Vec<(VoxelKey, Polygon)>,
-    /// Voxels that lost their polygon (increasing).
-    deleted: Vec<VoxelKey>,
+    delta: &'d mut MeshDelta,
     /// Gains (`Some`) and losses (`None`), applied by [`CacheUpdate::finish`].
     structural: Vec<(u16, Option<PlaneRec>)>,
 }
 
-impl CacheUpdate {
-    fn new(key: VoxelKey, block: PolyBlock) -> Self {
+impl<'d> CacheUpdate<'d> {
+    fn new(key: VoxelKey, voxel_size: f64, block: PolyBlock, delta: &'d mut MeshDelta) -> Self {
         Self {
             key,
+            voxel_size,
             block,
-            changed: Vec::new(),
-            deleted: Vec::new(),
+            delta,
             structural: Vec::new(),
         }
     }
 
-    /// The new result for voxel `l`: its plane record and polygon, if it has one.
-    fn put(&mut self, l: u16, p: Option<(&PlaneRec, &Polygon)>) {
-        match (self.block.index_of(l), p) {
-            (Some(i), Some((r, p))) => {
-                if self.block.recs[i] != *r {
-                    self.block.recs[i] = *r;
-                    self.changed.push((p.key, *p));
+    /// The new plane record of voxel `l`, if it has one. A record equal to the cached one
+    /// gives the same polygon; any other is cut straight into the delta (and counts as none
+    /// if its plane misses the cube).
+    fn put(&mut self, l: u16, r: Option<&PlaneRec>) {
+        let old = self.block.index_of(l);
+        let cut = match (old, r) {
+            (Some(i), Some(r)) if self.block.recs[i] == *r => return,
+            (_, Some(r)) => {
+                let key = key_at(self.key, l);
+                let changed = &mut self.delta.changed;
+                changed.push((key, NO_POLYGON));
+                let made = changed
+                    .last_mut()
+                    .is_some_and(|(_, p)| r.write_polygon(p, key, self.voxel_size));
+                if !made {
+                    changed.pop();
                 }
+                made.then_some(r)
             }
+            (_, None) => None,
+        };
+        match (old, cut) {
+            (Some(i), Some(r)) => self.block.recs[i] = *r,
+            (None, Some(r)) => self.structural.push((l, Some(*r))),
             (Some(_), None) => {
                 self.structural.push((l, None));
-                self.deleted.push(key_at(self.key, l));
-            }
-            (None, Some((r, p))) => {
-                self.structural.push((l, Some(*r)));
-                self.changed.push((p.key, *p));
+                self.delta.deleted.push(key_at(self.key, l));
             }
             (None, None) => {}
         }
     }
 
-    /// Apply the gains and losses.
-    fn finish(mut self) -> Self {
+    /// Apply the gains and losses; the block's new records.
+    fn finish(mut self) -> PolyBlock {
         if self.structural.is_empty() {
-            return self;
+            return self.block;
         }
         let old = std::mem::take(&mut self.block);
         let gains = self.structural.iter().filter(|e| e.1.is_some()).count();
@@ -1117,7 +1141,7 @@ impl CacheUpdate {
                 self.block.push(*sl, *sr);
             }
         }
-        self
+        self.block
     }
 }
 
@@ -1141,15 +1165,20 @@ impl<'a, T, F: Fn(VoxelKey) -> Option<&'a T>> Around<'a, T, F> {
     /// The item of the block at offset `(ox, oy, oz)` (each in `-1..=1`).
     #[inline(always)]
     fn get(&mut self, ox: i32, oy: i32, oz: i32) -> Option<&'a T> {
-        let slot = &mut self.cache[((ox + 1) * 9 + (oy + 1) * 3 + (oz + 1)) as usize];
-        match *slot {
+        match self.cache[((ox + 1) * 9 + (oy + 1) * 3 + (oz + 1)) as usize] {
             Some(v) => v,
-            None => {
-                let v = (self.lookup)(self.key.offset(ox, oy, oz));
-                *slot = Some(v);
-                v
-            }
+            None => self.fill(ox, oy, oz),
         }
+    }
+
+    /// Look the block up and cache it: out of line, so the hit path above stays small enough
+    /// to inline into the window merge.
+    #[cold]
+    #[inline(never)]
+    fn fill(&mut self, ox: i32, oy: i32, oz: i32) -> Option<&'a T> {
+        let v = (self.lookup)(self.key.offset(ox, oy, oz));
+        self.cache[((ox + 1) * 9 + (oy + 1) * 3 + (oz + 1)) as usize] = Some(v);
+        v
     }
 }
 
@@ -1179,6 +1208,21 @@ fn stats_near<'a>(
     b.get(l)
 }
 
+/// The neighbours of the voxel at `at` (local coordinates) of `block`.
+struct Near<'a, 'b, F: Fn(VoxelKey) -> Option<&'a Block>> {
+    block: &'a Block,
+    around: &'b mut Around<'a, Block, F>,
+    at: (i32, i32, i32),
+}
+
+impl<'a, F: Fn(VoxelKey) -> Option<&'a Block>> Neighbours<'a> for Near<'a, '_, F> {
+    #[inline(always)]
+    fn at(&mut self, dx: i32, dy: i32, dz: i32) -> Option<&'a VoxelStats> {
+        let (x, y, z) = self.at;
+        stats_near(self.block, self.around, x + dx, y + dy, z + dz)
+    }
+}
+
 /// Whether the voxel at `(x, y, z)` (a block's local coordinates) is set in the change masks.
 #[inline(always)]
 fn changed_near<'a>(
@@ -1203,9 +1247,10 @@ struct SolveBufs {
 }
 
 /// Solve the windows of the voxels of block `bk` selected by `mask` (local order): merge the
-/// window (neighbours found through the block masks), fit, cut. Calls `emit(local, polygon)`
-/// for every selected local index (`None` for an unoccupied one or one without a surface) and
-/// adds the CPU time of the three phases to `times`. With `changed`, a selected voxel is
+/// window (neighbours found through the block masks), fit. Calls `emit(local, record)` for
+/// every selected local index (`None` for an unoccupied one or one without a plane), which
+/// cuts the polygon where it is wanted, and adds the CPU time of the three phases (window,
+/// fit, emit) to `times`. With `changed`, a selected voxel is
 /// skipped (no `emit`) unless it or a voxel of its window changed. Returns the number of
 /// windows solved.
 #[allow(clippy::too_many_arguments)]
@@ -1218,7 +1263,7 @@ fn solve_block(
     changed: Option<&KeyMap<Mask>>,
     bufs: &mut SolveBufs,
     times: &mut [f64; 3],
-    mut emit: impl FnMut(u16, Option<(&PlaneRec, &Polygon)>),
+    mut emit: impl FnMut(u16, Option<&PlaneRec>),
 ) -> usize {
     let t0 = Instant::now();
     let mut nh = Around::new(bk, |k| map.block(k));
@@ -1250,12 +1295,12 @@ fn solve_block(
         if bufs.windows.len() <= used {
             bufs.windows.push(VoxelStats::default());
         }
-        window_into(
-            params.window,
-            own,
-            |dx, dy, dz| stats_near(block, &mut nh, x + dx, y + dy, z + dz),
-            &mut bufs.windows[used],
-        );
+        let near = Near {
+            block,
+            around: &mut nh,
+            at: (x, y, z),
+        };
+        window_into(params.window, own, near, &mut bufs.windows[used]);
         used += 1;
         bufs.at.push((l, i));
     }
@@ -1269,22 +1314,26 @@ fn solve_block(
         });
     }
     let t2 = Instant::now();
-    let s = map.voxel_size();
-    let mut poly = NO_POLYGON;
     for ((l, i), f) in bufs.at.iter().zip(&bufs.fits) {
         let rec = f
             .as_ref()
             .and_then(|f| PlaneRec::new(&block.stats[*i], f, block.attrs.get(*i)));
-        let made = rec
-            .as_ref()
-            .filter(|r| r.write_polygon(&mut poly, key_at(bk, *l), s));
-        emit(*l, made.map(|r| (r, &poly)));
+        emit(*l, rec.as_ref());
     }
     let t3 = Instant::now();
     times[0] += (t1 - t0).as_secs_f64();
     times[1] += (t2 - t1).as_secs_f64();
     times[2] += (t3 - t2).as_secs_f64();
     used
+}
+
+/// `a` followed by `b`, copying nothing when `a` is empty (the reduction's identity).
+fn concat<T>(mut a: Vec<T>, mut b: Vec<T>) -> Vec<T> {
+    if a.is_empty() {
+        return b;
+    }
+    a.append(&mut b);
+    a
 }
 
 /// The blocks (sorted) whose voxels' windows may contain a voxel of `dirty` (sorted blocks
@@ -1346,6 +1395,7 @@ impl VoxelMap {
         let mut polygons: Vec<Polygon> = Vec::with_capacity(n);
         polygons.par_extend((0..n).into_par_iter().map(|_| NO_POLYGON));
         let slots = split_lens(&mut polygons, &lens);
+        let s = self.voxel_size();
         let cpu: Vec<[f64; 3]> = blocks
             .par_iter()
             .zip(slots)
@@ -1353,9 +1403,11 @@ impl VoxelMap {
             .map_init(SolveBufs::default, |bufs, ((bk, b), out)| {
                 let mut t = [0.0; 3];
                 let mut i = 0;
-                let _ = solve_block(self, *bk, b, &b.occ, params, None, bufs, &mut t, |_, p| {
-                    if let (Some((_, p)), Some(slot)) = (p, out.get_mut(i)) {
-                        *slot = *p;
+                let _ = solve_block(self, *bk, b, &b.occ, params, None, bufs, &mut t, |l, r| {
+                    if let (Some(r), Some(slot)) = (r, out.get_mut(i)) {
+                        // Cut straight into the output; a plane that misses the cube leaves
+                        // the empty placeholder, dropped below.
+                        r.write_polygon(slot, key_at(*bk, l), s);
                     }
                     i += 1;
                 });
@@ -1401,10 +1453,15 @@ impl VoxelMap {
     pub fn update(&mut self, params: &MeshParams) -> MeshDelta {
         let dirty = self.take_dirty();
         let same_params = self.cache_params.as_ref() == Some(params);
-        let dirty = match dirty {
-            Some(d) if same_params && d.len() * 4 <= self.len() => d,
-            _ => return self.update_full(params),
-        };
+        match dirty {
+            Some(d) if same_params && d.len() * 4 <= self.len() => self.update_dirty(d, params),
+            _ => self.update_full(params),
+        }
+    }
+
+    /// The incremental part of [`VoxelMap::update`]: re-solve the windows around `dirty`.
+    #[inline(never)]
+    fn update_dirty(&mut self, dirty: Vec<VoxelKey>, params: &MeshParams) -> MeshDelta {
         let mut masks: KeyMap<Mask> =
             KeyMap::with_capacity_and_hasher(dirty.len() / 16 + 16, Default::default());
         for k in &dirty {
@@ -1424,36 +1481,68 @@ impl VoxelMap {
         let this = &*self;
         let masks = &masks;
         let empty = Block::default();
-        let done: Vec<(VoxelKey, usize, CacheUpdate)> = jobs
-            .into_par_iter()
-            .map_init(SolveBufs::default, |bufs, (bk, m, cached)| {
-                let block = this.block(bk).unwrap_or(&empty);
-                let mut up = CacheUpdate::new(bk, cached);
-                let mut t = [0.0; 3];
-                let solved = solve_block(
-                    this,
-                    bk,
-                    block,
-                    &m,
-                    params,
-                    Some(masks),
-                    bufs,
-                    &mut t,
-                    |l, p| up.put(l, p),
-                );
-                (bk, solved, up.finish())
-            })
-            .collect();
-        let mut delta = MeshDelta {
-            changed: Vec::with_capacity(done.iter().map(|d| d.2.changed.len()).sum()),
-            ..MeshDelta::default()
+        // Each run of consecutive blocks appends its polygons to one delta (in block order);
+        // runs are joined in order. On one thread there is one run, so no polygon is copied
+        // twice (the delta of a sparse 100k-point scan is ~11 MB).
+        // That run reserves room for every occupied voxel it may re-solve.
+        let (min_len, reserve) = match rayon::current_num_threads() {
+            1 => {
+                let bound = jobs.iter().map(|(bk, m, _)| {
+                    let occ = this.block(*bk).map_or([0; 8], |b| b.occ);
+                    let both = m.iter().zip(&occ).map(|(a, b)| (a & b).count_ones());
+                    both.sum::<u32>() as usize
+                });
+                (jobs.len().max(1), bound.sum())
+            }
+            _ => (1, 0),
         };
-        for (bk, solved, mut up) in done {
-            delta.recomputed += solved;
-            delta.changed.append(&mut up.changed);
-            delta.deleted.append(&mut up.deleted);
-            if !up.block.recs.is_empty() {
-                self.cache.insert(bk, up.block);
+        let (delta, blocks) = jobs
+            .into_par_iter()
+            .with_min_len(min_len)
+            .fold(
+                || {
+                    let changed = Vec::with_capacity(reserve);
+                    let delta = MeshDelta {
+                        changed,
+                        ..MeshDelta::default()
+                    };
+                    (delta, Vec::new(), SolveBufs::default())
+                },
+                |(mut delta, mut blocks, mut bufs), (bk, m, cached)| {
+                    let block = this.block(bk).unwrap_or(&empty);
+                    let mut up = CacheUpdate::new(bk, this.voxel_size(), cached, &mut delta);
+                    let solved = solve_block(
+                        this,
+                        bk,
+                        block,
+                        &m,
+                        params,
+                        Some(masks),
+                        &mut bufs,
+                        &mut [0.0; 3],
+                        |l, p| up.put(l, p),
+                    );
+                    blocks.push((bk, up.finish()));
+                    delta.recomputed += solved;
+                    (delta, blocks, bufs)
+                },
+            )
+            .map(|(delta, blocks, _)| (delta, blocks))
+            .reduce(
+                || (MeshDelta::default(), Vec::new()),
+                |(a, ab), (b, bb)| {
+                    let delta = MeshDelta {
+                        changed: concat(a.changed, b.changed),
+                        deleted: concat(a.deleted, b.deleted),
+                        recomputed: a.recomputed + b.recomputed,
+                        full: false,
+                    };
+                    (delta, concat(ab, bb))
+                },
+            );
+        for (bk, block) in blocks {
+            if !block.recs.is_empty() {
+                self.cache.insert(bk, block);
             }
         }
         delta
