@@ -62,27 +62,30 @@
 //! scanner data most voxels are too sparse for a plane of their own and the window rescues them.
 //! Zero-noise sphere and cylinder stay below 2 % of s with every mode (test).
 //!
-//! ## Performance (2-core shared VM; no other job ran during these measurements)
+//! ## Performance (2-core shared VM; no other job of mine ran during these measurements)
 //! Scene: the simulated hall ([`scene`]: 40 × 24 × 8 m, pillars, crates; rotating line scanner,
 //! points in scan order), s = 0.1 m. Wall-time figures on this VM swing by up to 1.5× between
 //! runs of the same binary, so each row gives criterion's median and interval, and changes
 //! are quoted as ratios measured in one session against the previous implementation (built from
-//! the parent commit into its own target directory, runs interleaved).
+//! the parent commit into its own target directory, runs interleaved), with instruction counts
+//! (callgrind) where the clock is too noisy. The workspace builds for x86-64-v2
+//! (`.cargo/config.toml`): the block store's ranks are popcounts, which baseline x86-64 emulates
+//! (7.6 % more instructions per incremental update, 4 % per ingested point).
 //!
 //! Commands: `cargo bench -p mb-voxel-planes --bench voxel_planes -- --warm-up-time 1
 //! --measurement-time 4 'ingest|mesh|incremental'` (and `scaling`, 10 samples per size);
-//! `cargo run --release -p mb-voxel-planes --example incremental -- 15 4000000` (medians of 15,
+//! `cargo run --release -p mb-voxel-planes --example incremental -- 21 4000000` (medians of 21,
 //! insert and update timed apart); `--example profile -- 2000000 5`; `--example harness_like -- 2`.
 //!
 //! | measure (one thread unless said) | target | measured (criterion median, interval in brackets) | met? |
 //! |---|---|---|---|
-//! | ingest, 10M-point sweep into a fresh map | ≥ 20 M points/s | 33.8 M points/s [30.8–36.3]; 2 threads 61.7 M/s (1.83×) | yes |
-//! | ingest, 2M-point sweep into a fresh map (1.5 points per voxel run, every voxel new) | ≥ 20 M points/s | 16.6 M points/s [15.2–17.8]; 2 threads 30.4 M/s (1.83×) | no: new voxels cost more than points |
-//! | full mesh, 371k voxels | ≥ 2 M voxels/s | 2.34 M voxels/s [2.26–2.43] | yes |
-//! | incremental: dense 100k-point sector (9° of a 4M-point sweep; 14.7k voxels touched, 17.7k windows re-solved) into a 3M-point, 505k-voxel map, insert + update | ≤ 10 ms | 10.6 ms [10.1–11.2]; example medians of 40–50, seven runs: 9.8–10.6 ms (insert 3.1–3.6 + update 6.7–7.4; the plane-record cache took the update from 7.0–7.5 to 6.9–7.1 ms in three interleaved pairs); previous implementation 19.2–21.5 ms (15 repeats, same session) | no: at the target, not under it |
-//! | incremental: sparse 100k-point sector (36° of a 1M-point sweep; 31k voxels touched, 50k windows) | ≤ 10 ms | 31.2 ms [27.5–35.6] (was 66–81 ms) | no |
+//! | ingest, 10M-point sweep into a fresh map | ≥ 20 M points/s | 37.0 M points/s (270 ms [253–293]); 2 threads 66–71 M/s (1.8–1.9×) | yes |
+//! | ingest, 2M-point sweep into a fresh map (1.5 points per voxel run, every voxel new) | ≥ 20 M points/s | 19.2 M points/s (104 ms [96–114]); 2 threads 36.6 M/s (1.9×) | no, 4 % short: new voxels cost more than points |
+//! | full mesh, 371k voxels | ≥ 2 M voxels/s | 2.58 and 2.75 M voxels/s in two runs (144 ms [131–163], 135 ms [127–143]); previous implementation 189 ms [170–212] between them | yes |
+//! | incremental: dense 100k-point sector (9° of a 4M-point sweep; 14.7k voxels touched, 17.7k windows re-solved) into a 3M-point, 505k-voxel map, insert + update | ≤ 10 ms | 8.6 ms [8.2–9.1] and 8.7 ms [8.3–9.4] in two runs; example medians of 21, three interleaved pairs: 8.5–8.6 ms against 9.9–11.0 ms for the previous implementation (minima 8.1–8.3 against 9.5–9.9) | yes |
+//! | incremental: sparse 100k-point sector (36° of a 1M-point sweep; 31k voxels touched, 50k windows) | ≤ 10 ms | 20.6 ms [19.1–22.6] (previous implementation 27.1 ms [24.6–30.8], same session) | no |
 //! | memory per occupied voxel | ≤ 96 bytes | 92 bytes ([`VoxelMap::map_bytes`]; was 148) | yes |
-//! | time per point, 10⁵ → 10⁷ points at constant density (`Mesher::mesh`) | flat within 1.3× | 403 → 454 → 464 ns/point (1.15×) | yes |
+//! | time per point, 10⁵ → 10⁷ points at constant density (`Mesher::mesh`) | flat within 1.3× | 333 → 428 → 477 and 340 → 435 → 477 ns/point in two runs (1.40–1.43×; the previous implementation: 403 → 454 → 464, 1.15×) | no: the 10⁵-point map (~7 MB) stays in cache and gained most from the fewer instructions; from 10⁶ to 10⁷ points 1.10× |
 //!
 //! * **Storage** ([`VoxelKey`] order, module `block`): voxels live in 8×8×8 blocks — a 512-bit
 //!   occupancy mask, per-word ranks and the occupied voxels' statistics packed in local order
@@ -100,17 +103,24 @@
 //!   256-case table of edge cycles, fallback to the general cut only within 1e-9 of a corner),
 //!   each polygon written straight into its slot of the output. Same session, CPU-time medians
 //!   of 5 (`--example profile`), three interleaved pairs: 140–144 ms against 200–236 ms for the
-//!   previous implementation (sorted gather + row cursors), 1.4–1.6×.
+//!   previous implementation (sorted gather + row cursors), 1.4–1.6×. Each polygon is now cut
+//!   straight into its output slot, and a window's neighbours are found by an inlined mask
+//!   test (the block lookup is out of line and cached): 21 % fewer instructions
+//!   (callgrind, 853 → 673 M on the 2M-point hall), 1.3–1.4× by criterion in one session.
 //! * **Incremental**: changed voxels become per-block bit masks, dilated by the window's reach
 //!   with word shifts (no per-voxel set operations); a window is re-solved only if its voxel or
 //!   one of its neighbours in the window changed; the cache keeps per voxel the 64-byte plane
 //!   record a polygon is cut from (equal records, identical polygons), updated in place per
 //!   block (rebuilt only when voxels gain or lose a polygon), and [`VoxelMap::polygons`] cuts
-//!   the polygons from it. Nothing iterates over the map, so the cost follows the scan. What remains is ~0.3 µs of window + fit + cut per
-//!   re-solved window (about 2,000 instructions: callgrind) and ~30 ns per inserted point;
-//!   the dense sector sits at 10 ms ± the VM's noise, the sparse one (3× the windows) at 30.
-//! * **Harness path** (`Mesher::mesh`, 3 sweeps, 3.6M points, 521k voxels, 2 threads): 0.63 s
-//!   wall (was 0.71–1.65 s).
+//!   the polygons from it. Changed polygons are cut straight into the delta, one growing
+//!   delta per thread, joined in block order. Nothing iterates over the map, so the cost
+//!   follows the scan: per re-solved window about 2,300 instructions (callgrind: 40 M per
+//!   update of the dense sector, was 53 M) and 0.3 µs, plus ~30 ns per inserted point. The
+//!   clock gained less than the instruction count (1.2× against 1.33×): what remains is
+//!   waiting on memory (the 505k-voxel map is 46 MB; each window reads 8 voxels' statistics and
+//!   writes a 224-byte polygon). The sparse sector has 2.8× the windows and stays at 20 ms.
+//! * **Harness path** (`Mesher::mesh`, 3 sweeps, 3.6M points, 521k voxels, 2 threads): 0.39–0.47 s
+//!   wall in three runs (was 0.63 s, and 0.71–1.65 s before that).
 //! * **Scaling**: the constant-density series tiles copies of the hall 50 m apart, one 10⁵-point
 //!   sweep each, so voxels grow with points; the older fixed-scene series (one ever denser
 //!   sweep of one hall: 309 → 244 → 83 ns/point) saturates its voxels and flatters large inputs.
