@@ -1013,8 +1013,7 @@ impl PlaneRec {
     }
 }
 
-/// A polygon with no vertices: the placeholder of a voxel without a surface while the batch
-/// path writes one slot per voxel (removed before returning).
+/// A polygon with no vertices: the starting value a polygon is cut into.
 const NO_POLYGON: Polygon = Polygon {
     key: VoxelKey::new(0, 0, 0),
     len: 0,
@@ -1327,6 +1326,25 @@ fn solve_block(
     used
 }
 
+/// Cut the polygon of record `r` (voxel `key`) straight into the end of `out`, if its plane
+/// meets the cube.
+#[inline]
+fn push_polygon(out: &mut Vec<Polygon>, r: &PlaneRec, key: VoxelKey, voxel_size: f64) {
+    out.push(NO_POLYGON);
+    let made = out
+        .last_mut()
+        .is_some_and(|p| r.write_polygon(p, key, voxel_size));
+    if !made {
+        out.pop();
+    }
+}
+
+/// The run length that gives each thread one run of consecutive items (`with_min_len`), so a
+/// fold makes one output per thread and the join copies at most once.
+fn run_len(n: usize) -> usize {
+    (n / rayon::current_num_threads().max(1)).max(1)
+}
+
 /// `a` followed by `b`, copying nothing when `a` is empty (the reduction's identity).
 fn concat<T>(mut a: Vec<T>, mut b: Vec<T>) -> Vec<T> {
     if a.is_empty() {
@@ -1390,35 +1408,42 @@ impl VoxelMap {
         let blocks = self.sorted_blocks();
         let t_sort = t_all.elapsed();
         let t1 = Instant::now();
-        let lens: Vec<usize> = blocks.iter().map(|(_, b)| b.len()).collect();
-        let n: usize = lens.iter().sum();
-        let mut polygons: Vec<Polygon> = Vec::with_capacity(n);
-        polygons.par_extend((0..n).into_par_iter().map(|_| NO_POLYGON));
-        let slots = split_lens(&mut polygons, &lens);
         let s = self.voxel_size();
-        let cpu: Vec<[f64; 3]> = blocks
+        // One run of consecutive blocks per thread, each cutting its polygons straight into
+        // one vector (room reserved for its share of the voxels; untouched room costs no
+        // memory), joined in block order.
+        let run = run_len(blocks.len());
+        let reserve = self.len() / blocks.len().div_ceil(run).max(1);
+        let (polygons, c) = blocks
             .par_iter()
-            .zip(slots)
-            .with_min_len(4)
-            .map_init(SolveBufs::default, |bufs, ((bk, b), out)| {
-                let mut t = [0.0; 3];
-                let mut i = 0;
-                let _ = solve_block(self, *bk, b, &b.occ, params, None, bufs, &mut t, |l, r| {
-                    if let (Some(r), Some(slot)) = (r, out.get_mut(i)) {
-                        // Cut straight into the output; a plane that misses the cube leaves
-                        // the empty placeholder, dropped below.
-                        r.write_polygon(slot, key_at(*bk, l), s);
-                    }
-                    i += 1;
-                });
-                t
-            })
-            .collect();
-        polygons.retain(|p| p.len > 0);
+            .with_min_len(run)
+            .fold(
+                || (Vec::with_capacity(reserve), [0.0; 3], SolveBufs::default()),
+                |(mut out, mut t, mut bufs), (bk, b)| {
+                    solve_block(
+                        self,
+                        *bk,
+                        b,
+                        &b.occ,
+                        params,
+                        None,
+                        &mut bufs,
+                        &mut t,
+                        |l, r| {
+                            if let Some(r) = r {
+                                push_polygon(&mut out, r, key_at(*bk, l), s);
+                            }
+                        },
+                    );
+                    (out, t, bufs)
+                },
+            )
+            .map(|(out, t, _)| (out, t))
+            .reduce(
+                || (Vec::new(), [0.0; 3]),
+                |(a, ta), (b, tb)| (concat(a, b), [ta[0] + tb[0], ta[1] + tb[1], ta[2] + tb[2]]),
+            );
         let pass = t1.elapsed().as_secs_f64();
-        let c = cpu
-            .iter()
-            .fold([0.0; 3], |a, t| [a[0] + t[0], a[1] + t[1], a[2] + t[2]]);
         let total = (c[0] + c[1] + c[2]).max(1e-12);
         let share = |i: usize| std::time::Duration::from_secs_f64(pass * c[i] / total);
         timings.push("window", t_sort + share(0));
@@ -1481,24 +1506,23 @@ impl VoxelMap {
         let this = &*self;
         let masks = &masks;
         let empty = Block::default();
-        // Each run of consecutive blocks appends its polygons to one delta (in block order);
-        // runs are joined in order. On one thread there is one run, so no polygon is copied
-        // twice (the delta of a sparse 100k-point scan is ~11 MB).
-        // That run reserves room for every occupied voxel it may re-solve.
-        let (min_len, reserve) = match rayon::current_num_threads() {
-            1 => {
-                let bound = jobs.iter().map(|(bk, m, _)| {
-                    let occ = this.block(*bk).map_or([0; 8], |b| b.occ);
-                    let both = m.iter().zip(&occ).map(|(a, b)| (a & b).count_ones());
-                    both.sum::<u32>() as usize
-                });
-                (jobs.len().max(1), bound.sum())
-            }
-            _ => (1, 0),
-        };
+        // One run of consecutive blocks per thread appends its polygons to one delta (in block
+        // order); the runs are joined in order, so a polygon is copied at most once, and not
+        // at all on one thread (the delta of a sparse 100k-point scan is ~11 MB). Each run
+        // reserves room for its share of the voxels it may re-solve.
+        let run = run_len(jobs.len());
+        let bound: usize = jobs
+            .iter()
+            .map(|(bk, m, _)| {
+                let occ = this.block(*bk).map_or([0; 8], |b| b.occ);
+                let both = m.iter().zip(&occ).map(|(a, b)| (a & b).count_ones());
+                both.sum::<u32>() as usize
+            })
+            .sum();
+        let reserve = bound / jobs.len().div_ceil(run).max(1);
         let (delta, blocks) = jobs
             .into_par_iter()
-            .with_min_len(min_len)
+            .with_min_len(run)
             .fold(
                 || {
                     let changed = Vec::with_capacity(reserve);
