@@ -81,11 +81,11 @@
 //! |---|---|---|---|
 //! | ingest, 10M-point sweep into a fresh map | ≥ 20 M points/s | 37.0 M points/s (270 ms [253–293]); 2 threads 66–71 M/s (1.8–1.9×) | yes |
 //! | ingest, 2M-point sweep into a fresh map (1.5 points per voxel run, every voxel new) | ≥ 20 M points/s | 19.2 M points/s (104 ms [96–114]); 2 threads 36.6 M/s (1.9×) | no, 4 % short: new voxels cost more than points |
-//! | full mesh, 371k voxels | ≥ 2 M voxels/s | 2.58 and 2.75 M voxels/s in two runs (144 ms [131–163], 135 ms [127–143]); previous implementation 189 ms [170–212] between them | yes |
-//! | incremental: dense 100k-point sector (9° of a 4M-point sweep; 14.7k voxels touched, 17.7k windows re-solved) into a 3M-point, 505k-voxel map, insert + update | ≤ 10 ms | 8.6 ms [8.2–9.1] and 8.7 ms [8.3–9.4] in two runs; example medians of 21, three interleaved pairs: 8.5–8.6 ms against 9.9–11.0 ms for the previous implementation (minima 8.1–8.3 against 9.5–9.9) | yes |
+//! | full mesh, 371k voxels | ≥ 2 M voxels/s | 2.77 M voxels/s (134 ms [126–142]); before the polygons went into one vector per thread 2.58 and 2.75 M voxels/s (144, 135 ms), and the implementation before that 189 ms [170–212] between those two runs | yes |
+//! | incremental: dense 100k-point sector (9° of a 4M-point sweep; 14.7k voxels touched, 17.7k windows re-solved) into a 3M-point, 505k-voxel map, insert + update | ≤ 10 ms | 8.6 ms [8.2–9.1] and 8.7 ms [8.3–9.4] in two runs; a third, in a slow spell of the VM, 11.9 ms [10.2–13.6]. Example medians of 21, five interleaved pairs: 8.5–9.1 ms against 9.9–12.3 ms for the previous implementation (minima 8.1–8.6 against 9.5–10.3) | yes, but a slow spell of the VM takes it over |
 //! | incremental: sparse 100k-point sector (36° of a 1M-point sweep; 31k voxels touched, 50k windows) | ≤ 10 ms | 20.6 ms [19.1–22.6] (previous implementation 27.1 ms [24.6–30.8], same session) | no |
 //! | memory per occupied voxel | ≤ 96 bytes | 92 bytes ([`VoxelMap::map_bytes`]; was 148) | yes |
-//! | time per point, 10⁵ → 10⁷ points at constant density (`Mesher::mesh`) | flat within 1.3× | 333 → 428 → 477 and 340 → 435 → 477 ns/point in two runs (1.40–1.43×; the previous implementation: 403 → 454 → 464, 1.15×) | no: the 10⁵-point map (~7 MB) stays in cache and gained most from the fewer instructions; from 10⁶ to 10⁷ points 1.10× |
+//! | time per point, 10⁵ → 10⁷ points at constant density (`Mesher::mesh`) | flat within 1.3× | 272 → 327 → 433 ns/point (1.59×); before the batch change 333 → 428 → 477 and 340 → 435 → 477 (1.40–1.43×); the implementation before that 403 → 454 → 464 (1.15×) | no: every size got faster, the in-cache 10⁵-point map (~7 MB) most; the rest is memory: a 10⁷-point map faults in ~1 GB per run (map, polygons, mesh) |
 //!
 //! * **Storage** ([`VoxelKey`] order, module `block`): voxels live in 8×8×8 blocks — a 512-bit
 //!   occupancy mask, per-word ranks and the occupied voxels' statistics packed in local order
@@ -101,12 +101,12 @@
 //! * **Full mesh**: blocks sorted by key, solved block by block on all threads (window merge
 //!   with shift terms collected per axis, closed-form eigen-solve, plane–cube cut by a
 //!   256-case table of edge cycles, fallback to the general cut only within 1e-9 of a corner),
-//!   each polygon written straight into its slot of the output. Same session, CPU-time medians
-//!   of 5 (`--example profile`), three interleaved pairs: 140–144 ms against 200–236 ms for the
-//!   previous implementation (sorted gather + row cursors), 1.4–1.6×. Each polygon is now cut
-//!   straight into its output slot, and a window's neighbours are found by an inlined mask
-//!   test (the block lookup is out of line and cached): 21 % fewer instructions
-//!   (callgrind, 853 → 673 M on the 2M-point hall), 1.3–1.4× by criterion in one session.
+//!   each polygon cut straight into one output vector per thread (consecutive blocks; joined
+//!   in block order, so one thread copies nothing). A window's neighbours are found by an
+//!   inlined mask test (the block lookup is out of line and cached per block). Instructions
+//!   (callgrind, 2M-point hall): 853 M for the previous implementation, 660 M now (−23 %);
+//!   criterion, same session: 1.3–1.4×. The earlier step (sorted gather + row cursors → block
+//!   by block) was 1.4–1.6× in CPU time.
 //! * **Incremental**: changed voxels become per-block bit masks, dilated by the window's reach
 //!   with word shifts (no per-voxel set operations); a window is re-solved only if its voxel or
 //!   one of its neighbours in the window changed; the cache keeps per voxel the 64-byte plane
