@@ -1013,7 +1013,8 @@ impl PlaneRec {
     }
 }
 
-/// A polygon with no vertices: the starting value a polygon is cut into.
+/// A polygon with no vertices: the starting value a polygon is cut into (and the empty slot of
+/// a voxel without one in the parallel batch path, dropped before returning).
 const NO_POLYGON: Polygon = Polygon {
     key: VoxelKey::new(0, 0, 0),
     len: 0,
@@ -1409,40 +1410,63 @@ impl VoxelMap {
         let t_sort = t_all.elapsed();
         let t1 = Instant::now();
         let s = self.voxel_size();
-        // One run of consecutive blocks per thread, each cutting its polygons straight into
-        // one vector (room reserved for its share of the voxels; untouched room costs no
-        // memory), joined in block order.
-        let run = run_len(blocks.len());
-        let reserve = self.len() / blocks.len().div_ceil(run).max(1);
-        let (polygons, c) = blocks
-            .par_iter()
-            .with_min_len(run)
-            .fold(
-                || (Vec::with_capacity(reserve), [0.0; 3], SolveBufs::default()),
-                |(mut out, mut t, mut bufs), (bk, b)| {
-                    solve_block(
-                        self,
-                        *bk,
-                        b,
-                        &b.occ,
-                        params,
-                        None,
-                        &mut bufs,
-                        &mut t,
-                        |l, r| {
-                            if let Some(r) = r {
-                                push_polygon(&mut out, r, key_at(*bk, l), s);
-                            }
-                        },
-                    );
-                    (out, t, bufs)
-                },
-            )
-            .map(|(out, t, _)| (out, t))
-            .reduce(
-                || (Vec::new(), [0.0; 3]),
-                |(a, ta), (b, tb)| (concat(a, b), [ta[0] + tb[0], ta[1] + tb[1], ta[2] + tb[2]]),
-            );
+        let mut c = [0.0; 3];
+        let polygons = if rayon::current_num_threads() == 1 {
+            // One thread: cut straight into one vector, room reserved for every voxel
+            // (untouched room costs no memory).
+            let mut out = Vec::with_capacity(self.len());
+            let mut bufs = SolveBufs::default();
+            for (bk, b) in &blocks {
+                solve_block(
+                    self,
+                    *bk,
+                    b,
+                    &b.occ,
+                    params,
+                    None,
+                    &mut bufs,
+                    &mut c,
+                    |l, r| {
+                        if let Some(r) = r {
+                            push_polygon(&mut out, r, key_at(*bk, l), s);
+                        }
+                    },
+                );
+            }
+            out
+        } else {
+            // Several threads: one slot per voxel, each block writing its own slots in
+            // parallel, then the empty ones dropped (joining per-thread vectors instead would
+            // copy half the polygons on one thread: 2x slower at 2 threads on 1.8M polygons).
+            let lens: Vec<usize> = blocks.iter().map(|(_, b)| b.len()).collect();
+            let mut polygons: Vec<Polygon> = Vec::with_capacity(self.len());
+            polygons.par_extend((0..self.len()).into_par_iter().map(|_| NO_POLYGON));
+            let slots = split_lens(&mut polygons, &lens);
+            let cpu: Vec<[f64; 3]> = blocks
+                .par_iter()
+                .zip(slots)
+                .with_min_len(4)
+                .map_init(SolveBufs::default, |bufs, ((bk, b), out)| {
+                    let mut t = [0.0; 3];
+                    let mut i = 0;
+                    solve_block(self, *bk, b, &b.occ, params, None, bufs, &mut t, |l, r| {
+                        if let (Some(r), Some(slot)) = (r, out.get_mut(i)) {
+                            // A plane that misses the cube leaves the empty slot.
+                            r.write_polygon(slot, key_at(*bk, l), s);
+                        }
+                        i += 1;
+                    });
+                    t
+                })
+                .collect();
+            for t in &cpu {
+                for (a, b) in c.iter_mut().zip(t) {
+                    *a += b;
+                }
+            }
+            polygons.retain(|p| p.len > 0);
+            polygons
+        };
         let pass = t1.elapsed().as_secs_f64();
         let total = (c[0] + c[1] + c[2]).max(1e-12);
         let share = |i: usize| std::time::Duration::from_secs_f64(pass * c[i] / total);
