@@ -81,7 +81,7 @@
 //! |---|---|---|---|
 //! | ingest, 10M-point sweep into a fresh map | ≥ 20 M points/s | 37.0 M points/s (270 ms [253–293]); 2 threads 66–71 M/s (1.8–1.9×) | yes |
 //! | ingest, 2M-point sweep into a fresh map (1.5 points per voxel run, every voxel new) | ≥ 20 M points/s | 19.2 M points/s (104 ms [96–114]); 2 threads 36.6 M/s (1.9×) | no, 4 % short: new voxels cost more than points |
-//! | full mesh, 371k voxels | ≥ 2 M voxels/s | 2.77 M voxels/s (134 ms [126–142]); before the polygons went into one vector per thread 2.58 and 2.75 M voxels/s (144, 135 ms), and the implementation before that 189 ms [170–212] between those two runs | yes |
+//! | full mesh, 371k voxels | ≥ 2 M voxels/s | 2.77 M voxels/s (134 ms [126–142]); before the one-thread path cut into one vector 2.58 and 2.75 M voxels/s (144, 135 ms), and the implementation before that 189 ms [170–212] between those two runs | yes |
 //! | incremental: dense 100k-point sector (9° of a 4M-point sweep; 14.7k voxels touched, 17.7k windows re-solved) into a 3M-point, 505k-voxel map, insert + update | ≤ 10 ms | 8.6 ms [8.2–9.1] and 8.7 ms [8.3–9.4] in two runs; a third, in a slow spell of the VM, 11.9 ms [10.2–13.6]. Example medians of 21, five interleaved pairs: 8.5–9.1 ms against 9.9–12.3 ms for the previous implementation (minima 8.1–8.6 against 9.5–10.3) | yes, but a slow spell of the VM takes it over |
 //! | incremental: sparse 100k-point sector (36° of a 1M-point sweep; 31k voxels touched, 50k windows) | ≤ 10 ms | 20.6 ms [19.1–22.6] (previous implementation 27.1 ms [24.6–30.8], same session) | no |
 //! | memory per occupied voxel | ≤ 96 bytes | 92 bytes ([`VoxelMap::map_bytes`]; was 148) | yes |
@@ -101,8 +101,10 @@
 //! * **Full mesh**: blocks sorted by key, solved block by block on all threads (window merge
 //!   with shift terms collected per axis, closed-form eigen-solve, plane–cube cut by a
 //!   256-case table of edge cycles, fallback to the general cut only within 1e-9 of a corner),
-//!   each polygon cut straight into one output vector per thread (consecutive blocks; joined
-//!   in block order, so one thread copies nothing). A window's neighbours are found by an
+//!   each polygon cut straight into the output: on one thread into one vector, on several
+//!   into per-voxel slots written in parallel and then compacted (joining per-thread vectors
+//!   instead copied half the polygons on one thread, 2× slower at 2 threads on 1.8M
+//!   polygons). A window's neighbours are found by an
 //!   inlined mask test (the block lookup is out of line and cached per block). Instructions
 //!   (callgrind, 2M-point hall): 853 M for the previous implementation, 660 M now (−23 %);
 //!   criterion, same session: 1.3–1.4×. The earlier step (sorted gather + row cursors → block
