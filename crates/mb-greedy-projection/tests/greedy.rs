@@ -199,16 +199,7 @@ fn angle_limits_hold_at_every_fan_apex() {
     let pts = plane_points(5, spacing, 0.8, 0.6);
     let idx = knn::NeighborIndex::new(&pts);
     let nrm = normals::estimate_normals(&idx, &pts, 20, &|_| Point3::new(0.0, 0.0, 9.0));
-    let cfg = front::FrontConfig {
-        search_radius: 3.0 * spacing,
-        mu: 2.5,
-        max_nearest_neighbors: 100,
-        max_surface_angle: 45f64.to_radians(),
-        min_angle: 10f64.to_radians(),
-        max_angle: 120f64.to_radians(),
-        normal_consistency: false,
-        prefetch: 64,
-    };
+    let cfg = plane_front_config();
     let res = front::triangulate(&pts, &nrm, &idx, &cfg);
     let mut fan = 0usize;
     let mut thin = 0usize;
