@@ -85,7 +85,7 @@
 //! | incremental: dense 100k-point sector (9° of a 4M-point sweep; 14.7k voxels touched, 17.7k windows re-solved) into a 3M-point, 505k-voxel map, insert + update | ≤ 10 ms | 8.6 ms [8.2–9.1] and 8.7 ms [8.3–9.4] in two runs; a third, in a slow spell of the VM, 11.9 ms [10.2–13.6]. Example medians of 21, five interleaved pairs: 8.5–9.1 ms against 9.9–12.3 ms for the previous implementation (minima 8.1–8.6 against 9.5–10.3) | yes, but a slow spell of the VM takes it over |
 //! | incremental: sparse 100k-point sector (36° of a 1M-point sweep; 31k voxels touched, 50k windows) | ≤ 10 ms | 20.6 ms [19.1–22.6] (previous implementation 27.1 ms [24.6–30.8], same session) | no |
 //! | memory per occupied voxel | ≤ 96 bytes | 92 bytes ([`VoxelMap::map_bytes`]; was 148) | yes |
-//! | time per point, 10⁵ → 10⁷ points at constant density (`Mesher::mesh`) | flat within 1.3× | 272 → 327 → 433 ns/point (1.59×); before the batch change 333 → 428 → 477 and 340 → 435 → 477 (1.40–1.43×); the implementation before that 403 → 454 → 464 (1.15×) | no: every size got faster, the in-cache 10⁵-point map (~7 MB) most; the rest is memory: a 10⁷-point map faults in ~1 GB per run (map, polygons, mesh) |
+//! | time per point, 10⁵ → 10⁷ points at constant density (`Mesher::mesh`, 10⁷ points: 6.6M voxels, 735 MB map) | flat within 1.3× | 214 → 273 → 304 ns/point (1.42×) since one thread appends polygons straight to the mesh (10⁷ points, 4 interleaved runs of 2: median 404 → 369 ns, minimum 367 → 314); before that 272 → 327 → 433 (1.59×), 333 → 428 → 477 and 340 → 435 → 477 (1.40–1.43×), 403 → 454 → 464 (1.15×) | no: the in-cache 10⁵-point map (7 MB) keeps gaining most; at 10⁷ a run faults in 1.1 GB of fresh memory (map and mesh; `perf record -e page-faults`), ~20 % of its time in the kernel |
 //!
 //! * **Storage** ([`VoxelKey`] order, module `block`): voxels live in 8×8×8 blocks — a 512-bit
 //!   occupancy mask, per-word ranks and the occupied voxels' statistics packed in local order
@@ -104,7 +104,9 @@
 //!   each polygon cut straight into the output: on one thread into one vector, on several
 //!   into per-voxel slots written in parallel and then compacted (joining per-thread vectors
 //!   instead copied half the polygons on one thread, 2× slower at 2 threads on 1.8M
-//!   polygons). A window's neighbours are found by an
+//!   polygons). `Mesher::mesh` on one thread makes no polygon array at all: each polygon is
+//!   cut on the stack and fan-triangulated onto the end of the mesh (224 bytes per voxel less
+//!   written and read back). A window's neighbours are found by an
 //!   inlined mask test (the block lookup is out of line and cached per block). Instructions
 //!   (callgrind, 2M-point hall): 853 M for the previous implementation, 660 M now (−23 %);
 //!   criterion, same session: 1.3–1.4×. The earlier step (sorted gather + row cursors → block

@@ -184,10 +184,18 @@ pub struct MeshDelta {
     pub full: bool,
 }
 
-/// Fan-triangulate polygons into one mesh. Runs in parallel over fixed blocks of polygons,
-/// each writing its own slice of the output arrays (sizes known from a first counting pass),
-/// so the result does not depend on the thread count.
+/// Fan-triangulate polygons into one mesh. With several threads it runs in parallel over
+/// fixed blocks of polygons, each writing its own slice of the output arrays (sizes known from
+/// a first counting pass); on one thread it appends (a [`MeshBuilder`]). Either way the result
+/// does not depend on the thread count.
 pub fn polygons_to_mesh(polys: &[Polygon], intensity: bool, temperature: bool) -> TriangleMesh {
+    if rayon::current_num_threads() == 1 {
+        let mut b = MeshBuilder::with_capacity(polys.len(), intensity, temperature);
+        for p in polys {
+            b.push(p);
+        }
+        return b.finish();
+    }
     const BLOCK: usize = 8192;
     let counts: Vec<(usize, usize)> = polys
         .par_chunks(BLOCK)
@@ -249,8 +257,8 @@ pub fn polygons_to_mesh(polys: &[Polygon], intensity: bool, temperature: bool) -
                     let l = poly.len as usize;
                     v[jv..jv + l].copy_from_slice(poly.vertices());
                     let nf = poly.normal.cast::<f32>();
-                    for k in 1..l.saturating_sub(1) as u32 {
-                        t[jt] = [base, base + k, base + k + 1];
+                    for tri in fan(base, l) {
+                        t[jt] = tri;
                         n[jt] = nf;
                         p[jt] = poly.planarity;
                         if intensity {
@@ -266,29 +274,117 @@ pub fn polygons_to_mesh(polys: &[Polygon], intensity: bool, temperature: bool) -
                 }
             });
     }
+    assemble(
+        vertices,
+        triangles,
+        normals,
+        planarity,
+        intensity.then_some(inten),
+        temperature.then_some(temp),
+    )
+}
+
+/// The fan triangles `(0, k, k+1)` of a polygon of `len` vertices stored from index `base`.
+fn fan(base: u32, len: usize) -> impl Iterator<Item = [u32; 3]> {
+    (1..len.saturating_sub(1) as u32).map(move |k| [base, base + k, base + k + 1])
+}
+
+/// The mesh from its arrays: face normals, face scalar `planarity`, and `intensity` /
+/// `temperature` when given.
+fn assemble(
+    vertices: Vec<Point3<f64>>,
+    triangles: Vec<[u32; 3]>,
+    normals: Vec<Vector3<f32>>,
+    planarity: Vec<f32>,
+    intensity: Option<Vec<f32>>,
+    temperature: Option<Vec<f32>>,
+) -> TriangleMesh {
     let mut m = TriangleMesh {
         vertices,
         triangles,
         face_normals: Some(normals),
         ..TriangleMesh::default()
     };
-    m.face_scalars.push(FaceScalar {
-        name: "planarity".into(),
-        values: planarity,
-    });
-    if intensity {
-        m.face_scalars.push(FaceScalar {
-            name: "intensity".into(),
-            values: inten,
-        });
-    }
-    if temperature {
-        m.face_scalars.push(FaceScalar {
-            name: "temperature".into(),
-            values: temp,
-        });
+    let scalars = [
+        ("planarity", Some(planarity)),
+        ("intensity", intensity),
+        ("temperature", temperature),
+    ];
+    for (name, values) in scalars {
+        if let Some(values) = values {
+            m.face_scalars.push(FaceScalar {
+                name: name.into(),
+                values,
+            });
+        }
     }
     m
+}
+
+/// Fan-triangulates polygons onto the end of a growing mesh, in the layout of
+/// [`polygons_to_mesh`]: the one-thread path, which needs no polygon array (the batch mesher
+/// cuts each polygon on the stack and appends it here).
+pub(crate) struct MeshBuilder {
+    vertices: Vec<Point3<f64>>,
+    triangles: Vec<[u32; 3]>,
+    normals: Vec<Vector3<f32>>,
+    planarity: Vec<f32>,
+    intensity: Option<Vec<f32>>,
+    temperature: Option<Vec<f32>>,
+    /// Polygons pushed, and of them of class planar.
+    pub(crate) polygons: usize,
+    pub(crate) planar: usize,
+}
+
+impl MeshBuilder {
+    /// Room for `polygons` polygons of up to six vertices (room never written costs no memory).
+    pub(crate) fn with_capacity(polygons: usize, intensity: bool, temperature: bool) -> Self {
+        let nt = polygons * (MAX_POLYGON_VERTICES - 2);
+        Self {
+            vertices: Vec::with_capacity(polygons * MAX_POLYGON_VERTICES),
+            triangles: Vec::with_capacity(nt),
+            normals: Vec::with_capacity(nt),
+            planarity: Vec::with_capacity(nt),
+            intensity: intensity.then(|| Vec::with_capacity(nt)),
+            temperature: temperature.then(|| Vec::with_capacity(nt)),
+            polygons: 0,
+            planar: 0,
+        }
+    }
+
+    /// Append polygon `p`'s vertices and fan triangles.
+    #[inline]
+    pub(crate) fn push(&mut self, p: &Polygon) {
+        let base = self.vertices.len() as u32;
+        let l = p.len as usize;
+        self.vertices.extend_from_slice(p.vertices());
+        let nf = p.normal.cast::<f32>();
+        for tri in fan(base, l) {
+            self.triangles.push(tri);
+            self.normals.push(nf);
+            self.planarity.push(p.planarity);
+            if let Some(v) = self.intensity.as_mut() {
+                v.push(p.intensity.unwrap_or(f32::NAN));
+            }
+            if let Some(v) = self.temperature.as_mut() {
+                v.push(p.temperature.unwrap_or(f32::NAN));
+            }
+        }
+        self.polygons += 1;
+        self.planar += usize::from(p.class == PlanarityClass::Planar);
+    }
+
+    /// The mesh.
+    pub(crate) fn finish(self) -> TriangleMesh {
+        assemble(
+            self.vertices,
+            self.triangles,
+            self.normals,
+            self.planarity,
+            self.intensity,
+            self.temperature,
+        )
+    }
 }
 
 /// Split a slice into consecutive pieces of the given lengths (which sum to at most its length).
@@ -1340,6 +1436,21 @@ fn push_polygon(out: &mut Vec<Polygon>, r: &PlaneRec, key: VoxelKey, voxel_size:
     }
 }
 
+/// Record the phases `window` (`sort` plus its share), `fit` and `cut` of a pass of wall time
+/// `pass` whose CPU time per phase is `cpu`.
+fn push_phases(
+    timings: &mut PhaseTimings,
+    sort: std::time::Duration,
+    pass: std::time::Duration,
+    cpu: &[f64; 3],
+) {
+    let total = (cpu[0] + cpu[1] + cpu[2]).max(1e-12);
+    let share = |i: usize| std::time::Duration::from_secs_f64(pass.as_secs_f64() * cpu[i] / total);
+    timings.push("window", sort + share(0));
+    timings.push("fit", share(1));
+    timings.push("cut", share(2));
+}
+
 /// The run length that gives each thread one run of consecutive items (`with_min_len`), so a
 /// fold makes one output per thread and the join copies at most once.
 fn run_len(n: usize) -> usize {
@@ -1415,24 +1526,9 @@ impl VoxelMap {
             // One thread: cut straight into one vector, room reserved for every voxel
             // (untouched room costs no memory).
             let mut out = Vec::with_capacity(self.len());
-            let mut bufs = SolveBufs::default();
-            for (bk, b) in &blocks {
-                solve_block(
-                    self,
-                    *bk,
-                    b,
-                    &b.occ,
-                    params,
-                    None,
-                    &mut bufs,
-                    &mut c,
-                    |l, r| {
-                        if let Some(r) = r {
-                            push_polygon(&mut out, r, key_at(*bk, l), s);
-                        }
-                    },
-                );
-            }
+            self.solve_all(&blocks, params, &mut c, |k, r| {
+                push_polygon(&mut out, r, k, s)
+            });
             out
         } else {
             // Several threads: one slot per voxel, each block writing its own slots in
@@ -1467,17 +1563,77 @@ impl VoxelMap {
             polygons.retain(|p| p.len > 0);
             polygons
         };
-        let pass = t1.elapsed().as_secs_f64();
-        let total = (c[0] + c[1] + c[2]).max(1e-12);
-        let share = |i: usize| std::time::Duration::from_secs_f64(pass * c[i] / total);
-        timings.push("window", t_sort + share(0));
-        timings.push("fit", share(1));
-        timings.push("cut", share(2));
+        push_phases(timings, t_sort, t1.elapsed(), &c);
         let (has_intensity, has_temperature) = self.has_attributes();
         VoxelPolygons {
             polygons,
             has_intensity,
             has_temperature,
+        }
+    }
+
+    /// Mesh the whole map into a triangle mesh, recording the phases of
+    /// [`VoxelMap::mesh_timed`] and `triangulate`; also returns the number of polygons and of
+    /// planar ones. The mesh equals `self.mesh(params).to_triangle_mesh()`. On one thread no
+    /// polygon array is made: each polygon is cut on the stack and appended to the mesh at
+    /// once, so the triangulation is timed within `cut` (224 bytes per voxel less memory
+    /// written and read: 10% faster at 10⁷ points).
+    pub(crate) fn triangle_mesh_timed(
+        &self,
+        params: &MeshParams,
+        timings: &mut PhaseTimings,
+    ) -> (TriangleMesh, usize, usize) {
+        if rayon::current_num_threads() > 1 {
+            let polys = self.mesh_timed(params, timings);
+            let mesh = timings.time("triangulate", || polys.to_triangle_mesh());
+            return (mesh, polys.polygons.len(), polys.planar_count());
+        }
+        let t_all = Instant::now();
+        let blocks = self.sorted_blocks();
+        let t_sort = t_all.elapsed();
+        let t1 = Instant::now();
+        let s = self.voxel_size();
+        let (has_intensity, has_temperature) = self.has_attributes();
+        let mut out = MeshBuilder::with_capacity(self.len(), has_intensity, has_temperature);
+        let mut poly = NO_POLYGON;
+        let mut c = [0.0; 3];
+        self.solve_all(&blocks, params, &mut c, |k, r| {
+            if r.write_polygon(&mut poly, k, s) {
+                out.push(&poly);
+            }
+        });
+        push_phases(timings, t_sort, t1.elapsed(), &c);
+        let (polygons, planar) = (out.polygons, out.planar);
+        let mesh = timings.time("triangulate", || out.finish());
+        (mesh, polygons, planar)
+    }
+
+    /// Solve every window of `blocks` on this thread, calling `emit(key, record)` for each
+    /// voxel with a plane, in key order; adds the phases' CPU time to `times`.
+    fn solve_all(
+        &self,
+        blocks: &[(VoxelKey, &Block)],
+        params: &MeshParams,
+        times: &mut [f64; 3],
+        mut emit: impl FnMut(VoxelKey, &PlaneRec),
+    ) {
+        let mut bufs = SolveBufs::default();
+        for (bk, b) in blocks {
+            solve_block(
+                self,
+                *bk,
+                b,
+                &b.occ,
+                params,
+                None,
+                &mut bufs,
+                times,
+                |l, r| {
+                    if let Some(r) = r {
+                        emit(key_at(*bk, l), r);
+                    }
+                },
+            );
         }
     }
 
@@ -1771,6 +1927,8 @@ mod tests {
         assert_eq!(cases, 102);
     }
 
+    /// Both triangulation paths (the parallel slices on several threads, the appending
+    /// builder on one) against a plain fan.
     #[test]
     fn parallel_triangulation_matches_serial_fan() {
         let mut rng = SplitMix64::new(3);
@@ -1792,7 +1950,28 @@ mod tests {
                 polys.push(p);
             }
         }
-        let m = polygons_to_mesh(&polys, true, false);
+        let on = |threads: usize| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap()
+                .install(|| polygons_to_mesh(&polys, true, false))
+        };
+        let (m, one) = (on(3), on(1));
+        assert_eq!((&one.vertices, &one.triangles), (&m.vertices, &m.triangles));
+        assert_eq!(one.face_normals, m.face_normals);
+        let bits = |m: &TriangleMesh| -> Vec<(String, Vec<u32>)> {
+            let f = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect();
+            m.face_scalars
+                .iter()
+                .map(|s| (s.name.clone(), f(&s.values)))
+                .collect()
+        };
+        assert_eq!(
+            bits(&one),
+            bits(&m),
+            "face scalars differ between the two paths"
+        );
         let (mut v, mut t, mut inten) = (Vec::new(), Vec::new(), Vec::new());
         for p in &polys {
             let base = v.len() as u32;

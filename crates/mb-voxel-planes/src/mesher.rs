@@ -138,7 +138,8 @@ impl Mesher for VoxelPlanesMesher {
 
     /// Builds the map from every scan (each scan's `sensor_origin_in_world` orients its
     /// normals; without one, normals point away from that scan's centroid, or +z where that is
-    /// ambiguous), then meshes it. Phases: `accumulate`, `window`, `fit`, `cut`, `triangulate`.
+    /// ambiguous), then meshes it. Phases: `accumulate`, `window`, `fit`, `cut`, `triangulate` (on
+    /// one thread polygons are triangulated as they are cut, within `cut`).
     fn mesh(&self, input: &Ensemble) -> Result<MeshOutput, MeshError> {
         check_input(input)?;
         let mut out = MeshOutput::default();
@@ -156,12 +157,12 @@ impl Mesher for VoxelPlanesMesher {
             })?;
         }
         out.timings.push("accumulate", t0.elapsed());
-        let polys = map.mesh_timed(&self.params, &mut out.timings);
-        out.mesh = out.timings.time("triangulate", || polys.to_triangle_mesh());
+        let (mesh, polygons, planar) = map.triangle_mesh_timed(&self.params, &mut out.timings);
+        out.mesh = mesh;
         let c = &mut out.counters;
         c.insert("occupied_voxels".into(), map.len() as f64);
-        c.insert("polygons".into(), polys.polygons.len() as f64);
-        c.insert("planar_voxels".into(), polys.planar_count() as f64);
+        c.insert("polygons".into(), polygons as f64);
+        c.insert("planar_voxels".into(), planar as f64);
         c.insert("map_bytes".into(), map.map_bytes() as f64);
         c.insert(
             "map_bytes_per_voxel".into(),
