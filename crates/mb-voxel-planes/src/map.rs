@@ -94,17 +94,22 @@ impl Shard {
             KeyMap::with_capacity_and_hasher(pending.len() / 16 + 4, Default::default());
         let mut firsts: Vec<u32> = Vec::new();
         let mut counts: Vec<u32> = Vec::new();
+        // Scan order brings runs of voxels of one block: the last block's group skips the table.
+        let mut last = (VoxelKey::new(i32::MIN, i32::MIN, i32::MIN), 0u32);
         let gid: Vec<u32> = pending
             .iter()
             .enumerate()
             .map(|(i, p)| {
-                let g = *group_of.entry(p.block).or_insert_with(|| {
-                    firsts.push(i as u32);
-                    counts.push(0);
-                    (firsts.len() - 1) as u32
-                });
-                counts[g as usize] += 1;
-                g
+                if p.block != last.0 {
+                    let g = *group_of.entry(p.block).or_insert_with(|| {
+                        firsts.push(i as u32);
+                        counts.push(0);
+                        (firsts.len() - 1) as u32
+                    });
+                    last = (p.block, g);
+                }
+                counts[last.1 as usize] += 1;
+                last.1
             })
             .collect();
         drop(group_of);

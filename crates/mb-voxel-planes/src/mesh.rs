@@ -337,11 +337,14 @@ pub(crate) struct MeshBuilder {
 }
 
 impl MeshBuilder {
-    /// Room for `polygons` polygons of up to six vertices (room never written costs no memory).
+    /// Room for about `polygons` polygons: four vertices and two triangles each (the mean of
+    /// a plane's cut is under four; beyond that the arrays grow, which for large ones remaps
+    /// pages rather than copying). Room never written costs no memory, but reserving the
+    /// six-vertex worst case would claim twice the address space of the mesh.
     pub(crate) fn with_capacity(polygons: usize, intensity: bool, temperature: bool) -> Self {
-        let nt = polygons * (MAX_POLYGON_VERTICES - 2);
+        let nt = polygons * 2;
         Self {
-            vertices: Vec::with_capacity(polygons * MAX_POLYGON_VERTICES),
+            vertices: Vec::with_capacity(polygons * 4),
             triangles: Vec::with_capacity(nt),
             normals: Vec::with_capacity(nt),
             planarity: Vec::with_capacity(nt),
