@@ -274,14 +274,15 @@ pub fn polygons_to_mesh(polys: &[Polygon], intensity: bool, temperature: bool) -
                 }
             });
     }
-    assemble(
+    MeshArrays {
         vertices,
         triangles,
         normals,
         planarity,
-        intensity.then_some(inten),
-        temperature.then_some(temp),
-    )
+        intensity: intensity.then_some(inten),
+        temperature: temperature.then_some(temp),
+    }
+    .into_mesh()
 }
 
 /// The fan triangles `(0, k, k+1)` of a polygon of `len` vertices stored from index `base`.
@@ -289,48 +290,48 @@ fn fan(base: u32, len: usize) -> impl Iterator<Item = [u32; 3]> {
     (1..len.saturating_sub(1) as u32).map(move |k| [base, base + k, base + k + 1])
 }
 
-/// The mesh from its arrays: face normals, face scalar `planarity`, and `intensity` /
-/// `temperature` when given.
-fn assemble(
+/// The arrays of a fan-triangulated mesh: vertices, triangles, a normal and a planarity per
+/// face, and `intensity` / `temperature` per face when the map carries them.
+struct MeshArrays {
     vertices: Vec<Point3<f64>>,
     triangles: Vec<[u32; 3]>,
     normals: Vec<Vector3<f32>>,
     planarity: Vec<f32>,
     intensity: Option<Vec<f32>>,
     temperature: Option<Vec<f32>>,
-) -> TriangleMesh {
-    let mut m = TriangleMesh {
-        vertices,
-        triangles,
-        face_normals: Some(normals),
-        ..TriangleMesh::default()
-    };
-    let scalars = [
-        ("planarity", Some(planarity)),
-        ("intensity", intensity),
-        ("temperature", temperature),
-    ];
-    for (name, values) in scalars {
-        if let Some(values) = values {
-            m.face_scalars.push(FaceScalar {
-                name: name.into(),
-                values,
-            });
+}
+
+impl MeshArrays {
+    /// The mesh, with the face scalars in the order planarity, intensity, temperature.
+    fn into_mesh(self) -> TriangleMesh {
+        let mut m = TriangleMesh {
+            vertices: self.vertices,
+            triangles: self.triangles,
+            face_normals: Some(self.normals),
+            ..TriangleMesh::default()
+        };
+        let scalars = [
+            ("planarity", Some(self.planarity)),
+            ("intensity", self.intensity),
+            ("temperature", self.temperature),
+        ];
+        for (name, values) in scalars {
+            if let Some(values) = values {
+                m.face_scalars.push(FaceScalar {
+                    name: name.into(),
+                    values,
+                });
+            }
         }
+        m
     }
-    m
 }
 
 /// Fan-triangulates polygons onto the end of a growing mesh, in the layout of
 /// [`polygons_to_mesh`]: the one-thread path, which needs no polygon array (the batch mesher
 /// cuts each polygon on the stack and appends it here).
 pub(crate) struct MeshBuilder {
-    vertices: Vec<Point3<f64>>,
-    triangles: Vec<[u32; 3]>,
-    normals: Vec<Vector3<f32>>,
-    planarity: Vec<f32>,
-    intensity: Option<Vec<f32>>,
-    temperature: Option<Vec<f32>>,
+    out: MeshArrays,
     /// Polygons pushed, and of them of class planar.
     pub(crate) polygons: usize,
     pub(crate) planar: usize,
@@ -344,12 +345,14 @@ impl MeshBuilder {
     pub(crate) fn with_capacity(polygons: usize, intensity: bool, temperature: bool) -> Self {
         let nt = polygons * 2;
         Self {
-            vertices: Vec::with_capacity(polygons * 4),
-            triangles: Vec::with_capacity(nt),
-            normals: Vec::with_capacity(nt),
-            planarity: Vec::with_capacity(nt),
-            intensity: intensity.then(|| Vec::with_capacity(nt)),
-            temperature: temperature.then(|| Vec::with_capacity(nt)),
+            out: MeshArrays {
+                vertices: Vec::with_capacity(polygons * 4),
+                triangles: Vec::with_capacity(nt),
+                normals: Vec::with_capacity(nt),
+                planarity: Vec::with_capacity(nt),
+                intensity: intensity.then(|| Vec::with_capacity(nt)),
+                temperature: temperature.then(|| Vec::with_capacity(nt)),
+            },
             polygons: 0,
             planar: 0,
         }
@@ -358,18 +361,18 @@ impl MeshBuilder {
     /// Append polygon `p`'s vertices and fan triangles.
     #[inline]
     pub(crate) fn push(&mut self, p: &Polygon) {
-        let base = self.vertices.len() as u32;
-        let l = p.len as usize;
-        self.vertices.extend_from_slice(p.vertices());
+        let o = &mut self.out;
+        let base = o.vertices.len() as u32;
+        o.vertices.extend_from_slice(p.vertices());
         let nf = p.normal.cast::<f32>();
-        for tri in fan(base, l) {
-            self.triangles.push(tri);
-            self.normals.push(nf);
-            self.planarity.push(p.planarity);
-            if let Some(v) = self.intensity.as_mut() {
+        for tri in fan(base, p.len as usize) {
+            o.triangles.push(tri);
+            o.normals.push(nf);
+            o.planarity.push(p.planarity);
+            if let Some(v) = o.intensity.as_mut() {
                 v.push(p.intensity.unwrap_or(f32::NAN));
             }
-            if let Some(v) = self.temperature.as_mut() {
+            if let Some(v) = o.temperature.as_mut() {
                 v.push(p.temperature.unwrap_or(f32::NAN));
             }
         }
@@ -379,14 +382,7 @@ impl MeshBuilder {
 
     /// The mesh.
     pub(crate) fn finish(self) -> TriangleMesh {
-        assemble(
-            self.vertices,
-            self.triangles,
-            self.normals,
-            self.planarity,
-            self.intensity,
-            self.temperature,
-        )
+        self.out.into_mesh()
     }
 }
 
