@@ -107,7 +107,11 @@
 //!   polygons). `Mesher::mesh` on one thread makes no polygon array at all: each polygon is
 //!   cut on the stack and fan-triangulated onto the end of the mesh (224 bytes per voxel less
 //!   written and read back). A window's neighbours are found by an
-//!   inlined mask test (the block lookup is out of line and cached per block). Instructions
+//!   inlined mask test; the neighbouring blocks by nine cursors that walk the sorted block
+//!   list in step, one per row of blocks, rather than by hash lookups (same instruction
+//!   count, but the list is read in order: at 10⁷ points the `window` phase fell from 110 to
+//!   88 ns/point, median of 6 interleaved runs; the incremental path, which visits scattered
+//!   blocks, looks them up out of line and caches them per block). Instructions
 //!   (callgrind, 2M-point hall): 853 M for the previous implementation, 660 M now (−23 %);
 //!   criterion, same session: 1.3–1.4×. The earlier step (sorted gather + row cursors → block
 //!   by block) was 1.4–1.6× in CPU time.

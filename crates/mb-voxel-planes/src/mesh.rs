@@ -1257,6 +1257,16 @@ impl<'a, T, F: Fn(VoxelKey) -> Option<&'a T>> Around<'a, T, F> {
         }
     }
 
+    /// With every neighbour already known (`near[(ox+1)*9 + (oy+1)*3 + (oz+1)]`): `lookup` is
+    /// never called.
+    fn known(key: VoxelKey, lookup: F, near: &[Option<&'a T>; 27]) -> Self {
+        Self {
+            key,
+            lookup,
+            cache: near.map(Some),
+        }
+    }
+
     /// The item of the block at offset `(ox, oy, oz)` (each in `-1..=1`).
     #[inline(always)]
     fn get(&mut self, ox: i32, oy: i32, oz: i32) -> Option<&'a T> {
@@ -1331,6 +1341,65 @@ fn changed_near<'a>(
     masks.get(ox, oy, oz).is_some_and(|m| (m[w] >> b) & 1 == 1)
 }
 
+/// The 27 blocks around each block of a key-sorted block list, found by nine cursors, one
+/// per row `(x+dx, y+dy)` of blocks, that walk the list in step with the block visited. The
+/// batch mesh visits blocks in this order, so each cursor moves about one entry per block,
+/// through memory in order, where a hash lookup per neighbour would miss the cache once the
+/// map outgrows it.
+struct Rows<'s, 'a> {
+    blocks: &'s [(VoxelKey, &'a Block)],
+    /// Per row, the first entry not before `(x+dx, y+dy, z-1)` of the last block visited.
+    pos: [usize; 9],
+    /// The index the cursors expect next.
+    next: usize,
+}
+
+impl<'s, 'a> Rows<'s, 'a> {
+    /// Cursors placed for visiting `blocks[at..]` in order.
+    fn new(blocks: &'s [(VoxelKey, &'a Block)], at: usize) -> Self {
+        let mut pos = [0; 9];
+        if let Some((k, _)) = blocks.get(at) {
+            for (r, p) in pos.iter_mut().enumerate() {
+                let t = k.offset(r as i32 / 3 - 1, r as i32 % 3 - 1, -1);
+                *p = blocks.partition_point(|e| e.0.cmp_xyz(&t).is_lt());
+            }
+        }
+        Self {
+            blocks,
+            pos,
+            next: at,
+        }
+    }
+
+    /// The neighbours of `blocks[i]` (itself in the middle), indexed as [`Around`] does;
+    /// `i` at or after the last block visited.
+    fn around(&mut self, i: usize) -> [Option<&'a Block>; 27] {
+        let mut near = [None; 27];
+        self.next = i + 1;
+        let Some((k, _)) = self.blocks.get(i) else {
+            return near;
+        };
+        for (r, p) in self.pos.iter_mut().enumerate() {
+            let lo = k.offset(r as i32 / 3 - 1, r as i32 % 3 - 1, -1);
+            while self
+                .blocks
+                .get(*p)
+                .is_some_and(|e| e.0.cmp_xyz(&lo).is_lt())
+            {
+                *p += 1;
+            }
+            for (ek, eb) in self.blocks[*p..].iter().take(3) {
+                let dz = ek.z - lo.z;
+                if (ek.x, ek.y) != (lo.x, lo.y) || dz > 2 {
+                    break;
+                }
+                near[r * 3 + dz as usize] = Some(*eb);
+            }
+        }
+        near
+    }
+}
+
 /// Per-thread scratch space of [`solve_block`].
 #[derive(Default)]
 struct SolveBufs {
@@ -1346,8 +1415,9 @@ struct SolveBufs {
 /// every selected local index (`None` for an unoccupied one or one without a plane), which
 /// cuts the polygon where it is wanted, and adds the CPU time of the three phases (window,
 /// fit, emit) to `times`. With `changed`, a selected voxel is
-/// skipped (no `emit`) unless it or a voxel of its window changed. Returns the number of
-/// windows solved.
+/// skipped (no `emit`) unless it or a voxel of its window changed. The neighbouring blocks are
+/// `near` when the caller knows them ([`Rows`]), else looked up as needed. Returns the number
+/// of windows solved.
 #[allow(clippy::too_many_arguments)]
 fn solve_block(
     map: &VoxelMap,
@@ -1356,12 +1426,17 @@ fn solve_block(
     mask: &Mask,
     params: &MeshParams,
     changed: Option<&KeyMap<Mask>>,
+    near: Option<&[Option<&Block>; 27]>,
     bufs: &mut SolveBufs,
     times: &mut [f64; 3],
     mut emit: impl FnMut(u16, Option<&PlaneRec>),
 ) -> usize {
     let t0 = Instant::now();
-    let mut nh = Around::new(bk, |k| map.block(k));
+    let lookup = |k| map.block(k);
+    let mut nh = match near {
+        Some(near) => Around::known(bk, lookup, near),
+        None => Around::new(bk, lookup),
+    };
     let mut dirty = changed.map(|m| Around::new(bk, move |k| m.get(&k)));
     bufs.at.clear();
     let mut used = 0;
@@ -1540,19 +1615,33 @@ impl VoxelMap {
             let cpu: Vec<[f64; 3]> = blocks
                 .par_iter()
                 .zip(slots)
+                .enumerate()
                 .with_min_len(4)
-                .map_init(SolveBufs::default, |bufs, ((bk, b), out)| {
-                    let mut t = [0.0; 3];
-                    let mut i = 0;
-                    solve_block(self, *bk, b, &b.occ, params, None, bufs, &mut t, |l, r| {
-                        if let (Some(r), Some(slot)) = (r, out.get_mut(i)) {
-                            // A plane that misses the cube leaves the empty slot.
-                            r.write_polygon(slot, key_at(*bk, l), s);
+                .map_init(
+                    || (SolveBufs::default(), Rows::new(&blocks, blocks.len())),
+                    |(bufs, rows), (bi, ((bk, b), out))| {
+                        // A job visits a run of blocks in order: the cursors are placed anew
+                        // where a run starts.
+                        if rows.next != bi {
+                            *rows = Rows::new(&blocks, bi);
                         }
-                        i += 1;
-                    });
-                    t
-                })
+                        let near = rows.around(bi);
+                        let mut t = [0.0; 3];
+                        let mut i = 0;
+                        let mut emit = |l, r: Option<&PlaneRec>| {
+                            if let (Some(r), Some(slot)) = (r, out.get_mut(i)) {
+                                // A plane that misses the cube leaves the empty slot.
+                                r.write_polygon(slot, key_at(*bk, l), s);
+                            }
+                            i += 1;
+                        };
+                        let near = Some(&near);
+                        solve_block(
+                            self, *bk, b, &b.occ, params, None, near, bufs, &mut t, &mut emit,
+                        );
+                        t
+                    },
+                )
                 .collect();
             for t in &cpu {
                 for (a, b) in c.iter_mut().zip(t) {
@@ -1617,7 +1706,9 @@ impl VoxelMap {
         mut emit: impl FnMut(VoxelKey, &PlaneRec),
     ) {
         let mut bufs = SolveBufs::default();
-        for (bk, b) in blocks {
+        let mut rows = Rows::new(blocks, 0);
+        for (i, (bk, b)) in blocks.iter().enumerate() {
+            let near = rows.around(i);
             solve_block(
                 self,
                 *bk,
@@ -1625,6 +1716,7 @@ impl VoxelMap {
                 &b.occ,
                 params,
                 None,
+                Some(&near),
                 &mut bufs,
                 times,
                 |l, r| {
@@ -1721,6 +1813,7 @@ impl VoxelMap {
                         &m,
                         params,
                         Some(masks),
+                        None,
                         &mut bufs,
                         &mut [0.0; 3],
                         |l, p| up.put(l, p),
@@ -1924,6 +2017,41 @@ mod tests {
         // of three variables minus the two constants.
         let cases = CUT_TABLE.iter().filter(|c| c.len >= 3).count();
         assert_eq!(cases, 102);
+    }
+
+    /// The row cursors against a brute-force search of the sorted list, visiting every block
+    /// in order from a cold start at any index, over dense and sparse random block sets.
+    #[test]
+    fn row_cursors_find_the_same_neighbours_as_a_search() {
+        let mut rng = SplitMix64::new(8);
+        for (n, span) in [(300, 6), (300, 20), (40, 3)] {
+            let mut keys: Vec<VoxelKey> = (0..n)
+                .map(|_| {
+                    let c = |r: &mut SplitMix64| (r.uniform() * span as f64) as i32 - span / 2;
+                    VoxelKey::new(c(&mut rng), c(&mut rng), c(&mut rng))
+                })
+                .collect();
+            keys.sort_unstable_by(|a, b| a.cmp_xyz(b));
+            keys.dedup();
+            let store: Vec<Block> = keys.iter().map(|_| Block::default()).collect();
+            let blocks: Vec<(VoxelKey, &Block)> = keys.iter().copied().zip(&store).collect();
+            let find = |k: VoxelKey| blocks.iter().find(|e| e.0 == k).map(|e| e.1);
+            for start in [0, blocks.len() / 3, blocks.len() - 1] {
+                let mut rows = Rows::new(&blocks, start);
+                for (i, (k, _)) in blocks.iter().enumerate().skip(start) {
+                    let near = rows.around(i);
+                    for (j, got) in near.iter().enumerate() {
+                        let o = (j as i32 / 9 - 1, (j as i32 / 3) % 3 - 1, j as i32 % 3 - 1);
+                        let want = find(k.offset(o.0, o.1, o.2));
+                        assert_eq!(
+                            got.map(|b| b as *const Block),
+                            want.map(|b| b as *const Block),
+                            "block {i} offset {o:?}"
+                        );
+                    }
+                }
+            }
+        }
     }
 
     /// Both triangulation paths (the parallel slices on several threads, the appending
