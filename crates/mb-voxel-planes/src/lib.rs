@@ -104,9 +104,10 @@
 //!   each polygon cut straight into the output: on one thread into one vector, on several
 //!   into per-voxel slots written in parallel and then compacted (joining per-thread vectors
 //!   instead copied half the polygons on one thread, 2× slower at 2 threads on 1.8M
-//!   polygons). `Mesher::mesh` on one thread makes no polygon array at all: each polygon is
-//!   cut on the stack and fan-triangulated onto the end of the mesh (224 bytes per voxel less
-//!   written and read back). A window's neighbours are found by an
+//!   polygons). `Mesher::mesh` makes no polygon array at all: each polygon is cut on the
+//!   stack and fan-triangulated onto the end of its run's mesh (one run on one thread, eight
+//!   runs per thread otherwise, joined in parallel): 224 bytes per voxel less written and read
+//!   back. A window's neighbours are found by an
 //!   inlined mask test; the neighbouring blocks by nine cursors that walk the sorted block
 //!   list in step, one per row of blocks, rather than by hash lookups (same instruction
 //!   count, but the list is read in order: at 10⁷ points the `window` phase fell from 110 to
@@ -127,8 +128,10 @@
 //!   clock gained less than the instruction count (1.2× against 1.33×): what remains is
 //!   waiting on memory (the 505k-voxel map is 46 MB; each window reads 8 voxels' statistics and
 //!   writes a 224-byte polygon). The sparse sector has 2.8× the windows and stays at 20 ms.
-//! * **Harness path** (`Mesher::mesh`, 3 sweeps, 3.6M points, 521k voxels, 2 threads): 0.39–0.47 s
-//!   wall in three runs (was 0.63 s, and 0.71–1.65 s before that).
+//! * **Harness path** (`Mesher::mesh`, 3 sweeps, 3.6M points, 521k voxels, 2 threads): medians
+//!   of 3 in five interleaved pairs 236–345 ms (minima 210–215) against 241–249 ms (minima
+//!   232–242) with the polygon array; peak resident memory 373 → 339 MB, page faults −15 %
+//!   (an earlier session: 0.39–0.47 s, and 0.63 s before that).
 //! * **Scaling**: the constant-density series tiles copies of the hall 50 m apart, one 10⁵-point
 //!   sweep each, so voxels grow with points; the older fixed-scene series (one ever denser
 //!   sweep of one hall: 309 → 244 → 83 ns/point) saturates its voxels and flatters large inputs.

@@ -302,6 +302,53 @@ struct MeshArrays {
 }
 
 impl MeshArrays {
+    /// The arrays of `parts` one after another, each part's triangles shifted by the vertices
+    /// before it; copied in parallel, array by array (one part is returned as it is).
+    fn concat(mut parts: Vec<MeshArrays>) -> MeshArrays {
+        if parts.len() == 1 {
+            if let Some(p) = parts.pop() {
+                return p;
+            }
+        }
+        let mut base = 0u32;
+        let bases: Vec<u32> = parts
+            .iter()
+            .map(|p| {
+                let b = base;
+                base += p.vertices.len() as u32;
+                b
+            })
+            .collect();
+        let opt = |f: fn(&MeshArrays) -> Option<&Vec<f32>>| -> Option<Vec<f32>> {
+            let all: Option<Vec<&[f32]>> = parts.iter().map(|p| f(p).map(|v| &v[..])).collect();
+            all.map(|a| par_concat(&a, 0.0, |_, x| x))
+        };
+        MeshArrays {
+            vertices: par_concat(
+                &parts.iter().map(|p| &p.vertices[..]).collect::<Vec<_>>(),
+                Point3::origin(),
+                |_, v| v,
+            ),
+            triangles: par_concat(
+                &parts.iter().map(|p| &p.triangles[..]).collect::<Vec<_>>(),
+                [0; 3],
+                |i, t| t.map(|v| v + bases[i]),
+            ),
+            normals: par_concat(
+                &parts.iter().map(|p| &p.normals[..]).collect::<Vec<_>>(),
+                Vector3::zeros(),
+                |_, n| n,
+            ),
+            planarity: par_concat(
+                &parts.iter().map(|p| &p.planarity[..]).collect::<Vec<_>>(),
+                0.0,
+                |_, x| x,
+            ),
+            intensity: opt(|p| p.intensity.as_ref()),
+            temperature: opt(|p| p.temperature.as_ref()),
+        }
+    }
+
     /// The mesh, with the face scalars in the order planarity, intensity, temperature.
     fn into_mesh(self) -> TriangleMesh {
         let mut m = TriangleMesh {
@@ -384,6 +431,29 @@ impl MeshBuilder {
     pub(crate) fn finish(self) -> TriangleMesh {
         self.out.into_mesh()
     }
+}
+
+/// `parts` one after another as one vector, each element passed through `f(part, element)`;
+/// the output is filled with `zero` and then copied into, part by part, in parallel.
+fn par_concat<T: Copy + Send + Sync>(
+    parts: &[&[T]],
+    zero: T,
+    f: impl Fn(usize, T) -> T + Sync,
+) -> Vec<T> {
+    let lens: Vec<usize> = parts.iter().map(|p| p.len()).collect();
+    let n = lens.iter().sum();
+    let mut out = Vec::with_capacity(n);
+    out.par_extend((0..n).into_par_iter().map(|_| zero));
+    split_lens(&mut out, &lens)
+        .into_par_iter()
+        .zip(parts)
+        .enumerate()
+        .for_each(|(i, (dst, src))| {
+            for (d, s) in dst.iter_mut().zip(src.iter()) {
+                *d = f(i, *s);
+            }
+        });
+    out
 }
 
 /// Split a slice into consecutive pieces of the given lengths (which sum to at most its length).
@@ -1600,7 +1670,7 @@ impl VoxelMap {
             // One thread: cut straight into one vector, room reserved for every voxel
             // (untouched room costs no memory).
             let mut out = Vec::with_capacity(self.len());
-            self.solve_all(&blocks, params, &mut c, |k, r| {
+            self.solve_run(&blocks, 0..blocks.len(), params, &mut c, |k, r| {
                 push_polygon(&mut out, r, k, s)
             });
             out
@@ -1662,52 +1732,76 @@ impl VoxelMap {
 
     /// Mesh the whole map into a triangle mesh, recording the phases of
     /// [`VoxelMap::mesh_timed`] and `triangulate`; also returns the number of polygons and of
-    /// planar ones. The mesh equals `self.mesh(params).to_triangle_mesh()`. On one thread no
-    /// polygon array is made: each polygon is cut on the stack and appended to the mesh at
-    /// once, so the triangulation is timed within `cut` (224 bytes per voxel less memory
-    /// written and read: 10% faster at 10⁷ points).
+    /// planar ones. The mesh equals `self.mesh(params).to_triangle_mesh()`, but no polygon
+    /// array is made: each polygon is cut on the stack and fan-triangulated onto the end of
+    /// its run's mesh at once, so the triangulation is timed within `cut`. One thread makes
+    /// one run; more threads make eight runs each, whose arrays `triangulate` then joins in
+    /// order (in parallel). Against cutting into a polygon array first, 224 bytes per voxel
+    /// less memory written and read (10% faster at 10⁷ points on one thread).
     pub(crate) fn triangle_mesh_timed(
         &self,
         params: &MeshParams,
         timings: &mut PhaseTimings,
     ) -> (TriangleMesh, usize, usize) {
-        if rayon::current_num_threads() > 1 {
-            let polys = self.mesh_timed(params, timings);
-            let mesh = timings.time("triangulate", || polys.to_triangle_mesh());
-            return (mesh, polys.polygons.len(), polys.planar_count());
-        }
         let t_all = Instant::now();
         let blocks = self.sorted_blocks();
         let t_sort = t_all.elapsed();
         let t1 = Instant::now();
         let s = self.voxel_size();
         let (has_intensity, has_temperature) = self.has_attributes();
-        let mut out = MeshBuilder::with_capacity(self.len(), has_intensity, has_temperature);
-        let mut poly = NO_POLYGON;
+        let threads = rayon::current_num_threads();
+        let runs = if threads == 1 { 1 } else { 8 * threads };
+        let run = blocks.len().div_ceil(runs).max(1);
+        let parts: Vec<(MeshBuilder, [f64; 3])> = blocks
+            .par_chunks(run)
+            .enumerate()
+            .map(|(ri, chunk)| {
+                let voxels = chunk.iter().map(|(_, b)| b.len()).sum();
+                let mut out = MeshBuilder::with_capacity(voxels, has_intensity, has_temperature);
+                let mut poly = NO_POLYGON;
+                let mut c = [0.0; 3];
+                let range = ri * run..ri * run + chunk.len();
+                self.solve_run(&blocks, range, params, &mut c, |k, r| {
+                    if r.write_polygon(&mut poly, k, s) {
+                        out.push(&poly);
+                    }
+                });
+                (out, c)
+            })
+            .collect();
         let mut c = [0.0; 3];
-        self.solve_all(&blocks, params, &mut c, |k, r| {
-            if r.write_polygon(&mut poly, k, s) {
-                out.push(&poly);
+        let (mut polygons, mut planar) = (0, 0);
+        for (b, t) in &parts {
+            for (a, b) in c.iter_mut().zip(t) {
+                *a += b;
             }
-        });
+            polygons += b.polygons;
+            planar += b.planar;
+        }
         push_phases(timings, t_sort, t1.elapsed(), &c);
-        let (polygons, planar) = (out.polygons, out.planar);
-        let mesh = timings.time("triangulate", || out.finish());
+        let mesh = timings.time("triangulate", || {
+            MeshArrays::concat(parts.into_iter().map(|(b, _)| b.out).collect()).into_mesh()
+        });
         (mesh, polygons, planar)
     }
 
-    /// Solve every window of `blocks` on this thread, calling `emit(key, record)` for each
-    /// voxel with a plane, in key order; adds the phases' CPU time to `times`.
-    fn solve_all(
+    /// Solve every window of the blocks `blocks[range]` on this thread, calling
+    /// `emit(key, record)` for each voxel with a plane, in key order; adds the phases' CPU
+    /// time to `times`.
+    fn solve_run(
         &self,
         blocks: &[(VoxelKey, &Block)],
+        range: std::ops::Range<usize>,
         params: &MeshParams,
         times: &mut [f64; 3],
         mut emit: impl FnMut(VoxelKey, &PlaneRec),
     ) {
         let mut bufs = SolveBufs::default();
-        let mut rows = Rows::new(blocks, 0);
-        for (i, (bk, b)) in blocks.iter().enumerate() {
+        let mut rows = Rows::new(blocks, range.start);
+        for i in range {
+            let Some((bk, b)) = blocks.get(i) else {
+                break;
+            };
             let near = rows.around(i);
             solve_block(
                 self,

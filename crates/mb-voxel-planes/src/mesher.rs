@@ -138,8 +138,9 @@ impl Mesher for VoxelPlanesMesher {
 
     /// Builds the map from every scan (each scan's `sensor_origin_in_world` orients its
     /// normals; without one, normals point away from that scan's centroid, or +z where that is
-    /// ambiguous), then meshes it. Phases: `accumulate`, `window`, `fit`, `cut`, `triangulate` (on
-    /// one thread polygons are triangulated as they are cut, within `cut`).
+    /// ambiguous), then meshes it. Phases: `accumulate`, `window`, `fit`, `cut`, `triangulate`
+    /// (polygons are triangulated as they are cut, within `cut`; `triangulate` joins the runs
+    /// of blocks that the threads meshed).
     fn mesh(&self, input: &Ensemble) -> Result<MeshOutput, MeshError> {
         check_input(input)?;
         let mut out = MeshOutput::default();

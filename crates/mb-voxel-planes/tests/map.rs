@@ -165,6 +165,19 @@ fn thread_count_does_not_change_the_mesh() {
             .unwrap();
         let out = pool.install(|| mesher.mesh(&ens)).unwrap();
         outs.push(mesh_bytes(&out.mesh));
+        // The mesher triangulates as it cuts; the polygon route must give the same bytes.
+        let polys = pool.install(|| {
+            batch(
+                &ens.scans.iter().collect::<Vec<_>>(),
+                &MeshParams::default(),
+            )
+        });
+        assert_eq!(out.counters["polygons"], polys.polygons.len() as f64);
+        let via = pool.install(|| polys.to_triangle_mesh());
+        assert!(
+            outs.last() == Some(&mesh_bytes(&via)),
+            "{n} threads: the polygon route differs"
+        );
     }
     assert!(outs[0].len() > 1000);
     assert!(
