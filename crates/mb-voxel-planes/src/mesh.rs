@@ -303,7 +303,8 @@ struct MeshArrays {
 
 impl MeshArrays {
     /// The arrays of `parts` one after another, each part's triangles shifted by the vertices
-    /// before it; copied in parallel, array by array (one part is returned as it is).
+    /// before it; copied in parallel, array by array, each part's array freed once copied (one
+    /// part is returned as it is).
     fn concat(mut parts: Vec<MeshArrays>) -> MeshArrays {
         if parts.len() == 1 {
             if let Some(p) = parts.pop() {
@@ -319,33 +320,46 @@ impl MeshArrays {
                 b
             })
             .collect();
-        let opt = |f: fn(&MeshArrays) -> Option<&Vec<f32>>| -> Option<Vec<f32>> {
-            let all: Option<Vec<&[f32]>> = parts.iter().map(|p| f(p).map(|v| &v[..])).collect();
-            all.map(|a| par_concat(&a, 0.0, |_, x| x))
+        fn same<T>(_: usize, x: T) -> T {
+            x
+        }
+        let first = parts.first();
+        let with_i = first.is_some_and(|p| p.intensity.is_some());
+        let with_t = first.is_some_and(|p| p.temperature.is_some());
+        let mut take = |f: fn(&mut MeshArrays) -> Vec<f32>| {
+            par_concat(parts.iter_mut().map(f).collect(), 0.0, same)
         };
+        let planarity = take(|p| std::mem::take(&mut p.planarity));
+        let intensity = with_i.then(|| take(|p| p.intensity.take().unwrap_or_default()));
+        let temperature = with_t.then(|| take(|p| p.temperature.take().unwrap_or_default()));
         MeshArrays {
             vertices: par_concat(
-                &parts.iter().map(|p| &p.vertices[..]).collect::<Vec<_>>(),
+                parts
+                    .iter_mut()
+                    .map(|p| std::mem::take(&mut p.vertices))
+                    .collect(),
                 Point3::origin(),
-                |_, v| v,
+                same,
             ),
             triangles: par_concat(
-                &parts.iter().map(|p| &p.triangles[..]).collect::<Vec<_>>(),
+                parts
+                    .iter_mut()
+                    .map(|p| std::mem::take(&mut p.triangles))
+                    .collect(),
                 [0; 3],
-                |i, t| t.map(|v| v + bases[i]),
+                |i, t: [u32; 3]| t.map(|v| v + bases[i]),
             ),
             normals: par_concat(
-                &parts.iter().map(|p| &p.normals[..]).collect::<Vec<_>>(),
+                parts
+                    .iter_mut()
+                    .map(|p| std::mem::take(&mut p.normals))
+                    .collect(),
                 Vector3::zeros(),
-                |_, n| n,
+                same,
             ),
-            planarity: par_concat(
-                &parts.iter().map(|p| &p.planarity[..]).collect::<Vec<_>>(),
-                0.0,
-                |_, x| x,
-            ),
-            intensity: opt(|p| p.intensity.as_ref()),
-            temperature: opt(|p| p.temperature.as_ref()),
+            planarity,
+            intensity,
+            temperature,
         }
     }
 
@@ -434,9 +448,10 @@ impl MeshBuilder {
 }
 
 /// `parts` one after another as one vector, each element passed through `f(part, element)`;
-/// the output is filled with `zero` and then copied into, part by part, in parallel.
+/// the output is filled with `zero` and then copied into, part by part, in parallel; the parts
+/// are freed on return.
 fn par_concat<T: Copy + Send + Sync>(
-    parts: &[&[T]],
+    parts: Vec<Vec<T>>,
     zero: T,
     f: impl Fn(usize, T) -> T + Sync,
 ) -> Vec<T> {
@@ -1752,7 +1767,7 @@ impl VoxelMap {
         let threads = rayon::current_num_threads();
         let runs = if threads == 1 { 1 } else { 8 * threads };
         let run = blocks.len().div_ceil(runs).max(1);
-        let parts: Vec<(MeshBuilder, [f64; 3])> = blocks
+        let mut parts: Vec<(MeshBuilder, [f64; 3])> = blocks
             .par_chunks(run)
             .enumerate()
             .map(|(ri, chunk)| {
@@ -1769,6 +1784,11 @@ impl VoxelMap {
                 (out, c)
             })
             .collect();
+        if parts.is_empty() {
+            // An empty map: still the face scalars the map's attributes call for.
+            let none = MeshBuilder::with_capacity(0, has_intensity, has_temperature);
+            parts.push((none, [0.0; 3]));
+        }
         let mut c = [0.0; 3];
         let (mut polygons, mut planar) = (0, 0);
         for (b, t) in &parts {
