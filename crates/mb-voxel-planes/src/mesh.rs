@@ -184,105 +184,31 @@ pub struct MeshDelta {
     pub full: bool,
 }
 
-/// Fan-triangulate polygons into one mesh. With several threads it runs in parallel over
-/// fixed blocks of polygons, each writing its own slice of the output arrays (sizes known from
-/// a first counting pass); on one thread it appends (a [`MeshBuilder`]). Either way the result
-/// does not depend on the thread count.
+/// Fan-triangulate polygons into one mesh (vertices not shared between polygons), in runs of
+/// consecutive polygons (one on one thread, eight per thread otherwise) triangulated in
+/// parallel and joined in order, so the result does not depend on the thread count.
 pub fn polygons_to_mesh(polys: &[Polygon], intensity: bool, temperature: bool) -> TriangleMesh {
-    if rayon::current_num_threads() == 1 {
-        let mut b = MeshBuilder::with_capacity(polys.len(), intensity, temperature);
-        for p in polys {
-            b.push(p);
-        }
-        return b.finish();
-    }
-    const BLOCK: usize = 8192;
-    let counts: Vec<(usize, usize)> = polys
-        .par_chunks(BLOCK)
+    let run = polys.len().div_ceil(run_count()).max(1);
+    let parts: Vec<MeshArrays> = polys
+        .par_chunks(run)
         .map(|c| {
-            c.iter().fold((0, 0), |(v, t), p| {
-                let l = p.len as usize;
-                (v + l, t + l.saturating_sub(2))
-            })
+            let mut b = MeshBuilder::with_capacity(c.len(), intensity, temperature);
+            for p in c {
+                b.push(p);
+            }
+            b.out
         })
         .collect();
-    let nv: usize = counts.iter().map(|c| c.0).sum();
-    let nt: usize = counts.iter().map(|c| c.1).sum();
-    let fill = |n: usize, f: bool| -> Vec<f32> {
-        let mut v = Vec::with_capacity(if f { n } else { 0 });
-        if f {
-            v.par_extend((0..n).into_par_iter().map(|_| 0.0f32));
-        }
-        v
-    };
-    let mut vertices: Vec<Point3<f64>> = Vec::with_capacity(nv);
-    vertices.par_extend((0..nv).into_par_iter().map(|_| Point3::origin()));
-    let mut triangles: Vec<[u32; 3]> = Vec::with_capacity(nt);
-    triangles.par_extend((0..nt).into_par_iter().map(|_| [0u32; 3]));
-    let mut normals: Vec<Vector3<f32>> = Vec::with_capacity(nt);
-    normals.par_extend((0..nt).into_par_iter().map(|_| Vector3::zeros()));
-    let mut planarity = fill(nt, true);
-    let mut inten = fill(nt, intensity);
-    let mut temp = fill(nt, temperature);
-    {
-        let vl: Vec<usize> = counts.iter().map(|c| c.0).collect();
-        let tl: Vec<usize> = counts.iter().map(|c| c.1).collect();
-        let zl = vec![0; counts.len()];
-        let vs = split_lens(&mut vertices, &vl);
-        let ts = split_lens(&mut triangles, &tl);
-        let ns = split_lens(&mut normals, &tl);
-        let ps = split_lens(&mut planarity, &tl);
-        let is = split_lens(&mut inten, if intensity { &tl } else { &zl });
-        let es = split_lens(&mut temp, if temperature { &tl } else { &zl });
-        let mut base = 0u32;
-        let jobs: Vec<_> = polys
-            .chunks(BLOCK)
-            .zip(vs)
-            .zip(ts)
-            .zip(ns)
-            .zip(ps)
-            .zip(is)
-            .zip(es)
-            .zip(&vl)
-            .map(|(((((((c, v), t), n), p), i), e), &l)| {
-                let b = base;
-                base += l as u32;
-                (c, b, v, t, n, p, i, e)
-            })
-            .collect();
-        jobs.into_par_iter()
-            .for_each(|(c, mut base, v, t, n, p, i, e)| {
-                let (mut jv, mut jt) = (0, 0);
-                for poly in c {
-                    let l = poly.len as usize;
-                    v[jv..jv + l].copy_from_slice(poly.vertices());
-                    let nf = poly.normal.cast::<f32>();
-                    for tri in fan(base, l) {
-                        t[jt] = tri;
-                        n[jt] = nf;
-                        p[jt] = poly.planarity;
-                        if intensity {
-                            i[jt] = poly.intensity.unwrap_or(f32::NAN);
-                        }
-                        if temperature {
-                            e[jt] = poly.temperature.unwrap_or(f32::NAN);
-                        }
-                        jt += 1;
-                    }
-                    jv += l;
-                    base += l as u32;
-                }
-            });
+    MeshArrays::concat(parts, intensity, temperature).into_mesh()
+}
+
+/// How many runs a batch pass splits its work into: one on one thread (nothing to join), else
+/// eight per thread (for balance; joining them costs one parallel copy).
+fn run_count() -> usize {
+    match rayon::current_num_threads() {
+        1 => 1,
+        t => 8 * t,
     }
-    MeshArrays {
-        vertices,
-        triangles,
-        normals,
-        planarity,
-        intensity: intensity.then_some(inten),
-        temperature: temperature.then_some(temp),
-    }
-    .into_mesh()
 }
 
 /// The fan triangles `(0, k, k+1)` of a polygon of `len` vertices stored from index `base`.
@@ -304,8 +230,8 @@ struct MeshArrays {
 impl MeshArrays {
     /// The arrays of `parts` one after another, each part's triangles shifted by the vertices
     /// before it; copied in parallel, array by array, each part's array freed once copied (one
-    /// part is returned as it is).
-    fn concat(mut parts: Vec<MeshArrays>) -> MeshArrays {
+    /// part is returned as it is). The attribute arrays are kept when asked for.
+    fn concat(mut parts: Vec<MeshArrays>, intensity: bool, temperature: bool) -> MeshArrays {
         if parts.len() == 1 {
             if let Some(p) = parts.pop() {
                 return p;
@@ -323,15 +249,12 @@ impl MeshArrays {
         fn same<T>(_: usize, x: T) -> T {
             x
         }
-        let first = parts.first();
-        let with_i = first.is_some_and(|p| p.intensity.is_some());
-        let with_t = first.is_some_and(|p| p.temperature.is_some());
         let mut take = |f: fn(&mut MeshArrays) -> Vec<f32>| {
             par_concat(parts.iter_mut().map(f).collect(), 0.0, same)
         };
         let planarity = take(|p| std::mem::take(&mut p.planarity));
-        let intensity = with_i.then(|| take(|p| p.intensity.take().unwrap_or_default()));
-        let temperature = with_t.then(|| take(|p| p.temperature.take().unwrap_or_default()));
+        let intensity = intensity.then(|| take(|p| p.intensity.take().unwrap_or_default()));
+        let temperature = temperature.then(|| take(|p| p.temperature.take().unwrap_or_default()));
         MeshArrays {
             vertices: par_concat(
                 parts
@@ -388,9 +311,9 @@ impl MeshArrays {
     }
 }
 
-/// Fan-triangulates polygons onto the end of a growing mesh, in the layout of
-/// [`polygons_to_mesh`]: the one-thread path, which needs no polygon array (the batch mesher
-/// cuts each polygon on the stack and appends it here).
+/// Fan-triangulates polygons onto the end of a growing mesh: one run of [`polygons_to_mesh`],
+/// or of the batch mesher, which cuts each polygon on the stack and appends it here (no
+/// polygon array).
 pub(crate) struct MeshBuilder {
     out: MeshArrays,
     /// Polygons pushed, and of them of class planar.
@@ -439,11 +362,6 @@ impl MeshBuilder {
         }
         self.polygons += 1;
         self.planar += usize::from(p.class == PlanarityClass::Planar);
-    }
-
-    /// The mesh.
-    pub(crate) fn finish(self) -> TriangleMesh {
-        self.out.into_mesh()
     }
 }
 
@@ -1749,9 +1667,8 @@ impl VoxelMap {
     /// [`VoxelMap::mesh_timed`] and `triangulate`; also returns the number of polygons and of
     /// planar ones. The mesh equals `self.mesh(params).to_triangle_mesh()`, but no polygon
     /// array is made: each polygon is cut on the stack and fan-triangulated onto the end of
-    /// its run's mesh at once, so the triangulation is timed within `cut`. One thread makes
-    /// one run; more threads make eight runs each, whose arrays `triangulate` then joins in
-    /// order (in parallel). Against cutting into a polygon array first, 224 bytes per voxel
+    /// its run's mesh at once, so the triangulation is timed within `cut`; `triangulate` joins
+    /// the runs ([`run_count`]) in order. Against cutting into a polygon array first, 224 bytes per voxel
     /// less memory written and read (10% faster at 10⁷ points on one thread).
     pub(crate) fn triangle_mesh_timed(
         &self,
@@ -1764,10 +1681,8 @@ impl VoxelMap {
         let t1 = Instant::now();
         let s = self.voxel_size();
         let (has_intensity, has_temperature) = self.has_attributes();
-        let threads = rayon::current_num_threads();
-        let runs = if threads == 1 { 1 } else { 8 * threads };
-        let run = blocks.len().div_ceil(runs).max(1);
-        let mut parts: Vec<(MeshBuilder, [f64; 3])> = blocks
+        let run = blocks.len().div_ceil(run_count()).max(1);
+        let parts: Vec<(MeshBuilder, [f64; 3])> = blocks
             .par_chunks(run)
             .enumerate()
             .map(|(ri, chunk)| {
@@ -1784,11 +1699,6 @@ impl VoxelMap {
                 (out, c)
             })
             .collect();
-        if parts.is_empty() {
-            // An empty map: still the face scalars the map's attributes call for.
-            let none = MeshBuilder::with_capacity(0, has_intensity, has_temperature);
-            parts.push((none, [0.0; 3]));
-        }
         let mut c = [0.0; 3];
         let (mut polygons, mut planar) = (0, 0);
         for (b, t) in &parts {
@@ -1800,7 +1710,8 @@ impl VoxelMap {
         }
         push_phases(timings, t_sort, t1.elapsed(), &c);
         let mesh = timings.time("triangulate", || {
-            MeshArrays::concat(parts.into_iter().map(|(b, _)| b.out).collect()).into_mesh()
+            let parts = parts.into_iter().map(|(b, _)| b.out).collect();
+            MeshArrays::concat(parts, has_intensity, has_temperature).into_mesh()
         });
         (mesh, polygons, planar)
     }
@@ -2198,6 +2109,16 @@ mod tests {
                 .unwrap()
                 .install(|| polygons_to_mesh(&polys, true, false))
         };
+        for threads in [1, 3] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let empty = pool.install(|| polygons_to_mesh(&[], true, true));
+            assert!(empty.vertices.is_empty() && empty.triangles.is_empty());
+            let names: Vec<&str> = empty.face_scalars.iter().map(|s| s.name.as_str()).collect();
+            assert_eq!(names, ["planarity", "intensity", "temperature"]);
+        }
         let (m, one) = (on(3), on(1));
         assert_eq!((&one.vertices, &one.triangles), (&m.vertices, &m.triangles));
         assert_eq!(one.face_normals, m.face_normals);
