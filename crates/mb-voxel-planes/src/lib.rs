@@ -101,13 +101,12 @@
 //! * **Full mesh**: blocks sorted by key, solved block by block on all threads (window merge
 //!   with shift terms collected per axis, closed-form eigen-solve, plane–cube cut by a
 //!   256-case table of edge cycles, fallback to the general cut only within 1e-9 of a corner),
-//!   each polygon cut straight into the output. [`VoxelMap::mesh`] (polygons) cuts on one
-//!   thread into one vector, on several into per-voxel slots written in parallel and then
-//!   compacted (appending per-thread vectors on one thread instead was 2× slower at 2 threads
-//!   on 1.8M polygons). `Mesher::mesh` makes no polygon array at all: each polygon is cut on
-//!   the stack and fan-triangulated onto the end of its run's mesh (one run on one thread,
-//!   eight runs per thread otherwise, joined array by array in parallel): 224 bytes per voxel
-//!   less written and read back. A window's neighbours are found by an
+//!   each polygon cut straight into the output of its run of blocks (one run on one thread,
+//!   eight per thread otherwise), the runs joined in parallel (appending per-thread vectors on
+//!   one thread was 2× slower at 2 threads on 1.8M polygons). [`VoxelMap::mesh`] cuts into
+//!   polygon vectors; `Mesher::mesh` makes no polygon array at all: each polygon is cut on the
+//!   stack and fan-triangulated onto the end of its run's mesh, 224 bytes per voxel less
+//!   written and read back. A window's neighbours are found by an
 //!   inlined mask test; the neighbouring blocks by nine cursors that walk the sorted block
 //!   list in step, one per row of blocks, rather than by hash lookups (same instruction
 //!   count, but the list is read in order: at 10⁷ points the `window` phase fell from 110 to

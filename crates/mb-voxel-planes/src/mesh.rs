@@ -389,6 +389,16 @@ fn par_concat<T: Copy + Send + Sync>(
     out
 }
 
+/// `parts` one after another (one part is returned as it is, more are copied in parallel).
+fn join<T: Copy + Send + Sync>(mut parts: Vec<Vec<T>>, zero: T) -> Vec<T> {
+    if parts.len() == 1 {
+        if let Some(p) = parts.pop() {
+            return p;
+        }
+    }
+    par_concat(parts, zero, |_, x| x)
+}
+
 /// Split a slice into consecutive pieces of the given lengths (which sum to at most its length).
 fn split_lens<'a, T>(mut s: &'a mut [T], lens: &[usize]) -> Vec<&'a mut [T]> {
     let mut out = Vec::with_capacity(lens.len());
@@ -1353,8 +1363,6 @@ struct Rows<'s, 'a> {
     blocks: &'s [(VoxelKey, &'a Block)],
     /// Per row, the first entry not before `(x+dx, y+dy, z-1)` of the last block visited.
     pos: [usize; 9],
-    /// The index the cursors expect next.
-    next: usize,
 }
 
 impl<'s, 'a> Rows<'s, 'a> {
@@ -1367,18 +1375,13 @@ impl<'s, 'a> Rows<'s, 'a> {
                 *p = blocks.partition_point(|e| e.0.cmp_xyz(&t).is_lt());
             }
         }
-        Self {
-            blocks,
-            pos,
-            next: at,
-        }
+        Self { blocks, pos }
     }
 
     /// The neighbours of `blocks[i]` (itself in the middle), indexed as [`Around`] does;
     /// `i` at or after the last block visited.
     fn around(&mut self, i: usize) -> [Option<&'a Block>; 27] {
         let mut near = [None; 27];
-        self.next = i + 1;
         let Some((k, _)) = self.blocks.get(i) else {
             return near;
         };
@@ -1589,71 +1592,20 @@ impl VoxelMap {
     }
 
     /// [`VoxelMap::mesh`] recording the phases `window` (block sort + window merge), `fit`
-    /// (eigen-solve, classify, orient) and `cut` (plane–cube polygons, written straight into
-    /// the output array). The three run block by block on all threads; each is reported as its
-    /// share of the CPU time times the wall time of the pass.
+    /// (eigen-solve, classify, orient) and `cut` (plane–cube polygons, cut straight into the
+    /// vector of their run of blocks; the runs are joined in parallel). The three run block by
+    /// block on all threads; each is reported as its share of the CPU time times the wall time
+    /// of the pass.
     pub fn mesh_timed(&self, params: &MeshParams, timings: &mut PhaseTimings) -> VoxelPolygons {
         let t_all = Instant::now();
         let blocks = self.sorted_blocks();
         let t_sort = t_all.elapsed();
         let t1 = Instant::now();
         let s = self.voxel_size();
-        let mut c = [0.0; 3];
-        let polygons = if rayon::current_num_threads() == 1 {
-            // One thread: cut straight into one vector, room reserved for every voxel
-            // (untouched room costs no memory).
-            let mut out = Vec::with_capacity(self.len());
-            self.solve_run(&blocks, 0..blocks.len(), params, &mut c, |k, r| {
-                push_polygon(&mut out, r, k, s)
-            });
-            out
-        } else {
-            // Several threads: one slot per voxel, each block writing its own slots in
-            // parallel, then the empty ones dropped (joining per-thread vectors instead would
-            // copy half the polygons on one thread: 2x slower at 2 threads on 1.8M polygons).
-            let lens: Vec<usize> = blocks.iter().map(|(_, b)| b.len()).collect();
-            let mut polygons: Vec<Polygon> = Vec::with_capacity(self.len());
-            polygons.par_extend((0..self.len()).into_par_iter().map(|_| NO_POLYGON));
-            let slots = split_lens(&mut polygons, &lens);
-            let cpu: Vec<[f64; 3]> = blocks
-                .par_iter()
-                .zip(slots)
-                .enumerate()
-                .with_min_len(4)
-                .map_init(
-                    || (SolveBufs::default(), Rows::new(&blocks, blocks.len())),
-                    |(bufs, rows), (bi, ((bk, b), out))| {
-                        // A job visits a run of blocks in order: the cursors are placed anew
-                        // where a run starts.
-                        if rows.next != bi {
-                            *rows = Rows::new(&blocks, bi);
-                        }
-                        let near = rows.around(bi);
-                        let mut t = [0.0; 3];
-                        let mut i = 0;
-                        let mut emit = |l, r: Option<&PlaneRec>| {
-                            if let (Some(r), Some(slot)) = (r, out.get_mut(i)) {
-                                // A plane that misses the cube leaves the empty slot.
-                                r.write_polygon(slot, key_at(*bk, l), s);
-                            }
-                            i += 1;
-                        };
-                        let near = Some(&near);
-                        solve_block(
-                            self, *bk, b, &b.occ, params, None, near, bufs, &mut t, &mut emit,
-                        );
-                        t
-                    },
-                )
-                .collect();
-            for t in &cpu {
-                for (a, b) in c.iter_mut().zip(t) {
-                    *a += b;
-                }
-            }
-            polygons.retain(|p| p.len > 0);
-            polygons
-        };
+        let (parts, c) = self.solve_runs(&blocks, params, Vec::with_capacity, |out, k, r| {
+            push_polygon(out, r, k, s)
+        });
+        let polygons = join(parts, NO_POLYGON);
         push_phases(timings, t_sort, t1.elapsed(), &c);
         let (has_intensity, has_temperature) = self.has_attributes();
         VoxelPolygons {
@@ -1668,8 +1620,8 @@ impl VoxelMap {
     /// planar ones. The mesh equals `self.mesh(params).to_triangle_mesh()`, but no polygon
     /// array is made: each polygon is cut on the stack and fan-triangulated onto the end of
     /// its run's mesh at once, so the triangulation is timed within `cut`; `triangulate` joins
-    /// the runs ([`run_count`]) in order. Against cutting into a polygon array first, 224 bytes per voxel
-    /// less memory written and read (10% faster at 10⁷ points on one thread).
+    /// the runs ([`run_count`]) in order. Against cutting into a polygon array first, 224
+    /// bytes per voxel less memory written and read (10% faster at 10⁷ points on one thread).
     pub(crate) fn triangle_mesh_timed(
         &self,
         params: &MeshParams,
@@ -1681,39 +1633,56 @@ impl VoxelMap {
         let t1 = Instant::now();
         let s = self.voxel_size();
         let (has_intensity, has_temperature) = self.has_attributes();
-        let run = blocks.len().div_ceil(run_count()).max(1);
-        let parts: Vec<(MeshBuilder, [f64; 3])> = blocks
-            .par_chunks(run)
-            .enumerate()
-            .map(|(ri, chunk)| {
-                let voxels = chunk.iter().map(|(_, b)| b.len()).sum();
-                let mut out = MeshBuilder::with_capacity(voxels, has_intensity, has_temperature);
-                let mut poly = NO_POLYGON;
-                let mut c = [0.0; 3];
-                let range = ri * run..ri * run + chunk.len();
-                self.solve_run(&blocks, range, params, &mut c, |k, r| {
-                    if r.write_polygon(&mut poly, k, s) {
-                        out.push(&poly);
-                    }
-                });
-                (out, c)
-            })
-            .collect();
-        let mut c = [0.0; 3];
-        let (mut polygons, mut planar) = (0, 0);
-        for (b, t) in &parts {
-            for (a, b) in c.iter_mut().zip(t) {
-                *a += b;
+        let make = |voxels| {
+            let b = MeshBuilder::with_capacity(voxels, has_intensity, has_temperature);
+            (b, NO_POLYGON)
+        };
+        let (parts, c) = self.solve_runs(&blocks, params, make, |(b, poly), k, r| {
+            // Cut on the stack, then append the fan.
+            if r.write_polygon(poly, k, s) {
+                b.push(poly);
             }
-            polygons += b.polygons;
-            planar += b.planar;
-        }
+        });
+        let polygons = parts.iter().map(|(b, _)| b.polygons).sum();
+        let planar = parts.iter().map(|(b, _)| b.planar).sum();
         push_phases(timings, t_sort, t1.elapsed(), &c);
         let mesh = timings.time("triangulate", || {
             let parts = parts.into_iter().map(|(b, _)| b.out).collect();
             MeshArrays::concat(parts, has_intensity, has_temperature).into_mesh()
         });
         (mesh, polygons, planar)
+    }
+
+    /// Solve every window of `blocks` in runs of consecutive blocks ([`run_count`]), in
+    /// parallel: each run's output starts as `make(voxels in the run)` and `emit(output, key,
+    /// record)` adds each voxel with a plane to it, in key order. Returns the outputs in block
+    /// order and the CPU time of the phases.
+    fn solve_runs<O: Send>(
+        &self,
+        blocks: &[(VoxelKey, &Block)],
+        params: &MeshParams,
+        make: impl Fn(usize) -> O + Sync,
+        emit: impl Fn(&mut O, VoxelKey, &PlaneRec) + Sync,
+    ) -> (Vec<O>, [f64; 3]) {
+        let run = blocks.len().div_ceil(run_count()).max(1);
+        let parts: Vec<(O, [f64; 3])> = blocks
+            .par_chunks(run)
+            .enumerate()
+            .map(|(ri, chunk)| {
+                let mut out = make(chunk.iter().map(|(_, b)| b.len()).sum());
+                let mut c = [0.0; 3];
+                let range = ri * run..ri * run + chunk.len();
+                self.solve_run(blocks, range, params, &mut c, |k, r| emit(&mut out, k, r));
+                (out, c)
+            })
+            .collect();
+        let mut cpu = [0.0; 3];
+        for (_, t) in &parts {
+            for (a, b) in cpu.iter_mut().zip(t) {
+                *a += b;
+            }
+        }
+        (parts.into_iter().map(|(o, _)| o).collect(), cpu)
     }
 
     /// Solve every window of the blocks `blocks[range]` on this thread, calling
