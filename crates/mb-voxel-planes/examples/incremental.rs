@@ -1,4 +1,4 @@
-//! Incremental update timing: `cargo run --release -p mb-voxel-planes --example incremental -- [reps] [sweep points]`
+//! Incremental update timing: `cargo run --release -p mb-voxel-planes --example incremental -- [reps] [sweep points] [threads]`
 //! (a 100k-point sector cut from a sweep of `sweep points`, default 4M: dense, ~15k voxels touched).
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
@@ -48,8 +48,12 @@ fn main() {
         map.len(),
         sector.cloud.len()
     );
+    let threads: usize = std::env::args()
+        .nth(3)
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(1);
     let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(1)
+        .num_threads(threads)
         .build()
         .unwrap();
     let reps: usize = std::env::args()

@@ -51,12 +51,39 @@ fn small_ply(dir: &Path) -> PathBuf {
     path
 }
 
-fn run(args: &[&str]) -> Output {
+/// The arguments of `meshbench mesh INPUT -o OUT --voxel-size S`, then `extra`.
+fn mesh_args(input: &Path, out: &Path, voxel_size: &str, extra: &[&str]) -> Vec<String> {
+    let mut v = vec![
+        "mesh".to_string(),
+        input.display().to_string(),
+        "-o".into(),
+        out.display().to_string(),
+        "--voxel-size".into(),
+        voxel_size.into(),
+    ];
+    v.extend(extra.iter().map(|a| a.to_string()));
+    v
+}
+
+/// The arguments of `meshbench eval INPUT --quick --out OUT`.
+fn eval_args(input: &Path, out: &Path) -> Vec<String> {
+    vec![
+        "eval".to_string(),
+        input.display().to_string(),
+        "--quick".into(),
+        "--out".into(),
+        out.display().to_string(),
+    ]
+}
+
+const MC: &[&str] = &["--method", "marching-cubes"];
+
+fn run(args: &[String]) -> Output {
     Command::new(BIN).args(args).output().unwrap()
 }
 
 /// Run under a file-size limit (`ulimit -f`, KiB in bash).
-fn run_fsize_limited(kib: u64, args: &[&str]) -> Output {
+fn run_fsize_limited(kib: u64, args: &[String]) -> Output {
     Command::new("bash")
         .arg("-c")
         .arg(format!("ulimit -f {kib}; exec \"$0\" \"$@\""))
@@ -216,14 +243,7 @@ fn mesh_into_an_unwritable_place_fails_cleanly() {
     let file = tmp.path().join("file.txt");
     std::fs::write(&file, "not a folder").unwrap();
     let out = file.join("out.ply");
-    let o = run(&[
-        "mesh",
-        input.to_str().unwrap(),
-        "-o",
-        out.to_str().unwrap(),
-        "--voxel-size",
-        "0.05",
-    ]);
+    let o = run(&mesh_args(&input, &out, "0.05", &[]));
     let e = stderr(&o);
     assert_eq!(o.status.code(), Some(1), "{e}");
     assert!(e.contains("out.ply"), "the error names the output: {e}");
@@ -231,14 +251,7 @@ fn mesh_into_an_unwritable_place_fails_cleanly() {
     // a read-only file system (root ignores permission bits, not a ro mount)
     if let Some(ro) = Tmpfs::mount(&tmp.path().join("ro"), "size=1m,ro") {
         let out = ro.0.join("out.ply");
-        let o = run(&[
-            "mesh",
-            input.to_str().unwrap(),
-            "-o",
-            out.to_str().unwrap(),
-            "--voxel-size",
-            "0.05",
-        ]);
+        let o = run(&mesh_args(&input, &out, "0.05", &[]));
         let e = stderr(&o);
         assert_eq!(o.status.code(), Some(1), "{e}");
         assert!(e.to_lowercase().contains("read-only"), "{e}");
@@ -253,25 +266,13 @@ fn eval_into_an_unwritable_folder_fails_cleanly() {
     let file = tmp.path().join("file.txt");
     std::fs::write(&file, "x").unwrap();
     let out = file.join("res");
-    let o = run(&[
-        "eval",
-        input.to_str().unwrap(),
-        "--quick",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = run(&eval_args(&input, &out));
     let e = stderr(&o);
     assert_eq!(o.status.code(), Some(1), "{e}");
     assert!(e.contains("cannot create the results folder"), "{e}");
     if let Some(ro) = Tmpfs::mount(&tmp.path().join("ro"), "size=1m,ro") {
         let out = ro.0.join("res");
-        let o = run(&[
-            "eval",
-            input.to_str().unwrap(),
-            "--quick",
-            "--out",
-            out.to_str().unwrap(),
-        ]);
+        let o = run(&eval_args(&input, &out));
         assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
         assert!(files(&ro.0).is_empty());
     }
@@ -285,32 +286,14 @@ fn mesh_on_a_full_disk_leaves_no_partial_ply() {
         return;
     };
     let out = fs.0.join("out.ply");
-    let o = run(&[
-        "mesh",
-        input.to_str().unwrap(),
-        "-o",
-        out.to_str().unwrap(),
-        "--voxel-size",
-        "0.02",
-        "--method",
-        "marching-cubes",
-    ]);
+    let o = run(&mesh_args(&input, &out, "0.02", MC));
     let e = stderr(&o);
     assert_eq!(o.status.code(), Some(1), "{e}");
     assert!(e.contains("No space left"), "{e}");
     assert!(files(&fs.0).is_empty(), "left behind: {:?}", files(&fs.0));
     // more room: the rerun completes
     fs.remount("size=16m");
-    let o = run(&[
-        "mesh",
-        input.to_str().unwrap(),
-        "-o",
-        out.to_str().unwrap(),
-        "--voxel-size",
-        "0.02",
-        "--method",
-        "marching-cubes",
-    ]);
+    let o = run(&mesh_args(&input, &out, "0.02", MC));
     assert!(o.status.success(), "{}", stderr(&o));
     mb_io::read_mesh_ply(&out).unwrap();
 }
@@ -325,19 +308,7 @@ fn mesh_over_a_file_size_limit_fails_cleanly() {
     let dir = tmp.path().join("out");
     std::fs::create_dir_all(&dir).unwrap();
     let out = dir.join("out.ply");
-    let o = run_fsize_limited(
-        8,
-        &[
-            "mesh",
-            input.to_str().unwrap(),
-            "-o",
-            out.to_str().unwrap(),
-            "--voxel-size",
-            "0.02",
-            "--method",
-            "marching-cubes",
-        ],
-    );
+    let o = run_fsize_limited(8, &mesh_args(&input, &out, "0.02", MC));
     let e = stderr(&o);
     assert_eq!(
         o.status.code(),
@@ -357,13 +328,7 @@ fn eval_on_a_full_disk_keeps_what_was_written_and_reruns() {
         return;
     };
     let out = fs.0.join("res");
-    let o = run(&[
-        "eval",
-        input.to_str().unwrap(),
-        "--quick",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = run(&eval_args(&input, &out));
     let e = stderr(&o);
     assert_eq!(o.status.code(), Some(1), "{e}");
     assert!(e.contains("No space left"), "{e}");
@@ -373,13 +338,7 @@ fn eval_on_a_full_disk_keeps_what_was_written_and_reruns() {
         e.lines().last().unwrap_or("")
     );
     fs.remount("size=64m");
-    let o = run(&[
-        "eval",
-        input.to_str().unwrap(),
-        "--quick",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = run(&eval_args(&input, &out));
     assert!(o.status.success(), "rerun: {}", stderr(&o));
     assert!(assert_intact(&out) > rows);
     assert!(out.join("report.md").exists());
@@ -390,16 +349,7 @@ fn eval_over_a_file_size_limit_fails_cleanly() {
     let tmp = tempfile::tempdir().unwrap();
     let input = small_ply(tmp.path());
     let out = tmp.path().join("res");
-    let o = run_fsize_limited(
-        40,
-        &[
-            "eval",
-            input.to_str().unwrap(),
-            "--quick",
-            "--out",
-            out.to_str().unwrap(),
-        ],
-    );
+    let o = run_fsize_limited(40, &eval_args(&input, &out));
     let e = stderr(&o);
     assert_eq!(
         o.status.code(),
@@ -413,13 +363,7 @@ fn eval_over_a_file_size_limit_fails_cleanly() {
 
 fn spawn_eval(input: &Path, out: &Path) -> Child {
     Command::new(BIN)
-        .args([
-            "eval",
-            input.to_str().unwrap(),
-            "--quick",
-            "--out",
-            out.to_str().unwrap(),
-        ])
+        .args(eval_args(input, out))
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
         .spawn()
@@ -442,12 +386,12 @@ fn wait_rows(child: &mut Child, csv: &Path, rows: usize) {
     }
 }
 
-fn signal(child: &Child, sig: &str) {
-    let s = Command::new("kill")
+/// Send `SIG<sig>` to the child; whether `kill` succeeded (the child may have exited).
+fn signal(child: &Child, sig: &str) -> bool {
+    Command::new("kill")
         .args([&format!("-{sig}"), &child.id().to_string()])
         .status()
-        .unwrap();
-    assert!(s.success());
+        .is_ok_and(|s| s.success())
 }
 
 fn interrupted_eval(sig: &str, twice: bool) -> (Option<i32>, String, PathBuf, tempfile::TempDir) {
@@ -456,12 +400,10 @@ fn interrupted_eval(sig: &str, twice: bool) -> (Option<i32>, String, PathBuf, te
     let out = tmp.path().join("res");
     let mut child = spawn_eval(&input, &out);
     wait_rows(&mut child, &out.join("results.csv"), 2);
-    signal(&child, sig);
+    assert!(signal(&child, sig));
     if twice {
         std::thread::sleep(Duration::from_millis(5));
-        let _ = Command::new("kill")
-            .args([&format!("-{sig}"), &child.id().to_string()])
-            .status();
+        signal(&child, sig);
     }
     let o = child.wait_with_output().unwrap();
     (o.status.code(), stderr(&o), out, tmp)
@@ -479,13 +421,7 @@ fn eval_interrupted_by_sigint_keeps_results_and_reruns() {
         "an interrupted run still writes its report"
     );
     let input = tmp.path().join("small.ply");
-    let o = run(&[
-        "eval",
-        input.to_str().unwrap(),
-        "--quick",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = run(&eval_args(&input, &out));
     assert!(o.status.success(), "rerun: {}", stderr(&o));
     assert!(assert_intact(&out) > rows);
 }
@@ -499,13 +435,7 @@ fn eval_interrupted_by_sigterm_keeps_results_and_reruns() {
     let rows = assert_intact(&out);
     assert!(rows >= 2);
     let input = tmp.path().join("small.ply");
-    let o = run(&[
-        "eval",
-        input.to_str().unwrap(),
-        "--quick",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = run(&eval_args(&input, &out));
     assert!(o.status.success(), "rerun: {}", stderr(&o));
     assert_intact(&out);
 }
@@ -533,24 +463,17 @@ fn mesh_interrupted_at_any_moment_leaves_no_truncated_ply() {
         std::fs::create_dir_all(&dir).unwrap();
         let out = dir.join("out.ply");
         let child = Command::new(BIN)
-            .args([
-                "mesh",
-                input.to_str().unwrap(),
-                "-o",
-                out.to_str().unwrap(),
-                "--voxel-size",
+            .args(mesh_args(
+                &input,
+                &out,
                 "0.01",
-                "--method",
-                "marching-cubes",
-                "--ascii",
-            ])
+                &["--method", "marching-cubes", "--ascii"],
+            ))
             .stderr(Stdio::null())
             .spawn()
             .unwrap();
         std::thread::sleep(Duration::from_millis(delay_ms));
-        let _ = Command::new("kill")
-            .args(["-INT", &child.id().to_string()])
-            .status();
+        signal(&child, "INT");
         let o = child.wait_with_output().unwrap();
         if out.exists() {
             mb_io::read_mesh_ply(&out)
