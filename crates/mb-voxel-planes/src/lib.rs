@@ -74,8 +74,8 @@
 //!
 //! Commands: `cargo bench -p mb-voxel-planes --bench voxel_planes -- --warm-up-time 1
 //! --measurement-time 4 'ingest|mesh|incremental'` (and `scaling`, 10 samples per size);
-//! `cargo run --release -p mb-voxel-planes --example incremental -- 21 4000000` (medians of 21,
-//! insert and update timed apart); `--example profile -- 2000000 5`; `--example harness_like -- 2`.
+//! `cargo run --release -p mb-voxel-planes --example incremental -- 21 4000000 [threads]` (medians
+//! of 21, insert and update timed apart; `1000000` for the sparse sector); `--example profile -- 2000000 5`; `--example harness_like -- 2`.
 //!
 //! | measure (one thread unless said) | target | measured (criterion median, interval in brackets) | met? |
 //! |---|---|---|---|
@@ -83,7 +83,7 @@
 //! | ingest, 2M-point sweep into a fresh map (1.5 points per voxel run, every voxel new) | ≥ 20 M points/s | 20.2 M points/s (98.9 ms [93.0–107.9]) and 20.5 M points/s (97.5 ms [93.4–102.1]) in two runs; the previous commit in six interleaved runs the same day 87.6–124.6 ms; the session before 19.2 M points/s (104 ms [96–114]); 2 threads 27–37 M/s | on the line: new voxels cost more than points, and a fifth of the time is the kernel faulting in the fresh map |
 //! | full mesh, 371k voxels | ≥ 2 M voxels/s | 3.10 M voxels/s (119.8 ms [112.5–132.2]); with hash lookups for the neighbouring blocks, interleaved with the row cursors, 120.2 / 119.6 / 124.3 ms against 113.6 / 119.7 / 119.6; the session before 2.77 M voxels/s (134 ms), and the implementation before that 189 ms [170–212] | yes |
 //! | incremental: dense 100k-point sector (9° of a 4M-point sweep; 14.7k voxels touched, 17.7k windows re-solved) into a 3M-point, 505k-voxel map, insert + update | ≤ 10 ms | 8.4 ms [8.3–8.7] and 8.5 ms [8.1–9.3] in two runs; the session before 8.6 and 8.7 ms, and 11.9 ms [10.2–13.6] in a slow spell of the VM | yes, but a slow spell of the VM takes it over |
-//! | incremental: sparse 100k-point sector (36° of a 1M-point sweep; 31k voxels touched, 50k windows) | ≤ 10 ms | 20.3 ms [19.4–21.8] and 21.7 ms [19.9–24.7] in two runs (the session before 20.6 ms; the implementation before that 27.1 ms) | no: 5 ms insert, 15 ms for 50k windows at ~2,300 instructions each |
+//! | incremental: sparse 100k-point sector (36° of a 1M-point sweep; 31k voxels touched, 50k windows) | ≤ 10 ms | 20.3 ms [19.4–21.8] and 21.7 ms [19.9–24.7] in two runs (the session before 20.6 ms; the implementation before that 27.1 ms); `--example incremental -- 11 1000000 T`, 3 interleaved runs each, median of 33: 20.8 ms on 1 thread, 14.9 ms on 2 | no: 5 ms insert, 15 ms for 50k windows at ~2,300 instructions each |
 //! | memory per occupied voxel | ≤ 96 bytes | 92 bytes ([`VoxelMap::map_bytes`]; was 148) | yes |
 //! | time per point, 10⁵ → 10⁷ points at constant density (`Mesher::mesh`, 10⁷ points: 6.6M voxels, 735 MB map) | flat within 1.3× | three runs: 251 → 299 → 309 ns/point (1.23×), 216 → 267 → 291 (1.35×), 258 → 305 → 285 (1.10×). The 10⁷ case now 285–309 ns: with polygons triangulated as they are cut 304–315 (before, 4 interleaved runs of 2: median 404 → 369, minimum 367 → 314), and with the row cursors the `window` phase 110 → 88 ns (median of 6 interleaved runs); the session before 272 → 327 → 433 (1.59×) | two runs of three: the 10⁵ case moves by 20 % with the VM; at 10⁷ a run faults in 1.1 GB of fresh memory (map and mesh; `perf record -e page-faults`), ~10 % of its time in the kernel |
 //!
