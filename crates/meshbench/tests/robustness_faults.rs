@@ -76,7 +76,8 @@ fn eval_args(input: &Path, out: &Path) -> Vec<String> {
     ]
 }
 
-const MC: &[&str] = &["--method", "marching-cubes"];
+/// Extra `mesh` arguments: the marching-cubes mesher (its output is big enough to fill a small disk).
+const MARCHING_CUBES: &[&str] = &["--method", "marching-cubes"];
 
 fn run(args: &[String]) -> Output {
     Command::new(BIN).args(args).output().unwrap()
@@ -286,14 +287,14 @@ fn mesh_on_a_full_disk_leaves_no_partial_ply() {
         return;
     };
     let out = fs.0.join("out.ply");
-    let o = run(&mesh_args(&input, &out, "0.02", MC));
+    let o = run(&mesh_args(&input, &out, "0.02", MARCHING_CUBES));
     let e = stderr(&o);
     assert_eq!(o.status.code(), Some(1), "{e}");
     assert!(e.contains("No space left"), "{e}");
     assert!(files(&fs.0).is_empty(), "left behind: {:?}", files(&fs.0));
     // more room: the rerun completes
     fs.remount("size=16m");
-    let o = run(&mesh_args(&input, &out, "0.02", MC));
+    let o = run(&mesh_args(&input, &out, "0.02", MARCHING_CUBES));
     assert!(o.status.success(), "{}", stderr(&o));
     mb_io::read_mesh_ply(&out).unwrap();
 }
@@ -308,7 +309,7 @@ fn mesh_over_a_file_size_limit_fails_cleanly() {
     let dir = tmp.path().join("out");
     std::fs::create_dir_all(&dir).unwrap();
     let out = dir.join("out.ply");
-    let o = run_fsize_limited(8, &mesh_args(&input, &out, "0.02", MC));
+    let o = run_fsize_limited(8, &mesh_args(&input, &out, "0.02", MARCHING_CUBES));
     let e = stderr(&o);
     assert_eq!(
         o.status.code(),
