@@ -188,7 +188,7 @@ pub struct MeshDelta {
 /// consecutive polygons (one on one thread, eight per thread otherwise) triangulated in
 /// parallel and joined in order, so the result does not depend on the thread count.
 pub fn polygons_to_mesh(polys: &[Polygon], intensity: bool, temperature: bool) -> TriangleMesh {
-    let run = polys.len().div_ceil(run_count()).max(1);
+    let run = batch_run(polys.len());
     let parts: Vec<MeshArrays> = polys
         .par_chunks(run)
         .map(|c| {
@@ -202,13 +202,14 @@ pub fn polygons_to_mesh(polys: &[Polygon], intensity: bool, temperature: bool) -
     MeshArrays::concat(parts, intensity, temperature).into_mesh()
 }
 
-/// How many runs a batch pass splits its work into: one on one thread (nothing to join), else
-/// eight per thread (for balance; joining them costs one parallel copy).
-fn run_count() -> usize {
-    match rayon::current_num_threads() {
+/// The length of the runs a batch pass splits `n` items into: one run on one thread (nothing
+/// to join), else eight per thread (for balance; joining them costs one parallel copy).
+fn batch_run(n: usize) -> usize {
+    let runs = match rayon::current_num_threads() {
         1 => 1,
         t => 8 * t,
-    }
+    };
+    n.div_ceil(runs).max(1)
 }
 
 /// The fan triangles `(0, k, k+1)` of a polygon of `len` vertices stored from index `base`.
@@ -1121,8 +1122,7 @@ impl PlaneRec {
     }
 }
 
-/// A polygon with no vertices: the starting value a polygon is cut into (and the empty slot of
-/// a voxel without one in the parallel batch path, dropped before returning).
+/// A polygon with no vertices: the starting value a polygon is cut into.
 const NO_POLYGON: Polygon = Polygon {
     key: VoxelKey::new(0, 0, 0),
     len: 0,
@@ -1620,7 +1620,7 @@ impl VoxelMap {
     /// planar ones. The mesh equals `self.mesh(params).to_triangle_mesh()`, but no polygon
     /// array is made: each polygon is cut on the stack and fan-triangulated onto the end of
     /// its run's mesh at once, so the triangulation is timed within `cut`; `triangulate` joins
-    /// the runs ([`run_count`]) in order. Against cutting into a polygon array first, 224
+    /// the runs ([`batch_run`]) in order. Against cutting into a polygon array first, 224
     /// bytes per voxel less memory written and read (10% faster at 10⁷ points on one thread).
     pub(crate) fn triangle_mesh_timed(
         &self,
@@ -1653,7 +1653,7 @@ impl VoxelMap {
         (mesh, polygons, planar)
     }
 
-    /// Solve every window of `blocks` in runs of consecutive blocks ([`run_count`]), in
+    /// Solve every window of `blocks` in runs of consecutive blocks ([`batch_run`]), in
     /// parallel: each run's output starts as `make(voxels in the run)` and `emit(output, key,
     /// record)` adds each voxel with a plane to it, in key order. Returns the outputs in block
     /// order and the CPU time of the phases.
@@ -1664,7 +1664,7 @@ impl VoxelMap {
         make: impl Fn(usize) -> O + Sync,
         emit: impl Fn(&mut O, VoxelKey, &PlaneRec) + Sync,
     ) -> (Vec<O>, [f64; 3]) {
-        let run = blocks.len().div_ceil(run_count()).max(1);
+        let run = batch_run(blocks.len());
         let parts: Vec<(O, [f64; 3])> = blocks
             .par_chunks(run)
             .enumerate()
