@@ -105,12 +105,12 @@ pub fn fetch(
         "sha256_verified": manifest.sha256().is_some(),
         "scan_folder": rel,
     });
-    std::fs::write(data.join(FETCH_MARKER), marker.to_string()).map_err(|source| {
-        DatasetError::Io {
+    mb_atomic::write_bytes(&data.join(FETCH_MARKER), marker.to_string().as_bytes()).map_err(
+        |source| DatasetError::Io {
             path: data.join(FETCH_MARKER),
             source,
-        }
-    })?;
+        },
+    )?;
     let fin = real_dir(cache_dir, &manifest.name);
     if let Some(parent) = fin.parent() {
         std::fs::create_dir_all(parent).map_err(|source| DatasetError::Io {
@@ -158,30 +158,32 @@ pub fn download(
         .and_then(|v| v.to_str().ok())
         .and_then(|v| v.trim().parse::<u64>().ok());
     let mut reader = response.into_body().into_reader();
-    let mut file = std::fs::File::create(dest).map_err(|source| DatasetError::Io {
-        path: dest.to_path_buf(),
-        source,
-    })?;
     let mut hasher = Sha256::new();
-    let mut buf = vec![0u8; 1 << 16];
     let mut got: u64 = 0;
-    loop {
-        let n = match reader.read(&mut buf) {
-            Ok(0) => break,
-            Ok(n) => n,
-            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
-            Err(e) => return Err(err(format!("connection failed after {got} bytes: {e}"))),
-        };
-        hasher.update(&buf[..n]);
-        file.write_all(&buf[..n])
-            .map_err(|source| DatasetError::Io {
-                path: dest.to_path_buf(),
-                source,
-            })?;
-        got += n as u64;
-        progress(got, total);
+    // A failed connection is told apart from a failed write: the callback parks it here.
+    let mut network: Option<DatasetError> = None;
+    let written = mb_atomic::write(dest, |file| {
+        let mut buf = vec![0u8; 1 << 16];
+        loop {
+            let n = match reader.read(&mut buf) {
+                Ok(0) => return Ok(()),
+                Ok(n) => n,
+                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+                Err(e) => {
+                    network = Some(err(format!("connection failed after {got} bytes: {e}")));
+                    return Err(std::io::Error::other("download interrupted"));
+                }
+            };
+            hasher.update(&buf[..n]);
+            file.write_all(&buf[..n])?;
+            got += n as u64;
+            progress(got, total);
+        }
+    });
+    if let Some(e) = network {
+        return Err(e);
     }
-    file.flush().map_err(|source| DatasetError::Io {
+    written.map_err(|source| DatasetError::Io {
         path: dest.to_path_buf(),
         source,
     })?;

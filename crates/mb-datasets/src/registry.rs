@@ -43,9 +43,9 @@ pub fn ensure_cache_dir(cache_dir: &Path) -> Result<(), DatasetError> {
     std::fs::create_dir_all(cache_dir).map_err(io)?;
     let gi = cache_dir.join(".gitignore");
     if !gi.exists() {
-        std::fs::write(
+        mb_atomic::write_bytes(
             &gi,
-            "# meshbench cache: downloaded and generated data, never committed\n*\n",
+            b"# meshbench cache: downloaded and generated data, never committed\n*\n",
         )
         .map_err(io)?;
     }

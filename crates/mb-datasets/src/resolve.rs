@@ -148,16 +148,18 @@ pub fn write_truth(path: &Path, points: &[Point3<f64>]) -> Result<(), DatasetErr
         path: path.to_path_buf(),
         source,
     };
-    let mut f = std::io::BufWriter::new(std::fs::File::create(path).map_err(io)?);
-    f.write_all(TRUTH_MAGIC).map_err(io)?;
-    f.write_all(&(points.len() as u64).to_le_bytes())
-        .map_err(io)?;
-    for p in points {
-        for c in [p.x, p.y, p.z] {
-            f.write_all(&c.to_le_bytes()).map_err(io)?;
+    mb_atomic::write(path, |f| {
+        f.write_all(TRUTH_MAGIC)?;
+        f.write_all(&(points.len() as u64).to_le_bytes())?;
+        for p in points {
+            for c in [p.x, p.y, p.z] {
+                f.write_all(&c.to_le_bytes())?;
+            }
         }
-    }
-    f.flush().map_err(io)
+        Ok(())
+    })
+    .map(drop)
+    .map_err(io)
 }
 
 /// Read what [`write_truth`] wrote.
@@ -260,7 +262,8 @@ pub fn simulate_into_cache(
         path: data.join(SIM_MARKER),
         message: e.to_string(),
     })?;
-    std::fs::write(data.join(SIM_MARKER), text).map_err(io(&data.join(SIM_MARKER)))?;
+    mb_atomic::write_bytes(&data.join(SIM_MARKER), text.as_bytes())
+        .map_err(io(&data.join(SIM_MARKER)))?;
     if let Some(parent) = dir.parent() {
         std::fs::create_dir_all(parent).map_err(io(parent))?;
     }

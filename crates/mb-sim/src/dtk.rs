@@ -187,24 +187,16 @@ pub fn scan_stem(index: usize) -> String {
 }
 
 fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), SimError> {
-    let io = |e: std::io::Error| SimError::Io {
-        path: path.to_path_buf(),
-        source: e,
-    };
-    let tmp = path.with_extension(format!(
-        "{}.tmp",
-        path.extension().and_then(|e| e.to_str()).unwrap_or("")
-    ));
-    {
-        let mut f = std::fs::File::create(&tmp).map_err(io)?;
-        f.write_all(bytes).map_err(io)?;
-        f.flush().map_err(io)?;
-    }
-    std::fs::rename(&tmp, path).map_err(io)
+    mb_atomic::write_bytes(path, bytes)
+        .map(drop)
+        .map_err(|source| SimError::Io {
+            path: path.to_path_buf(),
+            source,
+        })
 }
 
 /// Write `scanNNN.3d` and `scanNNN.pose` for `scan` into `dir` (created if missing); returns the
-/// paths and bytes written. Each file is written to a `.tmp` sibling and renamed.
+/// paths and bytes written. Each file is written atomically ([`mb_atomic::write`]).
 pub fn write_scan(dir: &Path, scan: &SimScan) -> Result<(PathBuf, u64), SimError> {
     std::fs::create_dir_all(dir).map_err(|e| SimError::Io {
         path: dir.to_path_buf(),

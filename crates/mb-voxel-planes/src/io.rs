@@ -8,7 +8,6 @@
 //! 2×u32) when a flag is set — and a trailing 64-bit checksum of everything before it.
 //! The count is checked against the file length before anything is allocated.
 
-use std::io::Write;
 use std::path::Path;
 
 use crate::error::VoxelMapError;
@@ -79,7 +78,8 @@ impl VoxelMap {
         b
     }
 
-    /// Write the map to `path` atomically (a temporary file in the same folder, then rename).
+    /// Write the map to `path` atomically ([`mb_atomic::write`]: a temporary file in the same
+    /// folder, fsync, rename; nothing is left behind on error).
     pub fn save(&self, path: impl AsRef<Path>) -> Result<(), VoxelMapError> {
         let path = path.as_ref();
         let io = |source| VoxelMapError::Io {
@@ -87,15 +87,9 @@ impl VoxelMap {
             path: path.to_path_buf(),
             source,
         };
-        let dir = match path.parent() {
-            Some(d) if !d.as_os_str().is_empty() => d,
-            _ => Path::new("."),
-        };
-        let mut tmp = tempfile::NamedTempFile::new_in(dir).map_err(io)?;
-        tmp.write_all(&self.to_bytes()).map_err(io)?;
-        tmp.as_file().sync_all().map_err(io)?;
-        tmp.persist(path).map_err(|e| io(e.error))?;
-        Ok(())
+        mb_atomic::write_bytes(path, &self.to_bytes())
+            .map(drop)
+            .map_err(io)
     }
 
     /// Read a map written by [`VoxelMap::save`]. Foreign, truncated or damaged files give a
