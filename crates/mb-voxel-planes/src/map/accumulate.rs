@@ -1,0 +1,240 @@
+//! Validating points and accumulating them into per-chunk voxel statistics.
+
+use nalgebra::Point3;
+use rayon::prelude::*;
+
+use crate::error::VoxelMapError;
+use crate::key::{floor_i32, shard_of_block, KeyMap, VoxelKey, MAX_KEY};
+use crate::map::attributes::PointAttributes;
+use crate::map::voxel_map::{VoxelMap, CHUNK, SHARDS};
+use crate::stats::{AttrSums, VoxelStats};
+
+/// How normals are oriented for one inserted scan.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Orient {
+    /// Towards the sensor origin (world frame).
+    Towards([f64; 3]),
+    /// Away from a point (the scan's centroid; fallback when the sensor origin is unknown).
+    AwayFrom([f64; 3]),
+}
+
+/// The statistics of one chunk of points, bucketed by shard.
+pub(crate) struct ChunkPartial {
+    /// Voxels of the chunk in first-seen order, with their statistics.
+    pub(crate) entries: Vec<(VoxelKey, VoxelStats)>,
+    /// Attribute sums parallel to `entries` (empty without attributes).
+    pub(crate) attrs: Vec<AttrSums>,
+    /// Indices into `entries`, grouped by shard.
+    pub(crate) order: Vec<u32>,
+    pub(crate) offsets: [u32; SHARDS + 1],
+    /// Every point finite and within the key range (otherwise the partial is garbage).
+    pub(crate) in_range: bool,
+}
+
+impl ChunkPartial {
+    /// Indices into `entries` of the voxels of shard `s`.
+    pub(crate) fn bucket(&self, s: usize) -> impl Iterator<Item = usize> + '_ {
+        self.order[self.offsets[s] as usize..self.offsets[s + 1] as usize]
+            .iter()
+            .map(|&i| i as usize)
+    }
+}
+
+impl VoxelMap {
+    /// Validate and accumulate points into per-chunk statistics (parallel, deterministic).
+    pub(crate) fn accumulate(
+        &self,
+        points: &[Point3<f64>],
+        sensor: Option<Point3<f64>>,
+        attributes: PointAttributes<'_>,
+    ) -> Result<Vec<ChunkPartial>, VoxelMapError> {
+        let n = points.len();
+        for (name, a) in [
+            ("intensity", attributes.intensity),
+            ("temperature", attributes.temperature),
+        ] {
+            if let Some(a) = a {
+                if a.len() != n {
+                    return Err(VoxelMapError::AttributeLength {
+                        attribute: name,
+                        expected: n,
+                        found: a.len(),
+                    });
+                }
+            }
+        }
+        let limit = (MAX_KEY - 2) as f64 * self.voxel_size;
+        let check = |index: usize, p: &Point3<f64>| -> Result<(), VoxelMapError> {
+            for c in [p.x, p.y, p.z] {
+                if !c.is_finite() {
+                    return Err(VoxelMapError::NonFinitePoint { index });
+                }
+                if c.abs() >= limit {
+                    return Err(VoxelMapError::OutOfRange {
+                        index,
+                        coordinate: c,
+                        voxel_size: self.voxel_size,
+                    });
+                }
+            }
+            Ok(())
+        };
+        let orient = match sensor {
+            Some(o) => Orient::Towards([o.x, o.y, o.z]),
+            None => {
+                let sums: Vec<[f64; 3]> = points
+                    .par_chunks(CHUNK)
+                    .map(|c| {
+                        c.iter()
+                            .fold([0.0; 3], |a, p| [a[0] + p.x, a[1] + p.y, a[2] + p.z])
+                    })
+                    .collect();
+                let s = sums
+                    .iter()
+                    .fold([0.0; 3], |a, b| [a[0] + b[0], a[1] + b[1], a[2] + b[2]]);
+                let inv = 1.0 / n.max(1) as f64;
+                Orient::AwayFrom([s[0] * inv, s[1] * inv, s[2] * inv])
+            }
+        };
+        let inv = self.inv;
+        let partials: Vec<ChunkPartial> = points
+            .par_chunks(CHUNK)
+            .enumerate()
+            .map(|(ci, pts)| {
+                let r = ci * CHUNK..ci * CHUNK + pts.len();
+                accumulate_chunk(
+                    pts,
+                    inv,
+                    limit,
+                    orient,
+                    attributes.intensity.map(|a| &a[r.clone()]),
+                    attributes.temperature.map(|a| &a[r]),
+                )
+            })
+            .collect();
+        // The chunks flag points out of range (or not finite) as they go; locate the culprit
+        // only then. Nothing has touched the map yet.
+        if partials.iter().any(|p| !p.in_range) {
+            for (i, p) in points.iter().enumerate() {
+                check(i, p)?;
+            }
+        }
+        if let Some(o) = &sensor {
+            check(usize::MAX, o)?;
+        }
+        Ok(partials)
+    }
+}
+
+pub(crate) fn accumulate_chunk(
+    points: &[Point3<f64>],
+    inv: f64,
+    limit: f64,
+    orient: Orient,
+    intensity: Option<&[f32]>,
+    temperature: Option<&[f32]>,
+) -> ChunkPartial {
+    let with_attrs = intensity.is_some() || temperature.is_some();
+    let mut index: KeyMap<u32> =
+        KeyMap::with_capacity_and_hasher(points.len() / 4 + 16, Default::default());
+    let mut entries: Vec<(VoxelKey, VoxelStats)> = Vec::with_capacity(points.len() / 4 + 16);
+    let mut attrs: Vec<AttrSums> = Vec::new();
+    let (o, sign) = match orient {
+        Orient::Towards(o) => (o, 1.0),
+        Orient::AwayFrom(c) => (c, -1.0),
+    };
+    let o_scaled = [o[0] * inv, o[1] * inv, o[2] * inv];
+
+    const RECENT_BITS: u32 = 12;
+    let mut recent = vec![u32::MAX; 1 << RECENT_BITS];
+    let mut cur_key = VoxelKey::new(i32::MIN, i32::MIN, i32::MIN);
+    let mut cur = 0usize;
+    let mut in_range = true;
+    for (i, p) in points.iter().enumerate() {
+        in_range &= (p.x.abs() < limit) & (p.y.abs() < limit) & (p.z.abs() < limit);
+        let vx = p.x * inv;
+        let vy = p.y * inv;
+        let vz = p.z * inv;
+        let k = VoxelKey::new(floor_i32(vx), floor_i32(vy), floor_i32(vz));
+        // Branch-free key comparison: one well-predicted branch per point.
+        if ((k.x ^ cur_key.x) | (k.y ^ cur_key.y) | (k.z ^ cur_key.z)) != 0 {
+            cur_key = k;
+            // A direct-mapped cache of recent voxels in front of the hash map: scan lines
+            // revisit the voxels of the previous line.
+            let h = (k.x as u32).wrapping_mul(0x9E37_79B1)
+                ^ (k.y as u32).wrapping_mul(0x85EB_CA77)
+                ^ (k.z as u32).wrapping_mul(0xC2B2_AE3D);
+            let slot = &mut recent[(h >> (32 - RECENT_BITS)) as usize];
+            match entries.get(*slot as usize) {
+                Some(e) if e.0 == k => cur = *slot as usize,
+                _ => {
+                    cur = *index.entry(k).or_insert_with(|| {
+                        entries.push((k, VoxelStats::default()));
+                        if with_attrs {
+                            attrs.push(AttrSums::default());
+                        }
+                        (entries.len() - 1) as u32
+                    }) as usize;
+                    *slot = cur as u32;
+                }
+            }
+        }
+        entries[cur]
+            .1
+            .add_local_point([vx - k.x as f64, vy - k.y as f64, vz - k.z as f64]);
+        if with_attrs {
+            let a = &mut attrs[cur];
+            if let Some(v) = intensity {
+                a.intensity += v[i] as f64;
+                a.n_intensity += 1;
+            }
+            if let Some(v) = temperature {
+                a.temperature += v[i] as f64;
+                a.n_temperature += 1;
+            }
+        }
+    }
+    // One unit direction towards the sensor per voxel of this chunk, weighted by its points.
+    for (k, st) in &mut entries {
+        let n = st.n as f64;
+        let inv_n = 1.0 / n;
+        let d = [
+            sign * (o_scaled[0] - k.x as f64 - st.s1[0] * inv_n),
+            sign * (o_scaled[1] - k.y as f64 - st.s1[1] * inv_n),
+            sign * (o_scaled[2] - k.z as f64 - st.s1[2] * inv_n),
+        ];
+        let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+        if len > 0.0 {
+            let f = n / len;
+            st.sensor = [(d[0] * f) as f32, (d[1] * f) as f32, (d[2] * f) as f32];
+        }
+    }
+
+    // Bucket by shard (counting sort; order inside a bucket does not affect any sum, since a
+    // key occurs once per chunk).
+    let mut counts = [0u32; SHARDS + 1];
+    let shard_ids: Vec<u8> = entries
+        .iter()
+        .map(|(k, _)| shard_of_block(k.block(), SHARDS) as u8)
+        .collect();
+    for &s in &shard_ids {
+        counts[s as usize + 1] += 1;
+    }
+    for s in 0..SHARDS {
+        counts[s + 1] += counts[s];
+    }
+    let offsets = counts;
+    let mut next = counts;
+    let mut order = vec![0u32; entries.len()];
+    for (i, &s) in shard_ids.iter().enumerate() {
+        order[next[s as usize] as usize] = i as u32;
+        next[s as usize] += 1;
+    }
+    ChunkPartial {
+        entries,
+        attrs,
+        order,
+        offsets,
+        in_range,
+    }
+}

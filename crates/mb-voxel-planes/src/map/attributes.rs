@@ -1,0 +1,21 @@
+//! Per-point scalar attributes passed with inserted points.
+
+/// Optional per-point scalar attributes accompanying [`VoxelMap::insert`]: one value per point
+/// or `None`.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct PointAttributes<'a> {
+    /// Intensity / reflectance per point.
+    pub intensity: Option<&'a [f32]>,
+    /// Temperature (°C) per point.
+    pub temperature: Option<&'a [f32]>,
+}
+
+impl<'a> PointAttributes<'a> {
+    /// The attributes of a cloud.
+    pub fn of_cloud(cloud: &'a mb_core::PointCloud) -> Self {
+        Self {
+            intensity: cloud.intensity.as_deref(),
+            temperature: cloud.temperature.as_deref(),
+        }
+    }
+}

@@ -1,0 +1,100 @@
+//! Removing scans and points from the map.
+
+use nalgebra::Point3;
+use rayon::prelude::*;
+
+use crate::block::local_of;
+use crate::error::VoxelMapError;
+use crate::key::{KeyMap, VoxelKey};
+use crate::map::attributes::PointAttributes;
+use crate::map::voxel_map::VoxelMap;
+
+impl VoxelMap {
+    /// Remove a scan inserted earlier (pass the same scan).
+    pub fn remove_scan(&mut self, scan: &mb_core::Scan) -> Result<(), VoxelMapError> {
+        self.remove(
+            &scan.cloud.positions,
+            scan.sensor_origin_in_world,
+            PointAttributes::of_cloud(&scan.cloud),
+        )
+    }
+
+    /// Remove points inserted earlier with [`VoxelMap::insert`] (the same points, sensor origin
+    /// and attributes). Voxels left empty are deleted. Checks first that the map holds every
+    /// removed point's voxel with enough points; on error the map is unchanged.
+    pub fn remove(
+        &mut self,
+        points_in_world: &[Point3<f64>],
+        sensor_origin_in_world: Option<Point3<f64>>,
+        attributes: PointAttributes<'_>,
+    ) -> Result<(), VoxelMapError> {
+        let partials = self.accumulate(points_in_world, sensor_origin_in_world, attributes)?;
+        // Check pass.
+        let bad: Option<(VoxelKey, u32, u32)> = self
+            .shards
+            .par_iter()
+            .enumerate()
+            .filter_map(|(s, shard)| {
+                let mut need: KeyMap<u64> = KeyMap::default();
+                for p in &partials {
+                    for i in p.bucket(s) {
+                        let (k, st) = &p.entries[i];
+                        *need.entry(*k).or_default() += st.n as u64;
+                    }
+                }
+                need.into_iter()
+                    .filter_map(|(k, n)| {
+                        let held = shard.get(k).map_or(0, |v| v.n);
+                        (n > held as u64).then_some((k, held, n.min(u32::MAX as u64) as u32))
+                    })
+                    .min()
+            })
+            .min();
+        if let Some((key, held, removed)) = bad {
+            return Err(VoxelMapError::RemoveMismatch { key, held, removed });
+        }
+        let track = self.track_changes;
+        self.shards
+            .par_iter_mut()
+            .enumerate()
+            .for_each(|(s, shard)| {
+                let mut emptied: Vec<VoxelKey> = Vec::new();
+                for p in &partials {
+                    for i in p.bucket(s) {
+                        let (k, st) = &p.entries[i];
+                        let (bk, l) = (k.block(), local_of(*k));
+                        let slot = shard.index.get(&bk).map_or(usize::MAX, |&i| i as usize);
+                        if let Some((_, b)) = shard.blocks.get_mut(slot) {
+                            if let Some(j) = b.index_of(l) {
+                                b.stats[j].subtract(st);
+                                if let (Some(a), Some(pa)) = (b.attrs.get_mut(j), p.attrs.get(i)) {
+                                    a.subtract(pa);
+                                }
+                                if b.stats[j].n == 0 {
+                                    emptied.push(bk);
+                                }
+                            }
+                        }
+                        if track {
+                            shard.dirty.push(*k);
+                        }
+                    }
+                }
+                emptied.sort_unstable_by(VoxelKey::cmp_xyz);
+                emptied.dedup();
+                for bk in emptied {
+                    let slot = shard.index.get(&bk).map_or(usize::MAX, |&i| i as usize);
+                    if let Some((_, b)) = shard.blocks.get_mut(slot) {
+                        let before = b.len();
+                        b.drop_empty();
+                        shard.voxels -= before - b.len();
+                        if b.len() == 0 {
+                            shard.remove_block(bk);
+                        }
+                    }
+                }
+            });
+        self.points = self.points.saturating_sub(points_in_world.len() as u64);
+        Ok(())
+    }
+}

@@ -1,0 +1,28 @@
+//! Meshing the map: the sliding window, the plane fit, the plane–cube cut, triangulation, and
+//! the batch pass over the whole map. One file per operation.
+
+pub(crate) mod batch;
+pub(crate) mod block_rows;
+pub(crate) mod cut;
+pub(crate) mod cut_table;
+pub(crate) mod fit;
+pub(crate) mod neighbourhood;
+pub(crate) mod params;
+pub(crate) mod plane_record;
+pub(crate) mod polygon;
+mod polygon_at;
+pub(crate) mod solve_block;
+pub(crate) mod triangulate;
+pub(crate) mod window;
+
+#[cfg(test)]
+mod block_rows_tests;
+#[cfg(test)]
+mod cut_tests;
+#[cfg(test)]
+mod triangulate_tests;
+
+pub use crate::incremental::delta::MeshDelta;
+pub use params::{MeshParams, PlanarityClass, WindowMode};
+pub use polygon::{Polygon, VoxelPolygons, MAX_POLYGON_VERTICES};
+pub use triangulate::polygons_to_mesh;

@@ -1,0 +1,83 @@
+//! Meshing parameters: the window mode, the plane guards, the planarity classes.
+
+/// Which 2x2x2 block of voxels around a voxel `v` is merged to fit `v`'s plane (DESIGN §2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum WindowMode {
+    /// No window: `v`'s own points only (the ablation).
+    Single,
+    /// `v` and its +1 neighbours on each axis (the block with `v` at its minimum corner).
+    Anchored,
+    /// On each axis, the neighbour on the side of the half of `v` where `v`'s own centroid lies
+    /// (the block centred nearest the centroid).
+    Octant,
+}
+
+impl WindowMode {
+    /// The accepted names, in the order of the enum.
+    pub const NAMES: &'static [&'static str] = &["single", "anchored", "octant"];
+
+    /// Parse a name from [`WindowMode::NAMES`].
+    pub fn parse(s: &str) -> Option<Self> {
+        match s {
+            "single" => Some(Self::Single),
+            "anchored" => Some(Self::Anchored),
+            "octant" => Some(Self::Octant),
+            _ => None,
+        }
+    }
+
+    /// The name.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Single => "single",
+            Self::Anchored => "anchored",
+            Self::Octant => "octant",
+        }
+    }
+
+    /// Per-axis range of offsets `v − d` of the voxels `v` whose window may contain voxel `d`.
+    pub(crate) fn affected_range(self) -> (i32, i32) {
+        match self {
+            Self::Single => (0, 0),
+            Self::Anchored => (-1, 0),
+            Self::Octant => (-1, 1),
+        }
+    }
+}
+
+/// Meshing parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MeshParams {
+    /// Window mode.
+    pub window: WindowMode,
+    /// Minimum number of points in the window for a plane to be fitted.
+    pub min_points: u32,
+    /// A voxel is of class [`PlanarityClass::Planar`] when its planarity `(λ₁−λ₀)/λ₂` is at
+    /// least this.
+    pub planarity_min: f64,
+    /// Emit no polygon for voxels that are not planar.
+    pub skip_nonplanar: bool,
+}
+
+impl Default for MeshParams {
+    fn default() -> Self {
+        Self {
+            window: WindowMode::Octant,
+            min_points: 4,
+            planarity_min: 0.5,
+            skip_nonplanar: false,
+        }
+    }
+}
+
+/// Shape class of a voxel's window from its covariance eigenvalues `λ₀ ≤ λ₁ ≤ λ₂`
+/// (Demantké et al. 2011 dimensionality features).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum PlanarityClass {
+    /// Planarity `(λ₁−λ₀)/λ₂ ≥ planarity_min`.
+    Planar,
+    /// Not planar; linearity `(λ₂−λ₁)/λ₂` exceeds scattering `λ₀/λ₂`.
+    Linear,
+    /// Not planar; scattering dominates.
+    Scattered,
+}
