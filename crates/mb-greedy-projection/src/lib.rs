@@ -152,7 +152,7 @@ use mb_core::{
 };
 use nalgebra::Point3;
 
-pub use front::{FrontConfig, FrontResult};
+pub use front::{FrontConfig, FrontResult, PointState};
 pub use params::GreedyProjectionParams;
 
 /// The registered name.
@@ -292,15 +292,22 @@ impl Mesher for GreedyProjection {
                 });
             }
         }
-        let count = |s: u8| res.states.iter().filter(|&&x| x == s).count() as f64;
+        let count =
+            |keep: fn(PointState) -> bool| res.states.iter().filter(|&&s| keep(s)).count() as f64;
         let c = &mut out.counters;
         c.insert("triangles".into(), mesh.triangles.len() as f64);
         c.insert("seeds".into(), res.seeds as f64);
-        c.insert("boundary_points".into(), count(front::state::BOUNDARY));
-        c.insert("completed_points".into(), count(front::state::COMPLETED));
+        c.insert(
+            "boundary_points".into(),
+            count(|s| s == PointState::Boundary),
+        );
+        c.insert(
+            "completed_points".into(),
+            count(|s| s == PointState::Completed),
+        );
         c.insert(
             "unconnected_points".into(),
-            count(front::state::NONE) + count(front::state::FREE),
+            count(PointState::is_unconnected),
         );
         c.insert(
             "points_without_normal".into(),
