@@ -29,8 +29,10 @@
 //! neighbours); front points without front neighbours are treated as boundary instead of being
 //! dereferenced; the centre itself is candidate 0 (PCL leaves that slot of its angle list as
 //! the previous point left it); ties in the angle sort are broken by neighbour rank (PCL's
-//! `std::sort` leaves their order open); coordinates are `f64` (PCL's `float`); and every
-//! triangle passes the [`crate::builder::TriangleSink`] guard.
+//! `std::sort` leaves their order open); coordinates are `f64` (PCL's `float`), so exact
+//! collinearities survive that PCL's rounding breaks, and the skinny-point step decides the
+//! one that matters geometrically (a point straight behind a chord end can be left out, see
+//! `fan`); and every triangle passes the [`crate::builder::TriangleSink`] guard.
 
 mod candidates;
 mod config;
@@ -53,7 +55,7 @@ use std::sync::mpsc::{channel, Sender};
 
 use nalgebra::{Point3, Vector3};
 
-use crate::builder::Rejections;
+use crate::builder::{Rejections, SinkOutput};
 use crate::knn::{NeighborIndex, NeighborTable};
 pub use config::FrontConfig;
 use mesh_front::MeshFront;
@@ -77,6 +79,8 @@ pub struct FrontResult {
     pub touched: usize,
     /// Triangles refused by the guard.
     pub rejected: Rejections,
+    /// Zero-area triangles the guard flipped away (see [`crate::builder::TriangleSink::finish`]).
+    pub zero_area_flipped: usize,
     /// Neighbour queries run.
     pub knn_queries: usize,
 }
@@ -188,10 +192,16 @@ fn run_front(
         knn_queries,
         ..
     } = front;
-    let (triangles, apex, rejected) = sink.finish();
+    let SinkOutput {
+        triangles,
+        apex,
+        rejected,
+        zero_area_flipped,
+    } = sink.finish();
     FrontResult {
         triangles,
         apex,
+        zero_area_flipped,
         states: state,
         seeds,
         fringe_out_of_range: out_of_range,

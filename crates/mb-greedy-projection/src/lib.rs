@@ -23,9 +23,10 @@
 //!    thread hides most of the neighbour work. Clouds whose table would exceed
 //!    [`knn::TABLE_BUDGET_BYTES`] instead compute the lists of upcoming fringe points ahead in
 //!    bounded parallel batches. Every path gives the identical mesh.
-//! 3. **Guard** ([`builder`]): duplicate, non-manifold, folded, zero-area and over-long
-//!    triangles are refused (PCL emits them now and then), so the mesh is edge-manifold and no
-//!    edge exceeds `search_radius`.
+//! 3. **Guard** ([`builder`]): duplicate, non-manifold, folded and over-long triangles are
+//!    refused and zero-area ones flipped away with a neighbour (PCL emits all of these now and
+//!    then, and zero-area ones often on depth images), so the mesh is edge-manifold, has no
+//!    zero-area triangle and no edge exceeds `search_radius`.
 //!
 //! Parameters carry PCL's names and meanings ([`GreedyProjectionParams`], [`params::PARAM_SPECS`];
 //! angles in degrees), so settings transfer: `meshbench mesh --method greedy-projection
@@ -38,71 +39,21 @@
 //! output is larger than the input), and leaves holes where sampling is too sparse for the
 //! radius or the angle limits.
 //!
-//! **Fidelity and speed**, measured against PCL 1.13 (`/work/peers/build/pcl_peer gp3 IN.ply
-//! OUT.ply --cell H --orient viewpoint --viewpoint X Y Z --normal-k 20`, i.e. the same k = 20
-//! normals, search radius 3H, PCL defaults otherwise) on a 2-core shared VM (load average 3–6,
-//! so timings are rough; errors by `./py evaluate.py MESH.ply POINTS.ply --cell H`). Ours:
-//! `cargo run --release -p mb-greedy-projection --example gp_ply -- mesh IN.ply OUT.ply --cell H
-//! --viewpoint X Y Z --threads N` (clouds from `gp_ply synth plane|sphere` and
-//! `gp_ply uos scan000.3d`).
+//! **Fidelity.** With the same k = 20 normals and the parameters the PCL peer derives from one
+//! cell size H (search radius 3H, PCL defaults otherwise), the triangle count is within 3 % of
+//! PCL 1.13's on every real cloud of the workspace's samples: terrestrial and airborne laser
+//! scans, an automotive LiDAR sweep, Kinect frames and an RGB-D frame (table and commands in
+//! `benches/README.md`). Quantised depth images put whole rows of points on exact lines; the
+//! front decides the resulting exact ties geometrically (see [`front`]) where PCL's `float`
+//! arithmetic decides them by rounding, and the guard flips away the zero-area triangles
+//! that remain, which PCL outputs as they are.
 //!
-//! | cloud (H) | points | PCL triangles | ours | p2s mean PCL / ours | s2p mean PCL / ours | non-manifold edges PCL / ours |
-//! |---|---|---|---|---|---|---|
-//! | jittered plane (0.01) | 10,201 | 20,084 | 20,083 | 0 / 0 | 3.808 / 3.810 mm | 0 / 0 |
-//! | noisy sphere (0.02) | 40,000 | 68,802 | 68,674 | 45.6 / 45.8 µm | 7.000 / 7.002 mm | 25 / 0 |
-//! | 3DTK scan000 (0.05) | 81,360 | 125,291 | 124,162 | 0.2496 / 0.2496 m | 17.915 / 17.909 mm | 31 / 0 |
-//! | jittered plane (0.01) | 100,489 | 199,962 | 199,949 | 0 / 0 | 2.664 / 2.665 mm | 0 / 0 |
-//!
-//! Triangle counts agree within 1 %, errors within 0.5 % (p95s likewise: scan p2s p95 2.887 /
-//! 2.894 mm). The small deficit is what the guard refuses: PCL's output on the scan has 55
-//! duplicate triangles, 31 non-manifold edges and 23 edges longer than the search radius.
-//!
-//! **Speed.** Wall time `mesh_s` (neighbour index + table + normals + triangulation, no I/O) and
-//! process CPU time (user + system, PLY I/O included), medians of 3 runs interleaved in one
-//! session (PCL, ours on 1 thread, ours on 2 threads, the previous version on 1 and 2 threads,
-//! per cloud per round); 2-core VM shared with other builds and benchmarks (load average
-//! 2–2.5), so only the ratios within the run mean much. PCL's `mesh_s` likewise excludes I/O and
-//! is single-threaded. The mesh is bit-for-bit the previous version's (output PLY files compared
-//! byte for byte on these clouds and the sphere at 1 and 2 threads, the smaller ones also at 3),
-//! so the fidelity table above still holds.
-//!
-//! | cloud | points | PCL 1.13 | ours, 1 thread | ours, 2 threads | before, 1 / 2 threads |
-//! |---|---|---|---|---|---|
-//! | jittered plane (0.01) | 100,489 | 1.60 s (cpu 1.68) | 0.70 s (cpu 0.69) | 0.64 s (cpu 0.99) | 1.86 / 1.71 s |
-//! | 3DTK scan000 (0.05) | 81,360 | 1.72 s (cpu 1.91) | 0.86 s (cpu 0.83) | 0.70 s (cpu 1.14) | 1.52 / 1.26 s |
-//! | jittered plane (0.01), `gp_ply synth bigplane` | 1,002,001 | 18.9 s (cpu 18.3) | 9.49 s (cpu 8.82) | 9.79 s (cpu 10.2) | 19.6 / 20.9 s |
-//!
-//! A second session on the 10^6 plane alone (PCL / 1 thread / 2 threads): 18.8 / 8.54 / 9.77 s,
-//! cpu 17.7 / 8.71 / 9.77 s. In both sessions the other builds mostly held one core, so most
-//! 2-thread runs got about one core (cpu ≈ wall); the runs that found the second core free took
-//! 5.37 s (cpu 9.42) against 8.5 s on one thread, and `gp_speed` in a quiet moment gave 4.88 s
-//! vs 8.63 s. So the target is **met at 10^5 and 10^6 points on one core** (2.0–2.2× faster than
-//! PCL at 10^6, 1 thread) and **faster with threads when a second core is free** (1.6–1.8× over
-//! one thread at 10^6); on a core already busy the 2-thread mode costs about 1 s more CPU at 10^6
-//! (the normals' own k = 20 queries and rows the front computes itself), so it then only ties.
-//! Peak memory at 10^6 points: 771 MB (was 829 MB; PCL 499 MB).
-//!
-//! What changed (the previous version spent half its time in kiddo range queries, 11–14 µs per
-//! k = 100 query at 10^6, and a sixth in `atan2`): exact kNN on a uniform grid with chord-trimmed
-//! row scans and a counting-sort selection (~3 µs per query; the tree only answers queries in
-//! sparse parts); the front computes `atan2` only for candidates still visible after pruning
-//! (the others' angles on demand) and sorts only those, skips the normal test where it cannot
-//! change anything, and allocates its fan buffers for the visible part only; the guard finds
-//! duplicates through its edge map (no triangle set) with the map reserved up front; with more
-//! than one thread the table is filled by a helper task while the front runs (see above). At
-//! 10^6 points on one thread the phases now take about 3.4 s (index and table), 0.5 s
-//! (normals) and 3.9 s (front), against 11.0 / 0.5 / 8.4 s before.
-//!
-//! Commands: `gp_ply mesh IN.ply OUT.ply --cell H --viewpoint 0 0 0 --threads N` (per-phase
-//! times under `phases`) and `/work/peers/build/pcl_peer gp3 IN.ply OUT.ply --cell H --orient
-//! viewpoint --viewpoint 0 0 0 --normal-k 20`; 10^6 timings, 1 vs 2 threads interleaved, medians
-//! of 3: `cargo run --release -p mb-greedy-projection --example gp_speed [-- bigplane]`;
-//! criterion: `cargo bench -p mb-greedy-projection --bench greedy -- --warm-up-time 1
-//! --measurement-time 3` (100k plane, 1 vs 2 threads: 711 ms / 554 ms median, against
-//! 1.71 s / 1.65 s for the previous version in its own session; `GP_BENCH_1M=1` adds the 10^6
-//! plane, about 3 minutes).
-//! Neighbour-query micro-benchmark: `cargo run --release -p mb-greedy-projection --example
-//! knn_speed [-- CLOUD.ply]`.
+//! **Throughput.** About 35,000 points per second on one core of a 2-core VM shared with other
+//! builds (load average 13): `cargo run --release -p meshbench -- mesh
+//! ../shared/data/real-dev/frame_20121214T142255.814212.pcd -o frame.ply --method
+//! greedy-projection --voxel-size 0.01 --threads 1` meshes the 271,575-point Kinect frame in
+//! 7.6 s (neighbours, normals, triangulation; PCL 1.13's peer needs about 13 s there).
+//! Criterion: `cargo bench -p mb-greedy-projection --bench greedy`.
 
 //! **Caveats.** `minimum_angle` is a preference, as in PCL (documented there as "will have to be
 //! violated from time to time"); `maximum_angle` bounds the fan angle at the fringe point, not
@@ -324,6 +275,7 @@ impl Mesher for GreedyProjection {
         c.insert("rejected_folded".into(), res.rejected.folded as f64);
         c.insert("rejected_too_long".into(), res.rejected.too_long as f64);
         c.insert("rejected_degenerate".into(), res.rejected.degenerate as f64);
+        c.insert("zero_area_flipped".into(), res.zero_area_flipped as f64);
         c.insert("knn_queries".into(), res.knn_queries as f64);
         c.insert("threads".into(), rayon::current_num_threads() as f64);
         out.mesh = mesh;

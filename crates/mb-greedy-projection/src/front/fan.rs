@@ -5,6 +5,7 @@
 use super::mesh_front::MeshFront;
 use super::point_state::PointState;
 use super::visibility::{visible, CENTER};
+use crate::builder::has_zero_area;
 
 /// The fan of a centre, over its sorted visible candidates.
 pub struct FanLayout {
@@ -99,6 +100,14 @@ impl MeshFront<'_> {
     /// next to an angle below `minimum_angle` where the merged triangle stays below the
     /// combined-angle limit, one of the two points is unconnected, no point would be left
     /// uncovered, and a gap is only extended over a point farther than its neighbour.
+    ///
+    /// "Uncovered" is PCL's inclusion check: the point must not lie on the centre's side of
+    /// the chord between its fan neighbours. A point straight behind a chord end, seen from the
+    /// centre, is outside that triangle, yet the segment test counts its touching sight line
+    /// as visible; PCL's `float` projection decides such exact ties by rounding noise, either
+    /// way, whereas in `f64` they stay exact (quantised depth images put whole rows of points
+    /// on exact lines) and would all keep a zero-area triangle. So that case is decided
+    /// geometrically: the point can be left out.
     fn drop_skinny(&self, layout: &mut FanLayout, skinny: &[bool], dif: &[f64]) {
         let FanLayout { order, gaps } = layout;
         let max_combined = self
@@ -130,7 +139,10 @@ impl MeshFront<'_> {
                 // Next to a gap after it: widen the gap back over this point.
                 gaps[prev] = true;
                 to_erase.push(it);
-            } else if visible(c[it].uv, c[prev].uv, c[next].uv, CENTER) {
+            } else if !self.straight_behind(c[it].index, c[prev].index)
+                && !self.straight_behind(c[it].index, c[next].index)
+                && visible(c[it].uv, c[prev].uv, c[next].uv, CENTER)
+            {
                 // The point lies on r's side of the chord: skipping it would leave it uncovered.
                 so_far = 0.0;
             } else {
@@ -142,5 +154,16 @@ impl MeshFront<'_> {
                 order.remove(p);
             }
         }
+    }
+
+    /// Does `p` lie on the ray from the centre through `q`, beyond `q` (the triangle centre,
+    /// `q`, `p` has zero area by the guard's test)? Then `p` is outside any fan triangle with
+    /// the corner `q`.
+    fn straight_behind(&self, p: u32, q: u32) -> bool {
+        let (r, pp, pq) = (self.p(self.center), self.p(p), self.p(q));
+        let (to_p, to_q) = (pp - r, pq - r);
+        has_zero_area(&r, &pq, &pp)
+            && to_p.dot(&to_q) > 0.0
+            && to_p.norm_squared() > to_q.norm_squared()
     }
 }
