@@ -8,7 +8,7 @@
 //! key order within the block (see [`crate::VoxelKey`]'s `Ord`).
 
 use crate::key::VoxelKey;
-use crate::stats::{AttrSums, VoxelStats};
+use crate::stats::{AttrSums, VoxelStats, MAX_VOXEL_POINTS};
 
 /// A 512-bit set of local voxel positions: word `lx`, bit `ly·8 + lz`.
 pub(crate) type Mask = [u64; 8];
@@ -113,7 +113,7 @@ impl Block {
     /// Merge the voxels `all[i]` for `i` in `order` (sorted by local index; equal indices
     /// merged in their order; statistics read through `src`) into the block; an index already occupied is merged into the
     /// existing voxel. Attributes are kept when `with_attrs`. Returns a local index whose count
-    /// would reach 2³¹ (its excess is dropped), if any.
+    /// would reach [`MAX_VOXEL_POINTS`] (its excess is dropped), if any.
     pub fn insert_new<'s>(
         &mut self,
         order: &[u32],
@@ -166,7 +166,7 @@ impl Block {
                 if fresh {
                     (st, at) = (*es, ea);
                     fresh = false;
-                } else if st.n as u64 + es.n as u64 >= 1 << 31 {
+                } else if st.n as u64 + es.n as u64 >= u64::from(MAX_VOXEL_POINTS) {
                     overflow = overflow.or(Some(l));
                 } else {
                     st.merge(es);

@@ -46,9 +46,18 @@ pub enum VoxelMapError {
         /// Points the removed scan would take away.
         removed: u32,
     },
-    /// A voxel would exceed 2^31 points.
-    #[error("voxel {0:?} would hold more than 2^31 points: use a smaller voxel size")]
+    /// A voxel would reach 2^21 points ([`crate::stats::MAX_VOXEL_POINTS`], the bound of exact
+    /// statistics); that voxel's new points were not added.
+    #[error("voxel {0:?} would hold 2^21 (2,097,152) points or more, the most one voxel keeps exactly; its new points were not added: use a smaller voxel size, or thin the points first")]
     CountOverflow(VoxelKey),
+    /// Two maps of different voxel sizes cannot be merged.
+    #[error("cannot merge a map of voxel size {other} m into one of {this} m: build both parts at the same voxel size")]
+    VoxelSizeMismatch {
+        /// This map's voxel size.
+        this: f64,
+        /// The other map's voxel size.
+        other: f64,
+    },
     /// Reading or writing a file failed.
     #[error("{action} `{path}`: {source}")]
     Io {

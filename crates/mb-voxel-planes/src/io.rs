@@ -1,26 +1,36 @@
 //! Compact binary map files.
 //!
-//! Layout (little-endian): a 40-byte header — magic `MBVOXMAP`, format version (u32), flags
-//! (u32: bit 0 intensity, bit 1 temperature), voxel size (f64), voxel count (u64), point count
-//! (u64) — then one record per voxel sorted by key (block-major, [`VoxelKey`]'s order;
-//! version 1 files, also read, are sorted by `(x, y, z)`) — key (3×i32), count (u32), sensor sum
-//! (3×f32), Σu (3×f64), Σuuᵀ (6×f64): 100 bytes; plus 24 bytes of attribute sums (2×f64,
-//! 2×u32) when a flag is set — and a trailing 64-bit checksum of everything before it.
-//! The count is checked against the file length before anything is allocated.
+//! Layout (little-endian), version 3: a 120-byte header — magic `MBVOXMAP`, format version
+//! (u32), flags (u32: bit 0 intensity, bit 1 temperature), voxel size (f64), voxel count (u64),
+//! point count (u64), then the sums of the points inserted without a sensor origin (count u64,
+//! Σ key 3×i128, Σ in-voxel offset 3×f64) — then one record per voxel sorted by key
+//! (block-major, [`VoxelKey`]'s order) — key (3×i32), count (u32), sensor sum (3×i32), Σu
+//! (3×f64), Σuuᵀ (6×f64): 100 bytes; plus 24 bytes of attribute sums (2×f64, 2×u32) when a
+//! flag is set — and a trailing 64-bit checksum of everything before it. The count is checked
+//! against the file length before anything is allocated.
+//!
+//! Versions 1 and 2 are read too: a 40-byte header (no unseen sums) and the sensor sum as
+//! 3×f32 unit-direction sums, which are rescaled to [`SENSOR_WEIGHT`] and rounded; version 1
+//! records are sorted by `(x, y, z)` instead of block-major. Their moments were not rounded to
+//! [`crate::stats::COORDINATE_STEP`], so removals from a loaded old map are exact only to
+//! rounding.
 
 use std::path::Path;
 
 use crate::error::VoxelMapError;
 use crate::key::{VoxelKey, MAX_KEY};
+use crate::map::unseen::UnseenSums;
 use crate::map::VoxelMap;
-use crate::stats::{AttrSums, VoxelStats};
+use crate::stats::{AttrSums, VoxelStats, MAX_VOXEL_POINTS, SENSOR_WEIGHT};
 
 /// First eight bytes of every map file.
 pub const MAGIC: &[u8; 8] = b"MBVOXMAP";
-/// The format version this build writes. It also reads version 1, whose records are the same
-/// but sorted by `(x, y, z)` instead of block-major.
-pub const FORMAT_VERSION: u32 = 2;
-const HEADER: usize = 40;
+/// The format version this build writes. It also reads versions 1 and 2 (see the module doc).
+pub const FORMAT_VERSION: u32 = 3;
+/// Header bytes of versions 1 and 2.
+const HEADER_V2: usize = 40;
+/// Header bytes of version 3: the version-2 header and the unseen sums.
+const HEADER: usize = HEADER_V2 + 8 + 48 + 24;
 const RECORD: usize = 100;
 const ATTR_RECORD: usize = 24;
 
@@ -54,6 +64,14 @@ impl VoxelMap {
         b.extend_from_slice(&self.voxel_size().to_le_bytes());
         b.extend_from_slice(&(voxels.len() as u64).to_le_bytes());
         b.extend_from_slice(&self.point_count().to_le_bytes());
+        let unseen = &self.unseen;
+        b.extend_from_slice(&unseen.count.to_le_bytes());
+        for v in unseen.key_sum {
+            b.extend_from_slice(&v.to_le_bytes());
+        }
+        for v in unseen.offset_sum {
+            b.extend_from_slice(&v.to_le_bytes());
+        }
         for (k, s) in &voxels {
             for v in k.to_array() {
                 b.extend_from_slice(&v.to_le_bytes());
@@ -111,11 +129,11 @@ impl VoxelMap {
         if b.len() < 8 || &b[..8] != MAGIC {
             return Err(VoxelMapError::NotAVoxelMap { path: p() });
         }
-        if b.len() < HEADER + 8 {
+        if b.len() < HEADER_V2 + 8 {
             return Err(VoxelMapError::Truncated {
                 path: p(),
                 voxels: 0,
-                expected: (HEADER + 8) as u64,
+                expected: (HEADER_V2 + 8) as u64,
                 found: b.len() as u64,
             });
         }
@@ -127,11 +145,20 @@ impl VoxelMap {
         };
         let f64_at = |o: usize| f64::from_bits(u64_at(o));
         let version = u32_at(8);
-        if version != FORMAT_VERSION && version != 1 {
+        if !(1..=FORMAT_VERSION).contains(&version) {
             return Err(VoxelMapError::UnsupportedVersion {
                 path: p(),
                 found: version,
                 supported: FORMAT_VERSION,
+            });
+        }
+        let header = if version >= 3 { HEADER } else { HEADER_V2 };
+        if b.len() < header + 8 {
+            return Err(VoxelMapError::Truncated {
+                path: p(),
+                voxels: 0,
+                expected: (header + 8) as u64,
+                found: b.len() as u64,
             });
         }
         let flags = u32_at(12);
@@ -143,7 +170,7 @@ impl VoxelMap {
         let voxel_size = f64_at(16);
         let count = u64_at(24);
         let points = u64_at(32);
-        let expected = (count as u128) * rec as u128 + (HEADER + 8) as u128;
+        let expected = (count as u128) * rec as u128 + (header + 8) as u128;
         if expected != b.len() as u128 {
             return Err(VoxelMapError::Truncated {
                 path: p(),
@@ -168,11 +195,32 @@ impl VoxelMap {
                 "voxel size {voxel_size:e} m is too large: voxel corners would overflow"
             )));
         }
+        let unseen = if version >= 3 {
+            let i128_at = |o: usize| {
+                let mut w = [0u8; 16];
+                w.copy_from_slice(&b[o..o + 16]);
+                i128::from_le_bytes(w)
+            };
+            let u = UnseenSums {
+                count: u64_at(HEADER_V2),
+                key_sum: [0, 1, 2].map(|a| i128_at(HEADER_V2 + 8 + 16 * a)),
+                offset_sum: [0, 1, 2].map(|a| f64_at(HEADER_V2 + 56 + 8 * a)),
+            };
+            if !u.offset_sum.iter().all(|v| v.is_finite()) || u.count > points {
+                return Err(corrupt(format!(
+                    "the sums of the points without a sensor are damaged ({} of {points} points)",
+                    u.count
+                )));
+            }
+            u
+        } else {
+            UnseenSums::default()
+        };
         let mut voxels = Vec::with_capacity(count as usize);
         let mut prev: Option<VoxelKey> = None;
         let mut total: u64 = 0;
         for i in 0..count as usize {
-            let o = HEADER + i * rec;
+            let o = header + i * rec;
             let key = VoxelKey::new(u32_at(o) as i32, u32_at(o + 4) as i32, u32_at(o + 8) as i32);
             if key.to_array().iter().any(|&v| (v as i64).abs() >= MAX_KEY) {
                 return Err(corrupt(format!("voxel {i} has key {key:?} out of range")));
@@ -191,15 +239,24 @@ impl VoxelMap {
             }
             prev = Some(key);
             let n = u32_at(o + 12);
-            let sensor = [0, 1, 2].map(|j| f32::from_bits(u32_at(o + 16 + 4 * j)));
             let s1 = [0, 1, 2].map(|j| f64_at(o + 28 + 8 * j));
             let s2 = [0, 1, 2, 3, 4, 5].map(|j| f64_at(o + 52 + 8 * j));
-            if n == 0 || n >= 1 << 31 {
-                return Err(corrupt(format!("voxel {i} has point count {n}")));
+            if n == 0 || n >= MAX_VOXEL_POINTS {
+                return Err(corrupt(format!(
+                    "voxel {i} has point count {n} (1 to 2^21 − 1 are valid)"
+                )));
             }
-            if !(sensor.iter().all(|v| v.is_finite())
-                && s1.iter().chain(&s2).all(|v| v.is_finite()))
-            {
+            let sensor = if version >= 3 {
+                [0, 1, 2].map(|j| u32_at(o + 16 + 4 * j) as i32)
+            } else {
+                let old = [0, 1, 2].map(|j| f32::from_bits(u32_at(o + 16 + 4 * j)));
+                if !old.iter().all(|v| v.is_finite()) {
+                    return Err(corrupt(format!("voxel {i} holds a non-finite value")));
+                }
+                // Sums of unit directions weighted by points: rescale to the integer weight.
+                old.map(|v| (f64::from(v) * SENSOR_WEIGHT).round() as i32)
+            };
+            if !s1.iter().chain(&s2).all(|v| v.is_finite()) {
                 return Err(corrupt(format!("voxel {i} holds a non-finite value")));
             }
             total += n as u64;
@@ -227,7 +284,7 @@ impl VoxelMap {
                 "voxel counts sum to {total} but the header says {points} points"
             )));
         }
-        VoxelMap::from_parts(voxel_size, points, hi, ht, voxels)
+        VoxelMap::from_parts(voxel_size, points, hi, ht, unseen, voxels)
     }
 }
 
@@ -239,6 +296,7 @@ mod tests {
 
     #[test]
     fn reads_version_1_files_sorted_by_xyz() {
+        // A version-1 file: the 40-byte header, f32 unit-direction sensor sums, (x, y, z) order.
         let mut rng = mb_core::synth::SplitMix64::new(12);
         let pts: Vec<Point3<f64>> = (0..5000)
             .map(|_| {
@@ -252,17 +310,26 @@ mod tests {
         let mut map = VoxelMap::new(0.25).unwrap();
         map.insert(&pts, None, crate::PointAttributes::default())
             .unwrap();
-        let v2 = map.to_bytes();
+        let v3 = map.to_bytes();
         let n = map.len();
-        let mut recs: Vec<&[u8]> = (0..n)
-            .map(|i| &v2[HEADER + i * RECORD..HEADER + (i + 1) * RECORD])
+        let mut recs: Vec<Vec<u8>> = (0..n)
+            .map(|i| {
+                let mut r = v3[HEADER + i * RECORD..HEADER + (i + 1) * RECORD].to_vec();
+                for j in 0..3 {
+                    let o = 16 + 4 * j;
+                    let v = i32::from_le_bytes([r[o], r[o + 1], r[o + 2], r[o + 3]]);
+                    let old = (f64::from(v) / SENSOR_WEIGHT) as f32;
+                    r[o..o + 4].copy_from_slice(&old.to_le_bytes());
+                }
+                r
+            })
             .collect();
         let key = |r: &[u8]| {
             let i = |o: usize| i32::from_le_bytes([r[o], r[o + 1], r[o + 2], r[o + 3]]);
             (i(0), i(4), i(8))
         };
         recs.sort_by_key(|r| key(r));
-        let mut v1 = v2[..HEADER].to_vec();
+        let mut v1 = v3[..HEADER_V2].to_vec();
         v1[8..12].copy_from_slice(&1u32.to_le_bytes());
         for r in &recs {
             v1.extend_from_slice(r);
@@ -270,6 +337,7 @@ mod tests {
         let c = checksum(&v1);
         v1.extend_from_slice(&c.to_le_bytes());
         let back = VoxelMap::from_bytes(&v1, Path::new("old.vmap")).unwrap();
+        // The points carried no sensor, so the sensor sums are zero and survive the rescaling.
         assert_eq!(back.voxels(), map.voxels());
         // The same records in version-1 order are out of order for version 2.
         v1[8..12].copy_from_slice(&2u32.to_le_bytes());

@@ -1,36 +1,52 @@
 //! # mb-voxel-planes: the incremental voxel-planes map and mesher
 //!
 //! The method of Ryde, Dhiman & Platt, "Voxel Planes: Rapid Visualization and Meshification of
-//! Point Cloud Ensembles" (IROS 2013), built to be exact, fast and incremental.
+//! Point Cloud Ensembles" (IROS 2013), built to be exact, fast and incremental, and to
+//! represent every occupied voxel of a real scan.
 //!
 //! * **The map** ([`VoxelMap`]): sparse voxels of edge `s`, key `floor(p/s)` ([`VoxelKey`]).
 //!   Each voxel keeps the sufficient statistics of its points ([`VoxelStats`]: count, Σu, Σuuᵀ
-//!   in f64, *relative to the voxel's own corner, in voxel units*, so a 5·10⁶ m offset costs no
-//!   precision), a running sum of unit directions towards the sensor (orientation), and
-//!   attribute sums ([`AttrSums`]: intensity, temperature) when scans carry them. Voxels are
-//!   stored in blocks of 8×8×8: per occupied block a 512-bit occupancy mask and the occupied
-//!   voxels' statistics packed in local order, so keys are implicit (92 bytes per voxel on the
-//!   hall below, statistics included) and a voxel's 26 neighbours are a mask test and a
-//!   popcount away. Scans are
-//!   [inserted](VoxelMap::insert_scan) and [removed](VoxelMap::remove_scan) exactly (sums are
-//!   additive), [coarsened](VoxelMap::coarsen) to `2s` by merging 2x2x2 blocks, and
-//!   [saved](VoxelMap::save)/[loaded](VoxelMap::load) in a compact versioned binary format
-//!   (module [`io`]).
+//!   *relative to the voxel's own corner, in voxel units*, so a 5·10⁶ m offset costs no
+//!   precision), a sum of directions towards the sensors (orientation), and attribute sums
+//!   ([`AttrSums`]: intensity, temperature) when scans carry them. Coordinates are rounded to
+//!   `s/65536` inside their voxel and attributes to 1/1024, which makes every sum **exact**:
+//!   the statistics of a set of points do not depend on the order, grouping or thread count
+//!   in which they were added or removed (up to 2^21 points per voxel). Voxels are stored in
+//!   blocks of 8×8×8: per occupied block a 512-bit occupancy mask and the occupied voxels'
+//!   statistics packed in local order, so keys are implicit (about 92 bytes per voxel,
+//!   statistics included) and a voxel's 26 neighbours are a mask test and a popcount away.
+//!   Scans are [inserted](VoxelMap::insert_scan) and [removed](VoxelMap::remove_scan) exactly
+//!   (also without keeping the points: [`VoxelMap::insert_kept`] returns a [`Contribution`] for
+//!   [`VoxelMap::remove_contribution`]), maps built apart are [merged](VoxelMap::merge) into
+//!   exactly the map one ingest would have built, [coarsened](VoxelMap::coarsen) to `2s` by
+//!   merging 2x2x2 blocks, and [saved](VoxelMap::save)/[loaded](VoxelMap::load) in a compact
+//!   versioned binary format (module [`io`]).
 //! * **The mesher** ([`VoxelMap::mesh`], [`VoxelMap::update`]): per occupied voxel, merge a 2x2x2
 //!   window of statistics ([`WindowMode`]: `single`, `anchored`, `octant`), fit the plane through
 //!   the voxel's own centroid with the smallest-eigenvalue normal of the window (closed-form
-//!   solver, [`sym3_min_eigen`], tested against nalgebra), orient it towards the sensor, cut the
+//!   solver, [`sym3_min_eigen`], tested against nalgebra), orient it towards the sensors, cut the
 //!   voxel's cube into a convex 3–6-gon ([`Polygon`]) and fan-triangulate it. Minimum-points
 //!   guard, planarity score and class ([`PlanarityClass`]), optional skipping of non-planar voxels.
-//! * **Incremental**: inserts and removals mark voxels dirty; [`VoxelMap::update`] re-solves only
-//!   the windows that contain a dirty voxel and returns a [`MeshDelta`] (changed and deleted
-//!   polygons); the whole current mesh is [`VoxelMap::current_mesh`]. After `update` the cached
-//!   polygons equal `mesh()` of the same map *bit for bit* (one window function serves both
-//!   paths, merging neighbours in a fixed order), and equal a batch build over the surviving
-//!   points within 1e-9 s (tested under random insert/remove sequences).
+//! * **The fill** ([`FillStrategy`], module `mesh::fill`): a voxel whose own window has no plane
+//!   (too few points, points on a line as in a LiDAR ring, one or two returns) takes the plane
+//!   of the octant window, then of the coarser levels `2s`, `4s`, `8s` of the same map (the
+//!   statistics of 2x2x2 voxels merged exactly, read from the blocks: no new data), cut within
+//!   the fine voxel through its own centroid; where no level has a plane, a splat through its
+//!   centroid facing the sensors that saw it. So every occupied voxel is represented by exactly
+//!   one polygon; `fill = none` is the paper's method (no polygon). Each face records its
+//!   planarity and where its plane came from ([`PlaneSource`], face scalar `plane_source`).
+//! * **Incremental**: inserts and removals mark voxels dirty; [`VoxelMap::update`] re-solves
+//!   (a) the windows that contain a changed voxel, and (b) with a fill, the voxels with a fill
+//!   plane or no polygon in the 27 blocks around each changed voxel's block (every coarse
+//!   window a voxel's fill can read lies there), and returns a [`MeshDelta`]; the whole current
+//!   mesh is [`VoxelMap::current_mesh`]. Inserting or removing points without a sensor origin
+//!   moves the fallback orientation of every voxel no sensor saw, so the update after it
+//!   re-solves everything. After `update` the polygons are *byte for byte* those of `mesh()` of
+//!   the same map, and — the statistics being exact — of a batch build over the surviving points,
+//!   after any sequence of inserts and removals, on any thread count (tested).
 //! * **Harness entry**: [`VoxelPlanesFactory`] (`voxel-planes`; parameters `window`,
-//!   `min_points`, `planarity_min`, `skip_nonplanar`; the voxel size is
-//!   `MesherSettings::voxel_size`), whose incremental mesher wraps the map.
+//!   `min_points`, `planarity_min`, `skip_nonplanar`, `fill`, `fill_levels`, `splat_scale`; the
+//!   voxel size is `MesherSettings::voxel_size`), whose incremental mesher wraps the map.
 //!
 //! ## How it differs from its neighbours
 //! Marching cubes (mb-marching-cubes) contours a distance field sampled on a grid; greedy
@@ -40,27 +56,34 @@
 //! corrected (remove a scan, re-insert it with a new pose) and merged at any time.
 //!
 //! ## Determinism
-//! Points are accumulated in fixed chunks of 32,768 points, merged into 32 fixed shards in chunk
-//! order, and meshed block by block in key order (block-major, [`VoxelKey`]'s `Ord`: the
-//! storage order); no float sum depends on the rayon thread count.
-//! The mesh is byte-identical for 1, 2 and 8 threads (tested), and sorted by voxel key.
+//! Points are accumulated in fixed chunks of 32,768 points into exact sums, merged into 32
+//! fixed shards, and meshed block by block in key order (block-major, [`VoxelKey`]'s `Ord`: the
+//! storage order); nothing depends on the rayon thread count. The mesh is byte-identical for
+//! 1, 2 and 8 threads (tested), and sorted by voxel key. A voxel's sensor direction is one
+//! rounded vector per scan and 32,768-point chunk, so inserts, streams and merged parts give
+//! the same map when each scan arrives whole or in runs of 32,768 of its points.
 //!
-//! ## Default window
-//! `octant`, chosen from measured mean point-to-surface error (s = 0.1 m, error in units of s,
-//! points without a polygon nearby count as s; `cargo run --release -p mb-voxel-planes
-//! --example window_error`):
+//! ## Defaults: the single window with the fill
+//! Chosen from the point-to-surface error on real clouds of every sensor class, measured by an
+//! independent evaluator (mean distance of every input point to the mesh, in units of the
+//! cell `s`; `cargo run --release -p mb-voxel-planes --example real_clouds -- CLOUD S OUT
+//! [name=value ...]` writes the mesh and points; `meshbench eval real` runs the harness on the
+//! same clouds). The window smooths normals across voxels, which costs error wherever a voxel
+//! has enough points of its own; the fill gives the sparse voxels a plane anyway.
 //!
-//! | data | single | anchored | octant |
+//! | real cloud (cell s) | octant, no fill (the paper) | octant + fill | **single + fill** |
 //! |---|---|---|---|
-//! | 3DTK sample, 3 real scans (244k points) | 0.122 | 0.085 | **0.081** |
-//! | simulated hall, 1M points, 2 mm range noise | 0.296 | 0.040 | **0.039** |
-//! | simulated hall, 1M points, 1 cm range noise | 0.314 | 0.060 | **0.057** |
-//! | sphere r = 1 m, 1 cm noise | **0.067** | 0.070 | 0.070 |
-//! | sphere r = 1 m, no noise | **0.005** | 0.016 | 0.014 |
+//! | 3DTK sample, 3 terrestrial scans (0.2 m) | 0.157 | 0.049 | **0.034** |
+//! | KITTI 64-beam LiDAR sweep (0.5 m) | 0.088 | 0.062 | **0.037** |
+//! | SUN RGB-D frame (0.1 m) | 0.057 | 0.053 | **0.040** |
+//! | Kinect frame of five people (0.05 m) | 0.072 | 0.069 | **0.046** |
+//! | three Kinect table-top frames (0.01 m) | 0.064 | 0.064 | **0.043–0.044** |
+//! | terrestrial scan `lone-star.laz` (0.2 m) | 0.076 | 0.073 | **0.051** |
+//! | airborne LiDAR tile `4_6_crop.las` (2 m) | 0.706 | 0.008 | **0.002** |
 //!
-//! `single` wins only on dense, noiseless synthetic shapes (the window blurs curvature); on
-//! scanner data most voxels are too sparse for a plane of their own and the window rescues them.
-//! Zero-noise sphere and cylinder stay below 2 % of s with every mode (test).
+//! With the fill every point lies within `s` of the mesh (without it, 0.71 of the airborne
+//! tile's points and 0.987–0.999 elsewhere). Unsigned-distance marching cubes at iso `s/2`
+//! (VTK) gives 0.32–0.42 on the same clouds.
 //!
 //! ## Performance
 //! About 37 M points per second ingested into a fresh map and 3 M voxels per second meshed,
@@ -94,14 +117,18 @@
 //! ## Caveats
 //! * Points must be finite and within 2^30 voxels of the origin (shift georeferenced clouds,
 //!   `Ensemble::georef_offset`); inserts validate first and leave the map unchanged on error.
-//! * Without a sensor origin, normals point away from the inserted batch's centroid (right for
-//!   closed objects seen from outside), and towards +z (then +y, +x) where that is ambiguous.
-//! * The sensor-direction sum is one unit vector per voxel and 32,768-point chunk (weighted by
-//!   its points), so a coarsened map agrees with a direct build at 2s in direction, not bit for
-//!   bit; its moments agree to rounding.
-//! * Removing a scan must pass the same points and sensor origin that were inserted; removal
-//!   leaves rounding-level residues (≈1e-16 relative), so incremental equals batch within 1e-9 s,
-//!   not bit for bit, after removals.
+//!   A voxel holds fewer than 2^21 points ([`stats::MAX_VOXEL_POINTS`], the bound of exact
+//!   sums); more is an error naming the voxel.
+//! * Coordinates are rounded to `s/65536` in their voxel (1.5 µm at 0.1 m): a plane fitted to
+//!   a few nearly collinear points can tilt by a milliradian on noiseless synthetic data.
+//! * Voxels no sensor saw (points inserted without a sensor origin) get normals pointing away
+//!   from the centroid of all such points (right for closed objects seen from outside), and
+//!   towards +z (then +y, +x) where that is ambiguous.
+//! * The sensor-direction sum is one rounded vector per voxel and 32,768-point chunk, so a
+//!   coarsened map agrees with a direct build at 2s in direction, not bit for bit; its moments
+//!   agree to the rounding of coordinates.
+//! * Removing a scan must pass the same points and sensor origin that were inserted (or the
+//!   [`Contribution`] its insert returned).
 //! * Polygons of neighbouring voxels do not share vertices (planes differ); colour (RGB) is not
 //!   aggregated, only scalar attributes.
 //!
@@ -126,7 +153,8 @@
 //! for p in &polys {
 //!     assert!(p.normal.z > 0.0); // oriented towards the sensor
 //!     for v in p.vertices() {
-//!         assert!((v.z - (0.2 * v.x + 0.05)).abs() < 1e-12); // on the plane
+//!         // On the plane, to the rounding of coordinates (s/65536).
+//!         assert!((v.z - (0.2 * v.x + 0.05)).abs() < 1e-5);
 //!     }
 //! }
 //! assert_eq!(polys, map.mesh(&params).polygons); // incremental == batch
@@ -150,9 +178,10 @@ pub mod stats;
 pub use eigen::{sym3_eigen, sym3_min_eigen, SymEigen3};
 pub use error::VoxelMapError;
 pub use key::VoxelKey;
-pub use map::{PointAttributes, VoxelMap};
+pub use map::{Contribution, PointAttributes, VoxelMap};
 pub use mesh::{
-    polygons_to_mesh, MeshDelta, MeshParams, PlanarityClass, Polygon, VoxelPolygons, WindowMode,
+    polygons_to_mesh, FaceScalars, FillStrategy, MeshDelta, MeshParams, PlanarityClass,
+    PlaneSource, Polygon, VoxelPolygons, WindowMode, MAX_FILL_LEVELS,
 };
 pub use mesher::{VoxelPlanesFactory, VoxelPlanesIncremental, VoxelPlanesMesher};
 pub use stats::{AttrSums, VoxelStats};

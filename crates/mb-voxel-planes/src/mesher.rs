@@ -9,7 +9,7 @@ use mb_core::{
 
 use crate::error::VoxelMapError;
 use crate::map::VoxelMap;
-use crate::mesh::{MeshParams, WindowMode};
+use crate::mesh::{FillStrategy, MeshParams, WindowMode, MAX_FILL_LEVELS};
 
 /// The registered name.
 pub const NAME: &str = "voxel-planes";
@@ -18,8 +18,8 @@ const PARAMS: &[ParamSpec] = &[
     ParamSpec {
         name: "window",
         kind: ParamKind::Choice(WindowMode::NAMES),
-        default: "octant",
-        help: "2x2x2 window merged for each voxel's plane: single (none), anchored (+1 neighbours), octant (towards the centroid's half; default: lowest measured error)",
+        default: "single",
+        help: "2x2x2 window merged for each voxel's plane: single (the voxel's own points; where they have no plane the fill tries the octant window first), anchored (+1 neighbours), octant (towards the centroid's half); default: lowest measured error on real scans",
     },
     ParamSpec {
         name: "min_points",
@@ -38,6 +38,24 @@ const PARAMS: &[ParamSpec] = &[
         kind: ParamKind::Bool,
         default: "false",
         help: "emit no polygon for voxels not classed planar",
+    },
+    ParamSpec {
+        name: "fill",
+        kind: ParamKind::Choice(FillStrategy::NAMES),
+        default: "lod+splat",
+        help: "what voxels without a plane of their own window get: none (the paper's method), lod (the plane of the coarser levels 2s, 4s, 8s, cut within the voxel), lod+splat (and a sensor-facing splat where no level has a plane; default: lowest measured error on real scans)",
+    },
+    ParamSpec {
+        name: "fill_levels",
+        kind: ParamKind::Integer,
+        default: "3",
+        help: "coarser levels the fill consults (1..3: up to 2s, 4s, 8s)",
+    },
+    ParamSpec {
+        name: "splat_scale",
+        kind: ParamKind::Float,
+        default: "1",
+        help: "size of a splat relative to the cut of the whole voxel (0..1]",
     },
 ];
 
@@ -65,6 +83,25 @@ pub fn params_from_settings(settings: &MesherSettings) -> Result<(f64, MeshParam
     }
     if let Some(b) = settings.bool("skip_nonplanar")? {
         p.skip_nonplanar = b;
+    }
+    if let Some(f) = settings.choice("fill", FillStrategy::NAMES)? {
+        p.fill = FillStrategy::parse(&f).unwrap_or(p.fill);
+    }
+    if let Some(l) = settings.usize("fill_levels")? {
+        if !(1..=usize::from(MAX_FILL_LEVELS)).contains(&l) {
+            return Err(MeshError::invalid(
+                "fill_levels",
+                l,
+                "must lie in 1..=3 (2s, 4s, 8s)",
+            ));
+        }
+        p.fill_levels = l as u8;
+    }
+    if let Some(v) = settings.f64("splat_scale")? {
+        if !(v > 0.0 && v <= 1.0) {
+            return Err(MeshError::invalid("splat_scale", v, "must lie in (0, 1]"));
+        }
+        p.splat_scale = v as f32;
     }
     Ok((s, p))
 }
@@ -133,6 +170,9 @@ impl Mesher for VoxelPlanesMesher {
             "min_points": self.params.min_points,
             "planarity_min": self.params.planarity_min,
             "skip_nonplanar": self.params.skip_nonplanar,
+            "fill": self.params.fill.as_str(),
+            "fill_levels": self.params.fill_levels,
+            "splat_scale": self.params.splat_scale,
         })
     }
 

@@ -1,21 +1,55 @@
 //! Per-voxel sufficient statistics: count, first and second moments, sensor direction.
 
+/// A voxel holds fewer than this many points (2^21 = 2,097,152): the bound under which every
+/// sum of [`VoxelStats`] is exact.
+pub const MAX_VOXEL_POINTS: u32 = 1 << 21;
+
+/// The step coordinates are rounded to inside a voxel: `2^-16` of its edge.
+pub const COORDINATE_STEP: f64 = 1.0 / 65536.0;
+
+/// The step scalar attributes (intensity, temperature) are rounded to: `2^-10` of their unit.
+pub const ATTRIBUTE_STEP: f64 = 1.0 / 1024.0;
+
+/// The weight of one group's unit direction towards its sensor in [`VoxelStats::sensor`]
+/// (per point; components rounded to integers, so directions keep ~0.06°, and the sum of a
+/// voxel stays below 2^31).
+pub const SENSOR_WEIGHT: f64 = 1024.0;
+
+/// `u` rounded to a multiple of [`COORDINATE_STEP`] (ties to even).
+#[inline(always)]
+pub fn quantize_coordinate(u: f64) -> f64 {
+    (u * 65536.0).round_ties_even() * COORDINATE_STEP
+}
+
+/// `v` rounded to a multiple of [`ATTRIBUTE_STEP`] (ties to even).
+#[inline(always)]
+pub fn quantize_attribute(v: f64) -> f64 {
+    (v * 1024.0).round_ties_even() * ATTRIBUTE_STEP
+}
+
 /// Sufficient statistics of the points in one voxel, **in voxel units relative to the voxel's
 /// own minimum corner** (`u = p/s − key`, so `u ∈ [0,1)³`). Storing raw moments about the
-/// corner rather than global `Σppᵀ` keeps full f64 precision at any coordinate offset
-/// (DESIGN §2): the covariance is `S2/n − m mᵀ` with `m = S1/n`, all entries O(1).
+/// corner rather than global `Σppᵀ` keeps full f64 precision at any coordinate offset: the
+/// covariance is `S2/n − m mᵀ` with `m = S1/n`, all entries O(1).
 ///
-/// The moments are plain sums, so [`VoxelStats::merge`] and [`VoxelStats::subtract`] are
-/// additions and subtractions (exact up to one rounding per entry); statistics kept in another
-/// frame are moved with [`VoxelStats::shifted`]. 88 bytes.
+/// **Exact.** Each coordinate is rounded to a multiple of [`COORDINATE_STEP`] (`s/65536`: 1.5
+/// µm at s = 0.1 m) before it is added, so every term of `S1` is a multiple of `2^-16` and
+/// every term of `S2` a multiple of `2^-32` below 1, and their sums are exact in f64 for fewer
+/// than 2^21 points ([`MAX_VOXEL_POINTS`]); the sensor sum is an integer. So
+/// [`VoxelStats::merge`] and [`VoxelStats::subtract`] are exact, and the statistics of a set of
+/// points do not depend on the order, the grouping or the thread count in which they were
+/// added or removed: inserting and removing scans leaves exactly the statistics of the points
+/// that remain. Statistics kept in another frame are moved with [`VoxelStats::shifted`]
+/// (exact for integer offsets). 88 bytes.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct VoxelStats {
     /// Number of points.
     pub n: u32,
-    /// Running sum of unit directions from the points towards their sensor (one unit vector per
-    /// group of points of one scan and one 32,768-point chunk in this voxel, weighted by the
-    /// group size). Orients normals.
-    pub sensor: [f32; 3],
+    /// Sum of directions towards the points' sensors: per group of points of one scan and one
+    /// 32,768-point chunk in this voxel, the unit direction from the group's centroid to its
+    /// sensor times [`SENSOR_WEIGHT`] times the group's size, each component rounded to an
+    /// integer (exact sums). Zero for points inserted without a sensor origin. Orients normals.
+    pub sensor: [i32; 3],
     /// Σu (voxel units, relative to the voxel's corner).
     pub s1: [f64; 3],
     /// Σuuᵀ, upper triangle: `[xx, xy, xz, yy, yz, zz]`.
@@ -42,6 +76,19 @@ impl AttrSums {
         self.temperature += o.temperature;
         self.n_intensity += o.n_intensity;
         self.n_temperature += o.n_temperature;
+    }
+
+    /// Add one point's attributes, rounded to [`ATTRIBUTE_STEP`] (so the sums are exact).
+    #[inline]
+    pub fn add(&mut self, intensity: Option<f32>, temperature: Option<f32>) {
+        if let Some(v) = intensity {
+            self.intensity += quantize_attribute(f64::from(v));
+            self.n_intensity += 1;
+        }
+        if let Some(v) = temperature {
+            self.temperature += quantize_attribute(f64::from(v));
+            self.n_temperature += 1;
+        }
     }
 
     /// Remove sums previously merged (counts saturate at 0).
@@ -79,9 +126,10 @@ impl VoxelStats {
         s
     }
 
-    /// Add one point (voxel units, relative to the corner).
+    /// Add one point (voxel units, relative to the corner), rounded to [`COORDINATE_STEP`].
     #[inline(always)]
     pub fn add_local_point(&mut self, u: [f64; 3]) {
+        let u = u.map(quantize_coordinate);
         self.n += 1;
         self.s1[0] += u[0];
         self.s1[1] += u[1];
@@ -100,7 +148,9 @@ impl VoxelStats {
         self.n += o.n;
         for i in 0..3 {
             self.s1[i] += o.s1[i];
-            self.sensor[i] += o.sensor[i];
+            // Exact for stored voxels (bounded by MAX_VOXEL_POINTS); a window of huge voxels
+            // saturates, which only shortens the orientation vector.
+            self.sensor[i] = self.sensor[i].saturating_add(o.sensor[i]);
         }
         for i in 0..6 {
             self.s2[i] += o.s2[i];
@@ -120,7 +170,7 @@ impl VoxelStats {
         }
         for i in 0..3 {
             self.s1[i] -= o.s1[i];
-            self.sensor[i] -= o.sensor[i];
+            self.sensor[i] = self.sensor[i].saturating_sub(o.sensor[i]);
         }
         for i in 0..6 {
             self.s2[i] -= o.s2[i];

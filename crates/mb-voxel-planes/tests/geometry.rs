@@ -6,7 +6,9 @@ pub mod common;
 
 use common::{frame, mean_point_to_mesh_brute, mean_point_to_surface};
 use mb_core::synth::{self, SplitMix64};
-use mb_voxel_planes::{MeshParams, PointAttributes, VoxelKey, VoxelMap, WindowMode};
+use mb_voxel_planes::{
+    FillStrategy, MeshParams, PlaneSource, PointAttributes, VoxelKey, VoxelMap, WindowMode,
+};
 use nalgebra::{Point3, Unit, Vector3};
 
 const S: f64 = 0.1;
@@ -68,15 +70,22 @@ fn noiseless_plane_vertices_on_plane_and_inside_voxel() {
             assert!(polys.len() > 400, "{} polygons", polys.len());
             for p in &polys {
                 assert!((3..=6).contains(&p.vertices().len()));
+                // Coordinates are rounded to s/65536 inside their voxel, which tilts a plane
+                // fitted to three close points of a corner voxel by a few milliradians.
                 assert!(
-                    p.normal.dot(&c.n) > 1.0 - 1e-12,
-                    "normal oriented to the sensor"
+                    p.normal.dot(&c.n) > 1.0 - 1e-5,
+                    "normal oriented to the sensor: {} ({} points, {:?})",
+                    p.normal.dot(&c.n),
+                    p.window_points,
+                    p.source
                 );
                 let lo = p.key.corner_in_world(S);
                 for q in p.vertices() {
                     let d = c.n.dot(&(q - c.center));
+                    // A plane fitted to four nearly collinear points of a sliver voxel
+                    // turns the rounding of coordinates into ~1e-3 s at far vertices.
                     assert!(
-                        d.abs() <= 1e-9 * S,
+                        d.abs() <= 2e-3 * S,
                         "seed {seed} {window:?}: vertex {d} off the plane"
                     );
                     for a in 0..3 {
@@ -167,8 +176,9 @@ fn noiseless_plane_polygons_tile_without_gap_or_overlap() {
         for p in &polys {
             let a = clip2_area(&p.vertices().iter().map(to2).collect::<Vec<_>>(), &sq);
             let t = true_cell(p.key);
+            // Within what rounding coordinates to s/65536 moves a plane.
             assert!(
-                (a - t).abs() < 1e-12,
+                (a - t).abs() < 1e-3 * S * S,
                 "seed {seed}: polygon {:?} area {a} vs cell {t}",
                 p.key
             );
@@ -187,7 +197,7 @@ fn noiseless_plane_polygons_tile_without_gap_or_overlap() {
             covered += t;
         }
         assert!(
-            (area - covered).abs() < 1e-9 * covered,
+            (area - covered).abs() < 1e-5 * covered,
             "seed {seed}: {area} vs {covered}"
         );
         assert!(covered > 0.99 * 4.0 * h * h);
@@ -222,8 +232,8 @@ fn noiseless_plane_polygons_tile_without_gap_or_overlap() {
                         && (p.key.z - k.z).abs() <= 1
                 })
                 .collect();
-            let loose = near.iter().filter(|p| inside(p, -1e-12)).count();
-            let strict = near.iter().filter(|p| inside(p, 1e-12)).count();
+            let loose = near.iter().filter(|p| inside(p, -1e-6 * S)).count();
+            let strict = near.iter().filter(|p| inside(p, 1e-6 * S)).count();
             assert!(loose >= 1, "gap at ({a}, {b})");
             assert!(strict <= 1, "overlap at ({a}, {b})");
         }
@@ -285,8 +295,8 @@ fn sphere_and_cylinder_error_below_five_percent_of_s() {
 }
 
 #[test]
-fn degenerate_voxels_give_no_polygon_and_no_nan() {
-    let o = Some(Point3::new(0.05, 0.05, 5.0));
+fn degenerate_voxels_get_one_sensor_facing_polygon_or_none_without_fill() {
+    let o = Point3::new(0.05, 0.05, 5.0);
     let cases: Vec<Vec<Point3<f64>>> = vec![
         vec![Point3::new(0.05, 0.05, 0.05)],
         vec![Point3::new(0.01, 0.02, 0.03), Point3::new(0.07, 0.08, 0.02)],
@@ -298,18 +308,42 @@ fn degenerate_voxels_give_no_polygon_and_no_nan() {
     ];
     for pts in &cases {
         let mut map = VoxelMap::new(S).unwrap();
-        map.insert(pts, o, PointAttributes::default()).unwrap();
+        map.insert(pts, Some(o), PointAttributes::default())
+            .unwrap();
         for window in [WindowMode::Single, WindowMode::Anchored, WindowMode::Octant] {
             for min_points in [0, 1, 3, 4] {
-                let params = MeshParams {
+                // The paper's method: no plane, no polygon.
+                let paper = MeshParams {
+                    window,
+                    min_points,
+                    fill: FillStrategy::None,
+                    ..MeshParams::default()
+                };
+                let out = map.mesh(&paper);
+                assert!(out.polygons.is_empty(), "{pts:?} {window:?}");
+                assert!(out.to_triangle_mesh().validate().is_ok());
+                // The default fill: one splat through the points, facing the sensor.
+                let filled = MeshParams {
                     window,
                     min_points,
                     ..MeshParams::default()
                 };
-                let out = map.mesh(&params);
-                assert!(out.polygons.is_empty(), "{pts:?} {window:?}");
+                let out = map.mesh(&filled);
+                assert_eq!(out.polygons.len(), 1, "{pts:?} {window:?}");
+                let p = &out.polygons[0];
+                assert_eq!(p.source, PlaneSource::Splat);
+                let c = pts.iter().fold(Vector3::zeros(), |a, q| a + q.coords) / pts.len() as f64;
+                assert!(p.normal.dot(&(o.coords - c)) > 0.0, "faces the sensor");
+                for q in pts {
+                    let d = p.normal.dot(&(q - p.vertices()[0]));
+                    assert!(d.abs() < 1e-4 * S, "{pts:?}: point {d} off the splat");
+                }
                 let m = out.to_triangle_mesh();
                 assert!(m.validate().is_ok());
+                assert!(m
+                    .vertices
+                    .iter()
+                    .all(|v| v.coords.iter().all(|x| x.is_finite())));
             }
         }
         let st = map.voxels();
@@ -317,8 +351,9 @@ fn degenerate_voxels_give_no_polygon_and_no_nan() {
             .iter()
             .all(|(_, s)| s.s1.iter().chain(&s.s2).all(|v| v.is_finite())));
     }
-    // Rescue: one lone point next to a dense planar voxel gets that voxel's plane via the
-    // window, but not without a window.
+    // Rescue: one lone point next to a dense planar voxel gets that voxel's plane through the
+    // octant window: as the window, or as the fill's first step with the single window, but
+    // not with neither.
     let mut pts: Vec<Point3<f64>> = (0..100)
         .map(|i| {
             Point3::new(
@@ -330,17 +365,30 @@ fn degenerate_voxels_give_no_polygon_and_no_nan() {
         .collect();
     pts.push(Point3::new(0.101, 0.05, 0.05));
     let mut map = VoxelMap::new(S).unwrap();
-    map.insert(&pts, o, PointAttributes::default()).unwrap();
+    map.insert(&pts, Some(o), PointAttributes::default())
+        .unwrap();
     let lone = VoxelKey::new(1, 0, 0);
-    let octant = map.mesh(&MeshParams::default()).polygons;
-    let p = octant
-        .iter()
-        .find(|p| p.key == lone)
-        .expect("window rescues the lone point");
-    assert!(p.vertices().iter().all(|q| (q.z - 0.05).abs() < 1e-12));
+    for (window, fill, source) in [
+        (WindowMode::Octant, FillStrategy::None, PlaneSource::Window),
+        (WindowMode::Single, FillStrategy::Lod, PlaneSource::Level(0)),
+    ] {
+        let params = MeshParams {
+            window,
+            fill,
+            ..MeshParams::default()
+        };
+        let polys = map.mesh(&params).polygons;
+        let p = polys
+            .iter()
+            .find(|p| p.key == lone)
+            .expect("the octant window rescues the lone point");
+        assert_eq!(p.source, source);
+        assert!(p.vertices().iter().all(|q| (q.z - 0.05).abs() < 1e-4 * S));
+    }
     let single = map
         .mesh(&MeshParams {
             window: WindowMode::Single,
+            fill: FillStrategy::None,
             ..MeshParams::default()
         })
         .polygons;

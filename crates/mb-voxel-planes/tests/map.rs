@@ -8,7 +8,8 @@ use mb_core::synth::SplitMix64;
 use mb_core::{Ensemble, MeshError, MesherFactory, MesherSettings, PointCloud, Scan};
 use mb_voxel_planes::scene::{building_scene, SweepScanner};
 use mb_voxel_planes::{
-    MeshParams, Polygon, VoxelMap, VoxelMapError, VoxelPlanesFactory, VoxelPolygons, WindowMode,
+    FillStrategy, MeshParams, Polygon, VoxelMap, VoxelMapError, VoxelPlanesFactory, VoxelPolygons,
+    WindowMode,
 };
 use nalgebra::Point3;
 use rustc_hash::FxHashMap;
@@ -49,29 +50,18 @@ fn batch(scans: &[&Scan], params: &MeshParams) -> VoxelPolygons {
     m.mesh(params)
 }
 
-fn assert_close(a: &[Polygon], b: &[Polygon], tol: f64) {
-    assert_eq!(a.len(), b.len(), "polygon counts differ");
-    for (p, q) in a.iter().zip(b) {
-        assert_eq!(p.key, q.key);
-        assert_eq!(p.vertices().len(), q.vertices().len(), "{:?}", p.key);
-        for (u, v) in p.vertices().iter().zip(q.vertices()) {
-            assert!(
-                (u - v).norm() <= tol * S,
-                "{:?}: {} s",
-                p.key,
-                (u - v).norm() / S
-            );
-        }
-        assert!((p.normal - q.normal).norm() <= 1e-9);
-        assert_eq!(p.class, q.class);
-        assert_eq!(p.window_points, q.window_points);
-    }
-}
-
 #[test]
 fn incremental_equals_batch_under_random_insert_remove() {
+    // Exact statistics: after any sequence of inserts and removals, the incremental mesh is
+    // byte for byte the batch mesh of the surviving scans, for every window mode and fill
+    // strategy, on any thread count.
     let all = scans(8, 40_000);
-    for (seed, threads) in [(1u64, 1usize), (2, 3), (3, 2)] {
+    let fills = [
+        FillStrategy::LodSplat,
+        FillStrategy::None,
+        FillStrategy::Lod,
+    ];
+    for (seed, threads) in [(1u64, 1usize), (2, 3), (3, 2), (4, 8), (5, 1), (6, 2)] {
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
             .build()
@@ -84,6 +74,7 @@ fn incremental_equals_batch_under_random_insert_remove() {
                     .filter_map(|n| WindowMode::parse(n))
                     .nth((seed % 3) as usize)
                     .unwrap(),
+                fill: fills[(seed % 3) as usize],
                 ..MeshParams::default()
             };
             let mut map = VoxelMap::new(S).unwrap();
@@ -110,7 +101,7 @@ fn incremental_equals_batch_under_random_insert_remove() {
                     assert_eq!(cur.len(), replica.len());
                     assert!(cur.iter().all(|p| replica.get(&p.key) == Some(p)));
                     // The cache equals a batch mesh of the same map exactly.
-                    assert_eq!(cur, map.mesh(&params).polygons);
+                    assert_eq!(cur, map.mesh(&params).polygons, "seed {seed} step {step}");
                     let survivors: Vec<&Scan> = all
                         .iter()
                         .zip(&inside)
@@ -118,7 +109,10 @@ fn incremental_equals_batch_under_random_insert_remove() {
                         .map(|x| x.0)
                         .collect();
                     let b = batch(&survivors, &params);
-                    assert_close(&cur, &b.polygons, 1e-9);
+                    assert_eq!(
+                        cur, b.polygons,
+                        "seed {seed} step {step}: not the batch mesh"
+                    );
                 }
             }
         });
@@ -202,29 +196,46 @@ fn coarsen_equals_direct_build_at_twice_the_size() {
     for ((ka, sa), (kb, sb)) in a.iter().zip(&b) {
         assert_eq!(ka, kb);
         assert_eq!(sa.n, sb.n);
-        for (x, y) in sa.s1.iter().chain(&sa.s2).zip(sb.s1.iter().chain(&sb.s2)) {
-            assert!(
-                (x - y).abs() <= 1e-9 * (1.0 + y.abs()),
-                "{ka:?}: {x} vs {y}"
-            );
+        // The fine map rounded coordinates to s/65536, the direct one to 2s/65536: the sums
+        // agree to that rounding (half a step per point and coordinate).
+        let n = f64::from(sa.n);
+        for (x, y) in sa.s1.iter().zip(&sb.s1) {
+            assert!((x - y).abs() <= n * 2e-5, "{ka:?}: {x} vs {y}");
+        }
+        for (x, y) in sa.s2.iter().zip(&sb.s2) {
+            assert!((x - y).abs() <= n * 4e-5, "{ka:?}: {x} vs {y}");
         }
         // Sensor sums are per run of points in a voxel, so they agree in direction only.
         let (u, v) = (
-            nalgebra::Vector3::from(sa.sensor),
-            nalgebra::Vector3::from(sb.sensor),
+            nalgebra::Vector3::from(sa.sensor.map(f64::from)),
+            nalgebra::Vector3::from(sb.sensor.map(f64::from)),
         );
         assert!(u.normalize().dot(&v.normalize()) > 0.99, "{ka:?}");
         let (xa, xb) = (coarse.attributes(*ka), direct.attributes(*kb));
         assert_eq!(xa.map(|x| x.n_temperature), xb.map(|x| x.n_temperature));
     }
-    // The meshes agree to what the rounding of the statistics allows: a window with nearly
-    // equal small eigenvalues turns 1e-16 into ~1e-8 s.
-    let params = MeshParams::default();
-    assert_close(
-        &coarse.mesh(&params).polygons,
-        &direct.mesh(&params).polygons,
-        1e-6,
-    );
+    // The meshes are equally good: the rounding of coordinates (s/65536 against 2s/65536)
+    // moves centroids across the middle of a voxel (another octant window) and turns planes
+    // whose two smallest eigenvalues nearly tie, so polygons are compared by the mean distance
+    // of the points to them.
+    for fill in [FillStrategy::None, FillStrategy::LodSplat] {
+        let params = MeshParams {
+            fill,
+            ..MeshParams::default()
+        };
+        let (a, b) = (coarse.mesh(&params).polygons, direct.mesh(&params).polygons);
+        assert_eq!(a.len(), b.len(), "{fill:?}");
+        let sample: Vec<Point3<f64>> = all
+            .iter()
+            .flat_map(|s| s.cloud.positions.iter().step_by(50).copied())
+            .collect();
+        let ea = common::mean_point_to_surface(&sample, &a, 2.0 * S);
+        let eb = common::mean_point_to_surface(&sample, &b, 2.0 * S);
+        assert!(
+            (ea - eb).abs() <= 0.02 * eb + 1e-4 * S,
+            "{fill:?}: {ea} vs {eb}"
+        );
+    }
 }
 
 #[test]
@@ -246,7 +257,7 @@ fn save_load_round_trip_and_damaged_files() {
     assert!(back.update(&params).full);
     assert_eq!(back.to_bytes(), std::fs::read(&path).unwrap());
     let bytes = std::fs::read(&path).unwrap();
-    let bytes_per_voxel = (bytes.len() - 48) as f64 / map.len() as f64;
+    let bytes_per_voxel = (bytes.len() - 128) as f64 / map.len() as f64;
     assert_eq!(bytes_per_voxel, 124.0);
 
     let write = |name: &str, b: &[u8]| {
@@ -306,7 +317,15 @@ fn factory_params_and_mesher_output() {
     let names: Vec<_> = f.params().iter().map(|p| p.name).collect();
     assert_eq!(
         names,
-        ["window", "min_points", "planarity_min", "skip_nonplanar"]
+        [
+            "window",
+            "min_points",
+            "planarity_min",
+            "skip_nonplanar",
+            "fill",
+            "fill_levels",
+            "splat_scale"
+        ]
     );
     let e = f
         .create(&MesherSettings::new(S).with("windw", "octant"))
@@ -345,7 +364,7 @@ fn factory_params_and_mesher_output() {
         .mesh(&ens)
         .unwrap();
     assert!(out.mesh.validate().is_ok());
-    for phase in ["accumulate", "window", "fit", "cut", "triangulate"] {
+    for phase in ["accumulate", "window", "fit", "fill", "cut", "triangulate"] {
         assert!(out.timings.get(phase).is_some(), "{phase}");
     }
     for c in ["occupied_voxels", "polygons", "planar_voxels", "map_bytes"] {
@@ -357,13 +376,16 @@ fn factory_params_and_mesher_output() {
         .iter()
         .map(|s| s.name.as_str())
         .collect();
-    assert_eq!(names, ["planarity", "intensity", "temperature"]);
+    assert_eq!(
+        names,
+        ["planarity", "intensity", "temperature", "plane_source"]
+    );
     let t = out.mesh.face_scalar("temperature").unwrap();
     assert!(t
         .iter()
         .filter(|v| v.is_finite())
         .all(|v| (19.9..=21.7).contains(v)));
-    // Without attributes: planarity only.
+    // Without attributes: planarity and the fill's plane source only.
     let mut bare = all[1].clone();
     bare.cloud = PointCloud::from_positions(bare.cloud.positions.clone());
     let out2 = f
@@ -371,7 +393,7 @@ fn factory_params_and_mesher_output() {
         .unwrap()
         .mesh(&Ensemble::single(bare))
         .unwrap();
-    assert_eq!(out2.mesh.face_scalars.len(), 1);
+    assert_eq!(out2.mesh.face_scalars.len(), 2);
     // Non-finite input is a typed error.
     let mut bad = all[1].clone();
     bad.cloud.positions[5].x = f64::NAN;

@@ -23,8 +23,9 @@ fn close(a: &VoxelStats, b: &VoxelStats, tol: f64) -> bool {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(200))]
 
-    /// Stats of a set equal the merge of the stats of any partition of it; subtracting a part
-    /// gives the stats of the rest.
+    /// Stats of a set equal the merge of the stats of any partition of it, exactly (rounded
+    /// coordinates make every sum exact); subtracting a part gives exactly the stats of the
+    /// rest.
     #[test]
     fn partition_merge_subtract(
         pts in prop::collection::vec(prop::array::uniform3(0.0f64..1.0), 1..200),
@@ -39,14 +40,14 @@ proptest! {
         for p in &parts {
             merged.merge(&VoxelStats::from_local_points(p));
         }
-        prop_assert!(close(&merged, &whole, 1e-12));
+        prop_assert_eq!(merged, whole);
         let mut rest = whole;
         prop_assert!(rest.subtract(&VoxelStats::from_local_points(&parts[0])));
         let mut expect = VoxelStats::default();
         for p in &parts[1..] {
             expect.merge(&VoxelStats::from_local_points(p));
         }
-        prop_assert!(close(&rest, &expect, 1e-10));
+        prop_assert_eq!(rest, expect);
         // Subtracting more than is held is refused.
         let mut small = VoxelStats::from_local_points(&pts[..1]);
         if pts.len() > 1 {
@@ -64,7 +65,8 @@ proptest! {
     }
 
     /// The map of all points equals the union of maps of random partitions, whatever the
-    /// order of scans (counts exact, moments to rounding).
+    /// order of scans: counts and moments exactly (the sensor sums are per insert, so only
+    /// their directions agree).
     #[test]
     fn map_partition(seed in any::<u64>(), parts in 1usize..5) {
         let mut rng = SplitMix64::new(seed);
@@ -84,7 +86,7 @@ proptest! {
         prop_assert_eq!(a.len(), b.len());
         for ((ka, sa), (kb, sb)) in a.iter().zip(&b) {
             prop_assert_eq!(ka, kb);
-            prop_assert!(close(sa, sb, 1e-12));
+            prop_assert_eq!((sa.n, sa.s1, sa.s2), (sb.n, sb.s1, sb.s2));
         }
     }
 }
@@ -118,7 +120,9 @@ fn utm_offset_normals() {
             assert!(p.normal.dot(&n) > 0.0, "oriented towards the sensor");
         }
     }
-    // Input coordinates at 5e6 m are themselves quantised to ~1e-9 m.
-    assert!(normals[0] < 1e-12, "origin: {}", normals[0]);
-    assert!(normals[1] < 1e-6, "5e6 m: {}", normals[1]);
+    // Coordinates are rounded to s/65536 in their voxel (a few points in a corner sliver tilt
+    // their plane by up to a milliradian); at 5e6 m the inputs themselves are quantised to
+    // ~1e-9 m, which changes nothing at that scale.
+    assert!(normals[0] < 5e-3, "origin: {}", normals[0]);
+    assert!(normals[1] < 5e-3, "5e6 m: {}", normals[1]);
 }

@@ -34,6 +34,8 @@ impl MeshCache {
 pub(crate) struct CachedBlock {
     /// Voxels with a polygon.
     pub(crate) polygon_mask: Mask,
+    /// Of them, those whose plane is the fill's (not their own window's).
+    pub(crate) fill_mask: Mask,
     /// Their plane records, in local order.
     pub(crate) records: Vec<PlaneRecord>,
 }
@@ -64,6 +66,20 @@ impl CachedBlock {
     pub(crate) fn push(&mut self, l: u16, r: PlaneRecord) {
         let (w, b) = split_local(l);
         self.polygon_mask[w] |= 1 << b;
+        self.fill_mask[w] |= u64::from(r.is_fill()) << b;
         self.records.push(r);
+    }
+
+    /// Replace the record of voxel `l` (which has one, at position `i`).
+    pub(crate) fn replace(&mut self, l: u16, i: usize, r: PlaneRecord) {
+        let (w, b) = split_local(l);
+        self.fill_mask[w] = (self.fill_mask[w] & !(1 << b)) | (u64::from(r.is_fill()) << b);
+        self.records[i] = r;
+    }
+
+    /// The voxels of `occupied` whose polygon a change nearby can alter through the fill:
+    /// those with a fill plane and those with no polygon.
+    pub(crate) fn fill_candidates(&self, occupied: &Mask) -> Mask {
+        std::array::from_fn(|w| occupied[w] & (!self.polygon_mask[w] | self.fill_mask[w]))
     }
 }

@@ -57,7 +57,7 @@ impl<'d> CacheUpdate<'d> {
             (_, None) => None,
         };
         match (old, cut) {
-            (Some(i), Some(r)) => self.block.records[i] = *r,
+            (Some(i), Some(r)) => self.block.replace(l, i, *r),
             (None, Some(r)) => self.structural.push((l, Some(*r))),
             (Some(_), None) => {
                 self.structural.push((l, None));

@@ -30,6 +30,7 @@ impl VoxelMap {
             polygons,
             has_intensity,
             has_temperature,
+            has_source: self.cache.params.is_some_and(|p| p.fill.uses_levels()),
         }
     }
 

@@ -11,7 +11,7 @@ use crate::key::{KeyMap, VoxelKey};
 use crate::map::VoxelMap;
 use crate::mesh::params::MeshParams;
 use crate::mesh::plane_record::PlaneRecord;
-use crate::mesh::solve_block::{solve_block, SolveScratch};
+use crate::mesh::solve_block::{solve_block, SolveScratch, PHASES};
 
 /// The run length that gives each thread one run of consecutive items (`with_min_len`), so a
 /// fold makes one output per thread and the join copies at most once.
@@ -57,13 +57,17 @@ impl VoxelMap {
         drop(dirty);
         let mut blocks: Vec<(VoxelKey, Mask)> = masks.iter().map(|(k, m)| (*k, *m)).collect();
         blocks.sort_unstable_by(|a, b| a.0.cmp_xyz(&b.0));
-        let jobs: Vec<(VoxelKey, Mask, CachedBlock)> = affected(blocks, params.window)
+        let dirty_blocks: Vec<VoxelKey> = blocks.iter().map(|(k, _)| *k).collect();
+        let mut jobs: Vec<(VoxelKey, Mask, Mask, CachedBlock)> = affected(blocks, params.window)
             .into_iter()
             .map(|(bk, m)| {
                 let cached = self.cache.blocks.remove(&bk).unwrap_or_default();
-                (bk, m, cached)
+                (bk, m, [0; 8], cached)
             })
             .collect();
+        if params.fill.uses_levels() {
+            self.add_fill_jobs(&dirty_blocks, &mut jobs);
+        }
         let this = &*self;
         let masks = &masks;
         let empty = Block::default();
@@ -74,7 +78,7 @@ impl VoxelMap {
         let run = run_len(jobs.len());
         let bound: usize = jobs
             .iter()
-            .map(|(bk, m, _)| {
+            .map(|(bk, m, _, _)| {
                 let occ = this.block(*bk).map_or([0; 8], |b| b.occ);
                 let both = m.iter().zip(&occ).map(|(a, b)| (a & b).count_ones());
                 both.sum::<u32>() as usize
@@ -93,7 +97,7 @@ impl VoxelMap {
                     };
                     (delta, Vec::new(), SolveScratch::default())
                 },
-                |(mut delta, mut blocks, mut bufs), (bk, m, cached)| {
+                |(mut delta, mut blocks, mut bufs), (bk, m, force, cached)| {
                     let block = this.block(bk).unwrap_or(&empty);
                     let mut up = CacheUpdate::new(bk, this.voxel_size(), cached, &mut delta);
                     let solved = solve_block(
@@ -102,10 +106,10 @@ impl VoxelMap {
                         block,
                         &m,
                         params,
-                        Some(masks),
+                        Some((masks, &force)),
                         None,
                         &mut bufs,
-                        &mut [0.0; 3],
+                        &mut [0.0; PHASES],
                         |l, p| up.put(l, p),
                     );
                     blocks.push((bk, up.finish()));
@@ -134,34 +138,103 @@ impl VoxelMap {
         delta
     }
 
+    /// Add to `jobs` (sorted by block) the voxels whose polygon may change through the fill:
+    /// every level-`L` window (`L ≤ 3`) of a voxel lies within the 27 blocks around the
+    /// voxel's block, so a change in block `D` can alter, through the fill, the voxels of the
+    /// blocks around `D` that have a fill plane or no polygon. They are re-solved whatever
+    /// their own window (`force`).
+    fn add_fill_jobs(
+        &mut self,
+        dirty_blocks: &[VoxelKey],
+        jobs: &mut Vec<(VoxelKey, Mask, Mask, CachedBlock)>,
+    ) {
+        let mut around: KeyMap<()> =
+            KeyMap::with_capacity_and_hasher(dirty_blocks.len() * 8, Default::default());
+        for d in dirty_blocks {
+            for o in 0..27 {
+                around.insert(d.offset(o / 9 - 1, (o / 3) % 3 - 1, o % 3 - 1), ());
+            }
+        }
+        let mut at: KeyMap<usize> = jobs.iter().enumerate().map(|(i, j)| (j.0, i)).collect();
+        let mut extra = Vec::new();
+        for bk in around.into_keys() {
+            let Some(block) = self.block(bk) else {
+                continue;
+            };
+            let index = at.get(&bk).copied();
+            let candidates = match index {
+                Some(i) => jobs[i].3.fill_candidates(&block.occ),
+                None => self
+                    .cache
+                    .blocks
+                    .get(&bk)
+                    .map_or(block.occ, |c| c.fill_candidates(&block.occ)),
+            };
+            if candidates.iter().all(|w| *w == 0) {
+                continue;
+            }
+            match index {
+                Some(i) => {
+                    let (_, mask, force, _) = &mut jobs[i];
+                    for ((m, f), c) in mask.iter_mut().zip(force.iter_mut()).zip(&candidates) {
+                        *m |= c;
+                        *f |= c;
+                    }
+                }
+                None => {
+                    at.insert(bk, usize::MAX);
+                    extra.push(bk);
+                }
+            }
+            if index.is_none() {
+                let cached = self.cache.blocks.remove(&bk).unwrap_or_default();
+                jobs.push((bk, candidates, candidates, cached));
+            }
+        }
+        if !extra.is_empty() {
+            jobs.sort_unstable_by(|a, b| a.0.cmp_xyz(&b.0));
+        }
+    }
+
+    /// The full part of [`VoxelMap::update`]: solve every window (as [`VoxelMap::mesh`] does),
+    /// keep the plane records, and hand out the polygons whose record changed.
     fn update_full(&mut self, params: &MeshParams) -> MeshDelta {
-        let polys = self.mesh(params).polygons;
+        let blocks = self.sorted_blocks();
+        let (runs, _) = self.solve_runs(
+            &blocks,
+            params,
+            Vec::with_capacity,
+            |out: &mut Vec<(VoxelKey, PlaneRecord)>, k, r| out.push((k, *r)),
+        );
+        drop(blocks);
+        let s = self.voxel_size();
         let mut delta = MeshDelta {
             recomputed: self.len(),
             full: true,
             ..MeshDelta::default()
         };
         let mut cache: KeyMap<CachedBlock> = KeyMap::default();
-        for group in polys.chunk_by(|a, b| a.key.block() == b.key.block()) {
-            let bk = group[0].key.block();
-            let old = self.cache.blocks.get(&bk);
-            let stats = self.block(bk);
-            let mut pb = CachedBlock {
-                polygon_mask: [0; 8],
-                records: Vec::with_capacity(group.len()),
-            };
-            for p in group {
-                let l = local_of(p.key);
-                let own = stats.and_then(|b| b.get(l));
-                let Some(r) = own.and_then(|own| PlaneRecord::of_polygon(p, own)) else {
-                    continue; // cannot happen: every polygon's voxel is occupied
+        for run in &runs {
+            for group in run.chunk_by(|a, b| a.0.block() == b.0.block()) {
+                let bk = group[0].0.block();
+                let old = self.cache.blocks.get(&bk);
+                let mut cached = CachedBlock {
+                    records: Vec::with_capacity(group.len()),
+                    ..CachedBlock::default()
                 };
-                if old.and_then(|o| o.get(l)) != Some(&r) {
-                    delta.changed.push((p.key, *p));
+                for (key, record) in group {
+                    // A record whose plane misses the cube has no polygon (as in `mesh`).
+                    let Some(polygon) = record.polygon(*key, s) else {
+                        continue;
+                    };
+                    let l = local_of(*key);
+                    if old.and_then(|o| o.get(l)) != Some(record) {
+                        delta.changed.push((*key, polygon));
+                    }
+                    cached.push(l, *record);
                 }
-                pb.push(l, r);
+                cache.insert(bk, cached);
             }
-            cache.insert(bk, pb);
         }
         for (bk, old) in &self.cache.blocks {
             let new = cache.get(bk);

@@ -7,18 +7,10 @@ use crate::error::VoxelMapError;
 use crate::key::{floor_i32, shard_of_block, KeyMap, VoxelKey, MAX_KEY};
 use crate::map::attributes::PointAttributes;
 use crate::map::voxel_map::{VoxelMap, CHUNK, SHARDS};
-use crate::stats::{AttrSums, VoxelStats};
-
-/// How normals are oriented for one inserted scan.
-#[derive(Debug, Clone, Copy)]
-pub(crate) enum Orient {
-    /// Towards the sensor origin (world frame).
-    Towards([f64; 3]),
-    /// Away from a point (the scan's centroid; fallback when the sensor origin is unknown).
-    AwayFrom([f64; 3]),
-}
+use crate::stats::{AttrSums, VoxelStats, SENSOR_WEIGHT};
 
 /// The statistics of one chunk of points, bucketed by shard.
+#[derive(Debug, Clone)]
 pub(crate) struct ChunkPartial {
     /// Voxels of the chunk in first-seen order, with their statistics.
     pub(crate) entries: Vec<(VoxelKey, VoxelStats)>,
@@ -32,6 +24,48 @@ pub(crate) struct ChunkPartial {
 }
 
 impl ChunkPartial {
+    /// The partial of `entries` (each key once) and their attribute sums, bucketed by shard.
+    pub(crate) fn bucketed(
+        entries: Vec<(VoxelKey, VoxelStats)>,
+        attrs: Vec<AttrSums>,
+        in_range: bool,
+    ) -> Self {
+        // Bucket by shard (counting sort; order inside a bucket does not affect any sum, since a
+        // key occurs once per chunk).
+        let mut counts = [0u32; SHARDS + 1];
+        let shard_ids: Vec<u8> = entries
+            .iter()
+            .map(|(k, _)| shard_of_block(k.block(), SHARDS) as u8)
+            .collect();
+        for &s in &shard_ids {
+            counts[s as usize + 1] += 1;
+        }
+        for s in 0..SHARDS {
+            counts[s + 1] += counts[s];
+        }
+        let offsets = counts;
+        let mut next = counts;
+        let mut order = vec![0u32; entries.len()];
+        for (i, &s) in shard_ids.iter().enumerate() {
+            order[next[s as usize] as usize] = i as u32;
+            next[s as usize] += 1;
+        }
+        ChunkPartial {
+            entries,
+            attrs,
+            order,
+            offsets,
+            in_range,
+        }
+    }
+
+    /// Release slack capacity.
+    pub(crate) fn shrink_to_fit(&mut self) {
+        self.entries.shrink_to_fit();
+        self.attrs.shrink_to_fit();
+        self.order.shrink_to_fit();
+    }
+
     /// Indices into `entries` of the voxels of shard `s`.
     pub(crate) fn bucket(&self, s: usize) -> impl Iterator<Item = usize> + '_ {
         self.order[self.offsets[s] as usize..self.offsets[s + 1] as usize]
@@ -79,23 +113,9 @@ impl VoxelMap {
             }
             Ok(())
         };
-        let orient = match sensor {
-            Some(o) => Orient::Towards([o.x, o.y, o.z]),
-            None => {
-                let sums: Vec<[f64; 3]> = points
-                    .par_chunks(CHUNK)
-                    .map(|c| {
-                        c.iter()
-                            .fold([0.0; 3], |a, p| [a[0] + p.x, a[1] + p.y, a[2] + p.z])
-                    })
-                    .collect();
-                let s = sums
-                    .iter()
-                    .fold([0.0; 3], |a, b| [a[0] + b[0], a[1] + b[1], a[2] + b[2]]);
-                let inv = 1.0 / n.max(1) as f64;
-                Orient::AwayFrom([s[0] * inv, s[1] * inv, s[2] * inv])
-            }
-        };
+        // The sensor in voxel units (the orientation of points without one is settled at
+        // meshing time, from the map's sums of such points: `UnseenSums`).
+        let towards = sensor.map(|o| [o.x * self.inv, o.y * self.inv, o.z * self.inv]);
         let inv = self.inv;
         let partials: Vec<ChunkPartial> = points
             .par_chunks(CHUNK)
@@ -106,7 +126,7 @@ impl VoxelMap {
                     pts,
                     inv,
                     limit,
-                    orient,
+                    towards,
                     attributes.intensity.map(|a| &a[r.clone()]),
                     attributes.temperature.map(|a| &a[r]),
                 )
@@ -130,7 +150,7 @@ pub(crate) fn accumulate_chunk(
     points: &[Point3<f64>],
     inv: f64,
     limit: f64,
-    orient: Orient,
+    towards: Option<[f64; 3]>,
     intensity: Option<&[f32]>,
     temperature: Option<&[f32]>,
 ) -> ChunkPartial {
@@ -139,12 +159,6 @@ pub(crate) fn accumulate_chunk(
         KeyMap::with_capacity_and_hasher(points.len() / 4 + 16, Default::default());
     let mut entries: Vec<(VoxelKey, VoxelStats)> = Vec::with_capacity(points.len() / 4 + 16);
     let mut attrs: Vec<AttrSums> = Vec::new();
-    let (o, sign) = match orient {
-        Orient::Towards(o) => (o, 1.0),
-        Orient::AwayFrom(c) => (c, -1.0),
-    };
-    let o_scaled = [o[0] * inv, o[1] * inv, o[2] * inv];
-
     const RECENT_BITS: u32 = 12;
     let mut recent = vec![u32::MAX; 1 << RECENT_BITS];
     let mut cur_key = VoxelKey::new(i32::MIN, i32::MIN, i32::MIN);
@@ -183,58 +197,27 @@ pub(crate) fn accumulate_chunk(
             .1
             .add_local_point([vx - k.x as f64, vy - k.y as f64, vz - k.z as f64]);
         if with_attrs {
-            let a = &mut attrs[cur];
-            if let Some(v) = intensity {
-                a.intensity += v[i] as f64;
-                a.n_intensity += 1;
-            }
-            if let Some(v) = temperature {
-                a.temperature += v[i] as f64;
-                a.n_temperature += 1;
-            }
+            attrs[cur].add(intensity.map(|v| v[i]), temperature.map(|v| v[i]));
         }
     }
-    // One unit direction towards the sensor per voxel of this chunk, weighted by its points.
-    for (k, st) in &mut entries {
-        let n = st.n as f64;
-        let inv_n = 1.0 / n;
-        let d = [
-            sign * (o_scaled[0] - k.x as f64 - st.s1[0] * inv_n),
-            sign * (o_scaled[1] - k.y as f64 - st.s1[1] * inv_n),
-            sign * (o_scaled[2] - k.z as f64 - st.s1[2] * inv_n),
-        ];
-        let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-        if len > 0.0 {
-            let f = n / len;
-            st.sensor = [(d[0] * f) as f32, (d[1] * f) as f32, (d[2] * f) as f32];
+    // One unit direction towards the sensor per voxel of this chunk, weighted by its points
+    // and rounded to integers (exact sums; see `VoxelStats::sensor`).
+    if let Some(o) = towards {
+        for (k, st) in &mut entries {
+            let n = st.n as f64;
+            let inv_n = 1.0 / n;
+            let d = [
+                o[0] - k.x as f64 - st.s1[0] * inv_n,
+                o[1] - k.y as f64 - st.s1[1] * inv_n,
+                o[2] - k.z as f64 - st.s1[2] * inv_n,
+            ];
+            let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+            if len > 0.0 {
+                let f = SENSOR_WEIGHT / len;
+                st.sensor = d.map(|c| (c * f).round() as i32 * st.n as i32);
+            }
         }
     }
 
-    // Bucket by shard (counting sort; order inside a bucket does not affect any sum, since a
-    // key occurs once per chunk).
-    let mut counts = [0u32; SHARDS + 1];
-    let shard_ids: Vec<u8> = entries
-        .iter()
-        .map(|(k, _)| shard_of_block(k.block(), SHARDS) as u8)
-        .collect();
-    for &s in &shard_ids {
-        counts[s as usize + 1] += 1;
-    }
-    for s in 0..SHARDS {
-        counts[s + 1] += counts[s];
-    }
-    let offsets = counts;
-    let mut next = counts;
-    let mut order = vec![0u32; entries.len()];
-    for (i, &s) in shard_ids.iter().enumerate() {
-        order[next[s as usize] as usize] = i as u32;
-        next[s as usize] += 1;
-    }
-    ChunkPartial {
-        entries,
-        attrs,
-        order,
-        offsets,
-        in_range,
-    }
+    ChunkPartial::bucketed(entries, attrs, in_range)
 }

@@ -1,6 +1,6 @@
 //! Per-point scalar attributes passed with inserted points.
 
-/// Optional per-point scalar attributes accompanying [`VoxelMap::insert`]: one value per point
+/// Optional per-point scalar attributes accompanying [`crate::VoxelMap::insert`]: one value per point
 /// or `None`.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct PointAttributes<'a> {

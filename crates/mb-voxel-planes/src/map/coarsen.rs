@@ -23,6 +23,7 @@ impl VoxelMap {
             points: self.points,
             track_changes: self.track_changes,
             all_dirty: true,
+            unseen: self.unseen.halved(),
             cache: MeshCache::default(),
         };
         let with_attrs = self.has_intensity || self.has_temperature;

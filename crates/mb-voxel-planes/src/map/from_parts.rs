@@ -3,6 +3,7 @@
 use crate::block::{local_of, PendingVoxel};
 use crate::error::VoxelMapError;
 use crate::key::{shard_of_block, VoxelKey};
+use crate::map::unseen::UnseenSums;
 use crate::map::voxel_map::{VoxelMap, SHARDS};
 use crate::stats::{AttrSums, VoxelStats};
 
@@ -13,12 +14,14 @@ impl VoxelMap {
         points: u64,
         has_intensity: bool,
         has_temperature: bool,
+        unseen: UnseenSums,
         voxels: Vec<(VoxelKey, VoxelStats, Option<AttrSums>)>,
     ) -> Result<Self, VoxelMapError> {
         let mut m = VoxelMap::new(voxel_size)?;
         m.points = points;
         m.has_intensity = has_intensity;
         m.has_temperature = has_temperature;
+        m.unseen = unseen;
         m.all_dirty = true;
         let with_attrs = has_intensity || has_temperature;
         let mut pending: Vec<Vec<PendingVoxel>> = vec![Vec::new(); SHARDS];

@@ -7,7 +7,9 @@ use crate::block::{local_of, PendingVoxel};
 use crate::error::VoxelMapError;
 use crate::key::VoxelKey;
 use crate::map::attributes::PointAttributes;
+use crate::map::contribution::Contribution;
 use crate::map::voxel_map::VoxelMap;
+use crate::stats::MAX_VOXEL_POINTS;
 
 impl VoxelMap {
     /// Insert a scan: its world-frame points, sensor origin and attributes.
@@ -21,23 +23,66 @@ impl VoxelMap {
 
     /// Insert points (world frame) seen from `sensor_origin_in_world`.
     ///
-    /// Normals are later oriented towards the sensor. Without a sensor origin (`None`) they are
-    /// oriented away from the centroid of this batch of points (right for closed objects seen
-    /// from outside); where that is ambiguous, towards +z (then +y, +x).
+    /// Normals are later oriented towards the sensor. Without a sensor origin (`None`), the
+    /// voxels no sensor saw get normals pointing away from the centroid of all points inserted
+    /// without one (right for closed objects seen from outside); where that is ambiguous,
+    /// towards +z (then +y, +x).
     ///
-    /// Validates everything before changing the map: on error the map is unchanged.
+    /// Validates every point before changing the map: on a bad point the map is unchanged.
     pub fn insert(
         &mut self,
         points_in_world: &[Point3<f64>],
         sensor_origin_in_world: Option<Point3<f64>>,
         attributes: PointAttributes<'_>,
     ) -> Result<(), VoxelMapError> {
-        let partials = self.accumulate(points_in_world, sensor_origin_in_world, attributes)?;
-        if attributes.intensity.is_some() {
-            self.has_intensity = true;
+        let c = self.contribution_of(points_in_world, sensor_origin_in_world, attributes)?;
+        self.add(&c)
+    }
+
+    /// [`VoxelMap::insert`], returning what it added, so that it can be taken away again
+    /// with [`VoxelMap::remove_contribution`] without keeping the points.
+    pub fn insert_kept(
+        &mut self,
+        points_in_world: &[Point3<f64>],
+        sensor_origin_in_world: Option<Point3<f64>>,
+        attributes: PointAttributes<'_>,
+    ) -> Result<Contribution, VoxelMapError> {
+        let mut c = self.contribution_of(points_in_world, sensor_origin_in_world, attributes)?;
+        self.add(&c)?;
+        // Kept for later: no slack (the chunks reserve room for a voxel per four points).
+        for p in &mut c.partials {
+            p.shrink_to_fit();
         }
-        if attributes.temperature.is_some() {
-            self.has_temperature = true;
+        Ok(c)
+    }
+
+    /// The statistics `points_in_world` would add (validated; the map is not changed).
+    pub(crate) fn contribution_of(
+        &self,
+        points_in_world: &[Point3<f64>],
+        sensor_origin_in_world: Option<Point3<f64>>,
+        attributes: PointAttributes<'_>,
+    ) -> Result<Contribution, VoxelMapError> {
+        Ok(Contribution {
+            partials: self.accumulate(points_in_world, sensor_origin_in_world, attributes)?,
+            points: points_in_world.len() as u64,
+            with_sensor: sensor_origin_in_world.is_some(),
+            with_intensity: attributes.intensity.is_some(),
+            with_temperature: attributes.temperature.is_some(),
+        })
+    }
+
+    /// Add the statistics of a contribution (the second half of an insert, and of a merge).
+    /// A voxel that would reach [`MAX_VOXEL_POINTS`] keeps its old statistics and the call
+    /// fails with [`VoxelMapError::CountOverflow`] after adding the rest.
+    pub(crate) fn add(&mut self, contribution: &Contribution) -> Result<(), VoxelMapError> {
+        let partials = &contribution.partials;
+        self.has_intensity |= contribution.with_intensity;
+        self.has_temperature |= contribution.with_temperature;
+        if !contribution.with_sensor && contribution.points > 0 {
+            self.unseen.add_partials(partials, 1);
+            // The fallback orientation of every voxel no sensor saw follows these sums.
+            self.all_dirty = true;
         }
         let track = self.track_changes;
         let with_attrs = self.has_intensity || self.has_temperature;
@@ -65,7 +110,8 @@ impl VoxelMap {
                         });
                         match found {
                             Some((b, j)) => {
-                                if b.stats[j].n as u64 + st.n as u64 >= 1 << 31 {
+                                if b.stats[j].n as u64 + st.n as u64 >= u64::from(MAX_VOXEL_POINTS)
+                                {
                                     overflow = overflow.or(Some(*k));
                                     continue;
                                 }
@@ -98,7 +144,7 @@ impl VoxelMap {
                 overflow
             })
             .collect();
-        self.points += points_in_world.len() as u64;
+        self.points += contribution.points;
         if let Some(k) = overflow.into_iter().flatten().min() {
             return Err(VoxelMapError::CountOverflow(k));
         }

@@ -4,14 +4,18 @@
 mod accumulate;
 mod attributes;
 mod coarsen;
+mod contribution;
 mod from_parts;
 mod insert;
+mod merge;
 mod remove;
 pub(crate) mod shard;
+pub(crate) mod unseen;
 pub(crate) mod voxel_map;
 
 #[cfg(test)]
 mod tests;
 
 pub use attributes::PointAttributes;
+pub use contribution::Contribution;
 pub use voxel_map::VoxelMap;

@@ -7,6 +7,7 @@ use crate::block::local_of;
 use crate::error::VoxelMapError;
 use crate::key::{KeyMap, VoxelKey};
 use crate::map::attributes::PointAttributes;
+use crate::map::contribution::Contribution;
 use crate::map::voxel_map::VoxelMap;
 
 impl VoxelMap {
@@ -21,14 +22,25 @@ impl VoxelMap {
 
     /// Remove points inserted earlier with [`VoxelMap::insert`] (the same points, sensor origin
     /// and attributes). Voxels left empty are deleted. Checks first that the map holds every
-    /// removed point's voxel with enough points; on error the map is unchanged.
+    /// removed point's voxel with enough points; on error the map is unchanged. The statistics
+    /// are exact sums, so the map is left exactly as if the points had never been inserted.
     pub fn remove(
         &mut self,
         points_in_world: &[Point3<f64>],
         sensor_origin_in_world: Option<Point3<f64>>,
         attributes: PointAttributes<'_>,
     ) -> Result<(), VoxelMapError> {
-        let partials = self.accumulate(points_in_world, sensor_origin_in_world, attributes)?;
+        let c = self.contribution_of(points_in_world, sensor_origin_in_world, attributes)?;
+        self.remove_contribution(&c)
+    }
+
+    /// Take away what [`VoxelMap::insert_kept`] added (as [`VoxelMap::remove`] does with the
+    /// points). Checks first that the map holds it; on error the map is unchanged.
+    pub fn remove_contribution(
+        &mut self,
+        contribution: &Contribution,
+    ) -> Result<(), VoxelMapError> {
+        let partials = &contribution.partials;
         // Check pass.
         let bad: Option<(VoxelKey, u32, u32)> = self
             .shards
@@ -36,7 +48,7 @@ impl VoxelMap {
             .enumerate()
             .filter_map(|(s, shard)| {
                 let mut need: KeyMap<u64> = KeyMap::default();
-                for p in &partials {
+                for p in partials {
                     for i in p.bucket(s) {
                         let (k, st) = &p.entries[i];
                         *need.entry(*k).or_default() += st.n as u64;
@@ -59,7 +71,7 @@ impl VoxelMap {
             .enumerate()
             .for_each(|(s, shard)| {
                 let mut emptied: Vec<VoxelKey> = Vec::new();
-                for p in &partials {
+                for p in partials {
                     for i in p.bucket(s) {
                         let (k, st) = &p.entries[i];
                         let (bk, l) = (k.block(), local_of(*k));
@@ -94,7 +106,12 @@ impl VoxelMap {
                     }
                 }
             });
-        self.points = self.points.saturating_sub(points_in_world.len() as u64);
+        self.points = self.points.saturating_sub(contribution.points);
+        if !contribution.with_sensor && contribution.points > 0 {
+            self.unseen.add_partials(partials, -1);
+            // The fallback orientation of every voxel no sensor saw follows these sums.
+            self.all_dirty = true;
+        }
         Ok(())
     }
 }

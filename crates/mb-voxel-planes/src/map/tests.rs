@@ -7,6 +7,7 @@ use nalgebra::Point3;
 
 use crate::key::VoxelKey;
 use crate::map::{PointAttributes, VoxelMap};
+use crate::stats::quantize_coordinate;
 
 /// The block store against a plain hash map of per-voxel statistics, under inserts and
 /// removals straddling block boundaries and negative coordinates.
@@ -45,9 +46,10 @@ fn block_store_matches_hash_map_oracle() {
                 let k = map.key_of(p);
                 let e = oracle.entry(k).or_default();
                 e.0 += 1;
-                e.1[0] += p.x / s - k.x as f64;
-                e.1[1] += p.y / s - k.y as f64;
-                e.1[2] += p.z / s - k.z as f64;
+                let inv = 1.0 / s;
+                e.1[0] += quantize_coordinate(p.x * inv - k.x as f64);
+                e.1[1] += quantize_coordinate(p.y * inv - k.y as f64);
+                e.1[2] += quantize_coordinate(p.z * inv - k.z as f64);
             }
         }
         assert_eq!(map.len(), oracle.len(), "step {step}");
@@ -59,9 +61,8 @@ fn block_store_matches_hash_map_oracle() {
         for (k, st) in &all {
             let (n, s1) = oracle[k];
             assert_eq!(st.n, n, "{k:?}");
-            for (got, want) in st.s1.iter().zip(s1) {
-                assert!((got - want).abs() < 1e-9, "{k:?}");
-            }
+            // Exact sums: the same whatever the order of inserts and removals.
+            assert_eq!(st.s1, s1, "{k:?}");
             assert_eq!(map.get(*k), Some(st));
         }
         for _ in 0..2000 {

@@ -7,6 +7,7 @@ use crate::block::{key_at, local_of, mask_iter, Block};
 use crate::incremental::cache::MeshCache;
 use crate::key::{shard_of_block, KeyMap, VoxelKey};
 use crate::map::shard::Shard;
+use crate::map::unseen::UnseenSums;
 use crate::stats::{AttrSums, VoxelStats};
 use crate::VoxelMapError;
 
@@ -33,6 +34,8 @@ pub struct VoxelMap {
     /// Set when the dirty lists are incomplete (load, coarsen, tracking off): the next update
     /// re-meshes everything.
     pub(crate) all_dirty: bool,
+    /// The points inserted without a sensor origin (orientation of the voxels they fill).
+    pub(crate) unseen: UnseenSums,
     /// The plane records of the last update (incremental meshing).
     pub(crate) cache: MeshCache,
 }
@@ -52,6 +55,7 @@ impl VoxelMap {
             points: 0,
             track_changes: true,
             all_dirty: false,
+            unseen: UnseenSums::default(),
             cache: MeshCache::default(),
         })
     }
@@ -90,6 +94,12 @@ impl VoxelMap {
     /// Whether some inserted scan carried intensity / temperature.
     pub fn has_attributes(&self) -> (bool, bool) {
         (self.has_intensity, self.has_temperature)
+    }
+
+    /// The centroid, in voxel units, of the points inserted without a sensor origin: normals of
+    /// the voxels no sensor saw point away from it.
+    pub(crate) fn unseen_centroid(&self) -> Option<[f64; 3]> {
+        self.unseen.centroid()
     }
 
     /// The key of the voxel that holds `point_in_world`.

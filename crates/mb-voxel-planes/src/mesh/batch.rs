@@ -12,8 +12,8 @@ use crate::mesh::block_rows::BlockRows;
 use crate::mesh::params::MeshParams;
 use crate::mesh::plane_record::PlaneRecord;
 use crate::mesh::polygon::{Polygon, VoxelPolygons, NO_POLYGON};
-use crate::mesh::solve_block::{solve_block, SolveScratch};
-use crate::mesh::triangulate::{batch_run, join, MeshArrays, MeshBuilder};
+use crate::mesh::solve_block::{solve_block, SolveScratch, PHASES};
+use crate::mesh::triangulate::{batch_run, join, FaceScalars, MeshArrays, MeshBuilder};
 
 /// Cut the polygon of record `r` (voxel `key`) straight into the end of `out`, if its plane
 /// meets the cube.
@@ -33,22 +33,33 @@ pub(crate) fn push_polygon(
     }
 }
 
-/// Record the phases `window` (`sort` plus its share), `fit` and `cut` of a pass of wall time
-/// `pass` whose CPU time per phase is `cpu`.
+/// Record the phases `window` (`sort` plus its share), `fit`, `fill` and `cut` of a pass of
+/// wall time `pass` whose CPU time per phase is `cpu`.
 pub(crate) fn push_phases(
     timings: &mut PhaseTimings,
     sort: std::time::Duration,
     pass: std::time::Duration,
-    cpu: &[f64; 3],
+    cpu: &[f64; PHASES],
 ) {
-    let total = (cpu[0] + cpu[1] + cpu[2]).max(1e-12);
+    let total = cpu.iter().sum::<f64>().max(1e-12);
     let share = |i: usize| std::time::Duration::from_secs_f64(pass.as_secs_f64() * cpu[i] / total);
     timings.push("window", sort + share(0));
     timings.push("fit", share(1));
-    timings.push("cut", share(2));
+    timings.push("fill", share(2));
+    timings.push("cut", share(3));
 }
 
 impl VoxelMap {
+    /// The face scalars a mesh of this map made with `params` carries.
+    pub fn face_scalars(&self, params: &MeshParams) -> FaceScalars {
+        let (intensity, temperature) = self.has_attributes();
+        FaceScalars {
+            intensity,
+            temperature,
+            source: params.fill.uses_levels(),
+        }
+    }
+
     /// Mesh the whole map (batch). Does not touch the incremental cache.
     pub fn mesh(&self, params: &MeshParams) -> VoxelPolygons {
         self.mesh_timed(params, &mut PhaseTimings::default())
@@ -75,6 +86,7 @@ impl VoxelMap {
             polygons,
             has_intensity,
             has_temperature,
+            has_source: params.fill.uses_levels(),
         }
     }
 
@@ -95,9 +107,9 @@ impl VoxelMap {
         let t_sort = t_all.elapsed();
         let t1 = Instant::now();
         let s = self.voxel_size();
-        let (has_intensity, has_temperature) = self.has_attributes();
+        let scalars = self.face_scalars(params);
         let make = |voxels| {
-            let b = MeshBuilder::with_capacity(voxels, has_intensity, has_temperature);
+            let b = MeshBuilder::with_capacity(voxels, scalars);
             (b, NO_POLYGON)
         };
         let (parts, c) = self.solve_runs(&blocks, params, make, |(b, poly), k, r| {
@@ -111,7 +123,7 @@ impl VoxelMap {
         push_phases(timings, t_sort, t1.elapsed(), &c);
         let mesh = timings.time("triangulate", || {
             let parts = parts.into_iter().map(|(b, _)| b.out).collect();
-            MeshArrays::concat(parts, has_intensity, has_temperature).into_mesh()
+            MeshArrays::concat(parts, scalars).into_mesh()
         });
         (mesh, polygons, planar)
     }
@@ -120,26 +132,26 @@ impl VoxelMap {
     /// parallel: each run's output starts as `make(voxels in the run)` and `emit(output, key,
     /// record)` adds each voxel with a plane to it, in key order. Returns the outputs in block
     /// order and the CPU time of the phases.
-    fn solve_runs<O: Send>(
+    pub(crate) fn solve_runs<O: Send>(
         &self,
         blocks: &[(VoxelKey, &Block)],
         params: &MeshParams,
         make: impl Fn(usize) -> O + Sync,
         emit: impl Fn(&mut O, VoxelKey, &PlaneRecord) + Sync,
-    ) -> (Vec<O>, [f64; 3]) {
+    ) -> (Vec<O>, [f64; PHASES]) {
         let run = batch_run(blocks.len());
-        let parts: Vec<(O, [f64; 3])> = blocks
+        let parts: Vec<(O, [f64; PHASES])> = blocks
             .par_chunks(run)
             .enumerate()
             .map(|(ri, chunk)| {
                 let mut out = make(chunk.iter().map(|(_, b)| b.len()).sum());
-                let mut c = [0.0; 3];
+                let mut c = [0.0; PHASES];
                 let range = ri * run..ri * run + chunk.len();
                 self.solve_run(blocks, range, params, &mut c, |k, r| emit(&mut out, k, r));
                 (out, c)
             })
             .collect();
-        let mut cpu = [0.0; 3];
+        let mut cpu = [0.0; PHASES];
         for (_, t) in &parts {
             for (a, b) in cpu.iter_mut().zip(t) {
                 *a += b;
@@ -156,7 +168,7 @@ impl VoxelMap {
         blocks: &[(VoxelKey, &Block)],
         range: std::ops::Range<usize>,
         params: &MeshParams,
-        times: &mut [f64; 3],
+        times: &mut [f64; PHASES],
         mut emit: impl FnMut(VoxelKey, &PlaneRecord),
     ) {
         let mut bufs = SolveScratch::default();

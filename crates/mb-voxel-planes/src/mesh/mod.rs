@@ -3,8 +3,10 @@
 
 pub(crate) mod batch;
 pub(crate) mod block_rows;
+pub(crate) mod coarse;
 pub(crate) mod cut;
 pub(crate) mod cut_table;
+pub(crate) mod fill;
 pub(crate) mod fit;
 pub(crate) mod neighbourhood;
 pub(crate) mod params;
@@ -23,6 +25,6 @@ mod cut_tests;
 mod triangulate_tests;
 
 pub use crate::incremental::delta::MeshDelta;
-pub use params::{MeshParams, PlanarityClass, WindowMode};
-pub use polygon::{Polygon, VoxelPolygons, MAX_POLYGON_VERTICES};
-pub use triangulate::polygons_to_mesh;
+pub use params::{FillStrategy, MeshParams, PlanarityClass, WindowMode, MAX_FILL_LEVELS};
+pub use polygon::{PlaneSource, Polygon, VoxelPolygons, MAX_POLYGON_VERTICES};
+pub use triangulate::{polygons_to_mesh, FaceScalars};

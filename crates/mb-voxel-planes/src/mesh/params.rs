@@ -45,6 +45,58 @@ impl WindowMode {
     }
 }
 
+/// What a voxel gets whose own window yields no plane (too few points, collinear or identical
+/// points): the fill strategy.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum FillStrategy {
+    /// No polygon (the paper's method).
+    None,
+    /// The plane of the coarser levels of the same map (`2s`, `4s`, `8s`: the statistics of
+    /// 2x2x2 voxels merged exactly, with the window taken at that level), cut within the fine
+    /// voxel through its own centroid; no polygon where no level has a plane.
+    Lod,
+    /// [`FillStrategy::Lod`], and where no level has a plane either (isolated returns), a
+    /// polygon through the voxel's centroid facing the sensors that saw it: a splat.
+    LodSplat,
+}
+
+impl FillStrategy {
+    /// The accepted names, in the order of the enum.
+    pub const NAMES: &'static [&'static str] = &["none", "lod", "lod+splat"];
+
+    /// Parse a name from [`FillStrategy::NAMES`].
+    pub fn parse(s: &str) -> Option<Self> {
+        match s {
+            "none" => Some(Self::None),
+            "lod" => Some(Self::Lod),
+            "lod+splat" => Some(Self::LodSplat),
+            _ => None,
+        }
+    }
+
+    /// The name.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::None => "none",
+            Self::Lod => "lod",
+            Self::LodSplat => "lod+splat",
+        }
+    }
+
+    /// Whether coarse levels are consulted.
+    pub fn uses_levels(self) -> bool {
+        self != Self::None
+    }
+
+    /// Whether voxels without any plane get a splat.
+    pub fn splats(self) -> bool {
+        self == Self::LodSplat
+    }
+}
+
+/// The coarsest level the fill consults: `2^3 s` (a block of 8x8x8 voxels).
+pub const MAX_FILL_LEVELS: u8 = 3;
+
 /// Meshing parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MeshParams {
@@ -57,15 +109,24 @@ pub struct MeshParams {
     pub planarity_min: f64,
     /// Emit no polygon for voxels that are not planar.
     pub skip_nonplanar: bool,
+    /// What voxels without a plane of their own get.
+    pub fill: FillStrategy,
+    /// How many coarser levels the fill consults (`1..=`[`MAX_FILL_LEVELS`]).
+    pub fill_levels: u8,
+    /// Size of a splat relative to the cut of the whole voxel (`0 < splat_scale ≤ 1`).
+    pub splat_scale: f32,
 }
 
 impl Default for MeshParams {
     fn default() -> Self {
         Self {
-            window: WindowMode::Octant,
+            window: WindowMode::Single,
             min_points: 4,
             planarity_min: 0.5,
             skip_nonplanar: false,
+            fill: FillStrategy::LodSplat,
+            fill_levels: MAX_FILL_LEVELS,
+            splat_scale: 1.0,
         }
     }
 }

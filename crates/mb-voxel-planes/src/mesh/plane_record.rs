@@ -5,35 +5,9 @@ use nalgebra::{Point3, Vector3};
 use crate::key::VoxelKey;
 use crate::mesh::cut::{cut_unit_cube_plane, plane_offset};
 use crate::mesh::fit::Fit;
-use crate::mesh::params::PlanarityClass;
-use crate::mesh::polygon::{Polygon, NO_POLYGON};
-use crate::stats::VoxelStats;
-
-/// Build the polygon of a voxel from its fit.
-pub(crate) fn make_polygon(
-    key: VoxelKey,
-    own: &VoxelStats,
-    fit: &Fit,
-    voxel_size: f64,
-    attrs: Option<&crate::stats::AttrSums>,
-) -> Option<Polygon> {
-    let mut p = NO_POLYGON;
-    make_polygon_into(&mut p, key, own, fit, voxel_size, attrs).then_some(p)
-}
-
-/// [`make_polygon`] writing into `out` (no 200-byte temporaries on the hot paths); `false`
-/// when the voxel has no surface (`out` is then unspecified).
-#[inline]
-pub(crate) fn make_polygon_into(
-    out: &mut Polygon,
-    key: VoxelKey,
-    own: &VoxelStats,
-    fit: &Fit,
-    voxel_size: f64,
-    attrs: Option<&crate::stats::AttrSums>,
-) -> bool {
-    PlaneRecord::new(own, fit, attrs).is_some_and(|r| r.write_polygon(out, key, voxel_size))
-}
+use crate::mesh::params::{MeshParams, PlanarityClass};
+use crate::mesh::polygon::{PlaneSource, Polygon, NO_POLYGON};
+use crate::stats::{AttrSums, VoxelStats};
 
 /// Everything a voxel's polygon is made from: the plane `n·u = d` (voxel units, relative to
 /// the voxel's corner) and the values the polygon carries. The incremental cache keeps these
@@ -45,6 +19,9 @@ pub(crate) struct PlaneRecord {
     planarity: f32,
     class: PlanarityClass,
     window_points: u32,
+    source: PlaneSource,
+    /// The polygon's size relative to the whole cut (1 but for splats).
+    extent: f32,
     intensity: Option<f32>,
     temperature: Option<f32>,
 }
@@ -52,43 +29,69 @@ pub(crate) struct PlaneRecord {
 impl PlaneRecord {
     /// The record of a voxel with statistics `own`, window fit `fit` and attribute sums.
     #[inline]
-    pub(crate) fn new(
-        own: &VoxelStats,
-        fit: &Fit,
-        attrs: Option<&crate::stats::AttrSums>,
-    ) -> Option<Self> {
+    pub(crate) fn new(own: &VoxelStats, fit: &Fit, attrs: Option<&AttrSums>) -> Option<Self> {
         let c = own.mean()?;
+        // A fill plane must cut the voxel even when its points lie on a corner or an edge.
+        let c = match fit.source {
+            PlaneSource::Window => c,
+            _ => strictly_inside(c),
+        };
         Some(Self {
             normal: fit.normal,
             d: plane_offset(fit.normal, c),
             planarity: fit.planarity,
             class: fit.class,
             window_points: fit.window_points,
+            source: fit.source,
+            extent: 1.0,
             intensity: attrs.and_then(|a| a.mean_intensity()),
             temperature: attrs.and_then(|a| a.mean_temperature()),
         })
     }
 
-    /// The record of a polygon made by [`make_polygon_into`] from a voxel with statistics `own`.
-    pub(crate) fn of_polygon(p: &Polygon, own: &VoxelStats) -> Option<Self> {
-        let normal = [p.normal.x, p.normal.y, p.normal.z];
+    /// The record of a splat: the plane through `own`'s centroid of unit normal `normal`,
+    /// its polygon scaled by `extent` about the cut's centre.
+    pub(crate) fn splat(
+        own: &VoxelStats,
+        normal: [f64; 3],
+        planarity: f32,
+        class: PlanarityClass,
+        extent: f32,
+        attrs: Option<&AttrSums>,
+    ) -> Option<Self> {
+        let c = strictly_inside(own.mean()?);
         Some(Self {
             normal,
-            d: plane_offset(normal, own.mean()?),
-            planarity: p.planarity,
-            class: p.class,
-            window_points: p.window_points,
-            intensity: p.intensity,
-            temperature: p.temperature,
+            d: plane_offset(normal, c),
+            planarity,
+            class,
+            window_points: own.n,
+            source: PlaneSource::Splat,
+            extent,
+            intensity: attrs.and_then(|a| a.mean_intensity()),
+            temperature: attrs.and_then(|a| a.mean_temperature()),
         })
+    }
+
+    /// Whether the plane is the fill's rather than the voxel's own window's.
+    pub(crate) fn is_fill(&self) -> bool {
+        self.source != PlaneSource::Window
+    }
+
+    /// Whether [`MeshParams::skip_nonplanar`] keeps the record's polygon.
+    pub(crate) fn kept_by(&self, params: &MeshParams) -> bool {
+        !params.skip_nonplanar || self.class == PlanarityClass::Planar
     }
 
     /// Write the polygon of voxel `key` into `out`; `false` when the plane misses the cube.
     #[inline]
     pub(crate) fn write_polygon(&self, out: &mut Polygon, key: VoxelKey, voxel_size: f64) -> bool {
-        let (v, len) = cut_unit_cube_plane(self.normal, self.d);
+        let (mut v, len) = cut_unit_cube_plane(self.normal, self.d);
         if len < 3 {
             return false;
+        }
+        if self.extent < 1.0 {
+            shrink(&mut v[..len], f64::from(self.extent));
         }
         let k = [key.x as f64, key.y as f64, key.z as f64];
         for (dst, src) in out.vertices_in_world.iter_mut().zip(&v) {
@@ -107,6 +110,7 @@ impl PlaneRecord {
         out.planarity = self.planarity;
         out.class = self.class;
         out.window_points = self.window_points;
+        out.source = self.source;
         out.intensity = self.intensity;
         out.temperature = self.temperature;
         true
@@ -117,4 +121,26 @@ impl PlaneRecord {
         let mut p = NO_POLYGON;
         self.write_polygon(&mut p, key, voxel_size).then_some(p)
     }
+}
+
+/// Scale a convex polygon by `f` about the mean of its vertices (which lies inside it).
+fn shrink(v: &mut [[f64; 3]], f: f64) {
+    let inv = 1.0 / v.len() as f64;
+    let mut c = [0.0; 3];
+    for p in v.iter() {
+        for a in 0..3 {
+            c[a] += p[a] * inv;
+        }
+    }
+    for p in v.iter_mut() {
+        for a in 0..3 {
+            p[a] = c[a] + f * (p[a] - c[a]);
+        }
+    }
+}
+
+/// `c` (voxel units) moved inside the cube by at most 1e-6 of its edge, so that any plane
+/// through it cuts the cube in a polygon.
+fn strictly_inside(c: [f64; 3]) -> [f64; 3] {
+    c.map(|v| v.clamp(1e-6, 1.0 - 1e-6))
 }

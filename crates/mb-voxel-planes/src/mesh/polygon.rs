@@ -8,6 +8,31 @@ use crate::mesh::params::PlanarityClass;
 /// Maximum polygon vertex count (a plane cuts a cube in at most a hexagon).
 pub const MAX_POLYGON_VERTICES: usize = 6;
 
+/// Where a voxel's plane came from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum PlaneSource {
+    /// The voxel's own window.
+    Window,
+    /// The fill's plane from the octant window at this level: 0 the voxel's own level (the
+    /// fill's first step when the window is smaller than the octant one), 1–3 the window of
+    /// the voxel's ancestor at a coarser level (`2s`, `4s`, `8s`).
+    Level(u8),
+    /// No level had a plane: a splat facing the sensors.
+    Splat,
+}
+
+impl PlaneSource {
+    /// As a face scalar: 0 for the own window, `level + 1` for a fill plane (1 the octant
+    /// window at the voxel's own level, 2–4 the levels `2s`–`8s`), −1 for a splat.
+    pub fn as_scalar(self) -> f32 {
+        match self {
+            Self::Window => 0.0,
+            Self::Level(l) => f32::from(l) + 1.0,
+            Self::Splat => -1.0,
+        }
+    }
+}
+
 /// One voxel's surface: the plane cut of its cube, a convex polygon of 3 to 6 vertices
 /// ordered counter-clockwise seen from the side `normal` points to.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -22,8 +47,11 @@ pub struct Polygon {
     pub planarity: f32,
     /// Shape class of the window.
     pub class: PlanarityClass,
-    /// Points in the window.
+    /// Points in the window the plane was fitted to (at its level), or the voxel's own points
+    /// for a splat.
     pub window_points: u32,
+    /// Where the plane came from.
+    pub source: PlaneSource,
     /// Mean intensity of the voxel's own points, if they carried one.
     pub intensity: Option<f32>,
     /// Mean temperature of the voxel's own points, if they carried one.
@@ -62,6 +90,8 @@ pub struct VoxelPolygons {
     pub has_intensity: bool,
     /// Whether the map carries temperature.
     pub has_temperature: bool,
+    /// Whether a fill strategy made them (so the mesh gets a `plane_source` face scalar).
+    pub has_source: bool,
 }
 
 impl VoxelPolygons {
@@ -83,6 +113,7 @@ pub(crate) const NO_POLYGON: Polygon = Polygon {
     planarity: 0.0,
     class: PlanarityClass::Scattered,
     window_points: 0,
+    source: PlaneSource::Window,
     intensity: None,
     temperature: None,
 };

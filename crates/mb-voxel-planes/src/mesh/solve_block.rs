@@ -2,15 +2,19 @@
 
 use std::time::Instant;
 
-use crate::block::{mask_iter, split_local, Block, Mask};
+use crate::block::{key_at, mask_iter, split_local, Block, Mask};
 use crate::key::{KeyMap, VoxelKey};
 use crate::map::VoxelMap;
-use crate::mesh::fit::{fit, Fit};
+use crate::mesh::fill::{fill_record, FillVoxel, LevelFits};
+use crate::mesh::fit::{away_from, fit, Fit};
 use crate::mesh::neighbourhood::{changed_near, BlockNeighbourhood, WindowNeighbours};
 use crate::mesh::params::MeshParams;
 use crate::mesh::plane_record::PlaneRecord;
 use crate::mesh::window::{window_into, window_signs};
 use crate::stats::VoxelStats;
+
+/// The phases [`solve_block`] times: window merge, fit, fill, cut.
+pub(crate) const PHASES: usize = 4;
 
 /// Per-thread scratch space of [`solve_block`].
 #[derive(Default)]
@@ -20,14 +24,20 @@ pub(crate) struct SolveScratch {
     /// Their windows (unused for unoccupied ones).
     windows: Vec<VoxelStats>,
     fits: Vec<Option<Fit>>,
+    /// The plane record of each selected voxel (own plane, fill, or none).
+    records: Vec<Option<PlaneRecord>>,
+    /// Coarse-level fits already solved in this pass (the fill's memo).
+    pub(crate) level_fits: LevelFits,
 }
 
 /// Solve the windows of the voxels of block `bk` selected by `mask` (local order): merge the
 /// window (neighbours found through the block masks), fit. Calls `emit(local, record)` for
 /// every selected local index (`None` for an unoccupied one or one without a plane), which
-/// cuts the polygon where it is wanted, and adds the CPU time of the three phases (window,
-/// fit, emit) to `times`. With `changed`, a selected voxel is
-/// skipped (no `emit`) unless it or a voxel of its window changed. The neighbouring blocks are
+/// cuts the polygon where it is wanted, and adds the CPU time of the phases (window, fit,
+/// fill, emit) to `times`. A voxel whose window has no plane gets the fill's record
+/// ([`fill_record`]). With `changed` (change masks by block, and the voxels of this block to
+/// re-solve regardless), a selected voxel is skipped (no `emit`) unless it or a voxel of its
+/// window changed, or it is forced. The neighbouring blocks are
 /// `near` when the caller knows them ([`BlockRows`]), else looked up as needed. Returns the number
 /// of windows solved.
 #[allow(clippy::too_many_arguments)]
@@ -37,10 +47,10 @@ pub(crate) fn solve_block(
     block: &Block,
     mask: &Mask,
     params: &MeshParams,
-    changed: Option<&KeyMap<Mask>>,
+    changed: Option<(&KeyMap<Mask>, &Mask)>,
     near: Option<&[Option<&Block>; 27]>,
     bufs: &mut SolveScratch,
-    times: &mut [f64; 3],
+    times: &mut [f64; PHASES],
     mut emit: impl FnMut(u16, Option<&PlaneRecord>),
 ) -> usize {
     let t0 = Instant::now();
@@ -49,7 +59,8 @@ pub(crate) fn solve_block(
         Some(near) => BlockNeighbourhood::known(bk, lookup, near),
         None => BlockNeighbourhood::new(bk, lookup),
     };
-    let mut dirty = changed.map(|m| BlockNeighbourhood::new(bk, move |k| m.get(&k)));
+    let force = changed.map(|(_, f)| f);
+    let mut dirty = changed.map(|(m, _)| BlockNeighbourhood::new(bk, move |k| m.get(&k)));
     bufs.at.clear();
     let mut used = 0;
     for l in mask_iter(mask) {
@@ -61,7 +72,8 @@ pub(crate) fn solve_block(
         let i = block.rank[w] as usize + (block.occ[w] & ((1u64 << b) - 1)).count_ones() as usize;
         let own = &block.stats[i];
         let (x, y, z) = ((l >> 6) as i32, ((l >> 3) & 7) as i32, (l & 7) as i32);
-        if let Some(d) = dirty.as_mut() {
+        let forced = force.is_some_and(|f| (f[w] >> b) & 1 == 1);
+        if let Some(d) = dirty.as_mut().filter(|_| !forced) {
             let (sx, sy, sz) = window_signs(params.window, own);
             let touched = [0, sx].into_iter().any(|dx| {
                 [0, sy].into_iter().any(|dy| {
@@ -89,22 +101,50 @@ pub(crate) fn solve_block(
     let t1 = Instant::now();
     bufs.fits.clear();
     let mut wins = bufs.windows.iter();
-    for (_, i) in &bufs.at {
+    let unseen = map.unseen_centroid();
+    for (l, i) in &bufs.at {
         bufs.fits.push(match *i {
             usize::MAX => None,
-            _ => wins.next().and_then(|w| fit(w, params)),
+            i => wins.next().and_then(|w| {
+                let corner = key_at(bk, *l).to_array().map(f64::from);
+                let own = block.stats.get(i).and_then(VoxelStats::mean);
+                fit(w, params, || away_from(unseen, corner, own))
+            }),
         });
     }
     let t2 = Instant::now();
+    bufs.records.clear();
     for ((l, i), f) in bufs.at.iter().zip(&bufs.fits) {
-        let rec = f
-            .as_ref()
-            .and_then(|f| PlaneRecord::new(&block.stats[*i], f, block.attrs.get(*i)));
-        emit(*l, rec.as_ref());
+        let Some(own) = block.stats.get(*i) else {
+            bufs.records.push(None); // unoccupied
+            continue;
+        };
+        let attrs = block.attrs.get(*i);
+        let rec = match f {
+            Some(f) => PlaneRecord::new(own, f, attrs).filter(|r| r.kept_by(params)),
+            None => fill_record(
+                &mut nh,
+                bk,
+                FillVoxel {
+                    key: key_at(bk, *l),
+                    own,
+                    attrs,
+                },
+                params,
+                unseen,
+                &mut bufs.level_fits,
+            ),
+        };
+        bufs.records.push(rec);
     }
     let t3 = Instant::now();
+    for ((l, _), rec) in bufs.at.iter().zip(&bufs.records) {
+        emit(*l, rec.as_ref());
+    }
+    let t4 = Instant::now();
     times[0] += (t1 - t0).as_secs_f64();
     times[1] += (t2 - t1).as_secs_f64();
     times[2] += (t3 - t2).as_secs_f64();
+    times[3] += (t4 - t3).as_secs_f64();
     used
 }

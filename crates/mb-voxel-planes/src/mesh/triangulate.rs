@@ -7,31 +7,52 @@ use rayon::prelude::*;
 use crate::mesh::params::PlanarityClass;
 use crate::mesh::polygon::{Polygon, VoxelPolygons};
 
+/// Which optional face scalars a voxel-planes mesh carries (`planarity` it always has).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct FaceScalars {
+    /// `intensity`: the voxel's mean intensity (NaN where its points had none).
+    pub intensity: bool,
+    /// `temperature`: the voxel's mean temperature (NaN where its points had none).
+    pub temperature: bool,
+    /// `plane_source`: where the plane came from ([`crate::PlaneSource::as_scalar`]: 0 the
+    /// own window, 1 the octant window, 2–4 a coarser level, −1 a splat); present when a fill
+    /// strategy is on.
+    pub source: bool,
+}
+
 impl VoxelPolygons {
+    /// The face scalars the mesh of these polygons carries.
+    pub fn face_scalars(&self) -> FaceScalars {
+        FaceScalars {
+            intensity: self.has_intensity,
+            temperature: self.has_temperature,
+            source: self.has_source,
+        }
+    }
+
     /// Fan-triangulate into an indexed mesh (vertices not shared between voxels), with face
-    /// normals and face scalars `planarity` and, when present, `intensity` / `temperature`
-    /// (NaN for voxels whose points lacked them).
+    /// normals and the face scalars of [`VoxelPolygons::face_scalars`].
     pub fn to_triangle_mesh(&self) -> TriangleMesh {
-        polygons_to_mesh(&self.polygons, self.has_intensity, self.has_temperature)
+        polygons_to_mesh(&self.polygons, self.face_scalars())
     }
 }
 
 /// Fan-triangulate polygons into one mesh (vertices not shared between polygons), in runs of
 /// consecutive polygons (one on one thread, eight per thread otherwise) triangulated in
 /// parallel and joined in order, so the result does not depend on the thread count.
-pub fn polygons_to_mesh(polys: &[Polygon], intensity: bool, temperature: bool) -> TriangleMesh {
+pub fn polygons_to_mesh(polys: &[Polygon], scalars: FaceScalars) -> TriangleMesh {
     let run = batch_run(polys.len());
     let parts: Vec<MeshArrays> = polys
         .par_chunks(run)
         .map(|c| {
-            let mut b = MeshBuilder::with_capacity(c.len(), intensity, temperature);
+            let mut b = MeshBuilder::with_capacity(c.len(), scalars);
             for p in c {
                 b.push(p);
             }
             b.out
         })
         .collect();
-    MeshArrays::concat(parts, intensity, temperature).into_mesh()
+    MeshArrays::concat(parts, scalars).into_mesh()
 }
 
 /// The length of the runs a batch pass splits `n` items into: one run on one thread (nothing
@@ -50,7 +71,7 @@ pub(crate) fn fan(base: u32, len: usize) -> impl Iterator<Item = [u32; 3]> {
 }
 
 /// The arrays of a fan-triangulated mesh: vertices, triangles, a normal and a planarity per
-/// face, and `intensity` / `temperature` per face when the map carries them.
+/// face, and `intensity` / `temperature` / `plane_source` per face when asked for.
 pub(crate) struct MeshArrays {
     vertices: Vec<Point3<f64>>,
     triangles: Vec<[u32; 3]>,
@@ -58,17 +79,14 @@ pub(crate) struct MeshArrays {
     planarity: Vec<f32>,
     intensity: Option<Vec<f32>>,
     temperature: Option<Vec<f32>>,
+    source: Option<Vec<f32>>,
 }
 
 impl MeshArrays {
     /// The arrays of `parts` one after another, each part's triangles shifted by the vertices
     /// before it; copied in parallel, array by array, each part's array freed once copied (one
     /// part is returned as it is). The attribute arrays are kept when asked for.
-    pub(crate) fn concat(
-        mut parts: Vec<MeshArrays>,
-        intensity: bool,
-        temperature: bool,
-    ) -> MeshArrays {
+    pub(crate) fn concat(mut parts: Vec<MeshArrays>, scalars: FaceScalars) -> MeshArrays {
         if parts.len() == 1 {
             if let Some(p) = parts.pop() {
                 return p;
@@ -90,8 +108,15 @@ impl MeshArrays {
             par_concat(parts.iter_mut().map(f).collect(), 0.0, same)
         };
         let planarity = take(|p| std::mem::take(&mut p.planarity));
-        let intensity = intensity.then(|| take(|p| p.intensity.take().unwrap_or_default()));
-        let temperature = temperature.then(|| take(|p| p.temperature.take().unwrap_or_default()));
+        let intensity = scalars
+            .intensity
+            .then(|| take(|p| p.intensity.take().unwrap_or_default()));
+        let temperature = scalars
+            .temperature
+            .then(|| take(|p| p.temperature.take().unwrap_or_default()));
+        let source = scalars
+            .source
+            .then(|| take(|p| p.source.take().unwrap_or_default()));
         MeshArrays {
             vertices: par_concat(
                 parts
@@ -120,10 +145,12 @@ impl MeshArrays {
             planarity,
             intensity,
             temperature,
+            source,
         }
     }
 
-    /// The mesh, with the face scalars in the order planarity, intensity, temperature.
+    /// The mesh, with the face scalars in the order planarity, intensity, temperature,
+    /// plane_source.
     pub(crate) fn into_mesh(self) -> TriangleMesh {
         let mut m = TriangleMesh {
             vertices: self.vertices,
@@ -135,6 +162,7 @@ impl MeshArrays {
             ("planarity", Some(self.planarity)),
             ("intensity", self.intensity),
             ("temperature", self.temperature),
+            ("plane_source", self.source),
         ];
         for (name, values) in scalars {
             if let Some(values) = values {
@@ -163,7 +191,7 @@ impl MeshBuilder {
     /// a plane's cut is under four; beyond that the arrays grow, which for large ones remaps
     /// pages rather than copying). Room never written costs no memory, but reserving the
     /// six-vertex worst case would claim twice the address space of the mesh.
-    pub(crate) fn with_capacity(polygons: usize, intensity: bool, temperature: bool) -> Self {
+    pub(crate) fn with_capacity(polygons: usize, scalars: FaceScalars) -> Self {
         let nt = polygons * 2;
         Self {
             out: MeshArrays {
@@ -171,8 +199,9 @@ impl MeshBuilder {
                 triangles: Vec::with_capacity(nt),
                 normals: Vec::with_capacity(nt),
                 planarity: Vec::with_capacity(nt),
-                intensity: intensity.then(|| Vec::with_capacity(nt)),
-                temperature: temperature.then(|| Vec::with_capacity(nt)),
+                intensity: scalars.intensity.then(|| Vec::with_capacity(nt)),
+                temperature: scalars.temperature.then(|| Vec::with_capacity(nt)),
+                source: scalars.source.then(|| Vec::with_capacity(nt)),
             },
             polygons: 0,
             planar: 0,
@@ -195,6 +224,9 @@ impl MeshBuilder {
             }
             if let Some(v) = o.temperature.as_mut() {
                 v.push(p.temperature.unwrap_or(f32::NAN));
+            }
+            if let Some(v) = o.source.as_mut() {
+                v.push(p.source.as_scalar());
             }
         }
         self.polygons += 1;

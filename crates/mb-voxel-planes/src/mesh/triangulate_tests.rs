@@ -8,7 +8,7 @@ use nalgebra::Point3;
 use crate::key::VoxelKey;
 use crate::mesh::cut_tests::cut_unit_cube;
 use crate::mesh::polygon::NO_POLYGON;
-use crate::mesh::triangulate::polygons_to_mesh;
+use crate::mesh::triangulate::{polygons_to_mesh, FaceScalars};
 
 /// Both triangulation paths (the parallel slices on several threads, the appending
 /// builder on one) against a plain fan.
@@ -38,17 +38,37 @@ fn parallel_triangulation_matches_serial_fan() {
             .num_threads(threads)
             .build()
             .unwrap()
-            .install(|| polygons_to_mesh(&polys, true, false))
+            .install(|| {
+                polygons_to_mesh(
+                    &polys,
+                    FaceScalars {
+                        intensity: true,
+                        ..FaceScalars::default()
+                    },
+                )
+            })
     };
     for threads in [1, 3] {
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
             .build()
             .unwrap();
-        let empty = pool.install(|| polygons_to_mesh(&[], true, true));
+        let empty = pool.install(|| {
+            polygons_to_mesh(
+                &[],
+                FaceScalars {
+                    intensity: true,
+                    temperature: true,
+                    source: true,
+                },
+            )
+        });
         assert!(empty.vertices.is_empty() && empty.triangles.is_empty());
         let names: Vec<&str> = empty.face_scalars.iter().map(|s| s.name.as_str()).collect();
-        assert_eq!(names, ["planarity", "intensity", "temperature"]);
+        assert_eq!(
+            names,
+            ["planarity", "intensity", "temperature", "plane_source"]
+        );
     }
     let (m, one) = (on(3), on(1));
     assert_eq!((&one.vertices, &one.triangles), (&m.vertices, &m.triangles));
