@@ -1,5 +1,7 @@
 //! Read throughput: a 3DTK `uos_rrgbt` scan of 1.2 M points (the simulator's size) and a
-//! binary PLY cloud of 1 M vertices, both parsed from files written into a temporary folder.
+//! binary PLY cloud of 1 M vertices, both parsed from files written into a temporary folder,
+//! read whole (`read_input`) and streamed (`PointStream`, chunks of 2^20 points dropped after a
+//! pass over their points).
 //!
 //! `cargo bench -p mb-io --bench read -- --warm-up-time 1 --measurement-time 3`
 #![allow(clippy::unwrap_used, clippy::expect_used)]
@@ -9,7 +11,23 @@ use std::path::Path;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use mb_core::{synth::SplitMix64, PointCloud};
-use mb_io::{read_input, write_cloud_ply, ReadOptions};
+use mb_io::{
+    read_input, write_cloud_ply, PointStream, ReadOptions, StreamItem, DEFAULT_CHUNK_POINTS,
+};
+
+/// Stream `path` and return the number of points (and touch every x, as an ingest would).
+fn stream_points(path: &Path, opts: &ReadOptions) -> usize {
+    let mut n = 0;
+    let mut sum = 0.0;
+    for item in PointStream::open(path, opts, DEFAULT_CHUNK_POINTS).unwrap() {
+        if let StreamItem::Chunk(c) = item.unwrap() {
+            n += c.cloud.len();
+            sum += c.cloud.positions.iter().map(|p| p.x).sum::<f64>();
+        }
+    }
+    assert!(sum.is_finite());
+    n
+}
 
 const DTK_POINTS: usize = 1_200_000;
 const PLY_POINTS: usize = 1_000_000;
@@ -66,12 +84,18 @@ fn bench(c: &mut Criterion) {
             assert_eq!(l.ensemble.point_count(), DTK_POINTS);
         })
     });
+    g.bench_function("3dtk_uos_rrgbt_1.2M_stream", |b| {
+        b.iter(|| assert_eq!(stream_points(&dtk, &opts), DTK_POINTS))
+    });
     g.throughput(Throughput::Elements(PLY_POINTS as u64));
     g.bench_function("ply_binary_1M", |b| {
         b.iter(|| {
             let l = read_input(&ply, &opts).unwrap();
             assert_eq!(l.ensemble.point_count(), PLY_POINTS);
         })
+    });
+    g.bench_function("ply_binary_1M_stream", |b| {
+        b.iter(|| assert_eq!(stream_points(&ply, &opts), PLY_POINTS))
     });
     g.finish();
 }

@@ -1,4 +1,6 @@
-//! 3DTK scan folders (`scanNNN.3d` + `scanNNN.pose` / `scanNNN.frames`), DESIGN §5.
+//! 3DTK scan folders (`scanNNN.3d` + `scanNNN.pose` / `scanNNN.frames`): the uos ↔ metric
+//! conversions, pose files, scan listing and the column layout of a scan. The scans are read in
+//! chunks by `stream::dtk`.
 //!
 //! The uos frame is centimetres, left-handed, y up, z forward. The metric, right-handed, z-up
 //! frame is `x = z_uos/100, y = -x_uos/100, z = y_uos/100`, i.e. `p_m = A·p_uos/100` with
@@ -12,8 +14,8 @@ use nalgebra::{Isometry3, Matrix3, Point3, Rotation3, Translation3, UnitQuaterni
 
 use crate::error::IoError;
 use crate::num::parse_f64;
+use crate::options::ReadOptions;
 use crate::table::{self, Target};
-use crate::{Loaded, ReadOptions};
 
 /// The uos → metric axis change (without the 1/100).
 pub(crate) fn axis_change() -> Matrix3<f64> {
@@ -38,7 +40,7 @@ pub fn metric_pose_from_uos(r_uos: &Matrix3<f64>, t_uos_cm: &Vector3<f64>) -> Is
     Isometry3::from_parts(Translation3::from(a * t_uos_cm / 100.0), rot)
 }
 
-/// `R = Rx(θx)·Ry(θy)·Rz(θz)`, angles in degrees (DESIGN §5).
+/// `R = Rx(θx)·Ry(θy)·Rz(θz)`, angles in degrees (the order of 3DTK's `.pose` files).
 pub fn uos_rotation_from_degrees(theta: [f64; 3]) -> Matrix3<f64> {
     let [x, y, z] = theta.map(f64::to_radians);
     let (sx, cx) = x.sin_cos();
@@ -171,7 +173,7 @@ pub(crate) fn parse_frames(path: &Path, bytes: &[u8]) -> Result<Isometry3<f64>, 
 
 /// Column layout of a `.3d` file.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Variant {
+pub(crate) enum Variant {
     Uos,
     Uosr,
     UosRgb,
@@ -179,7 +181,7 @@ enum Variant {
 }
 
 impl Variant {
-    fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             Variant::Uos => "uos",
             Variant::Uosr => "uosr",
@@ -199,27 +201,24 @@ fn is_wxh_line(line: &[u8]) -> bool {
         && t[2].parse::<u64>().is_ok()
 }
 
-/// One parsed scan.
-pub(crate) struct DtkScan {
-    pub scan: mb_core::Scan,
-    pub variant: &'static str,
-    pub dropped: usize,
-}
-
 /// The layout of a `.3d` file, found from its first data line(s).
-struct Layout {
+pub(crate) struct Layout {
     /// Byte offset of the first data line.
-    start: usize,
-    /// End of the first data line (index of its newline or the buffer's end).
-    first_end: usize,
+    pub start: usize,
     /// 1-based line number of the first data line.
-    line: usize,
-    variant: Variant,
-    targets: Vec<Target>,
-    layout: String,
+    pub line: usize,
+    pub variant: Variant,
+    pub targets: Vec<Target>,
+    pub layout: String,
 }
 
-fn scan_layout(path: &Path, bytes: &[u8], options: &ReadOptions) -> Result<Layout, IoError> {
+/// The layout of a scan from `bytes`, its start holding the first two data lines whole (or the
+/// whole file).
+pub(crate) fn scan_layout(
+    path: &Path,
+    bytes: &[u8],
+    options: &ReadOptions,
+) -> Result<Layout, IoError> {
     let Some((mut start, mut end, mut line)) = table::first_data_line(bytes, 0, 1) else {
         return Err(IoError::EmptyCloud {
             path: path.to_path_buf(),
@@ -278,101 +277,11 @@ fn scan_layout(path: &Path, bytes: &[u8], options: &ReadOptions) -> Result<Layou
     );
     Ok(Layout {
         start,
-        first_end: end,
         line,
         variant,
         targets,
         layout,
     })
-}
-
-fn parse_scan_stream<R: std::io::Read>(
-    path: &Path,
-    name: &str,
-    src: R,
-    size_hint: u64,
-    lay: &Layout,
-    world_from_scan: Isometry3<f64>,
-    options: &ReadOptions,
-) -> Result<DtkScan, IoError> {
-    let spec = table::TableSpec {
-        targets: &lay.targets,
-        comma: false,
-        layout: &lay.layout,
-        strict_nonfinite: options.strict_nonfinite,
-    };
-    // world = R·p_metric + t, with p_metric = uos_to_metric(p_uos) (exact for the identity).
-    let r = world_from_scan.rotation.to_rotation_matrix().into_inner();
-    let t = world_from_scan.translation.vector;
-    let cols = table::parse_table_stream(path, src, size_hint, lay.line, &spec, |p| {
-        Point3::from(r * uos_to_metric(p).coords + t)
-    })?;
-    let dropped = cols.dropped;
-    Ok(DtkScan {
-        scan: mb_core::Scan {
-            name: name.to_string(),
-            world_from_scan,
-            sensor_origin_in_world: Some(Point3::from(t)),
-            cloud: cols.into_cloud(),
-        },
-        variant: lay.variant.name(),
-        dropped,
-    })
-}
-
-/// Parse the contents of one `.3d` file (in memory) with its pose.
-#[cfg(test)]
-pub(crate) fn parse_scan_bytes(
-    path: &Path,
-    name: &str,
-    bytes: &[u8],
-    world_from_scan: Isometry3<f64>,
-    options: &ReadOptions,
-) -> Result<DtkScan, IoError> {
-    let lay = scan_layout(path, bytes, options)?;
-    let body = &bytes[lay.start..];
-    parse_scan_stream(
-        path,
-        name,
-        body,
-        body.len() as u64,
-        &lay,
-        world_from_scan,
-        options,
-    )
-}
-
-/// Parse one `.3d` file, streaming it from disk.
-pub(crate) fn parse_scan_file(
-    path: &Path,
-    name: &str,
-    world_from_scan: Isometry3<f64>,
-    options: &ReadOptions,
-) -> Result<DtkScan, IoError> {
-    use std::io::Read;
-    let rerr = |source| IoError::Read {
-        path: path.to_path_buf(),
-        source,
-    };
-    let mut file = std::fs::File::open(path).map_err(rerr)?;
-    let len = file.metadata().map_err(rerr)?.len();
-    let mut prefix = Vec::new();
-    loop {
-        let got = (&mut file)
-            .take(1 << 20)
-            .read_to_end(&mut prefix)
-            .map_err(rerr)?;
-        let eof = got == 0;
-        match scan_layout(path, &prefix, options) {
-            Ok(lay) if lay.first_end < prefix.len() || eof => {
-                let rest = (len as usize).saturating_sub(lay.start) as u64;
-                let src = std::io::Cursor::new(&prefix[lay.start..]).chain(file);
-                return parse_scan_stream(path, name, src, rest, &lay, world_from_scan, options);
-            }
-            Err(e) if eof => return Err(e),
-            _ => {}
-        }
-    }
 }
 
 /// The pose of scan `stem` in `dir`: `.frames` (last line) wins over `.pose`.
@@ -451,55 +360,10 @@ pub(crate) fn is_scan_folder(dir: &Path) -> bool {
     })
 }
 
-/// True for a file named `scanNNN.3d`.
-#[allow(dead_code)]
-pub(crate) fn is_scan_file(path: &Path) -> bool {
+/// `scanNNN.3d` → NNN for a file path (0 for another name).
+pub(crate) fn scan_file_index(path: &Path) -> usize {
     path.file_name()
         .and_then(|n| n.to_str())
         .and_then(scan_index)
-        .is_some()
-}
-
-/// Read a 3DTK folder (or one `scanNNN.3d` file with its pose).
-pub(crate) fn read(path: &Path, options: &ReadOptions) -> Result<Loaded, IoError> {
-    let (dir, files) = if path.is_dir() {
-        (path.to_path_buf(), list_scans(path, options)?)
-    } else {
-        let dir = path
-            .parent()
-            .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
-        let idx = path
-            .file_name()
-            .and_then(|n| n.to_str())
-            .and_then(scan_index)
-            .unwrap_or(0);
-        (dir, vec![(idx, path.to_path_buf())])
-    };
-    let mut ensemble = mb_core::Ensemble::default();
-    let mut variants: Vec<&'static str> = Vec::new();
-    let mut dropped = 0;
-    let mut warnings = Vec::new();
-    for (_, file) in files {
-        let stem = file
-            .file_stem()
-            .and_then(|s| s.to_str())
-            .unwrap_or("scan")
-            .to_string();
-        let pose = read_scan_pose(&dir, &stem)?;
-        let s = parse_scan_file(&file, &stem, pose, options)?;
-        if s.scan.cloud.is_empty() {
-            warnings.push(format!("{}: scan has no points", file.display()));
-        }
-        dropped += s.dropped;
-        if !variants.contains(&s.variant) {
-            variants.push(s.variant);
-        }
-        ensemble.scans.push(s.scan);
-    }
-    Ok(Loaded {
-        ensemble,
-        format: format!("3dtk {}", variants.join("+")),
-        dropped_nonfinite: dropped,
-        warnings,
-    })
+        .unwrap_or(0)
 }

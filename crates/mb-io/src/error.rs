@@ -24,7 +24,7 @@ pub enum IoError {
         source: std::io::Error,
     },
     /// The format could not be told from the extension or the contents.
-    #[error("{}: unknown format: {reason} (supported: .ply .pcd .xyz .txt .csv .pts .las .laz, a 3DTK folder of scanNNN.3d files; or force one with the format option)", path.display())]
+    #[error("{}: unknown format: {reason} (supported: .ply .pcd .xyz .txt .csv .pts .las .laz .bin, a 3DTK folder of scanNNN.3d files; or force one with the format option)", path.display())]
     UnknownFormat {
         /// File.
         path: PathBuf,
@@ -82,6 +82,22 @@ pub enum IoError {
         available: u64,
         /// Byte offset where the body starts.
         offset: u64,
+    },
+    /// A raw float32 record file whose size is not a whole number of records of the layout.
+    #[error("{}: {size} bytes is not a whole number of {record_bytes}-byte records (layout {layout}): {records} whole records and {leftover} bytes left over; check the record layout (--columns; KITTI .bin: x,y,z,intensity; nuScenes .pcd.bin: x,y,z,intensity,ring; SUN RGB-D: x,y,z,r,g,b)", path.display())]
+    RecordSize {
+        /// File.
+        path: PathBuf,
+        /// File size in bytes.
+        size: u64,
+        /// Bytes per record (4 per field of the layout).
+        record_bytes: u64,
+        /// The layout, e.g. `x,y,z,intensity`.
+        layout: String,
+        /// Whole records in the file.
+        records: u64,
+        /// Bytes after the last whole record.
+        leftover: u64,
     },
     /// The binary body ended early.
     #[error("{}: truncated at byte {offset}: {message}", path.display())]
@@ -193,6 +209,7 @@ impl IoError {
             | IoError::NotANumber { path, .. }
             | IoError::ColumnCount { path, .. }
             | IoError::SizeMismatch { path, .. }
+            | IoError::RecordSize { path, .. }
             | IoError::Truncated { path, .. }
             | IoError::Corrupt { path, .. }
             | IoError::Content { path, .. }

@@ -1,9 +1,8 @@
 //! XYZ / TXT / CSV / PTS: one point per line, whitespace or comma separated, optional header
-//! line of names, `#` comments, and a column spec.
+//! line of names, `#` comments, and a column spec. This file finds the layout; the lines are
+//! read in chunks by `stream::xyz`.
 
 use std::path::Path;
-
-use nalgebra::Point3;
 
 use crate::error::IoError;
 use crate::num::parse_f64;
@@ -23,7 +22,8 @@ pub(crate) fn parse_spec(path: &Path, spec: &str) -> Result<Vec<Target>, IoError
                     path: path.to_path_buf(),
                     message: format!(
                         "unknown column '{name}' in column spec '{spec}' (valid: x y z intensity \
-                         temperature r g b nx ny nz, and _ to skip a column)"
+                         temperature r g b nx ny nz, ring (read and discarded), and _ to skip a \
+                         column)"
                     ),
                 })
             }
@@ -71,7 +71,8 @@ fn check_targets(path: &Path, t: &[Target], what: &str) -> Result<(), IoError> {
     Ok(())
 }
 
-fn layout_name(t: &[Target]) -> String {
+/// A layout as a column spec (`x,y,z,intensity,_`).
+pub(crate) fn layout_name(t: &[Target]) -> String {
     t.iter()
         .map(|t| match t {
             Target::X => "x",
@@ -91,20 +92,23 @@ fn layout_name(t: &[Target]) -> String {
         .join(",")
 }
 
-/// What the text reader produced.
-pub(crate) struct XyzCloud {
-    pub cloud: mb_core::PointCloud,
-    pub layout: String,
-    pub dropped: usize,
+/// The layout of a text file, found from its first data line.
+pub(crate) struct XyzLayout {
+    pub targets: Vec<Target>,
+    pub comma: bool,
+    /// Byte offset and 1-based line number where the data starts (after a header line).
+    pub body_start: usize,
+    pub body_line: usize,
 }
 
-/// Read text bytes with an optional column spec.
-pub(crate) fn read_bytes(
+/// Find the layout from `prefix`, the start of the file holding its first data line whole
+/// (or the whole file).
+pub(crate) fn detect_layout(
     path: &Path,
-    bytes: &[u8],
+    prefix: &[u8],
     columns: Option<&str>,
-    strict_nonfinite: bool,
-) -> Result<XyzCloud, IoError> {
+) -> Result<XyzLayout, IoError> {
+    let bytes = prefix;
     let Some((start, end, line)) = table::first_data_line(bytes, 0, 1) else {
         return Err(IoError::EmptyCloud {
             path: path.to_path_buf(),
@@ -171,25 +175,10 @@ pub(crate) fn read_bytes(
             }
         }
     };
-    let layout = layout_name(&targets);
-    let spec = table::TableSpec {
-        targets: &targets,
+    Ok(XyzLayout {
+        targets,
         comma,
-        layout: &format!("columns {layout}"),
-        strict_nonfinite,
-    };
-    let cols = table::parse_table(
-        path,
-        bytes,
-        body_start.min(bytes.len()),
+        body_start: body_start.min(bytes.len()),
         body_line,
-        &spec,
-        |p| Point3::new(p[0], p[1], p[2]),
-    )?;
-    let dropped = cols.dropped;
-    Ok(XyzCloud {
-        cloud: cols.into_cloud(),
-        layout,
-        dropped,
     })
 }

@@ -1,21 +1,15 @@
-//! Parallel parser for one-point-per-line text tables (3DTK `.3d`, XYZ/TXT/CSV).
-//!
-//! The body is cut into chunks of about [`CHUNK_BYTES`] at line boundaries (the cut depends on
-//! the bytes only, never on the thread count), the chunks are parsed in parallel with rayon and
-//! concatenated in order, so the result is identical for any number of threads. Line numbers
-//! for errors are computed only when an error occurs (by counting newlines before it).
+//! One-point-per-line text tables (3DTK `.3d`, XYZ/TXT/CSV): column targets, field
+//! splitting, and the parser of one chunk of lines. [`reader`] reads a file block by block and
+//! parses each block's chunks in parallel.
 
-use std::path::Path;
-
-use mb_core::Rgb;
+use mb_core::{AttributeSet, PointCloud};
 use nalgebra::{Point3, Vector3};
-use rayon::prelude::*;
 
-use crate::error::{snippet, IoError};
+use crate::error::snippet;
 use crate::num::{parse_f64, parse_prefix, slow};
+use crate::stream::types::empty_cloud;
 
-/// Chunk size for parallel parsing.
-pub(crate) const CHUNK_BYTES: usize = 1 << 20;
+pub(crate) mod reader;
 
 /// The most fields a line may have.
 pub(crate) const MAX_FIELDS: usize = 64;
@@ -54,20 +48,28 @@ impl Target {
             "nx" | "normal_x" => Target::Nx,
             "ny" | "normal_y" => Target::Ny,
             "nz" | "normal_z" => Target::Nz,
-            "_" | "-" | "skip" => Target::Skip,
+            // A LiDAR laser (ring) index: no attribute of ours, read and discarded.
+            "_" | "-" | "skip" | "ring" => Target::Skip,
             _ => return None,
         })
     }
 }
 
-/// Parsed columns of a table.
+/// The attributes a list of column targets fills.
+pub(crate) fn attributes_of(targets: &[Target]) -> AttributeSet {
+    let has = |t: &[Target]| targets.iter().any(|x| t.contains(x));
+    AttributeSet {
+        intensity: has(&[Target::Intensity]),
+        temperature: has(&[Target::Temperature]),
+        color: has(&[Target::R, Target::G, Target::B]),
+        normals: has(&[Target::Nx, Target::Ny, Target::Nz]),
+    }
+}
+
+/// The points parsed from one chunk of lines.
 #[derive(Debug, Default)]
 pub(crate) struct Columns {
-    pub positions: Vec<Point3<f64>>,
-    pub intensity: Option<Vec<f32>>,
-    pub temperature: Option<Vec<f32>>,
-    pub color: Option<Vec<Rgb>>,
-    pub normals: Option<Vec<Vector3<f32>>>,
+    pub cloud: PointCloud,
     /// Points dropped for a non-finite coordinate.
     pub dropped: usize,
     /// Newlines consumed while parsing (for line numbers of later errors).
@@ -75,76 +77,46 @@ pub(crate) struct Columns {
 }
 
 impl Columns {
-    fn with_layout(targets: &[Target], capacity: usize) -> Self {
-        let has = |t: &[Target]| targets.iter().any(|x| t.contains(x));
+    pub(crate) fn with_layout(targets: &[Target]) -> Self {
         Columns {
-            positions: Vec::with_capacity(capacity),
-            intensity: has(&[Target::Intensity]).then(|| Vec::with_capacity(capacity)),
-            temperature: has(&[Target::Temperature]).then(|| Vec::with_capacity(capacity)),
-            color: has(&[Target::R, Target::G, Target::B]).then(|| Vec::with_capacity(capacity)),
-            normals: has(&[Target::Nx, Target::Ny, Target::Nz])
-                .then(|| Vec::with_capacity(capacity)),
+            cloud: empty_cloud(attributes_of(targets), 0),
             dropped: 0,
             lines: 0,
         }
     }
 
-    fn clear(&mut self) {
-        self.positions.clear();
-        for v in [&mut self.intensity, &mut self.temperature] {
-            if let Some(v) = v.as_mut() {
-                v.clear();
-            }
-        }
-        if let Some(v) = self.color.as_mut() {
+    /// Empty, keeping the capacity.
+    pub(crate) fn clear(&mut self) {
+        let c = &mut self.cloud;
+        c.positions.clear();
+        for v in [&mut c.intensity, &mut c.temperature].into_iter().flatten() {
             v.clear();
         }
-        if let Some(v) = self.normals.as_mut() {
+        if let Some(v) = c.color.as_mut() {
+            v.clear();
+        }
+        if let Some(v) = c.normals.as_mut() {
             v.clear();
         }
         self.dropped = 0;
         self.lines = 0;
     }
-
-    fn extend_from(&mut self, other: &Columns) {
-        fn ext<T: Clone>(a: &mut Option<Vec<T>>, b: &Option<Vec<T>>) {
-            if let (Some(a), Some(b)) = (a.as_mut(), b.as_ref()) {
-                a.extend_from_slice(b);
-            }
-        }
-        self.positions.extend_from_slice(&other.positions);
-        ext(&mut self.intensity, &other.intensity);
-        ext(&mut self.temperature, &other.temperature);
-        ext(&mut self.color, &other.color);
-        ext(&mut self.normals, &other.normals);
-        self.dropped += other.dropped;
-    }
-
-    /// Into a point cloud.
-    pub(crate) fn into_cloud(self) -> mb_core::PointCloud {
-        mb_core::PointCloud {
-            positions: self.positions,
-            intensity: self.intensity,
-            temperature: self.temperature,
-            color: self.color,
-            normals: self.normals,
-        }
-    }
 }
 
 /// How a table is laid out.
-pub(crate) struct TableSpec<'a> {
+pub(crate) struct TableLayout {
     /// One target per field; every data line must have exactly this many fields.
-    pub targets: &'a [Target],
+    pub targets: Vec<Target>,
     /// Fields are separated by commas (surrounding blanks trimmed) instead of blank runs.
     pub comma: bool,
     /// Human-readable layout for column-count errors (`3dtk uosr: x y z reflectance`).
-    pub layout: &'a str,
+    pub layout: String,
     /// Make non-finite coordinates an error.
     pub strict_nonfinite: bool,
 }
 
-enum LineErr {
+/// Why a line was refused (located by the caller).
+pub(crate) enum LineErr {
     NotANumber { field: usize, text: String },
     ColumnCount { found: usize },
     NonFinite,
@@ -263,26 +235,20 @@ where
         cols.dropped += 1;
         return Ok(());
     }
-    cols.positions.push(map(xyz));
-    if let Some(v) = cols.intensity.as_mut() {
-        v.push(inten);
-    }
-    if let Some(v) = cols.temperature.as_mut() {
-        v.push(temp);
-    }
-    if let Some(v) = cols.color.as_mut() {
-        v.push(rgb);
-    }
-    if let Some(v) = cols.normals.as_mut() {
-        v.push(Vector3::new(nrm[0], nrm[1], nrm[2]));
-    }
+    cols.cloud.push_point(
+        map(xyz),
+        inten,
+        temp,
+        rgb,
+        Vector3::new(nrm[0], nrm[1], nrm[2]),
+    );
     Ok(())
 }
 
 /// Whitespace-separated tables: one pass over the bytes per line, numbers parsed in place.
 fn parse_chunk_ws<F>(
     chunk: &[u8],
-    spec: &TableSpec<'_>,
+    spec: &TableLayout,
     map: &F,
     cols: &mut Columns,
     mut on_error_offset: impl FnMut(usize),
@@ -371,9 +337,11 @@ where
     Ok(())
 }
 
-fn parse_chunk<F>(
+/// Parse one chunk of whole lines into `cols`. On an error, `cols` holds the points of the
+/// lines before it and `on_error_offset` gets the offset of the offending line.
+pub(crate) fn parse_chunk<F>(
     chunk: &[u8],
-    spec: &TableSpec<'_>,
+    spec: &TableLayout,
     map: &F,
     cols: &mut Columns,
     mut on_error_offset: impl FnMut(usize),
@@ -443,12 +411,14 @@ pub(crate) fn to_u8(v: f64) -> u8 {
     }
 }
 
-/// Chunk boundaries (byte offsets into `body`), cut after a newline.
-fn chunk_bounds(body: &[u8]) -> Vec<(usize, usize)> {
-    let mut out = Vec::with_capacity(body.len() / CHUNK_BYTES + 1);
+/// Chunk boundaries (byte offsets into `body`), each cut after the first newline at or past
+/// `chunk_bytes` from its start: they depend on the bytes only, never on the thread count.
+pub(crate) fn chunk_bounds(body: &[u8], chunk_bytes: usize) -> Vec<(usize, usize)> {
+    let chunk_bytes = chunk_bytes.max(1);
+    let mut out = Vec::with_capacity(body.len() / chunk_bytes + 1);
     let mut start = 0;
     while start < body.len() {
-        let mut end = (start + CHUNK_BYTES).min(body.len());
+        let mut end = (start + chunk_bytes).min(body.len());
         if end < body.len() {
             end = body[end..]
                 .iter()
@@ -459,144 +429,6 @@ fn chunk_bounds(body: &[u8]) -> Vec<(usize, usize)> {
         start = end;
     }
     out
-}
-
-/// Bytes read per block by [`parse_table_stream`].
-pub(crate) const BLOCK_BYTES: usize = 8 << 20;
-
-/// Parse `bytes[body_start..]`, whose first line is line `first_line` (1-based) of the file.
-/// `map` turns the raw `[x, y, z]` fields into the output position (unit and frame changes).
-pub(crate) fn parse_table<F>(
-    path: &Path,
-    bytes: &[u8],
-    body_start: usize,
-    first_line: usize,
-    spec: &TableSpec<'_>,
-    map: F,
-) -> Result<Columns, IoError>
-where
-    F: Fn([f64; 3]) -> Point3<f64> + Sync,
-{
-    let body = bytes.get(body_start..).unwrap_or(&[]);
-    parse_table_stream(path, body, body.len() as u64, first_line, spec, map)
-}
-
-/// Parse a table from a byte stream whose first line is line `first_line` of the file.
-///
-/// The stream is read in blocks of [`BLOCK_BYTES`] into one reused buffer; each block is cut
-/// at newlines into chunks of about [`CHUNK_BYTES`] that are parsed in parallel into reused
-/// column buffers and appended in order to the output. Memory is the output plus two blocks,
-/// and (on VMs where first-touching a page is expensive) no memory is touched twice fresh.
-/// `size_hint` (the body's size in bytes) presizes the output.
-pub(crate) fn parse_table_stream<R, F>(
-    path: &Path,
-    mut src: R,
-    size_hint: u64,
-    first_line: usize,
-    spec: &TableSpec<'_>,
-    map: F,
-) -> Result<Columns, IoError>
-where
-    R: std::io::Read,
-    F: Fn([f64; 3]) -> Point3<f64> + Sync,
-{
-    use std::io::Read as _;
-    let read_err = |source| IoError::Read {
-        path: path.to_path_buf(),
-        source,
-    };
-    let mut buf: Vec<u8> = Vec::with_capacity(BLOCK_BYTES.min(size_hint as usize + 1) + 1024);
-    let mut bufs: Vec<Columns> = Vec::new();
-    let mut out: Option<Columns> = None;
-    let mut line_base = first_line;
-    let mut eof = false;
-    loop {
-        while !eof && buf.len() < BLOCK_BYTES {
-            let want = (BLOCK_BYTES - buf.len()) as u64;
-            let got = (&mut src)
-                .take(want)
-                .read_to_end(&mut buf)
-                .map_err(read_err)?;
-            if got == 0 {
-                eof = true;
-            }
-        }
-        let cut = if eof {
-            buf.len()
-        } else {
-            match buf.iter().rposition(|&b| b == b'\n') {
-                Some(p) => p + 1,
-                None => {
-                    return Err(IoError::Content {
-                        path: path.to_path_buf(),
-                        line: line_base,
-                        message: format!(
-                            "line longer than {} MiB: not a point table",
-                            BLOCK_BYTES >> 20
-                        ),
-                    })
-                }
-            }
-        };
-        let body = &buf[..cut];
-        let bounds = chunk_bounds(body);
-        while bufs.len() < bounds.len() {
-            bufs.push(Columns::with_layout(spec.targets, 0));
-        }
-        let results: Vec<Result<(), (usize, LineErr)>> = bounds
-            .par_iter()
-            .zip(bufs.par_iter_mut())
-            .map(|(&(a, b), cols)| {
-                cols.clear();
-                let mut off = 0;
-                parse_chunk(&body[a..b], spec, &map, cols, |o| off = o).map_err(|e| (a + off, e))
-            })
-            .collect();
-        for r in results {
-            if let Err((offset, e)) = r {
-                let line = line_base + body[..offset].iter().filter(|&&b| b == b'\n').count();
-                let path = path.to_path_buf();
-                return Err(match e {
-                    LineErr::NotANumber { field, text } => IoError::NotANumber {
-                        path,
-                        line,
-                        field,
-                        text,
-                    },
-                    LineErr::ColumnCount { found } => IoError::ColumnCount {
-                        path,
-                        line,
-                        expected: spec.targets.len(),
-                        found,
-                        layout: spec.layout.to_string(),
-                    },
-                    LineErr::NonFinite => IoError::NonFinite {
-                        path,
-                        location: format!("line {line}"),
-                    },
-                });
-            }
-        }
-        let got: usize = bufs[..bounds.len()].iter().map(|c| c.positions.len()).sum();
-        let o = out.get_or_insert_with(|| {
-            // Presize from this block's density; untouched capacity costs no memory.
-            let est = if cut > 0 && got > 0 {
-                (size_hint as f64 / cut as f64 * got as f64 * 1.05) as usize + 16
-            } else {
-                16
-            };
-            Columns::with_layout(spec.targets, est.min(size_hint as usize / 2 + 16))
-        });
-        for c in &bufs[..bounds.len()] {
-            o.extend_from(c);
-        }
-        line_base += bufs[..bounds.len()].iter().map(|c| c.lines).sum::<usize>();
-        buf.drain(..cut);
-        if eof && buf.is_empty() {
-            break;
-        }
-    }
-    Ok(out.unwrap_or_else(|| Columns::with_layout(spec.targets, 0)))
 }
 
 /// The first data line at or after `start`: `(line_start, line_end, line_number)`, skipping
@@ -642,7 +474,7 @@ mod tests {
         for i in 0..200_000 {
             body.extend_from_slice(format!("{i} 1 2\n").as_bytes());
         }
-        let b = chunk_bounds(&body);
+        let b = chunk_bounds(&body, 1 << 20);
         assert!(b.len() > 1);
         assert_eq!(b[0].0, 0);
         assert_eq!(b.last().map(|x| x.1), Some(body.len()));
