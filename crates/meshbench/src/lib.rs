@@ -17,7 +17,8 @@ pub struct ReadArgs {
     /// Force the input format instead of detecting it
     #[arg(long, value_enum)]
     pub format: Option<FormatArg>,
-    /// Column spec for text inputs, e.g. x,y,z,intensity (`_` skips a column)
+    /// Column spec for text inputs and the record layout of raw float32 files,
+    /// e.g. x,y,z,intensity (`_` skips a column, `ring` is read and discarded)
     #[arg(long)]
     pub columns: Option<String>,
     /// 3DTK: first scan index to read
@@ -32,6 +33,22 @@ pub struct ReadArgs {
     /// 3DTK uosr: the fourth column is temperature, not reflectance
     #[arg(long)]
     pub reflectance_is_temperature: bool,
+    /// Where the sensor was, in the file's frame, for a single-scan file without one
+    /// (e.g. 0,0,0 for a KITTI sweep or a depth-camera frame)
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_point)]
+    pub sensor_origin: Option<[f64; 3]>,
+}
+
+/// Parse `X,Y,Z` (three finite numbers).
+fn parse_point(s: &str) -> Result<[f64; 3], String> {
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|t| t.trim().parse::<f64>().map_err(|e| format!("'{t}': {e}")))
+        .collect::<Result<_, _>>()?;
+    match v.as_slice() {
+        [x, y, z] if v.iter().all(|c| c.is_finite()) => Ok([*x, *y, *z]),
+        _ => Err(format!("expected three finite numbers X,Y,Z, found '{s}'")),
+    }
 }
 
 /// Input formats that can be forced.
@@ -45,6 +62,8 @@ pub enum FormatArg {
     Xyz,
     /// LAS / LAZ
     Las,
+    /// Headerless float32 records (KITTI .bin, nuScenes .pcd.bin, SUN RGB-D); needs --columns
+    Raw,
     /// 3DTK scan folder
     #[value(name = "3dtk")]
     Dtk,
@@ -59,6 +78,7 @@ impl ReadArgs {
                 FormatArg::Pcd => mb_io::InputFormat::Pcd,
                 FormatArg::Xyz => mb_io::InputFormat::Xyz,
                 FormatArg::Las => mb_io::InputFormat::Las,
+                FormatArg::Raw => mb_io::InputFormat::Raw,
                 FormatArg::Dtk => mb_io::InputFormat::Dtk,
             }),
             columns: self.columns.clone(),
@@ -66,6 +86,9 @@ impl ReadArgs {
             end: self.end,
             strict_nonfinite: self.strict_nonfinite,
             reflectance_is_temperature: self.reflectance_is_temperature,
+            sensor_origin: self
+                .sensor_origin
+                .map(|[x, y, z]| mb_core::nalgebra::Point3::new(x, y, z)),
         }
     }
 }
