@@ -87,38 +87,35 @@ pub(crate) struct PcdHeader {
     pub body_start: usize,
 }
 
-/// The longest header read before giving up.
-const MAX_HEADER_BYTES: usize = 16 << 20;
-
-/// Read the header at the start of `src` and move the cursor to the body.
-pub(crate) fn read_header(src: &mut ByteSource) -> Result<PcdHeader, IoError> {
-    let mut want = 64 << 10;
-    loop {
-        let complete = !src.fill_to(want)?;
-        if let Some(h) = parse_header(src.path(), src.buffered(), complete)? {
-            src.consume(h.body_start);
-            return Ok(h);
-        }
-        if want >= MAX_HEADER_BYTES {
-            return Err(herr(
-                src.path(),
-                1,
-                format!(
-                    "no DATA line in the first {} MiB: not a PCD header",
-                    MAX_HEADER_BYTES >> 20
-                ),
-            ));
-        }
-        want *= 2;
-    }
-}
-
 fn herr(path: &Path, line: usize, message: impl Into<String>) -> IoError {
     IoError::Header {
         path: path.to_path_buf(),
         line,
         message: message.into(),
     }
+}
+
+/// The longest header read before giving up.
+const MAX_HEADER_BYTES: usize = 16 << 20;
+
+/// Read the header at the start of `src` and move the cursor to the body.
+pub(crate) fn read_header(src: &mut ByteSource) -> Result<PcdHeader, IoError> {
+    let parse = |path: &Path, bytes: &[u8], complete| {
+        Ok(parse_header(path, bytes, complete)?.map(|h| {
+            let len = h.body_start;
+            (h, len)
+        }))
+    };
+    src.read_header(MAX_HEADER_BYTES, parse)?.ok_or_else(|| {
+        herr(
+            src.path(),
+            1,
+            format!(
+                "no DATA line in the first {} MiB: not a PCD header",
+                MAX_HEADER_BYTES >> 20
+            ),
+        )
+    })
 }
 
 /// Parse the header at the start of `bytes`. When `complete` is false, `bytes` is a prefix of

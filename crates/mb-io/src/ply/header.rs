@@ -14,25 +14,22 @@ const MAX_HEADER_BYTES: usize = 16 << 20;
 
 /// Read the header at the start of `src` and move the cursor to the body.
 pub(crate) fn read_header(src: &mut ByteSource) -> Result<Header, IoError> {
-    let mut want = 64 << 10;
-    loop {
-        let complete = !src.fill_to(want)?;
-        if let Some(h) = parse_header(src.path(), src.buffered(), complete)? {
-            src.consume(h.body);
-            return Ok(h);
-        }
-        if want >= MAX_HEADER_BYTES {
-            return Err(header_err(
-                src.path(),
-                1,
-                format!(
-                    "no end_header in the first {} MiB: not a PLY header",
-                    MAX_HEADER_BYTES >> 20
-                ),
-            ));
-        }
-        want *= 2;
-    }
+    let parse = |path: &Path, bytes: &[u8], complete| {
+        Ok(parse_header(path, bytes, complete)?.map(|h| {
+            let len = h.body;
+            (h, len)
+        }))
+    };
+    src.read_header(MAX_HEADER_BYTES, parse)?.ok_or_else(|| {
+        header_err(
+            src.path(),
+            1,
+            format!(
+                "no end_header in the first {} MiB: not a PLY header",
+                MAX_HEADER_BYTES >> 20
+            ),
+        )
+    })
 }
 
 /// Parse the header at the start of `bytes`. When `complete` is false, `bytes` is a prefix of

@@ -8,7 +8,7 @@ use std::path::Path;
 
 use nalgebra::{Point3, Vector3};
 
-use super::write::{georef_comment, WRITTEN_BY};
+use super::write::header_start;
 use crate::atomic::atomic_write;
 use crate::error::IoError;
 
@@ -152,9 +152,7 @@ where
             PlyCoordinate::Float32 => "float",
             PlyCoordinate::Float64 => "double",
         };
-        let mut hdr = String::from("ply\nformat binary_little_endian 1.0\n");
-        hdr += WRITTEN_BY;
-        hdr += &georef_comment(&layout.georef_offset);
+        let mut hdr = header_start(true, &layout.georef_offset);
         hdr += &format!(
             "element vertex {}\nproperty {ty} x\nproperty {ty} y\nproperty {ty} z\n",
             layout.count

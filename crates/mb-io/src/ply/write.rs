@@ -9,7 +9,7 @@ use nalgebra::Vector3;
 use crate::error::IoError;
 
 /// `comment georef_offset X Y Z` when the offset is non-zero.
-pub(crate) fn georef_comment(georef: &Vector3<f64>) -> String {
+fn georef_comment(georef: &Vector3<f64>) -> String {
     if georef.iter().any(|v| *v != 0.0) {
         format!(
             "comment georef_offset {} {} {}\n",
@@ -20,9 +20,19 @@ pub(crate) fn georef_comment(georef: &Vector3<f64>) -> String {
     }
 }
 
-/// The comment line every writer puts first.
-pub(crate) const WRITTEN_BY: &str =
-    "comment written by meshbench mb-io (metres, right-handed, z up)\n";
+/// The first lines of every PLY the writers make: magic, format, who wrote it, the georef
+/// comment.
+pub(crate) fn header_start(binary: bool, georef: &Vector3<f64>) -> String {
+    let mut hdr = String::from("ply\n");
+    hdr += if binary {
+        "format binary_little_endian 1.0\n"
+    } else {
+        "format ascii 1.0\n"
+    };
+    hdr += "comment written by meshbench mb-io (metres, right-handed, z up)\n";
+    hdr += &georef_comment(georef);
+    hdr
+}
 
 /// A PLY property name without blanks.
 fn clean_name(name: &str) -> String {
@@ -91,14 +101,7 @@ pub(crate) fn write_mesh<W: Write>(
     } else {
         "int"
     };
-    let mut hdr = String::from("ply\n");
-    hdr += if binary {
-        "format binary_little_endian 1.0\n"
-    } else {
-        "format ascii 1.0\n"
-    };
-    hdr += WRITTEN_BY;
-    hdr += &georef_comment(georef);
+    let mut hdr = header_start(binary, georef);
     hdr += &format!(
         "element vertex {}\nproperty float x\nproperty float y\nproperty float z\n",
         mesh.vertices.len()
@@ -182,14 +185,7 @@ pub(crate) fn write_cloud<W: Write>(
     binary: bool,
     georef: &Vector3<f64>,
 ) -> std::io::Result<()> {
-    let mut hdr = String::from("ply\n");
-    hdr += if binary {
-        "format binary_little_endian 1.0\n"
-    } else {
-        "format ascii 1.0\n"
-    };
-    hdr += WRITTEN_BY;
-    hdr += &georef_comment(georef);
+    let mut hdr = header_start(binary, georef);
     hdr += &format!(
         "element vertex {}\nproperty float x\nproperty float y\nproperty float z\n",
         cloud.len()

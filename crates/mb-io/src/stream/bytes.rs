@@ -186,6 +186,29 @@ impl ByteSource {
         Ok(got == want)
     }
 
+    /// Parse a header at the cursor from a growing prefix of the input (64 KiB, doubled up
+    /// to `max` bytes): `parse(path, prefix, complete)` returns the header and its length, or
+    /// `None` to ask for more (`complete`: the prefix is the rest of the input). The cursor
+    /// moves past the header; `Ok(None)` when `max` bytes did not hold it.
+    pub(crate) fn read_header<T>(
+        &mut self,
+        max: usize,
+        mut parse: impl FnMut(&Path, &[u8], bool) -> Result<Option<(T, usize)>, IoError>,
+    ) -> Result<Option<T>, IoError> {
+        let mut want = (64 << 10).min(max);
+        loop {
+            let complete = !self.fill_to(want)?;
+            if let Some((header, len)) = parse(&self.path, self.buffered(), complete)? {
+                self.consume(len);
+                return Ok(Some(header));
+            }
+            if want >= max {
+                return Ok(None);
+            }
+            want = (want * 2).min(max);
+        }
+    }
+
     /// The next line at the cursor: `(length without the newline, whether a newline follows)`,
     /// or `None` at the end of the input. A line longer than `max_line` bytes is an error at
     /// 1-based `line`.

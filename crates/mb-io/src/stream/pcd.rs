@@ -7,10 +7,9 @@
 use std::path::Path;
 
 use mb_core::{AttributeSet, PointCloud};
-use nalgebra::{Point3, Vector3};
 
 use super::bytes::ByteSource;
-use super::types::{OpenedScan, ScanInfo, ScanSource};
+use super::types::{push_finite, OpenedScan, RecordValues, ScanInfo, ScanSource};
 use crate::error::{snippet, IoError};
 use crate::num::parse_f64;
 use crate::pcd::{read_header, Data, Field, PcdHeader, Slot};
@@ -254,47 +253,28 @@ fn push_point(
     path: &Path,
     get: impl Fn(usize, usize) -> (f64, u32),
 ) -> Result<(), IoError> {
-    let mut xyz = [0.0; 3];
-    let mut nrm = [0f32; 3];
-    let (mut inten, mut temp, mut rgb) = (0f32, 0f32, [0u8; 3]);
+    let mut v = RecordValues::default();
     for &(k, s, off) in wanted {
-        let (v, bits) = get(k, off);
+        let (x, bits) = get(k, off);
         match s {
-            Slot::X => xyz[0] = v,
-            Slot::Y => xyz[1] = v,
-            Slot::Z => xyz[2] = v,
-            Slot::Intensity => inten = v as f32,
-            Slot::Temperature => temp = v as f32,
-            Slot::Rgb => {
-                rgb = [(bits >> 16) as u8, (bits >> 8) as u8, bits as u8];
-            }
-            Slot::Nx => nrm[0] = v as f32,
-            Slot::Ny => nrm[1] = v as f32,
-            Slot::Nz => nrm[2] = v as f32,
+            Slot::X => v.xyz[0] = x,
+            Slot::Y => v.xyz[1] = x,
+            Slot::Z => v.xyz[2] = x,
+            Slot::Intensity => v.intensity = x as f32,
+            Slot::Temperature => v.temperature = x as f32,
+            Slot::Rgb => v.color = [(bits >> 16) as u8, (bits >> 8) as u8, bits as u8],
+            Slot::Nx => v.normal[0] = x as f32,
+            Slot::Ny => v.normal[1] = x as f32,
+            Slot::Nz => v.normal[2] = x as f32,
         }
     }
-    if !xyz.iter().all(|c| c.is_finite()) {
-        if strict {
-            return Err(IoError::NonFinite {
-                path: path.to_path_buf(),
-                location: if line > 0 {
-                    format!("line {line}")
-                } else {
-                    format!("point {index}")
-                },
-            });
+    push_finite(out, &v, strict, dropped, path, || {
+        if line > 0 {
+            format!("line {line}")
+        } else {
+            format!("point {index}")
         }
-        *dropped += 1;
-        return Ok(());
-    }
-    out.push_point(
-        Point3::new(xyz[0], xyz[1], xyz[2]),
-        inten,
-        temp,
-        rgb,
-        Vector3::new(nrm[0], nrm[1], nrm[2]),
-    );
-    Ok(())
+    })
 }
 
 impl ScanSource for PcdSource {

@@ -5,10 +5,10 @@
 use std::path::Path;
 
 use mb_core::{AttributeSet, PointCloud};
-use nalgebra::{Point3, Vector3};
+use nalgebra::Vector3;
 
 use super::bytes::ByteSource;
-use super::types::{OpenedScan, ScanInfo, ScanSource};
+use super::types::{push_finite, OpenedScan, RecordValues, ScanInfo, ScanSource};
 use crate::error::IoError;
 use crate::ply::body::Body;
 use crate::ply::header::read_header;
@@ -166,45 +166,25 @@ fn push_vertex(
     path: &Path,
     get: impl Fn(usize) -> f64,
 ) -> Result<(), IoError> {
-    let mut xyz = [0.0; 3];
-    let mut rgb = [0u8; 3];
-    let mut nrm = [0f32; 3];
-    let (mut inten, mut temp) = (0f32, 0f32);
+    let mut v = RecordValues::default();
     for w in wants {
-        let v = get(w.prop);
+        let x = get(w.prop);
         match w.target {
-            Target::X => xyz[0] = v,
-            Target::Y => xyz[1] = v,
-            Target::Z => xyz[2] = v,
-            Target::Intensity => inten = v as f32,
-            Target::Temperature => temp = v as f32,
-            Target::R => rgb[0] = table::to_u8(v * w.scale),
-            Target::G => rgb[1] = table::to_u8(v * w.scale),
-            Target::B => rgb[2] = table::to_u8(v * w.scale),
-            Target::Nx => nrm[0] = v as f32,
-            Target::Ny => nrm[1] = v as f32,
-            Target::Nz => nrm[2] = v as f32,
+            Target::X => v.xyz[0] = x,
+            Target::Y => v.xyz[1] = x,
+            Target::Z => v.xyz[2] = x,
+            Target::Intensity => v.intensity = x as f32,
+            Target::Temperature => v.temperature = x as f32,
+            Target::R => v.color[0] = table::to_u8(x * w.scale),
+            Target::G => v.color[1] = table::to_u8(x * w.scale),
+            Target::B => v.color[2] = table::to_u8(x * w.scale),
+            Target::Nx => v.normal[0] = x as f32,
+            Target::Ny => v.normal[1] = x as f32,
+            Target::Nz => v.normal[2] = x as f32,
             Target::Skip => {}
         }
     }
-    if !xyz.iter().all(|c| c.is_finite()) {
-        if strict {
-            return Err(IoError::NonFinite {
-                path: path.to_path_buf(),
-                location: format!("vertex {index}"),
-            });
-        }
-        *dropped += 1;
-        return Ok(());
-    }
-    out.push_point(
-        Point3::new(xyz[0], xyz[1], xyz[2]),
-        inten,
-        temp,
-        rgb,
-        Vector3::new(nrm[0], nrm[1], nrm[2]),
-    );
-    Ok(())
+    push_finite(out, &v, strict, dropped, path, || format!("vertex {index}"))
 }
 
 impl ScanSource for PlySource {

@@ -4,10 +4,9 @@
 //! fields are read and discarded.
 
 use mb_core::PointCloud;
-use nalgebra::{Point3, Vector3};
 
 use super::bytes::ByteSource;
-use super::types::{OpenedScan, ScanInfo, ScanSource};
+use super::types::{push_finite, OpenedScan, RecordValues, ScanInfo, ScanSource};
 use crate::error::IoError;
 use crate::raw::{parse_layout, RawLayout, FIELD_BYTES};
 use crate::table::{attributes_of, to_u8, Target};
@@ -90,49 +89,32 @@ impl ScanSource for RawSource {
                 .enumerate()
             {
                 let index = self.next + j as u64;
-                let mut xyz = [0.0f64; 3];
-                let mut rgb = [0u8; 3];
-                let mut nrm = [0f32; 3];
-                let (mut inten, mut temp) = (0f32, 0f32);
+                let mut v = RecordValues::default();
                 for (t, field) in self
                     .layout
                     .targets
                     .iter()
                     .zip(rec.chunks_exact(FIELD_BYTES))
                 {
-                    let v = f32::from_le_bytes([field[0], field[1], field[2], field[3]]);
+                    let x = f32::from_le_bytes([field[0], field[1], field[2], field[3]]);
                     match t {
-                        Target::X => xyz[0] = f64::from(v),
-                        Target::Y => xyz[1] = f64::from(v),
-                        Target::Z => xyz[2] = f64::from(v),
-                        Target::Intensity => inten = v,
-                        Target::Temperature => temp = v,
-                        Target::R => rgb[0] = to_u8(f64::from(v) * 255.0),
-                        Target::G => rgb[1] = to_u8(f64::from(v) * 255.0),
-                        Target::B => rgb[2] = to_u8(f64::from(v) * 255.0),
-                        Target::Nx => nrm[0] = v,
-                        Target::Ny => nrm[1] = v,
-                        Target::Nz => nrm[2] = v,
+                        Target::X => v.xyz[0] = f64::from(x),
+                        Target::Y => v.xyz[1] = f64::from(x),
+                        Target::Z => v.xyz[2] = f64::from(x),
+                        Target::Intensity => v.intensity = x,
+                        Target::Temperature => v.temperature = x,
+                        Target::R => v.color[0] = to_u8(f64::from(x) * 255.0),
+                        Target::G => v.color[1] = to_u8(f64::from(x) * 255.0),
+                        Target::B => v.color[2] = to_u8(f64::from(x) * 255.0),
+                        Target::Nx => v.normal[0] = x,
+                        Target::Ny => v.normal[1] = x,
+                        Target::Nz => v.normal[2] = x,
                         Target::Skip => {}
                     }
                 }
-                if !xyz.iter().all(|c| c.is_finite()) {
-                    if self.strict {
-                        return Err(IoError::NonFinite {
-                            path: src.path().to_path_buf(),
-                            location: format!("record {index} (byte {})", index * stride as u64),
-                        });
-                    }
-                    *dropped += 1;
-                    continue;
-                }
-                out.push_point(
-                    Point3::new(xyz[0], xyz[1], xyz[2]),
-                    inten,
-                    temp,
-                    rgb,
-                    Vector3::new(nrm[0], nrm[1], nrm[2]),
-                );
+                push_finite(out, &v, self.strict, dropped, src.path(), || {
+                    format!("record {index} (byte {})", index * stride as u64)
+                })?;
             }
             self.src.consume(k * stride);
             self.next += k as u64;

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Arc;
 
-use mb_core::{AttributeSet, PointCloud};
+use mb_core::{AttributeSet, PointCloud, Rgb};
 use nalgebra::{Isometry3, Point3, Vector3};
 
 use crate::error::IoError;
@@ -213,4 +213,45 @@ pub(crate) fn append_range(out: &mut PointCloud, src: &PointCloud, range: Range<
     ext(&mut out.temperature, &src.temperature, range.clone());
     ext(&mut out.color, &src.color, range.clone());
     ext(&mut out.normals, &src.normals, range);
+}
+
+/// One record's values on their way into a cloud.
+#[derive(Debug, Default)]
+pub(crate) struct RecordValues {
+    pub xyz: [f64; 3],
+    pub intensity: f32,
+    pub temperature: f32,
+    pub color: Rgb,
+    pub normal: [f32; 3],
+}
+
+/// Append a record's point; when a coordinate is NaN or infinite, count the record as dropped
+/// instead, or refuse it at `location` when `strict`.
+#[inline(always)]
+pub(crate) fn push_finite(
+    out: &mut PointCloud,
+    v: &RecordValues,
+    strict: bool,
+    dropped: &mut usize,
+    path: &Path,
+    location: impl FnOnce() -> String,
+) -> Result<(), IoError> {
+    if !v.xyz.iter().all(|c| c.is_finite()) {
+        if strict {
+            return Err(IoError::NonFinite {
+                path: path.to_path_buf(),
+                location: location(),
+            });
+        }
+        *dropped += 1;
+        return Ok(());
+    }
+    out.push_point(
+        Point3::from(v.xyz),
+        v.intensity,
+        v.temperature,
+        v.color,
+        Vector3::from(v.normal),
+    );
+    Ok(())
 }
