@@ -136,6 +136,33 @@ put("dtk_pose", "pose_sample", bytes([0]) + b"-14.6 0.74 24.9\n0.0 -45.2 0.9\n")
 ident = " ".join(["1", "0", "0", "0", "0", "1", "0", "0", "0", "0", "1", "0", "100", "0", "0", "1"])
 put("dtk_pose", "frames", bytes([1]) + f"{ident} 2\n{ident} 1\n".encode())
 
+# ---- raw float32 records: [layout sel] + records
+put("raw", "xyz", bytes([0]) + b"".join(struct.pack("<3f", *p) for p in pts))
+put("raw", "kitti", bytes([1]) + b"".join(struct.pack("<4f", x, y, z, i / 4) for i, (x, y, z) in enumerate(pts)))
+put("raw", "nuscenes", bytes([2]) + b"".join(struct.pack("<5f", x, y, z, 7, i) for i, (x, y, z) in enumerate(pts)))
+put("raw", "sunrgbd_strict", bytes([3 | 4]) + b"".join(struct.pack("<6f", x, y, z, 0.5, 1.0, 0.0) for (x, y, z) in pts))
+put("raw", "leftover", bytes([1]) + b"".join(struct.pack("<4f", x, y, z, 1) for (x, y, z) in pts) + b"\0\0\0")
+
+# ---- streaming vs whole-file: [format % 6 | chunk << 3 | strict 0x20 | rgb 0x40] + file
+def corpus(target):
+    d = os.path.join(out, target)
+    return [open(os.path.join(d, f), "rb").read() for f in sorted(os.listdir(d))]
+PLY_PRE = {0: b"ply\nformat binary_little_endian 1.0\n", 1: b"ply\nformat binary_big_endian 1.0\n"}
+for k, s in enumerate(corpus("ply_binary")):
+    put("stream_vs_whole", f"ply_bin{k}", bytes([0 | ((k % 4) << 3)]) + PLY_PRE[s[0] & 1] + s[1:])
+for k, s in enumerate(corpus("ply_ascii")):
+    put("stream_vs_whole", f"ply_ascii{k}", bytes([0 | (1 << 3)]) + PREFIX_A.encode() + s)
+for k, s in enumerate(corpus("pcd")):
+    put("stream_vs_whole", f"pcd{k}", bytes([1 | ((k % 4) << 3)]) + s)
+for k, s in enumerate(corpus("xyz")):
+    put("stream_vs_whole", f"xyz{k}", bytes([2 | ((k % 4) << 3)]) + s[1:])
+for k, s in enumerate(corpus("las")):
+    put("stream_vs_whole", f"las{k}", bytes([3 | ((k % 4) << 3)]) + s)
+for k, s in enumerate(corpus("raw")):
+    put("stream_vs_whole", f"raw{k}", bytes([4 | ((k % 4) << 3) | (0x40 if k == 3 else 0)]) + s[1:])
+for k, s in enumerate(corpus("dtk_scan")):
+    put("stream_vs_whole", f"dtk{k}", bytes([5 | ((k % 4) << 3)]) + s[1:])
+
 # ---- voxel map (mb-voxel-planes io.rs layout)
 def checksum(b):
     M = (1 << 64) - 1

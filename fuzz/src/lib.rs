@@ -7,7 +7,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
-use mb_io::{read_input, InputFormat, ReadOptions};
+use mb_io::{read_input, InputFormat, Loaded, PointStream, ReadOptions, StreamCollector};
 
 /// The scratch folder of this process (created once).
 pub fn scratch() -> &'static Path {
@@ -54,6 +54,52 @@ pub fn check_loaded(loaded: &mb_io::Loaded) {
             );
         }
     }
+}
+
+/// Read `path` chunk by chunk (`chunk` points) and collect the items as `read_input` would.
+pub fn stream_collect(path: &Path, options: &ReadOptions, chunk: usize) -> Result<Loaded, mb_io::IoError> {
+    let stream = PointStream::open(path, options, chunk)?;
+    let mut collector = StreamCollector::new(stream.path(), stream.format());
+    for item in stream {
+        let item = item?;
+        if let mb_io::StreamItem::Chunk(c) = &item {
+            assert!(c.cloud.len() <= chunk, "a chunk of {} points for {chunk}", c.cloud.len());
+            assert!(c.cloud.validate().is_ok(), "an invalid chunk");
+        }
+        collector.push(item);
+    }
+    collector.finish()
+}
+
+/// Bit-for-bit equality of two reads (NaN attributes compare equal to themselves).
+pub fn same_loaded(a: &Loaded, b: &Loaded) -> bool {
+    fn bits(c: &mb_core::PointCloud) -> Vec<u64> {
+        let mut v: Vec<u64> = c.positions.iter().flat_map(|p| [p.x.to_bits(), p.y.to_bits(), p.z.to_bits()]).collect();
+        for a in [&c.intensity, &c.temperature].into_iter().flatten() {
+            v.push(u64::MAX);
+            v.extend(a.iter().map(|x| u64::from(x.to_bits())));
+        }
+        if let Some(a) = &c.color {
+            v.push(u64::MAX - 1);
+            v.extend(a.iter().map(|c| u64::from(c[0]) << 16 | u64::from(c[1]) << 8 | u64::from(c[2])));
+        }
+        if let Some(a) = &c.normals {
+            v.push(u64::MAX - 2);
+            v.extend(a.iter().flat_map(|n| [n.x, n.y, n.z].map(|x| u64::from(x.to_bits()))));
+        }
+        v
+    }
+    a.format == b.format
+        && a.dropped_nonfinite == b.dropped_nonfinite
+        && a.warnings == b.warnings
+        && a.ensemble.georef_offset == b.ensemble.georef_offset
+        && a.ensemble.scans.len() == b.ensemble.scans.len()
+        && a.ensemble.scans.iter().zip(&b.ensemble.scans).all(|(x, y)| {
+            x.name == y.name
+                && x.world_from_scan == y.world_from_scan
+                && x.sensor_origin_in_world == y.sensor_origin_in_world
+                && bits(&x.cloud) == bits(&y.cloud)
+        })
 }
 
 /// The voxel-map file checksum, so the map target can get past it and reach the record checks.
