@@ -51,6 +51,6 @@ pub use cloud::{Aabb, AttributeSet, CloudError, Ensemble, PointCloud, Rgb, Scan}
 pub use mesh::{FaceScalar, MeshValidationError, TriangleMesh};
 pub use mesher::{
     check_input, IncrementalMesher, MeshError, MeshOutput, Mesher, MesherFactory, MesherSettings,
-    ParamKind, ParamSpec, PhaseTimings, UpdateStats,
+    ParamKind, ParamSpec, PhaseTimings, StreamingMesher, UpdateStats,
 };
 pub use nalgebra;

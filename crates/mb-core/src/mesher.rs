@@ -10,7 +10,9 @@
 use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
 
-use crate::cloud::{Ensemble, Scan};
+use nalgebra::Point3;
+
+use crate::cloud::{Ensemble, PointCloud, Scan};
 use crate::mesh::TriangleMesh;
 
 /// Why a mesher could not produce a mesh. Each variant says how to fix it.
@@ -311,6 +313,29 @@ pub trait IncrementalMesher: Send {
     fn current_mesh(&self) -> TriangleMesh;
 }
 
+/// A mesher that takes the points chunk by chunk and never needs them all at once, so a reader
+/// can stream an ensemble larger than memory into it; its state follows the surface, not the
+/// point count. [`StreamingMesher::finish`] gives the same mesh as [`Mesher::mesh`] on an
+/// ensemble of the same scans, whatever the chunk sizes.
+pub trait StreamingMesher: Send {
+    /// Start a scan: the points pushed until the next call were seen from
+    /// `sensor_origin_in_world` (`None` when unknown).
+    fn begin_scan(&mut self, name: &str, sensor_origin_in_world: Option<Point3<f64>>);
+
+    /// Add a chunk of the current scan's points (world frame) with their attributes.
+    fn push(&mut self, chunk: &PointCloud) -> Result<(), MeshError>;
+
+    /// Heap bytes of the state now.
+    fn state_bytes(&self) -> usize;
+
+    /// About how many bytes of state one occupied voxel of edge `voxel_size` costs (for a
+    /// memory guard that estimates the state before reading).
+    fn bytes_per_voxel(&self) -> f64;
+
+    /// Mesh everything pushed.
+    fn finish(self: Box<Self>) -> Result<MeshOutput, MeshError>;
+}
+
 /// Describes a mesher and builds it from settings. One per mesher crate; the harness lists all
 /// of them in its registry.
 pub trait MesherFactory: Send + Sync {
@@ -331,6 +356,15 @@ pub trait MesherFactory: Send + Sync {
         &self,
         settings: &MesherSettings,
     ) -> Option<Result<Box<dyn IncrementalMesher>, MeshError>> {
+        let _ = settings;
+        None
+    }
+
+    /// Build a streaming mesher, if the algorithm can mesh points chunk by chunk.
+    fn create_streaming(
+        &self,
+        settings: &MesherSettings,
+    ) -> Option<Result<Box<dyn StreamingMesher>, MeshError>> {
         let _ = settings;
         None
     }

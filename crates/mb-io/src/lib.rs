@@ -65,10 +65,11 @@
 //!
 //! Every reader drops NaN/Inf points, counts them in [`Loaded::dropped_nonfinite`] and adds
 //! one warning; [`ReadOptions::strict_nonfinite`] makes them an error naming the line, vertex,
-//! point or record. An empty result is an error. When any coordinate exceeds 100 km in
-//! magnitude (UTM-scale LAS, georeferenced PLY), all points are shifted by the floored minimum
-//! of the bounds and the shift is recorded in [`mb_core::Ensemble::georef_offset`] (and in the
-//! warnings).
+//! point or record. An empty result is an error. When a coordinate of the first point exceeds
+//! 100 km in magnitude (UTM-scale LAS, georeferenced PLY), all points are shifted by that point
+//! floored, and the shift is recorded in [`mb_core::Ensemble::georef_offset`] (and in the
+//! warnings); deciding by the first point lets a stream apply the same shift chunk by chunk
+//! ([`local_origin_for`]).
 //!
 //! Writers: binary PLY stores float32 world coordinates, a `comment georef_offset X Y Z` when
 //! the offset is non-zero, `uchar`/`int` face lists (`uint` beyond 2³¹ vertices), per-face
@@ -196,7 +197,7 @@ mod xyz;
 pub use atomic::atomic_write;
 pub use detect::detect_format;
 pub use error::IoError;
-pub use local_origin::{shift_to_local_origin, LARGE_COORDINATE};
+pub use local_origin::{local_origin_for, shift_to_local_origin, shift_warning, LARGE_COORDINATE};
 pub use options::{InputFormat, ReadOptions};
 pub use ply::points_writer::{write_points_ply, PlyCoordinate, PlyPointWriter, PlyPointsLayout};
 pub use stream::collect::{Loaded, StreamCollector};

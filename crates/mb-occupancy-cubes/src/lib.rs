@@ -31,7 +31,7 @@
 
 use mb_core::{
     check_input, Ensemble, MeshError, MeshOutput, Mesher, MesherFactory, MesherSettings, ParamKind,
-    ParamSpec, TriangleMesh,
+    ParamSpec, PointCloud, StreamingMesher, TriangleMesh,
 };
 use nalgebra::{Point3, Vector3};
 use rustc_hash::FxHashMap;
@@ -61,17 +61,29 @@ impl MesherFactory for OccupancyCubesFactory {
     }
 
     fn create(&self, settings: &MesherSettings) -> Result<Box<dyn Mesher>, MeshError> {
-        settings.reject_unknown(self.name(), PARAMS)?;
-        let voxel_size = settings.positive_voxel_size()?;
-        let min_points = settings.usize("min_points")?.unwrap_or(1);
-        if min_points == 0 {
-            return Err(MeshError::invalid("min_points", 0, "must be at least 1"));
-        }
-        Ok(Box::new(OccupancyCubes {
-            voxel_size,
-            min_points,
-        }))
+        Ok(Box::new(settings_of(settings)?))
     }
+
+    fn create_streaming(
+        &self,
+        settings: &MesherSettings,
+    ) -> Option<Result<Box<dyn StreamingMesher>, MeshError>> {
+        Some(settings_of(settings).map(|m| Box::new(Bins::new(m)) as Box<dyn StreamingMesher>))
+    }
+}
+
+/// The configured mesher from settings (unknown names and bad values refused).
+fn settings_of(settings: &MesherSettings) -> Result<OccupancyCubes, MeshError> {
+    settings.reject_unknown("occupancy-cubes", PARAMS)?;
+    let voxel_size = settings.positive_voxel_size()?;
+    let min_points = settings.usize("min_points")?.unwrap_or(1);
+    if min_points == 0 {
+        return Err(MeshError::invalid("min_points", 0, "must be at least 1"));
+    }
+    Ok(OccupancyCubes {
+        voxel_size,
+        min_points,
+    })
 }
 
 /// The configured mesher.
@@ -111,40 +123,76 @@ impl Mesher for OccupancyCubes {
     fn mesh(&self, input: &Ensemble) -> Result<MeshOutput, MeshError> {
         check_input(input)?;
         let mut out = MeshOutput::default();
-        let s = self.voxel_size;
-        let counts = out.timings.time("bin", || {
-            let mut counts: FxHashMap<Key, u32> = FxHashMap::default();
-            for scan in &input.scans {
-                for p in &scan.cloud.positions {
-                    let k = [(p.x / s).floor(), (p.y / s).floor(), (p.z / s).floor()];
-                    if k.iter().any(|c| c.abs() > MAX_KEY) {
-                        return Err(MeshError::invalid(
-                            "voxel_size",
-                            s,
-                            format!(
-                                "point ({}, {}, {}) is more than 1e15 voxels from the origin; use a larger voxel size",
-                                p.x, p.y, p.z
-                            ),
-                        ));
-                    }
-                    *counts.entry([k[0] as i64, k[1] as i64, k[2] as i64]).or_insert(0) += 1;
-                }
-            }
-            Ok(counts)
+        let mut bins = Bins::new(*self);
+        out.timings.time("bin", || {
+            input
+                .scans
+                .iter()
+                .try_for_each(|scan| bins.add(&scan.cloud.positions))
         })?;
+        bins.finish_into(&mut out);
+        Ok(out)
+    }
+}
+
+/// The points per occupied voxel, binned as they arrive: the whole state of the mesher, so it
+/// streams (about 32 bytes per occupied voxel, whatever the number of points).
+#[derive(Debug, Clone)]
+pub struct Bins {
+    mesher: OccupancyCubes,
+    counts: FxHashMap<Key, u32>,
+    bin_time: std::time::Duration,
+}
+
+impl Bins {
+    /// Empty bins for `mesher`'s voxel size.
+    pub fn new(mesher: OccupancyCubes) -> Self {
+        Self {
+            mesher,
+            counts: FxHashMap::default(),
+            bin_time: std::time::Duration::ZERO,
+        }
+    }
+
+    /// Count `points` (world frame) into their voxels.
+    pub fn add(&mut self, points: &[Point3<f64>]) -> Result<(), MeshError> {
+        let s = self.mesher.voxel_size;
+        for p in points {
+            let k = [(p.x / s).floor(), (p.y / s).floor(), (p.z / s).floor()];
+            if k.iter().any(|c| c.abs() > MAX_KEY) {
+                return Err(MeshError::invalid(
+                    "voxel_size",
+                    s,
+                    format!(
+                        "point ({}, {}, {}) is more than 1e15 voxels from the origin; use a larger voxel size",
+                        p.x, p.y, p.z
+                    ),
+                ));
+            }
+            let c = self
+                .counts
+                .entry([k[0] as i64, k[1] as i64, k[2] as i64])
+                .or_insert(0);
+            *c = c.saturating_add(1);
+        }
+        Ok(())
+    }
+
+    /// The mesh of the occupied voxels' exposed faces into `out` (phase `faces`, counter
+    /// `occupied_voxels`).
+    pub fn finish_into(&self, out: &mut MeshOutput) {
+        let s = self.mesher.voxel_size;
+        let min_points = self.mesher.min_points;
+        let counts = &self.counts;
         let mesh = out.timings.time("faces", || {
             let mut occupied: Vec<Key> = counts
                 .iter()
-                .filter(|(_, &n)| n as usize >= self.min_points)
+                .filter(|(_, &n)| n as usize >= min_points)
                 .map(|(k, _)| *k)
                 .collect();
             // Sorted keys make the output independent of hash order.
             occupied.sort_unstable();
-            let is_occupied = |k: &Key| {
-                counts
-                    .get(k)
-                    .is_some_and(|&n| n as usize >= self.min_points)
-            };
+            let is_occupied = |k: &Key| counts.get(k).is_some_and(|&n| n as usize >= min_points);
             let mut mesh = TriangleMesh::default();
             let mut normals = Vec::new();
             let mut corner_index: FxHashMap<Key, u32> = FxHashMap::default();
@@ -179,6 +227,35 @@ impl Mesher for OccupancyCubes {
             mesh
         });
         out.mesh = mesh;
+    }
+}
+
+impl StreamingMesher for Bins {
+    fn begin_scan(&mut self, _name: &str, _sensor_origin_in_world: Option<Point3<f64>>) {}
+
+    fn push(&mut self, chunk: &PointCloud) -> Result<(), MeshError> {
+        let t0 = std::time::Instant::now();
+        self.add(&chunk.positions)?;
+        self.bin_time += t0.elapsed();
+        Ok(())
+    }
+
+    fn state_bytes(&self) -> usize {
+        // The table's buckets: key, count and one control byte each.
+        self.counts.capacity() * 8 / 7 * (std::mem::size_of::<(Key, u32)>() + 1)
+    }
+
+    fn bytes_per_voxel(&self) -> f64 {
+        (std::mem::size_of::<(Key, u32)>() + 1) as f64 * 8.0 / 7.0 * 1.5
+    }
+
+    fn finish(self: Box<Self>) -> Result<MeshOutput, MeshError> {
+        if self.counts.is_empty() {
+            return Err(MeshError::EmptyInput);
+        }
+        let mut out = MeshOutput::default();
+        out.timings.push("bin", self.bin_time);
+        self.finish_into(&mut out);
         Ok(out)
     }
 }

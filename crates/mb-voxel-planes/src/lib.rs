@@ -59,9 +59,9 @@
 //! Points are accumulated in fixed chunks of 32,768 points into exact sums, merged into 32
 //! fixed shards, and meshed block by block in key order (block-major, [`VoxelKey`]'s `Ord`: the
 //! storage order); nothing depends on the rayon thread count. The mesh is byte-identical for
-//! 1, 2 and 8 threads (tested), and sorted by voxel key. A voxel's sensor direction is one
-//! rounded vector per scan and 32,768-point chunk, so inserts, streams and merged parts give
-//! the same map when each scan arrives whole or in runs of 32,768 of its points.
+//! 1, 2 and 8 threads (tested), and sorted by voxel key. Every sum is exact (a voxel's sensor
+//! direction is the rounded direction from its centre, per point), so inserts, streams of
+//! chunks of any size, points in any order and merged parts give the same map byte for byte.
 //!
 //! ## Defaults: the single window with the fill
 //! Chosen from the point-to-surface error on real clouds of every sensor class, measured by an
@@ -124,9 +124,9 @@
 //! * Voxels no sensor saw (points inserted without a sensor origin) get normals pointing away
 //!   from the centroid of all such points (right for closed objects seen from outside), and
 //!   towards +z (then +y, +x) where that is ambiguous.
-//! * The sensor-direction sum is one rounded vector per voxel and 32,768-point chunk, so a
-//!   coarsened map agrees with a direct build at 2s in direction, not bit for bit; its moments
-//!   agree to the rounding of coordinates.
+//! * The sensor-direction sum is a rounded direction from the voxel's centre, so a coarsened
+//!   map agrees with a direct build at 2s in direction, not bit for bit; its moments agree to
+//!   the rounding of coordinates.
 //! * Removing a scan must pass the same points and sensor origin that were inserted (or the
 //!   [`Contribution`] its insert returned).
 //! * Polygons of neighbouring voxels do not share vertices (planes differ); colour (RGB) is not
@@ -183,5 +183,7 @@ pub use mesh::{
     polygons_to_mesh, FaceScalars, FillStrategy, MeshDelta, MeshParams, PlanarityClass,
     PlaneSource, Polygon, VoxelPolygons, WindowMode, MAX_FILL_LEVELS,
 };
-pub use mesher::{VoxelPlanesFactory, VoxelPlanesIncremental, VoxelPlanesMesher};
+pub use mesher::{
+    VoxelPlanesFactory, VoxelPlanesIncremental, VoxelPlanesMesher, VoxelPlanesStreaming,
+};
 pub use stats::{AttrSums, VoxelStats};

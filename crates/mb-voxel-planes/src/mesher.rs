@@ -4,11 +4,13 @@ use std::time::Instant;
 
 use mb_core::{
     check_input, Ensemble, IncrementalMesher, MeshError, MeshOutput, Mesher, MesherFactory,
-    MesherSettings, ParamKind, ParamSpec, Scan, TriangleMesh, UpdateStats,
+    MesherSettings, ParamKind, ParamSpec, PointCloud, Scan, StreamingMesher, TriangleMesh,
+    UpdateStats,
 };
+use nalgebra::Point3;
 
 use crate::error::VoxelMapError;
-use crate::map::VoxelMap;
+use crate::map::{PointAttributes, VoxelMap};
 use crate::mesh::{FillStrategy, MeshParams, WindowMode, MAX_FILL_LEVELS};
 
 /// The registered name.
@@ -124,6 +126,24 @@ impl MesherFactory for VoxelPlanesFactory {
         Ok(Box::new(VoxelPlanesMesher { voxel_size, params }))
     }
 
+    fn create_streaming(
+        &self,
+        settings: &MesherSettings,
+    ) -> Option<Result<Box<dyn StreamingMesher>, MeshError>> {
+        Some(params_from_settings(settings).and_then(|(s, params)| {
+            let map = VoxelMap::new(s).map_err(map_err)?.without_change_tracking();
+            Ok(Box::new(VoxelPlanesStreaming {
+                map,
+                params,
+                scan: String::new(),
+                sensor_origin_in_world: None,
+                scan_points: 0,
+                points: 0,
+                accumulate: std::time::Duration::ZERO,
+            }) as Box<dyn StreamingMesher>)
+        }))
+    }
+
     fn create_incremental(
         &self,
         settings: &MesherSettings,
@@ -198,18 +218,91 @@ impl Mesher for VoxelPlanesMesher {
             })?;
         }
         out.timings.push("accumulate", t0.elapsed());
-        let (mesh, polygons, planar) = map.triangle_mesh_timed(&self.params, &mut out.timings);
-        out.mesh = mesh;
-        let c = &mut out.counters;
-        c.insert("occupied_voxels".into(), map.len() as f64);
-        c.insert("polygons".into(), polygons as f64);
-        c.insert("planar_voxels".into(), planar as f64);
-        c.insert("map_bytes".into(), map.map_bytes() as f64);
-        c.insert(
-            "map_bytes_per_voxel".into(),
-            map.map_bytes() as f64 / map.len().max(1) as f64,
-        );
-        c.insert("points".into(), input.point_count() as f64);
+        mesh_map(&map, &self.params, input.point_count() as u64, &mut out);
+        Ok(out)
+    }
+}
+
+/// Mesh a built map into `out` (the phases after `accumulate`, and the counters).
+fn mesh_map(map: &VoxelMap, params: &MeshParams, points: u64, out: &mut MeshOutput) {
+    let (mesh, polygons, planar) = map.triangle_mesh_timed(params, &mut out.timings);
+    out.mesh = mesh;
+    let c = &mut out.counters;
+    c.insert("occupied_voxels".into(), map.len() as f64);
+    c.insert("polygons".into(), polygons as f64);
+    c.insert("planar_voxels".into(), planar as f64);
+    c.insert("map_bytes".into(), map.map_bytes() as f64);
+    c.insert(
+        "map_bytes_per_voxel".into(),
+        map.map_bytes() as f64 / map.len().max(1) as f64,
+    );
+    c.insert("points".into(), points as f64);
+}
+
+/// The streaming voxel-planes mesher: chunks of points go straight into a [`VoxelMap`]
+/// (about 92 bytes per occupied voxel, whatever the number of points), meshed at the end.
+/// The statistics are exact sums, so chunks of any size give exactly the mesh of
+/// [`VoxelPlanesMesher`] on the same scans.
+#[derive(Debug, Clone)]
+pub struct VoxelPlanesStreaming {
+    map: VoxelMap,
+    params: MeshParams,
+    scan: String,
+    sensor_origin_in_world: Option<Point3<f64>>,
+    /// Points pushed so far in the current scan (for error indices) and in all.
+    scan_points: usize,
+    points: u64,
+    accumulate: std::time::Duration,
+}
+
+impl StreamingMesher for VoxelPlanesStreaming {
+    fn begin_scan(&mut self, name: &str, sensor_origin_in_world: Option<Point3<f64>>) {
+        self.scan = name.to_string();
+        self.sensor_origin_in_world = sensor_origin_in_world;
+        self.scan_points = 0;
+    }
+
+    fn push(&mut self, chunk: &PointCloud) -> Result<(), MeshError> {
+        let t0 = Instant::now();
+        self.map
+            .insert(
+                &chunk.positions,
+                self.sensor_origin_in_world,
+                PointAttributes::of_cloud(chunk),
+            )
+            .map_err(|e| match e {
+                VoxelMapError::NonFinitePoint { index } => MeshError::NonFiniteInput {
+                    scan: self.scan.clone(),
+                    index: self.scan_points + index,
+                },
+                e => map_err(e),
+            })?;
+        self.scan_points += chunk.positions.len();
+        self.points += chunk.positions.len() as u64;
+        self.accumulate += t0.elapsed();
+        Ok(())
+    }
+
+    fn state_bytes(&self) -> usize {
+        self.map.map_bytes()
+    }
+
+    fn bytes_per_voxel(&self) -> f64 {
+        // The block store's measured cost (statistics and a share of the block tables).
+        if self.map.is_empty() {
+            96.0
+        } else {
+            self.map.map_bytes() as f64 / self.map.len() as f64
+        }
+    }
+
+    fn finish(self: Box<Self>) -> Result<MeshOutput, MeshError> {
+        if self.map.is_empty() {
+            return Err(MeshError::EmptyInput);
+        }
+        let mut out = MeshOutput::default();
+        out.timings.push("accumulate", self.accumulate);
+        mesh_map(&self.map, &self.params, self.points, &mut out);
         Ok(out)
     }
 }

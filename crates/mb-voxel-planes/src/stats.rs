@@ -10,9 +10,9 @@ pub const COORDINATE_STEP: f64 = 1.0 / 65536.0;
 /// The step scalar attributes (intensity, temperature) are rounded to: `2^-10` of their unit.
 pub const ATTRIBUTE_STEP: f64 = 1.0 / 1024.0;
 
-/// The weight of one group's unit direction towards its sensor in [`VoxelStats::sensor`]
-/// (per point; components rounded to integers, so directions keep ~0.06°, and the sum of a
-/// voxel stays below 2^31).
+/// The weight of a point's unit direction towards its sensor in [`VoxelStats::sensor`]
+/// (components rounded to integers, so directions keep ~0.06°, and the sum of a voxel stays
+/// below 2^31).
 pub const SENSOR_WEIGHT: f64 = 1024.0;
 
 /// `u` rounded to a multiple of [`COORDINATE_STEP`] (ties to even).
@@ -45,10 +45,10 @@ pub fn quantize_attribute(v: f64) -> f64 {
 pub struct VoxelStats {
     /// Number of points.
     pub n: u32,
-    /// Sum of directions towards the points' sensors: per group of points of one scan and one
-    /// 32,768-point chunk in this voxel, the unit direction from the group's centroid to its
-    /// sensor times [`SENSOR_WEIGHT`] times the group's size, each component rounded to an
-    /// integer (exact sums). Zero for points inserted without a sensor origin. Orients normals.
+    /// Sum of directions towards the points' sensors: per point, the unit direction from the
+    /// voxel's centre to the point's sensor times [`SENSOR_WEIGHT`], each component rounded to
+    /// an integer (exact sums, whatever the order or chunking of the points). Zero for points
+    /// inserted without a sensor origin. Orients normals.
     pub sensor: [i32; 3],
     /// Σu (voxel units, relative to the voxel's corner).
     pub s1: [f64; 3],

@@ -59,6 +59,45 @@ pub fn load(input: &Path, read: &ReadArgs) -> Result<mb_io::Loaded> {
     Ok(loaded)
 }
 
+/// Read several inputs as one ensemble, in order (each [`load`]ed; the local origin is the
+/// first input's, every later input re-based onto it).
+pub fn load_all(inputs: &[PathBuf], read: &ReadArgs) -> Result<Ensemble> {
+    let mut all: Option<Ensemble> = None;
+    for input in inputs {
+        let mut e = load(input, read)?.ensemble;
+        match all.as_mut() {
+            None => all = Some(e),
+            Some(all) => {
+                // Points of this input in the first input's local frame.
+                let delta = e.georef_offset - all.georef_offset;
+                if delta != mb_core::nalgebra::Vector3::zeros() {
+                    let t = mb_core::nalgebra::Translation3::from(delta);
+                    for s in &mut e.scans {
+                        for p in &mut s.cloud.positions {
+                            *p += delta;
+                        }
+                        s.world_from_scan = t * s.world_from_scan;
+                        if let Some(o) = s.sensor_origin_in_world.as_mut() {
+                            *o += delta;
+                        }
+                    }
+                }
+                all.scans.append(&mut e.scans);
+            }
+        }
+    }
+    all.context("no input given")
+}
+
+/// The inputs for a message: the path, or the first and how many more.
+pub fn display_inputs(inputs: &[PathBuf]) -> String {
+    match inputs {
+        [one] => one.display().to_string(),
+        [first, rest @ ..] => format!("{} and {} more", first.display(), rest.len()),
+        [] => String::new(),
+    }
+}
+
 /// Median nearest-neighbour distance over a seeded sample of at most `max_queries` points.
 pub fn spacing_estimate(ensemble: &Ensemble, max_queries: usize) -> Option<f64> {
     use kiddo::{KdTree, SquaredEuclidean};
@@ -161,8 +200,8 @@ pub fn info(input: &Path, read: &ReadArgs) -> Result<()> {
 
 /// Everything `meshbench mesh` needs.
 pub struct MeshJob {
-    /// Input path.
-    pub input: PathBuf,
+    /// Input paths (files or 3DTK folders), read in this order as one ensemble.
+    pub inputs: Vec<PathBuf>,
     /// Output mesh path.
     pub output: PathBuf,
     /// Method name.
@@ -221,19 +260,51 @@ pub fn mesh(job: MeshJob) -> Result<()> {
     // Ctrl-C / SIGTERM stop between steps (a second one stops at once): the output is written
     // completely or not at all.
     let stop = crate::eval::Stop::install()?;
-    crate::guard::check_input_memory(&job.input, crate::guard::MESH_BYTES_PER_POINT, "mesh")?;
-    let loaded = load(&job.input, &job.read)?;
-    stop.check()?;
     let pool = pool(job.threads)?;
-    let out = pool.install(|| mesher.mesh(&loaded.ensemble))?;
+    let t0 = Instant::now();
+    let (out, georef_offset) = match factory.create_streaming(&settings) {
+        // Streaming meshers never hold the points: the memory is the map's (guarded as it
+        // grows), not the input's.
+        Some(streaming) => {
+            let streamed = crate::stream_mesh::mesh_streamed(
+                &job.inputs,
+                &job.read.options(),
+                mb_io::DEFAULT_CHUNK_POINTS,
+                streaming?,
+                job.voxel_size,
+                &pool,
+                &stop,
+            )?;
+            eprintln!(
+                "streamed {} points in {} scan(s) from {} in {:.2} s ({:.1} M points/s)",
+                streamed.points,
+                streamed.scans,
+                display_inputs(&job.inputs),
+                streamed.ingest_seconds,
+                streamed.points as f64 / streamed.ingest_seconds.max(1e-9) / 1e6
+            );
+            (streamed.output, streamed.georef_offset)
+        }
+        None => {
+            for input in &job.inputs {
+                crate::guard::check_input_memory(
+                    input,
+                    crate::guard::MESH_BYTES_PER_POINT,
+                    "mesh",
+                )?;
+            }
+            let ensemble = load_all(&job.inputs, &job.read)?;
+            stop.check()?;
+            let out = pool.install(|| mesher.mesh(&ensemble))?;
+            (out, ensemble.georef_offset)
+        }
+    };
     stop.check()?;
     let bytes = mb_io::write_mesh_with(
         &job.output,
         &out.mesh,
         format,
-        &mb_io::WriteOptions {
-            georef_offset: loaded.ensemble.georef_offset,
-        },
+        &mb_io::WriteOptions { georef_offset },
     )?;
     let phases: Vec<String> = out
         .timings
@@ -242,14 +313,15 @@ pub fn mesh(job: MeshJob) -> Result<()> {
         .map(|(n, d)| format!("{n} {:.3} s", d.as_secs_f64()))
         .collect();
     eprintln!(
-        "{}: {} vertices, {} triangles in {:.3} s ({}); wrote {} ({} bytes)",
+        "{}: {} vertices, {} triangles in {:.3} s ({}); wrote {} ({} bytes); {:.2} s end to end",
         mesher.name(),
         out.mesh.vertex_count(),
         out.mesh.triangle_count(),
         out.timings.total().as_secs_f64(),
         phases.join(", "),
         job.output.display(),
-        bytes
+        bytes,
+        t0.elapsed().as_secs_f64()
     );
     eprintln!("parameters: {}", mesher.params());
     Ok(())

@@ -225,10 +225,12 @@ pub fn check_against(
         reserve_mib: RESERVE_BYTES >> 20,
         avail_mib: avail >> 20,
         avail_source,
-        quick: if what == "eval" {
-            ", or a named dataset with --quick".into()
-        } else {
-            String::new()
+        quick: match what {
+            "eval" => ", or a named dataset with --quick".into(),
+            // `mesh` checks the input only for the meshers that hold every point.
+            "mesh" => ", or --method voxel-planes / occupancy-cubes, which stream the points                        and need memory for the map only"
+                .into(),
+            _ => String::new(),
         },
         env: LIMIT_ENV,
     }))

@@ -8,6 +8,7 @@ pub mod eval;
 pub mod guard;
 pub mod params;
 pub mod registry;
+pub mod stream_mesh;
 
 use clap::{Args, ValueEnum};
 

@@ -36,8 +36,10 @@ enum Command {
     },
     /// Mesh an input with one method and write the mesh (binary PLY by default, or OBJ)
     Mesh {
-        /// A point-cloud file or a 3DTK scan folder
-        input: PathBuf,
+        /// Point-cloud files or 3DTK scan folders, read in order as one ensemble (several LAS
+        /// tiles, a shell glob); voxel planes and occupancy cubes stream them scan by scan
+        #[arg(required = true, num_args = 1..)]
+        inputs: Vec<PathBuf>,
         /// Output mesh: .ply (binary unless --ascii) or .obj
         #[arg(short, long)]
         output: PathBuf,
@@ -106,7 +108,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Info { input, read } => commands::info(&input, &read),
         Command::Mesh {
-            input,
+            inputs,
             output,
             method,
             voxel_size,
@@ -114,7 +116,7 @@ fn main() -> ExitCode {
             threads,
             read,
         } => commands::mesh(commands::MeshJob {
-            input,
+            inputs,
             output,
             method,
             voxel_size,

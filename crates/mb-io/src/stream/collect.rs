@@ -9,7 +9,7 @@ use mb_core::{Ensemble, Scan};
 use super::types::{empty_cloud, reserve_points, PointChunk, ScanInfo, StreamItem};
 use super::PointStream;
 use crate::error::IoError;
-use crate::local_origin::{shift_to_local_origin, LARGE_COORDINATE};
+use crate::local_origin::{shift_to_local_origin, shift_warning};
 use crate::options::InputFormat;
 
 /// What [`crate::read_input`] returns.
@@ -201,14 +201,7 @@ fn finish(path: &Path, loaded: &mut Loaded, detail: Option<&str>) -> Result<(), 
         }
     }
     if let Some(off) = shift_to_local_origin(&mut loaded.ensemble) {
-        loaded.warnings.push(format!(
-            "{}: coordinates exceed {LARGE_COORDINATE} m; shifted to a local origin by \
-             ({}, {}, {}) (recorded as georef_offset)",
-            path.display(),
-            off.x,
-            off.y,
-            off.z
-        ));
+        loaded.warnings.push(shift_warning(path, &off));
     }
     Ok(())
 }

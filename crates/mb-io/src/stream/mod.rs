@@ -5,7 +5,8 @@
 //! holds at most the stream's chunk size in points (every chunk but the last of a scan holds
 //! exactly that many); points are in the world frame, converted as by [`crate::read_input`],
 //! which is this stream collected ([`PointStream::read_all`]). The local-origin shift of large
-//! coordinates is the one step that needs every point, so it happens only when collecting.
+//! coordinates is decided by the first point ([`crate::local_origin_for`]) and applied when
+//! collecting; a consumer of the chunks applies it to every chunk, pose and sensor origin.
 //!
 //! After an error the stream has delivered exactly the points before it (the offending record
 //! is not in any chunk; LAS/LAZ: the points before the 65,536-point batch the `las` crate failed

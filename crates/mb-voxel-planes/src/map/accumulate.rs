@@ -6,7 +6,8 @@ use rayon::prelude::*;
 use crate::error::VoxelMapError;
 use crate::key::{floor_i32, shard_of_block, KeyMap, VoxelKey, MAX_KEY};
 use crate::map::attributes::PointAttributes;
-use crate::map::voxel_map::{VoxelMap, CHUNK, SHARDS};
+use crate::map::locality::{block_order, scattered};
+use crate::map::voxel_map::{VoxelMap, CHUNK, RUN, SHARDS};
 use crate::stats::{AttrSums, VoxelStats, SENSOR_WEIGHT};
 
 /// The statistics of one chunk of points, bucketed by shard.
@@ -75,14 +76,36 @@ impl ChunkPartial {
 }
 
 impl VoxelMap {
-    /// Validate and accumulate points into per-chunk statistics (parallel, deterministic).
-    pub(crate) fn accumulate(
+    /// Check every point (finite, within the key range), the sensor origin and the attribute
+    /// lengths, as [`VoxelMap::accumulate`] does, without accumulating.
+    pub(crate) fn validate(
         &self,
         points: &[Point3<f64>],
         sensor: Option<Point3<f64>>,
         attributes: PointAttributes<'_>,
-    ) -> Result<Vec<ChunkPartial>, VoxelMapError> {
-        let n = points.len();
+    ) -> Result<(), VoxelMapError> {
+        self.check_attribute_lengths(points.len(), attributes)?;
+        let limit = (MAX_KEY - 2) as f64 * self.voxel_size;
+        let bad = points.par_iter().position_first(|p| {
+            [p.x, p.y, p.z]
+                .iter()
+                .any(|c| c.is_nan() || c.abs() >= limit)
+        });
+        if let Some(index) = bad {
+            self.check_point(index, &points[index])?;
+        }
+        if let Some(o) = &sensor {
+            self.check_point(usize::MAX, o)?;
+        }
+        Ok(())
+    }
+
+    /// The attribute arrays hold one value per point.
+    fn check_attribute_lengths(
+        &self,
+        n: usize,
+        attributes: PointAttributes<'_>,
+    ) -> Result<(), VoxelMapError> {
         for (name, a) in [
             ("intensity", attributes.intensity),
             ("temperature", attributes.temperature),
@@ -97,50 +120,88 @@ impl VoxelMap {
                 }
             }
         }
+        Ok(())
+    }
+
+    /// The error for point `index` (`usize::MAX`: the sensor origin), if it is not finite or
+    /// not within the key range.
+    fn check_point(&self, index: usize, p: &Point3<f64>) -> Result<(), VoxelMapError> {
         let limit = (MAX_KEY - 2) as f64 * self.voxel_size;
-        let check = |index: usize, p: &Point3<f64>| -> Result<(), VoxelMapError> {
-            for c in [p.x, p.y, p.z] {
-                if !c.is_finite() {
-                    return Err(VoxelMapError::NonFinitePoint { index });
-                }
-                if c.abs() >= limit {
-                    return Err(VoxelMapError::OutOfRange {
-                        index,
-                        coordinate: c,
-                        voxel_size: self.voxel_size,
-                    });
-                }
+        for c in [p.x, p.y, p.z] {
+            if !c.is_finite() {
+                return Err(VoxelMapError::NonFinitePoint { index });
             }
-            Ok(())
-        };
+            if c.abs() >= limit {
+                return Err(VoxelMapError::OutOfRange {
+                    index,
+                    coordinate: c,
+                    voxel_size: self.voxel_size,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Validate and accumulate points into per-chunk statistics (parallel, deterministic).
+    pub(crate) fn accumulate(
+        &self,
+        points: &[Point3<f64>],
+        sensor: Option<Point3<f64>>,
+        attributes: PointAttributes<'_>,
+    ) -> Result<Vec<ChunkPartial>, VoxelMapError> {
+        let n = points.len();
+        self.check_attribute_lengths(n, attributes)?;
+        let limit = (MAX_KEY - 2) as f64 * self.voxel_size;
         // The sensor in voxel units (the orientation of points without one is settled at
         // meshing time, from the map's sums of such points: `UnseenSums`).
         let towards = sensor.map(|o| [o.x * self.inv, o.y * self.inv, o.z * self.inv]);
         let inv = self.inv;
-        let partials: Vec<ChunkPartial> = points
-            .par_chunks(CHUNK)
-            .enumerate()
-            .map(|(ci, pts)| {
-                let r = ci * CHUNK..ci * CHUNK + pts.len();
-                accumulate_chunk(
-                    pts,
-                    inv,
-                    limit,
-                    towards,
-                    attributes.intensity.map(|a| &a[r.clone()]),
-                    attributes.temperature.map(|a| &a[r]),
-                )
-            })
-            .collect();
+        let chunks_of = |pts: &[Point3<f64>], attrs: PointAttributes<'_>| -> Vec<ChunkPartial> {
+            pts.par_chunks(CHUNK)
+                .enumerate()
+                .map(|(ci, c)| {
+                    let a = attrs.slice(ci * CHUNK..ci * CHUNK + c.len());
+                    accumulate_chunk(c, inv, limit, towards, a.intensity, a.temperature)
+                })
+                .collect()
+        };
+        let mut partials: Vec<ChunkPartial> = Vec::with_capacity(n.div_ceil(CHUNK));
+        for (ri, run) in points.chunks(RUN).enumerate() {
+            let attrs = attributes.slice(ri * RUN..ri * RUN + run.len());
+            // A scattered run (points in random order) is accumulated sorted by block; the
+            // sums are exact, so only the speed changes. Sorting needs every point finite and
+            // in range: otherwise the run stays as it is and the check below finds the culprit.
+            let sort = scattered(run, self.voxel_size)
+                && run
+                    .iter()
+                    .all(|p| [p.x, p.y, p.z].iter().all(|c| c.abs() < limit));
+            if sort {
+                let order = block_order(run, inv);
+                let sorted: Vec<Point3<f64>> = order.iter().map(|&i| run[i as usize]).collect();
+                let gather = |v: Option<&[f32]>| -> Option<Vec<f32>> {
+                    v.map(|v| order.iter().map(|&i| v[i as usize]).collect())
+                };
+                let (intensity, temperature) = (gather(attrs.intensity), gather(attrs.temperature));
+                partials.extend(chunks_of(
+                    &sorted,
+                    PointAttributes {
+                        intensity: intensity.as_deref(),
+                        temperature: temperature.as_deref(),
+                    },
+                ));
+            } else {
+                partials.extend(chunks_of(run, attrs));
+            }
+        }
         // The chunks flag points out of range (or not finite) as they go; locate the culprit
         // only then. Nothing has touched the map yet.
         if partials.iter().any(|p| !p.in_range) {
             for (i, p) in points.iter().enumerate() {
-                check(i, p)?;
+                self.check_point(i, p)?;
             }
         }
         if let Some(o) = &sensor {
-            check(usize::MAX, o)?;
+            self.check_point(usize::MAX, o)?;
         }
         Ok(partials)
     }
@@ -200,16 +261,15 @@ pub(crate) fn accumulate_chunk(
             attrs[cur].add(intensity.map(|v| v[i]), temperature.map(|v| v[i]));
         }
     }
-    // One unit direction towards the sensor per voxel of this chunk, weighted by its points
-    // and rounded to integers (exact sums; see `VoxelStats::sensor`).
+    // The unit direction from the voxel's centre towards the sensor, rounded to integers and
+    // weighted by the points (see `VoxelStats::sensor`): it depends on the voxel and the
+    // sensor only, so the sums are exact whatever the order and chunking of the points.
     if let Some(o) = towards {
         for (k, st) in &mut entries {
-            let n = st.n as f64;
-            let inv_n = 1.0 / n;
             let d = [
-                o[0] - k.x as f64 - st.s1[0] * inv_n,
-                o[1] - k.y as f64 - st.s1[1] * inv_n,
-                o[2] - k.z as f64 - st.s1[2] * inv_n,
+                o[0] - k.x as f64 - 0.5,
+                o[1] - k.y as f64 - 0.5,
+                o[2] - k.z as f64 - 0.5,
             ];
             let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
             if len > 0.0 {

@@ -18,4 +18,12 @@ impl<'a> PointAttributes<'a> {
             temperature: cloud.temperature.as_deref(),
         }
     }
+
+    /// The attributes of the points `range`.
+    pub(crate) fn slice(&self, range: std::ops::Range<usize>) -> Self {
+        Self {
+            intensity: self.intensity.map(|v| &v[range.clone()]),
+            temperature: self.temperature.map(|v| &v[range]),
+        }
+    }
 }

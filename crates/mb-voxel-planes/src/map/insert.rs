@@ -8,7 +8,7 @@ use crate::error::VoxelMapError;
 use crate::key::VoxelKey;
 use crate::map::attributes::PointAttributes;
 use crate::map::contribution::Contribution;
-use crate::map::voxel_map::VoxelMap;
+use crate::map::voxel_map::{VoxelMap, RUN};
 use crate::stats::MAX_VOXEL_POINTS;
 
 impl VoxelMap {
@@ -35,8 +35,25 @@ impl VoxelMap {
         sensor_origin_in_world: Option<Point3<f64>>,
         attributes: PointAttributes<'_>,
     ) -> Result<(), VoxelMapError> {
-        let c = self.contribution_of(points_in_world, sensor_origin_in_world, attributes)?;
-        self.add(&c)
+        if points_in_world.len() <= RUN {
+            let c = self.contribution_of(points_in_world, sensor_origin_in_world, attributes)?;
+            return self.add(&c);
+        }
+        // A large insert runs by runs of points, so its working memory stays bounded: first
+        // every point is checked (the map must stay unchanged on a bad one), then each run is
+        // accumulated and merged in turn — the same statistics as one pass, sums being exact.
+        // A voxel reaching the count limit fails the call after the rest is added, as in one
+        // pass (the runs before the one that overflowed it stay in that voxel).
+        self.validate(points_in_world, sensor_origin_in_world, attributes)?;
+        let mut first_error = None;
+        for (ri, run) in points_in_world.chunks(RUN).enumerate() {
+            let attrs = attributes.slice(ri * RUN..ri * RUN + run.len());
+            let c = self.contribution_of(run, sensor_origin_in_world, attrs)?;
+            if let Err(e) = self.add(&c) {
+                first_error = first_error.or(Some(e));
+            }
+        }
+        first_error.map_or(Ok(()), Err)
     }
 
     /// [`VoxelMap::insert`], returning what it added, so that it can be taken away again

@@ -9,10 +9,8 @@ impl VoxelMap {
     /// Add another map's statistics (same voxel size; both maps' keys in the same world
     /// frame). The statistics are exact sums, so batches or tiles ingested on separate threads,
     /// processes or machines combine into exactly the map one ingest of all their points would
-    /// have built, whatever the order of the merges — as long as each part was inserted in
-    /// whole scans or in runs of 32,768 points of a scan, since a voxel's sensor direction is
-    /// one rounded vector per scan and 32,768-point chunk. Voxels it touches are re-meshed
-    /// by the next update.
+    /// have built, whatever the order of the merges and however the points were split between
+    /// the parts. Voxels it touches are re-meshed by the next update.
     ///
     /// # Errors
     /// [`VoxelMapError::VoxelSizeMismatch`] for maps of different voxel sizes (nothing is

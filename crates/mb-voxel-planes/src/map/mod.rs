@@ -7,6 +7,7 @@ mod coarsen;
 mod contribution;
 mod from_parts;
 mod insert;
+mod locality;
 mod merge;
 mod remove;
 pub(crate) mod shard;
