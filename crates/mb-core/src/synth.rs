@@ -1,4 +1,5 @@
-//! Seeded synthetic clouds for tests, benchmarks and examples: planes, spheres, cylinders.
+//! Seeded synthetic clouds for tests, benchmarks and examples: planes, spheres, cylinders,
+//! clusters of duplicate points.
 //!
 //! Deterministic for a seed on every platform (SplitMix64, no external RNG), so test failures
 //! reproduce. Every generator returns points in the world frame together with a sensor origin
@@ -162,6 +163,32 @@ pub fn cylinder(
         .collect()
 }
 
+/// A cloud with heavy duplication, for spatial indexes and meshers: `clusters` groups of
+/// `per_cluster` identical points (each group at a random position in the cube `[0, extent]³`),
+/// then `scattered` random points in the same cube. Groups are contiguous in the output.
+pub fn duplicate_clusters(
+    clusters: usize,
+    per_cluster: usize,
+    scattered: usize,
+    extent: f64,
+    rng: &mut SplitMix64,
+) -> Vec<Point3<f64>> {
+    let mut random_point = || {
+        Point3::new(
+            rng.range(0.0, extent),
+            rng.range(0.0, extent),
+            rng.range(0.0, extent),
+        )
+    };
+    let mut out = Vec::with_capacity(clusters * per_cluster + scattered);
+    for _ in 0..clusters {
+        let p = random_point();
+        out.extend(std::iter::repeat_n(p, per_cluster));
+    }
+    out.extend((0..scattered).map(|_| random_point()));
+    out
+}
+
 /// Wrap points as a one-scan ensemble with a sensor origin.
 pub fn ensemble(points: Vec<Point3<f64>>, sensor_origin_in_world: Option<Point3<f64>>) -> Ensemble {
     let mut scan = Scan::from_world_cloud("synthetic", PointCloud::from_positions(points));
@@ -193,6 +220,12 @@ mod tests {
         let pts = patch.sample(&mut a);
         assert_eq!(pts.len(), 121);
         assert!(pts.iter().all(|p| (p.z - 5.0).abs() < 1e-12));
+        let dup = duplicate_clusters(3, 40, 10, 2.0, &mut a);
+        assert_eq!(dup.len(), 130);
+        assert!(dup[..40].iter().all(|p| *p == dup[0]) && dup[40] != dup[0]);
+        assert!(dup
+            .iter()
+            .all(|p| p.iter().all(|c| (0.0..=2.0).contains(c))));
         let axis = Unit::new_normalize(Vector3::new(1.0, 1.0, 0.0));
         let c = cylinder(Point3::origin(), axis, 0.5, 2.0, 50, 0.0, &mut a);
         for p in &c {
