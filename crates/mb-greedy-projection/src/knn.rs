@@ -5,12 +5,12 @@
 //! points stored contiguously per row of cells, each row scanned only along the ball's chord),
 //! then an exact selection by a counting sort on squared distance. Where the ball would span
 //! too many grid rows (sparse parts of uneven scans) the query goes to kiddo's immutable k-d
-//! tree instead (built on first need). About 2.5–4 µs per k = 100 query on the jittered planes
+//! tree instead (built on first need; it takes any number of coincident points). About 2.5–4 µs per k = 100 query on the jittered planes
 //! (kiddo range queries alone took 6–14 µs).
 //!
-//! Results are canonical: sorted by squared distance (computed as kiddo's `SquaredEuclidean`,
-//! bit for bit), ties broken by point index, and for a query at an input point the point itself
-//! comes first. That makes every caller independent of the index's layout, of which structure
+//! Results are canonical: sorted by squared distance (computed here on both paths, so the k-d
+//! tree's own arithmetic never decides an order), ties broken by point index, and for a query
+//! at an input point the point itself comes first. That makes every caller independent of the index's layout, of which structure
 //! answered, and of the thread that asked; [`brute_force_knn`] is the test oracle.
 
 use std::sync::OnceLock;
@@ -30,13 +30,18 @@ const TABLE_CHUNK: usize = 256;
 /// Factor from the last k-th squared distance to the next query's search radius (squared).
 const HINT_GROWTH: f64 = 1.3;
 
-/// Squared distance computed exactly as kiddo's `SquaredEuclidean` does (same operation order,
-/// so the value is bit-identical to the one a tree query reports).
+/// Squared distance, summed in x, y, z order (as kiddo's `SquaredEuclidean` sums it). Both the
+/// grid and the k-d tree path compute every distance with it, so no neighbour order depends on
+/// which structure answered.
 #[inline]
-fn kiddo_sqr_dist(a: &[f64; 3], b: &[f64; 3]) -> f64 {
+fn squared_distance(a: &[f64; 3], b: &[f64; 3]) -> f64 {
     let (dx, dy, dz) = (a[0] - b[0], a[1] - b[1], a[2] - b[2]);
-    0.0 + dx * dx + dy * dy + dz * dz
+    dx * dx + dy * dy + dz * dz
 }
+
+/// Relative slack on the k-d tree's search radius, so that a point the tree's own rounding
+/// puts just outside `r2` is still seen and then judged by [`squared_distance`].
+const TREE_RADIUS_SLACK: f64 = 1e-9;
 
 /// The `k` nearest neighbours of every input point, stored as indices only (4 bytes per entry;
 /// distances are recomputed on read, bit-identically), in chunks of `TABLE_CHUNK` (256) rows
@@ -151,7 +156,7 @@ impl NeighborTable {
         let q = &index.points_in_world[query as usize];
         out.extend(chunk[start..start + k].iter().map(|&i| Neighbor {
             index: i,
-            sqr_dist: kiddo_sqr_dist(q, &index.points_in_world[i as usize]),
+            sqr_dist: squared_distance(q, &index.points_in_world[i as usize]),
         }));
     }
 
@@ -204,8 +209,9 @@ pub struct Neighbor {
 pub struct NeighborIndex {
     points_in_world: Vec<[f64; 3]>,
     grid: Grid,
-    /// k-d tree for queries in sparse parts (built on first need).
-    tree: OnceLock<ImmutableKdTree<f64, 3>>,
+    /// k-d tree for queries in sparse parts (built on first need; `None` when it cannot be
+    /// built, and those queries scan every point).
+    tree: OnceLock<Option<ImmutableKdTree<f64, 3>>>,
 }
 
 thread_local! {
@@ -327,14 +333,7 @@ impl NeighborIndex {
             keys.clear();
             if !self.grid.within(q, r2, keys) {
                 // A sparse part: the ball spans too many grid rows; ask the tree.
-                let tree = self
-                    .tree
-                    .get_or_init(|| ImmutableKdTree::new_from_slice(&self.points_in_world));
-                keys.extend(
-                    tree.within_unsorted::<SquaredEuclidean>(q, r2)
-                        .into_iter()
-                        .map(|n| (n.distance.to_bits() as u128) << 32 | n.item as u128),
-                );
+                self.tree_within(q, r2, keys);
             }
             if keys.len() >= k || keys.len() == self.len() || !r2.is_finite() {
                 break;
@@ -353,6 +352,35 @@ impl NeighborIndex {
         let kth = out.last().map_or(0.0, |n| n.sqr_dist);
         // 1.3 × the k-th squared distance: usually enough for the next (nearby) query.
         *hint = if kth > 0.0 { kth * HINT_GROWTH } else { r2 };
+    }
+
+    /// As [`Grid::within`] by the k-d tree (built on first use), for balls spanning many grid
+    /// rows. Every point the tree reports is judged by [`squared_distance`] against `r2` itself.
+    fn tree_within(&self, q: &[f64; 3], r2: f64, out: &mut Vec<u128>) {
+        // Serial construction: the tree may be built inside a rayon task while other tasks
+        // wait on this cell, and a parallel build could run one of them on this thread.
+        let tree = self.tree.get_or_init(|| {
+            ImmutableKdTree::builder()
+                .with_serial_construction()
+                .build_from_slice(&self.points_in_world)
+                .ok()
+        });
+        let points = &self.points_in_world;
+        let mut push = |i: u32| {
+            let d = squared_distance(q, &points[i as usize]);
+            if d <= r2 {
+                out.push((d.to_bits() as u128) << 32 | i as u128);
+            }
+        };
+        match tree {
+            Some(tree) => tree
+                .query(q)
+                .within::<SquaredEuclidean<f64>>(r2 * (1.0 + TREE_RADIUS_SLACK))
+                .unsorted()
+                .visit(|n| push(n.item)),
+            // Only past u32::MAX points, which the mesher refuses before building the index.
+            None => (0..points.len() as u32).for_each(push),
+        }
     }
 
     /// A first radius guess (squared) for k neighbours on a surface-like cloud.
@@ -528,7 +556,7 @@ impl Grid {
     }
 
     /// Push the packed key `(squared distance bits) << 32 | index` of every point within
-    /// squared distance `r2` of `q` (squared distances computed as kiddo's `SquaredEuclidean`); `false` (and
+    /// squared distance `r2` of `q` (squared distances by [`squared_distance`]); `false` (and
     /// nothing pushed) when the ball spans more than 400 rows (`MAX_ROWS_PER_QUERY`).
     pub fn within(&self, q: &[f64; 3], r2: f64, out: &mut Vec<u128>) -> bool {
         if self.pos.is_empty() {
@@ -575,7 +603,7 @@ impl Grid {
                 }
                 let (s, e) = (self.cell_start[c0] as usize, self.cell_start[c1] as usize);
                 for (p, &i) in self.pos[s..e].iter().zip(&self.idx[s..e]) {
-                    let d = kiddo_sqr_dist(q, p);
+                    let d = squared_distance(q, p);
                     if d <= r2 {
                         out.push((d.to_bits() as u128) << 32 | i as u128);
                     }
@@ -707,4 +735,53 @@ pub fn brute_force_knn(points: &[Point3<f64>], query: u32, k: usize) -> Vec<Neig
     canonicalise(&mut all, query);
     all.truncate(k);
     all
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+
+    use super::*;
+    use mb_core::synth::{duplicate_clusters, SplitMix64};
+
+    #[test]
+    fn neighbours_match_brute_force_with_duplicate_clusters() {
+        // Five clusters of 600 identical points and 400 points scattered over 100 m (the grid is
+        // sized for the clusters, so queries there go to the k-d tree), and 400 points on the
+        // plane x = 3.
+        let mut rng = SplitMix64::new(8);
+        let mut pts = duplicate_clusters(5, 600, 400, 100.0, &mut rng);
+        for i in 0..20 {
+            for j in 0..20 {
+                pts.push(Point3::new(3.0, i as f64 * 0.05, j as f64 * 0.05));
+            }
+        }
+        let index = NeighborIndex::new(&pts);
+        let mut out = Vec::new();
+        for q in (0..pts.len() as u32).step_by(7) {
+            for k in [1, 20, 100, 700] {
+                index.knn_of_point(q, k, &mut out);
+                assert_eq!(out, brute_force_knn(&pts, q, k), "query {q}, k {k}");
+            }
+        }
+        assert!(
+            index.tree.get().is_some_and(|t| t.is_some()),
+            "no query reached the k-d tree"
+        );
+    }
+
+    #[test]
+    fn ten_thousand_identical_points_give_the_lowest_indices() {
+        let pts = vec![Point3::new(1.0, -2.0, 0.5); 10_000];
+        let index = NeighborIndex::new(&pts);
+        let mut out = Vec::new();
+        for q in [0u32, 17, 9_999] {
+            index.knn_of_point(q, 100, &mut out);
+            assert_eq!(out, brute_force_knn(&pts, q, 100), "query {q}");
+            assert_eq!(out[0].index, q);
+            assert!(out.iter().all(|n| n.sqr_dist == 0.0));
+        }
+        let at = index.knn(&Point3::new(1.0, -2.0, 1.5), 3);
+        assert_eq!(at.iter().map(|n| n.index).collect::<Vec<_>>(), [0, 1, 2]);
+    }
 }

@@ -169,7 +169,7 @@ impl Engine {
             );
             None
         } else {
-            build_tree(&self.points)
+            build_tree(&self.points)?
         };
         rep.timings.push("tree", t0.elapsed());
         let touched: Vec<BlockKey> = match self.cfg.field {
@@ -318,7 +318,7 @@ impl Engine {
             nbuckets.add(&self.points, index.iter().copied(), h);
             None
         } else {
-            build_tree(&npos)
+            build_tree(&npos)?
         };
         rep.timings.push("normals", t0.elapsed());
         let t0 = Instant::now();

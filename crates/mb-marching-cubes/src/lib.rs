@@ -31,9 +31,11 @@
 //! 2. **Field** (rayon, per block): exact nearest-point distances. When the reach is at most one
 //!    block (all defaults), points are bucketed by block and splatted onto the vertices within
 //!    reach (ties go to the lower point index, so the result is independent of any tree); beyond
-//!    that, one kiddo 5 k-d tree query per vertex, skipping runs of vertices that the
-//!    1-Lipschitz bound proves out of reach. Both paths are tested bit-equal to brute force.
-//!    The signed field's normals use kiddo k-nearest queries with a canonical tie-break.
+//!    that, one kiddo k-d tree query per vertex (kiddo 6's immutable tree, which takes any
+//!    number of coincident points), skipping runs of vertices that the 1-Lipschitz bound proves
+//!    out of reach; the signed field takes the lowest-indexed of equidistant nearest points on
+//!    both paths. Both paths are tested bit-equal to brute force. The signed field's normals
+//!    use kiddo k-nearest queries with a canonical (distance, index) tie-break.
 //! 3. **Contour** (rayon, per block): a 256-case table *derived* at start-up (not typed in) from
 //!    one rule per cube face, with the face ambiguity resolved by the asymptotic decider (Nielson
 //!    & Hamann 1991), so neighbouring cells always agree; 632 of the 256 × 64 (case, face
@@ -385,13 +387,12 @@ pub fn contour_function(
 #[doc(hidden)]
 /// Internals exposed for the crate's own tests and benches (not a stable API).
 pub mod internals {
-    pub use crate::field::{build_tree, canonical_knn, dist2, pca_normal, Tree};
+    pub use crate::field::{
+        build_tree, canonical_knn, dist2, nearest_lowest_item, nearest_sqr_dist, pca_normal, Tree,
+    };
     /// Distance from grid vertex `g` to the nearest point (no band clamp).
     pub fn nearest_distance(tree: &Tree, g: [i64; 3], h: f64) -> f64 {
-        let v = crate::field::vertex_position(g, h);
-        tree.nearest_one::<kiddo::SquaredEuclidean>(&v)
-            .distance
-            .sqrt()
+        nearest_sqr_dist(tree, &crate::field::vertex_position(g, h)).sqrt()
     }
     /// The unsigned field of block `key` by the splat path (`splat`) or the k-d tree path.
     pub fn unsigned_block(
@@ -407,8 +408,8 @@ pub mod internals {
             crate::field::sample_unsigned_splat(points, &b, key, h, band)
         } else {
             match build_tree(points) {
-                Some(t) => crate::field::sample_unsigned(&t, key, h, band),
-                None => vec![f32::INFINITY; 512],
+                Ok(Some(t)) => crate::field::sample_unsigned(&t, key, h, band),
+                _ => vec![f32::INFINITY; 512],
             }
         }
     }

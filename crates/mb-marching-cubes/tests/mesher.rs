@@ -8,7 +8,7 @@ mod common;
 use mb_core::synth::{self, PlanePatch, SplitMix64};
 use mb_core::{Ensemble, MeshError, MesherFactory, MesherSettings, PointCloud, Scan};
 use mb_marching_cubes::internals::{
-    build_tree, canonical_knn, dist2, unsigned_block, unsigned_value,
+    build_tree, canonical_knn, dist2, nearest_sqr_dist, unsigned_block, unsigned_value,
 };
 use mb_marching_cubes::{FieldKind, MarchingCubes, MarchingCubesConfig, MarchingCubesFactory};
 use nalgebra::{Point3, Vector3};
@@ -146,13 +146,12 @@ fn signed_field_invents_no_surface_beyond_max_distance() {
             &e,
         )
         .unwrap();
-        let tree = build_tree(&pts.iter().map(|p| [p.x, p.y, p.z]).collect::<Vec<_>>()).unwrap();
+        let tree = build_tree(&pts.iter().map(|p| [p.x, p.y, p.z]).collect::<Vec<_>>())
+            .unwrap()
+            .unwrap();
         assert!(!out.mesh.is_empty());
         for v in &out.mesh.vertices {
-            let d = tree
-                .nearest_one::<kiddo::SquaredEuclidean>(&[v.x, v.y, v.z])
-                .distance
-                .sqrt();
+            let d = nearest_sqr_dist(&tree, &[v.x, v.y, v.z]).sqrt();
             assert!(
                 d <= maxd + h,
                 "vertex {d} m from the data with max_distance {maxd}"
@@ -405,7 +404,7 @@ fn field_and_neighbours_match_brute_force() {
             pts.push([i as f64 * 0.05, j as f64 * 0.05, 0.5]);
         }
     }
-    let tree = build_tree(&pts).unwrap();
+    let tree = build_tree(&pts).unwrap().unwrap();
     let (h, band) = (0.07, 0.2);
     for _ in 0..2000 {
         let g = [

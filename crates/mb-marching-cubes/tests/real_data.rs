@@ -14,7 +14,7 @@ use mb_marching_cubes::{MarchingCubesFactory, DEFAULT_ISO_FACTOR};
 /// midpoint is >= iso, i.e. the contoured shell has a hole between two points that lie closer
 /// than one grid spacing.
 fn pinched_fraction(pts: &[[f64; 3]], h: f64, iso_factor: f64, step: usize) -> (f64, usize) {
-    let tree = build_tree(pts).unwrap();
+    let tree = build_tree(pts).unwrap().unwrap();
     let iso = iso_factor * h;
     let (mut pairs, mut pinched) = (0usize, 0usize);
     for i in (0..pts.len()).step_by(step) {

@@ -59,32 +59,39 @@ pub fn load(input: &Path, read: &ReadArgs) -> Result<mb_io::Loaded> {
     Ok(loaded)
 }
 
-/// Median nearest-neighbour distance over a seeded sample of at most `max_queries` points.
+/// Median nearest-neighbour distance over a seeded sample of at most `max_queries` points: for
+/// each sampled point, the distance to the nearest *other* point (0 where the point has a
+/// duplicate). `None` for fewer than two points.
 pub fn spacing_estimate(ensemble: &Ensemble, max_queries: usize) -> Option<f64> {
-    use kiddo::{KdTree, SquaredEuclidean};
+    use kiddo::{ImmutableKdTree, SquaredEuclidean};
     let n = ensemble.point_count();
     if n < 2 {
         return None;
     }
-    let mut tree: KdTree<f64, 3> = KdTree::with_capacity(n);
     let mut all = Vec::with_capacity(n);
     for s in &ensemble.scans {
         for p in &s.cloud.positions {
             all.push([p.x, p.y, p.z]);
         }
     }
-    for (i, p) in all.iter().enumerate() {
-        tree.add(p, i as u64);
-    }
+    // The immutable tree takes any number of coincident points; its only construction error is
+    // more points than u32 items can number.
+    let tree: ImmutableKdTree<f64, 3> = ImmutableKdTree::new_from_slice(&all).ok()?;
+    let two = std::num::NonZeroUsize::MIN.saturating_add(1);
     let step = (n / max_queries.max(1)).max(1);
     let mut d: Vec<f64> = all
         .iter()
         .step_by(step)
         .filter_map(|q| {
-            tree.nearest_n::<SquaredEuclidean>(q, 2)
-                .into_iter()
-                .map(|nn| nn.distance.sqrt())
-                .find(|&d| d > 0.0)
+            // The two nearest entries are the query itself (distance 0) and its nearest other
+            // point, in either order when they coincide: the larger distance is the answer.
+            tree.query(q)
+                .nearest_n::<SquaredEuclidean<f64>>(two)
+                .execute()
+                .iter()
+                .map(|nn| nn.distance)
+                .max_by(f64::total_cmp)
+                .map(f64::sqrt)
         })
         .collect();
     if d.is_empty() {

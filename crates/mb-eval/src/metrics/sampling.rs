@@ -1,7 +1,6 @@
 //! Area-uniform sampling of a mesh and nearest-input-point distances (k-d tree).
 
-use kiddo::immutable::float::kdtree::ImmutableKdTree;
-use kiddo::SquaredEuclidean;
+use kiddo::{ImmutableKdTree, SquaredEuclidean};
 use mb_core::synth::SplitMix64;
 use mb_core::TriangleMesh;
 use nalgebra::{Point3, Vector3};
@@ -56,12 +55,13 @@ pub fn sample_mesh_area_uniform(
 }
 
 /// A k-d tree over a point set (kiddo's `ImmutableKdTree`, which accepts any number of
-/// duplicate points), queried for the distance to the nearest point.
+/// duplicate points and of points sharing a coordinate), queried for the distance to the
+/// nearest point.
 ///
 /// Points are stored relative to their first point so that georeferenced coordinates keep their
 /// precision.
 pub struct PointIndex {
-    tree: ImmutableKdTree<f64, u32, 3, 32>,
+    tree: ImmutableKdTree<f64, 3>,
     origin: Vector3<f64>,
     len: usize,
 }
@@ -84,13 +84,6 @@ impl PointIndex {
         let first = points_in_world
             .first()
             .ok_or(EvalError::EmptyPoints { what: "input" })?;
-        if points_in_world.len() > u32::MAX as usize {
-            return Err(EvalError::InvalidParameter {
-                name: "points",
-                value: points_in_world.len().to_string(),
-                reason: "at most 2^32-1 points per index; subsample first",
-            });
-        }
         if let Some(index) = points_in_world
             .iter()
             .position(|p| !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()))
@@ -108,8 +101,15 @@ impl PointIndex {
                 [v.x, v.y, v.z]
             })
             .collect();
+        // The tree's only construction error: more points than its u32 items can number.
+        let tree =
+            ImmutableKdTree::new_from_slice(&local).map_err(|_| EvalError::InvalidParameter {
+                name: "points",
+                value: points_in_world.len().to_string(),
+                reason: "at most 2^32-1 points per index; subsample first",
+            })?;
         Ok(Self {
-            tree: ImmutableKdTree::new_from_slice(&local),
+            tree,
             origin,
             len: points_in_world.len(),
         })
@@ -135,7 +135,9 @@ impl PointIndex {
         }
         let v = point_in_world.coords - self.origin;
         self.tree
-            .nearest_one::<SquaredEuclidean>(&[v.x, v.y, v.z])
+            .query(&[v.x, v.y, v.z])
+            .nearest_one::<SquaredEuclidean<f64>>()
+            .execute()
             .distance
             .sqrt()
     }
@@ -326,6 +328,36 @@ mod tests {
         assert!((idx.nearest_distance(&Point3::new(1.0, 50.2, 1.0)) - 0.2).abs() < 1e-9);
     }
 
+    #[test]
+    fn duplicate_clusters_and_a_coordinate_plane_match_brute_force() {
+        let mut rng = SplitMix64::new(12);
+        let mut pts = mb_core::synth::duplicate_clusters(5, 3000, 2000, 4.0, &mut rng);
+        pts.extend((0..2000).map(|_| Point3::new(2.5, rng.range(0.0, 4.0), rng.range(0.0, 4.0))));
+        let idx = PointIndex::new(&pts).unwrap();
+        let queries: Vec<Point3<f64>> = pts
+            .iter()
+            .step_by(97)
+            .copied()
+            .chain((0..300).map(|_| {
+                Point3::new(
+                    rng.range(-1.0, 5.0),
+                    rng.range(-1.0, 5.0),
+                    rng.range(-1.0, 5.0),
+                )
+            }))
+            .collect();
+        for q in &queries {
+            let want = pts
+                .iter()
+                .map(|p| (p - q).norm())
+                .fold(f64::INFINITY, f64::min);
+            assert!((idx.nearest_distance(q) - want).abs() < 1e-12, "{q:?}");
+        }
+        let same = PointIndex::new(&vec![Point3::new(3.0, 1.0, 2.0); 10_000]).unwrap();
+        assert_eq!(same.nearest_distance(&Point3::new(3.0, 1.0, 2.0)), 0.0);
+        assert_eq!(same.nearest_distance(&Point3::new(3.0, 1.0, 4.0)), 2.0);
+    }
+
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(48))]
         #[test]
@@ -340,6 +372,28 @@ mod tests {
                 let want = pts.iter().map(|p| (p - q).norm()).fold(f64::INFINITY, f64::min);
                 let got = idx.nearest_distance(&q);
                 prop_assert!((got - want).abs() < 1e-9, "{got} vs {want}");
+            }
+        }
+
+        #[test]
+        fn kdtree_matches_brute_force_with_duplicates(
+            palette in prop::collection::vec((-2i32..2, -2i32..2, -2i32..2), 1..6),
+            picks in prop::collection::vec(0usize..6, 1..400),
+            qs in prop::collection::vec((-3.0f64..3.0, -3.0f64..3.0, -3.0f64..3.0), 1..40),
+        ) {
+            // Few distinct positions, many copies of each (and many shared coordinates).
+            let pts: Vec<_> = picks
+                .iter()
+                .map(|&i| {
+                    let (x, y, z) = palette[i % palette.len()];
+                    Point3::new(f64::from(x), f64::from(y), f64::from(z))
+                })
+                .collect();
+            let idx = PointIndex::new(&pts).unwrap();
+            for (x, y, z) in qs {
+                let q = Point3::new(x, y, z);
+                let want = pts.iter().map(|p| (p - q).norm()).fold(f64::INFINITY, f64::min);
+                prop_assert!((idx.nearest_distance(&q) - want).abs() < 1e-12);
             }
         }
     }
