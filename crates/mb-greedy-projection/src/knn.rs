@@ -15,7 +15,8 @@
 
 use std::sync::OnceLock;
 
-use kiddo::{ImmutableKdTree, SquaredEuclidean};
+use kiddo::leaf_strategies::FlatVec;
+use kiddo::{Eytzinger, KdTree, SquaredEuclidean};
 use nalgebra::Point3;
 use rayon::prelude::*;
 
@@ -38,6 +39,12 @@ fn squared_distance(a: &[f64; 3], b: &[f64; 3]) -> f64 {
     let (dx, dy, dz) = (a[0] - b[0], a[1] - b[1], a[2] - b[2]);
     dx * dx + dy * dy + dz * dz
 }
+
+/// The k-d tree for queries in sparse parts: kiddo's immutable tree with flat per-axis leaf
+/// columns (`FlatVec`), which answers these radius queries faster here than the default
+/// `ImmutableKdTree` layout (tiled leaf arenas); like it, it takes any number of coincident
+/// points.
+type SparseTree = KdTree<f64, u32, Eytzinger, FlatVec<f64, u32, 3, 32>, 3, 32>;
 
 /// Relative slack on the k-d tree's search radius, so that a point the tree's own rounding
 /// puts just outside `r2` is still seen and then judged by [`squared_distance`].
@@ -211,7 +218,7 @@ pub struct NeighborIndex {
     grid: Grid,
     /// k-d tree for queries in sparse parts (built on first need; `None` when it cannot be
     /// built, and those queries scan every point).
-    tree: OnceLock<Option<ImmutableKdTree<f64, 3>>>,
+    tree: OnceLock<Option<SparseTree>>,
 }
 
 thread_local! {
@@ -360,26 +367,31 @@ impl NeighborIndex {
         // Serial construction: the tree may be built inside a rayon task while other tasks
         // wait on this cell, and a parallel build could run one of them on this thread.
         let tree = self.tree.get_or_init(|| {
-            ImmutableKdTree::builder()
+            SparseTree::builder()
                 .with_serial_construction()
                 .build_from_slice(&self.points_in_world)
                 .ok()
         });
-        let points = &self.points_in_world;
-        let mut push = |i: u32| {
-            let d = squared_distance(q, &points[i as usize]);
+        let mut push = |i: u32, p: &[f64; 3]| {
+            let d = squared_distance(q, p);
             if d <= r2 {
                 out.push((d.to_bits() as u128) << 32 | i as u128);
             }
         };
         match tree {
+            // With the points as stored in the leaves (already in cache), not looked up.
             Some(tree) => tree
                 .query(q)
                 .within::<SquaredEuclidean<f64>>(r2 * (1.0 + TREE_RADIUS_SLACK))
                 .unsorted()
-                .visit(|n| push(n.item)),
+                .with_points()
+                .visit(|n| push(n.item, &n.point)),
             // Only past u32::MAX points, which the mesher refuses before building the index.
-            None => (0..points.len() as u32).for_each(push),
+            None => {
+                for (i, p) in self.points_in_world.iter().enumerate() {
+                    push(i as u32, p);
+                }
+            }
         }
     }
 

@@ -52,21 +52,30 @@ pub fn nearest_sqr_dist(tree: &Tree, v: &[f64; 3]) -> f64 {
 /// layout (a nearest query alone returns whichever tied item its traversal met first).
 /// `(inf, u32::MAX)` for an empty tree.
 pub fn nearest_lowest_item(tree: &Tree, v: &[f64; 3]) -> (f64, u32) {
-    let mut best = (f64::INFINITY, u32::MAX);
-    if tree.size() == 0 {
-        return best;
+    let two = NonZeroUsize::MIN.saturating_add(1);
+    let nearest = tree.query(v).nearest_n::<Metric>(two).execute();
+    match nearest.as_slice() {
+        [] => (f64::INFINITY, u32::MAX),
+        [only] => (only.distance, only.item),
+        // The runner-up is clearly farther: no pruning slip can hide a tie with the first.
+        [first, second, ..] if second.distance > first.distance * (1.0 + RADIUS_SLACK) => {
+            (first.distance, first.item)
+        }
+        // A tie (or a near one): every item at about that distance, the smallest (distance,
+        // item) of them.
+        [first, ..] => {
+            let mut best = (f64::INFINITY, u32::MAX);
+            tree.query(v)
+                .within::<Metric>(first.distance * (1.0 + RADIUS_SLACK))
+                .unsorted()
+                .visit(|n| {
+                    if n.distance < best.0 || (n.distance == best.0 && n.item < best.1) {
+                        best = (n.distance, n.item);
+                    }
+                });
+            best
+        }
     }
-    let d = nearest_sqr_dist(tree, v);
-    // Every item at (about) that distance, then the smallest (distance, item).
-    tree.query(v)
-        .within::<Metric>(d * (1.0 + RADIUS_SLACK))
-        .unsorted()
-        .visit(|n| {
-            if n.distance < best.0 || (n.distance == best.0 && n.item < best.1) {
-                best = (n.distance, n.item);
-            }
-        });
-    best
 }
 
 /// Squared distance, summed in x, y, z order (the same order kiddo uses).
