@@ -161,8 +161,11 @@ pub fn sample_signed(set: &NormalSet<'_>, key: BlockKey, h: f64, max_distance: f
                 let (d2, item) = nearest_lowest_item(tree, &v);
                 let d = d2.sqrt();
                 if d <= max_distance {
-                    let i = set.index.get(item as usize).map(|&i| i as usize);
-                    if let Some((i, Some(n))) = i.map(|i| (i, set.normals[i])) {
+                    let i = set
+                        .index
+                        .get(item as usize)
+                        .map_or(usize::MAX, |&i| i as usize);
+                    if let Some(&Some(n)) = set.normals.get(i) {
                         let p = set.points[i];
                         let f = (v[0] - p[0]) * n[0] + (v[1] - p[1]) * n[1] + (v[2] - p[2]) * n[2];
                         out[local_index(x, y, z)] = f as f32;
