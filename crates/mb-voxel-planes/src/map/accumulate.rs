@@ -6,7 +6,7 @@ use rayon::prelude::*;
 use crate::error::VoxelMapError;
 use crate::key::{floor_i32, shard_of_block, KeyMap, VoxelKey, MAX_KEY};
 use crate::map::attributes::PointAttributes;
-use crate::map::locality::{block_order, scattered};
+use crate::map::locality::{scattered, BlockGrouped};
 use crate::map::voxel_map::{VoxelMap, CHUNK, RUN, SHARDS};
 use crate::stats::{AttrSums, VoxelStats, SENSOR_WEIGHT};
 
@@ -168,27 +168,16 @@ impl VoxelMap {
         let mut partials: Vec<ChunkPartial> = Vec::with_capacity(n.div_ceil(CHUNK));
         for (ri, run) in points.chunks(RUN).enumerate() {
             let attrs = attributes.slice(ri * RUN..ri * RUN + run.len());
-            // A scattered run (points in random order) is accumulated sorted by block; the
-            // sums are exact, so only the speed changes. Sorting needs every point finite and
+            // A scattered run (points in random order) is accumulated grouped by block; the
+            // sums are exact, so only the speed changes. Grouping needs every point finite and
             // in range: otherwise the run stays as it is and the check below finds the culprit.
             let sort = scattered(run, self.voxel_size)
                 && run
                     .iter()
                     .all(|p| [p.x, p.y, p.z].iter().all(|c| c.abs() < limit));
             if sort {
-                let order = block_order(run, inv);
-                let sorted: Vec<Point3<f64>> = order.iter().map(|&i| run[i as usize]).collect();
-                let gather = |v: Option<&[f32]>| -> Option<Vec<f32>> {
-                    v.map(|v| order.iter().map(|&i| v[i as usize]).collect())
-                };
-                let (intensity, temperature) = (gather(attrs.intensity), gather(attrs.temperature));
-                partials.extend(chunks_of(
-                    &sorted,
-                    PointAttributes {
-                        intensity: intensity.as_deref(),
-                        temperature: temperature.as_deref(),
-                    },
-                ));
+                let grouped = BlockGrouped::new(run, inv, attrs);
+                partials.extend(chunks_of(&grouped.points, grouped.attributes()));
             } else {
                 partials.extend(chunks_of(run, attrs));
             }

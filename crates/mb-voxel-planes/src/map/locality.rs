@@ -4,14 +4,14 @@
 //! voxels into the map's blocks. Points in scan order arrive voxel by voxel; points in random
 //! order (a cloud exported after filtering or merging) hit a different voxel and a different
 //! block at every point, so the chunk tables hold one entry per point and the merge misses the
-//! cache on every entry. Such a run is sorted by block first. The sums are exact, so the order
-//! changes nothing but the speed; the decision depends only on the run's own points, so every
-//! way of delivering them (one insert, a stream of runs) makes the same one.
+//! cache on every entry. Such a run is grouped by block first. The sums are exact, so the order
+//! changes nothing but the speed.
 
 use nalgebra::Point3;
 use rayon::prelude::*;
 
 use crate::key::floor_i32;
+use crate::map::attributes::PointAttributes;
 
 /// Points looked at to decide whether a run is scattered.
 const SAMPLE: usize = 4097;
@@ -33,29 +33,73 @@ pub(crate) fn scattered(points: &[Point3<f64>], voxel_size: f64) -> bool {
     *median > (4.0 * voxel_size) * (4.0 * voxel_size)
 }
 
-/// The order that groups the points by 8×8×8 block of voxels (and by voxel inside a block):
-/// a sort on a 64-bit key, a hash of the block in the high bits and the voxel's local index in
-/// the low nine (ties broken by position), so the points of one block are consecutive. Points must be finite
+/// Buckets of the counting sort: 2^16, far more than the blocks a run touches, so a bucket
+/// holds one block's points (the few hash collisions only mix two blocks in a bucket).
+const BUCKET_BITS: u32 = 16;
+
+/// The points of a run grouped by 8×8×8 block of voxels, with their attributes: a stable
+/// counting sort on a hash of the block (two linear passes that move each point once), so
+/// each block's points are consecutive and in their original order. Points must be finite
 /// and in range (`inv` = 1 / voxel size).
-pub(crate) fn block_order(points: &[Point3<f64>], inv: f64) -> Vec<u32> {
-    // (key, index) pairs sorted in place: the comparisons read no other memory, and the pairs
-    // are distinct, so the unstable sort is deterministic.
-    let mut keyed: Vec<(u64, u32)> = points
-        .par_iter()
-        .enumerate()
-        .map(|(i, p)| {
-            let k = [p.x, p.y, p.z].map(|c| floor_i32(c * inv));
-            let block = k.map(|c| (c >> 3) as u32 as u64);
-            let local = ((k[0] & 7) << 6 | (k[1] & 7) << 3 | (k[2] & 7)) as u64;
-            let h = (block[0].wrapping_mul(0x9E37_79B9_7F4A_7C15)
-                ^ block[1].wrapping_mul(0xC2B2_AE3D_27D4_EB4F)
-                ^ block[2].wrapping_mul(0x1656_67B1_9E37_79F9))
-                >> 9;
-            ((h << 9) | local, i as u32)
-        })
-        .collect();
-    keyed.par_sort_unstable();
-    keyed.into_iter().map(|(_, i)| i).collect()
+pub(crate) struct BlockGrouped {
+    pub points: Vec<Point3<f64>>,
+    pub intensity: Option<Vec<f32>>,
+    pub temperature: Option<Vec<f32>>,
+}
+
+impl BlockGrouped {
+    pub(crate) fn new(points: &[Point3<f64>], inv: f64, attributes: PointAttributes<'_>) -> Self {
+        let buckets: Vec<u16> = points
+            .par_iter()
+            .map(|p| {
+                let b = [p.x, p.y, p.z].map(|c| (floor_i32(c * inv) >> 3) as u32 as u64);
+                let h = b[0].wrapping_mul(0x9E37_79B9_7F4A_7C15)
+                    ^ b[1].wrapping_mul(0xC2B2_AE3D_27D4_EB4F)
+                    ^ b[2].wrapping_mul(0x1656_67B1_9E37_79F9);
+                (h >> (64 - BUCKET_BITS)) as u16
+            })
+            .collect();
+        let mut start = vec![0usize; 1 << BUCKET_BITS];
+        for &b in &buckets {
+            start[b as usize] += 1;
+        }
+        let mut next = 0;
+        for s in &mut start {
+            let count = *s;
+            *s = next;
+            next += count;
+        }
+        let permute = |values: &[Point3<f64>]| {
+            let mut at = start.clone();
+            let mut out = vec![Point3::origin(); values.len()];
+            for (v, &b) in values.iter().zip(&buckets) {
+                out[at[b as usize]] = *v;
+                at[b as usize] += 1;
+            }
+            out
+        };
+        let permute_scalar = |values: &[f32]| {
+            let mut at = start.clone();
+            let mut out = vec![0f32; values.len()];
+            for (v, &b) in values.iter().zip(&buckets) {
+                out[at[b as usize]] = *v;
+                at[b as usize] += 1;
+            }
+            out
+        };
+        BlockGrouped {
+            points: permute(points),
+            intensity: attributes.intensity.map(permute_scalar),
+            temperature: attributes.temperature.map(permute_scalar),
+        }
+    }
+
+    pub(crate) fn attributes(&self) -> PointAttributes<'_> {
+        PointAttributes {
+            intensity: self.intensity.as_deref(),
+            temperature: self.temperature.as_deref(),
+        }
+    }
 }
 
 #[cfg(test)]
@@ -80,7 +124,7 @@ mod tests {
     }
 
     #[test]
-    fn block_order_groups_each_block_and_is_a_permutation() {
+    fn grouping_keeps_every_point_and_makes_each_block_one_run() {
         let mut rng = SplitMix64::new(4);
         let pts: Vec<Point3<f64>> = (0..50_000)
             .map(|_| {
@@ -91,23 +135,45 @@ mod tests {
                 )
             })
             .collect();
-        let order = block_order(&pts, 10.0);
+        let intensity: Vec<f32> = (0..pts.len()).map(|i| i as f32).collect();
+        let grouped = BlockGrouped::new(
+            &pts,
+            10.0,
+            PointAttributes {
+                intensity: Some(&intensity),
+                temperature: None,
+            },
+        );
+        // A permutation, the attributes moved with their points (the intensity is the index).
+        let order: Vec<usize> = grouped
+            .intensity
+            .as_ref()
+            .unwrap()
+            .iter()
+            .map(|&v| v as usize)
+            .collect();
         let mut seen = order.clone();
         seen.sort_unstable();
-        assert!(seen.iter().enumerate().all(|(i, &v)| v as usize == i));
-        // Each block's points form one run (brute force over the runs).
-        let block = |i: u32| {
-            let p = pts[i as usize];
-            [p.x, p.y, p.z].map(|c| floor_i32(c * 10.0) >> 3)
-        };
+        assert!(seen.iter().enumerate().all(|(i, &v)| v == i));
+        assert!(order
+            .iter()
+            .zip(&grouped.points)
+            .all(|(&i, p)| pts[i] == *p));
+        // Each block's points form one run, in their original order (brute force over runs;
+        // a bucket shared by two blocks would show as a split block).
+        let block = |p: &Point3<f64>| [p.x, p.y, p.z].map(|c| floor_i32(c * 10.0) >> 3);
         let mut finished = std::collections::HashSet::new();
-        let mut current = block(order[0]);
-        for &i in &order[1..] {
-            let b = block(i);
+        let mut current = block(&grouped.points[0]);
+        let mut splits = 0;
+        for (w, p) in order.windows(2).zip(&grouped.points[1..]) {
+            let b = block(p);
             if b != current {
-                assert!(finished.insert(current), "block {current:?} split");
+                splits += usize::from(!finished.insert(current));
                 current = b;
+            } else {
+                assert!(w[0] < w[1], "not stable");
             }
         }
+        assert!(splits <= 2, "{splits} blocks split");
     }
 }
