@@ -3,7 +3,7 @@
 //!
 //! Error of a point: distance to the nearest triangle among the polygons of its own voxel and
 //! its 26 neighbours (capped at s). Real data: the 3DTK sample scans (uos, cm, converted to
-//! metric z-up per DESIGN §5), if present.
+//! metric z-up, see docs/design.md, *Formats read*), if present.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use mb_core::synth::{self, SplitMix64};

@@ -1,6 +1,6 @@
 //! Meshing parameters: the window mode, the plane guards, the planarity classes.
 
-/// Which 2x2x2 block of voxels around a voxel `v` is merged to fit `v`'s plane (DESIGN §2).
+/// Which 2x2x2 block of voxels around a voxel `v` is merged to fit `v`'s plane (docs/design.md, *Meshing a voxel*).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum WindowMode {
     /// No window: `v`'s own points only (the ablation).

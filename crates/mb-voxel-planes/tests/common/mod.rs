@@ -142,7 +142,7 @@ pub fn frame(rng: &mut SplitMix64) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>)
 }
 
 /// Read the 3DTK uos sample scans (cm, left-handed y-up) as metric z-up world points with
-/// their sensor origins (DESIGN §5).
+/// their sensor origins (docs/design.md, *Formats read*).
 pub fn load_uos(dir: &std::path::Path) -> Vec<(Vec<Point3<f64>>, Point3<f64>)> {
     let mut out = Vec::new();
     for i in 0..3 {
