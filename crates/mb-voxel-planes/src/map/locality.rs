@@ -69,28 +69,10 @@ impl BlockGrouped {
             *s = next;
             next += count;
         }
-        let permute = |values: &[Point3<f64>]| {
-            let mut at = start.clone();
-            let mut out = vec![Point3::origin(); values.len()];
-            for (v, &b) in values.iter().zip(&buckets) {
-                out[at[b as usize]] = *v;
-                at[b as usize] += 1;
-            }
-            out
-        };
-        let permute_scalar = |values: &[f32]| {
-            let mut at = start.clone();
-            let mut out = vec![0f32; values.len()];
-            for (v, &b) in values.iter().zip(&buckets) {
-                out[at[b as usize]] = *v;
-                at[b as usize] += 1;
-            }
-            out
-        };
         BlockGrouped {
-            points: permute(points),
-            intensity: attributes.intensity.map(permute_scalar),
-            temperature: attributes.temperature.map(permute_scalar),
+            points: permute(points, &buckets, &start),
+            intensity: attributes.intensity.map(|v| permute(v, &buckets, &start)),
+            temperature: attributes.temperature.map(|v| permute(v, &buckets, &start)),
         }
     }
 
@@ -100,6 +82,17 @@ impl BlockGrouped {
             temperature: self.temperature.as_deref(),
         }
     }
+}
+
+/// `values` moved to their buckets' ranges (`start`: each bucket's first position), in order.
+fn permute<T: Copy>(values: &[T], buckets: &[u16], start: &[usize]) -> Vec<T> {
+    let mut at = start.to_vec();
+    let mut out = values.to_vec();
+    for (v, &b) in values.iter().zip(buckets) {
+        out[at[b as usize]] = *v;
+        at[b as usize] += 1;
+    }
+    out
 }
 
 #[cfg(test)]
