@@ -12,11 +12,12 @@ use crate::config::{FieldKind, MarchingCubesConfig};
 use crate::contour::{contour_block, weld, BlockMesh};
 use crate::field::{
     build_tree, canonical_knn, pca_normal, sample_signed, sample_signed_splat, sample_unsigned,
-    sample_unsigned_splat, Buckets, NormalSet, Tree,
+    Buckets, NormalSet, Tree,
 };
 use crate::grid::BLOCK;
 use crate::grid::{activate, BlockKey, WorkEstimate, MAX_INDEX};
 use crate::table::table;
+use crate::unsigned_splat::{sample_unsigned_splat, ReachBuckets};
 
 const NAME: &str = "marching-cubes";
 
@@ -46,8 +47,8 @@ pub(crate) struct Engine {
     pub normals: Vec<Option<[f64; 3]>>,
     pub fields: FxHashMap<BlockKey, Box<[f32]>>,
     pub meshes: BTreeMap<BlockKey, BlockMesh>,
-    /// All points bucketed by block (unsigned field, splat path).
-    buckets: Buckets,
+    /// All points listed under the blocks they reach (unsigned field, splat path).
+    buckets: ReachBuckets,
     /// Points from this index on are not yet in the field.
     pending_from: usize,
     /// Blocks touched by pending points (unsigned field; computed at insert for the estimate).
@@ -63,7 +64,7 @@ impl Engine {
             normals: Vec::new(),
             fields: FxHashMap::default(),
             meshes: BTreeMap::new(),
-            buckets: Buckets::default(),
+            buckets: ReachBuckets::default(),
             pending_from: 0,
             pending_blocks: FxHashSet::default(),
         }
@@ -165,6 +166,7 @@ impl Engine {
             self.buckets.add(
                 &self.points,
                 self.pending_from as u32..self.points.len() as u32,
+                band,
                 h,
             );
             None

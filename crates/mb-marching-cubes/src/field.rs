@@ -388,27 +388,6 @@ pub fn splat_nearest(
     best
 }
 
-/// [`sample_unsigned`] by splatting (same values, bit for bit).
-pub fn sample_unsigned_splat(
-    points: &[[f64; 3]],
-    buckets: &Buckets,
-    key: BlockKey,
-    h: f64,
-    band: f64,
-) -> Vec<f32> {
-    splat_nearest(points, buckets, key, h, band)
-        .into_iter()
-        .map(|(d2, _)| {
-            let d = d2.sqrt();
-            if d < band {
-                d as f32
-            } else {
-                f32::INFINITY
-            }
-        })
-        .collect()
-}
-
 /// [`sample_signed`] by splatting over the normal-carrying points in `buckets`; ties between
 /// equidistant points go to the smaller index.
 pub fn sample_signed_splat(
@@ -561,8 +540,8 @@ mod tests {
         let tree = build_tree(&pts).unwrap().unwrap();
         let h = 0.1;
         let (band, max_distance) = (0.25, 0.3);
-        let mut all = Buckets::default();
-        all.add(&pts, 0..pts.len() as u32, h);
+        let mut all = crate::unsigned_splat::ReachBuckets::default();
+        all.add(&pts, 0..pts.len() as u32, band, h);
         let mut with_normals = Buckets::default();
         with_normals.add(&pts, index.iter().copied(), h);
         let set = NormalSet {
@@ -574,7 +553,10 @@ mod tests {
         let b = BLOCK as usize;
         for key in [[0i64, 0, 0], [0, 1, 0], [1, 0, 1], [0, 0, 1], [-1, 0, 0]] {
             let unsigned = sample_unsigned(&tree, key, h, band);
-            assert_eq!(unsigned, sample_unsigned_splat(&pts, &all, key, h, band));
+            assert_eq!(
+                unsigned,
+                crate::unsigned_splat::sample_unsigned_splat(&pts, &all, key, h, band)
+            );
             let signed = sample_signed(&set, key, h, max_distance);
             let splat = sample_signed_splat(&set, &with_normals, key, h, max_distance);
             assert_eq!(

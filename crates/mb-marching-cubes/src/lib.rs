@@ -114,6 +114,7 @@ mod engine;
 mod field;
 mod grid;
 mod table;
+mod unsigned_splat;
 
 use std::time::Instant;
 
@@ -403,9 +404,9 @@ pub mod internals {
         splat: bool,
     ) -> Vec<f32> {
         if splat {
-            let mut b = crate::field::Buckets::default();
-            b.add(points, 0..points.len() as u32, h);
-            crate::field::sample_unsigned_splat(points, &b, key, h, band)
+            let mut b = crate::unsigned_splat::ReachBuckets::default();
+            b.add(points, 0..points.len() as u32, band, h);
+            crate::unsigned_splat::sample_unsigned_splat(points, &b, key, h, band)
         } else {
             match build_tree(points) {
                 Ok(Some(t)) => crate::field::sample_unsigned(&t, key, h, band),

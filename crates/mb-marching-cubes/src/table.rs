@@ -352,12 +352,18 @@ fn build() -> Result<Table, String> {
         *amb = (0..6)
             .filter(|&f| face_ambiguous(case, f))
             .fold(0u8, |m, f| m | (1 << f));
+        // Only the ambiguous faces' bits matter: derive each distinct configuration once.
+        let mut derived: [Option<Configuration>; 64] = std::array::from_fn(|_| None);
         for face_bits in 0..64 {
             offsets.push(tris.len() as u32);
             center_offsets.push(centers.len() as u32);
-            let (t, c) = configuration(case, face_bits & *amb as usize)?;
-            tris.extend(t);
-            centers.extend(c);
+            let bits = face_bits & *amb as usize;
+            let (t, c) = match &derived[bits] {
+                Some(config) => config,
+                None => derived[bits].insert(configuration(case, bits)?),
+            };
+            tris.extend_from_slice(t);
+            centers.extend(c.iter().cloned());
         }
     }
     offsets.push(tris.len() as u32);
