@@ -25,13 +25,35 @@ impl ReachBuckets {
         reach: f64,
         h: f64,
     ) {
+        // Consecutive points of a scan mostly reach the same blocks: list each run of points
+        // with equal block ranges at once (one map look-up per block and run, not per point).
+        let mut run: Vec<u32> = Vec::new();
+        let mut run_range = None;
         for i in indices {
-            let (lo, hi) = block_range(&points[i as usize], reach, h);
-            for z in lo[2]..=hi[2] {
-                for y in lo[1]..=hi[1] {
-                    for x in lo[0]..=hi[0] {
-                        self.map.entry([x, y, z]).or_default().push(i);
-                    }
+            let range = block_range(&points[i as usize], reach, h);
+            if run_range != Some(range) {
+                if let Some(r) = run_range {
+                    self.list(r, &run);
+                }
+                run.clear();
+                run_range = Some(range);
+            }
+            run.push(i);
+        }
+        if let Some(r) = run_range {
+            self.list(r, &run);
+        }
+    }
+
+    /// List `run` under every block of the inclusive block range `(lo, hi)`.
+    fn list(&mut self, (lo, hi): ([i64; 3], [i64; 3]), run: &[u32]) {
+        for z in lo[2]..=hi[2] {
+            for y in lo[1]..=hi[1] {
+                for x in lo[0]..=hi[0] {
+                    self.map
+                        .entry([x, y, z])
+                        .or_default()
+                        .extend_from_slice(run);
                 }
             }
         }
