@@ -29,8 +29,11 @@
 //!    `max_memory_mb` is refused with [`MeshError::ResourceLimit`], whose suggestion names a grid
 //!    spacing that was re-estimated to fit.
 //! 2. **Field** (rayon, per block): exact nearest-point distances. When the reach is at most one
-//!    block (all defaults), points are bucketed by block and splatted onto the vertices within
-//!    reach (ties go to the lower point index, so the result is independent of any tree); beyond
+//!    block (all defaults), points are splatted onto the vertices within reach, each vertex
+//!    keeping the smallest squared distance (unsigned: every point is listed under the blocks it
+//!    reaches, and a block updates a row of x at a time; signed: points bucketed by block, read
+//!    from the 27 around, ties to the lower point index), so the result is independent of any
+//!    tree or order; beyond
 //!    that, one kiddo k-d tree query per vertex (kiddo 6's immutable tree, which takes any
 //!    number of coincident points), skipping runs of vertices that the 1-Lipschitz bound proves
 //!    out of reach; the signed field takes the lowest-indexed of equidistant nearest points on

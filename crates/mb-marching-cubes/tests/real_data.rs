@@ -1,12 +1,14 @@
 //! The real 3DTK sample (3 terrestrial scans of an outdoor building, 244k points): the default
-//! iso leaves no grid-induced holes; both fields mesh it validly. Skips when the data is absent.
+//! iso leaves no grid-induced holes; both fields mesh it validly; the unsigned field's splat path
+//! equals the k-d tree path there and the mesh is the same at 1, 2 and 8 threads. Skips when the
+//! data is absent.
 
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 mod common;
 
 use mb_core::{MesherFactory, MesherSettings};
-use mb_marching_cubes::internals::{build_tree, canonical_knn, nearest_distance};
+use mb_marching_cubes::internals::{build_tree, canonical_knn, nearest_distance, unsigned_block};
 use mb_marching_cubes::{MarchingCubesFactory, DEFAULT_ISO_FACTOR};
 
 /// Fraction of "pinched" midpoints: for pairs of neighbouring points closer than `h` (data dense
@@ -112,4 +114,51 @@ fn real_scans_mesh_validly_with_both_fields() {
             out.timings.phases
         );
     }
+}
+
+#[test]
+fn unsigned_splat_equals_kd_tree_path_and_threads_agree_on_real_scans() {
+    let Some(dir) = common::sample_dir() else {
+        return;
+    };
+    let e = common::load_uos(&dir, &[0, 1, 2]);
+    let pts: Vec<[f64; 3]> = e
+        .scans
+        .iter()
+        .flat_map(|s| s.cloud.positions.iter().map(|p| [p.x, p.y, p.z]))
+        .collect();
+    // The peer's comparison setting: h = 0.2 m, iso 0.5 h, band iso + √3 h.
+    let h = 0.2;
+    let band = 0.5 * h + 3f64.sqrt() * h * (1.0 + 1e-9);
+    let mut keys: Vec<[i64; 3]> = pts
+        .iter()
+        .step_by(20_011)
+        .map(|p| p.map(|c| (c / (8.0 * h)).floor() as i64))
+        .collect();
+    keys.sort_unstable();
+    keys.dedup();
+    assert!(keys.len() >= 5);
+    for key in keys {
+        let splat = unsigned_block(&pts, key, h, band, true);
+        assert!(splat.iter().any(|v| v.is_finite()), "block {key:?} empty");
+        assert_eq!(
+            splat,
+            unsigned_block(&pts, key, h, band, false),
+            "block {key:?}"
+        );
+    }
+    let settings = MesherSettings::new(h).with("iso", 0.5 * h);
+    let meshes: Vec<_> = [1, 2, 8]
+        .into_iter()
+        .map(|n| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .unwrap();
+            let mesher = MarchingCubesFactory.create(&settings).unwrap();
+            pool.install(|| mesher.mesh(&e).unwrap().mesh)
+        })
+        .collect();
+    assert!(meshes[0].triangle_count() > 10_000);
+    assert!(meshes[0] == meshes[1] && meshes[1] == meshes[2]);
 }
