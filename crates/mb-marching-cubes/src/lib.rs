@@ -76,10 +76,12 @@
 //! contour 22 M/s, whole mesh 1.5 s (mostly PCA normals).
 //!
 //! Against VTK 9.1 (`vtkUnsignedDistance` radius 2 h + `vtkMarchingCubes`, the peer
-//! `/work/peers/mesh_vtk.py vtk_udist`) on the same points, spacing and iso, in one run of
-//! `cargo run --release -p mb-marching-cubes --example compare_vtk -- 0.1`:
-//! iso 0.5 h: ours 0.52 s vs VTK 12.3 s (23.8x); iso 0.85 h: ours 0.62 s vs VTK 12.3 s (19.8x),
-//! with equal triangle counts (218,320 vs 218,110). VTK samples a dense grid over the bounds.
+//! `mesh_vtk.py vtk_udist`, TBB on 2 threads) on the same points, cell and iso 0.5 h, the mesh
+//! step on nine real clouds (3DTK, KITTI, SUN RGB-D, four Kinect frames, two airborne/terrestrial
+//! LAS/LAZ; 17 k–519 k points) takes 0.07–0.43 of VTK's time at 2 threads, medians of 5
+//! interleaved rounds on the 2-core VM at load ≈ 14 (`python3
+//! crates/mb-marching-cubes/benches/vtk_real.py --reps 5`; table in `benches/README.md`), with
+//! triangle counts within 10 % of VTK's. VTK samples a dense grid over the bounds.
 //!
 //! ## Caveats
 //! - Unsigned output is two-sided by design (area ≈ twice the surface's) and offset by `iso`;
