@@ -33,11 +33,10 @@
 //!    keeping the smallest squared distance (unsigned: every point is listed under the blocks it
 //!    reaches, and a block updates a row of x at a time; signed: points bucketed by block, read
 //!    from the 27 around, ties to the lower point index), so the result is independent of any
-//!    tree or order; beyond
-//!    that, one kiddo k-d tree query per vertex (kiddo 6's immutable tree, which takes any
-//!    number of coincident points), skipping runs of vertices that the 1-Lipschitz bound proves
-//!    out of reach; the signed field takes the lowest-indexed of equidistant nearest points on
-//!    both paths. Both paths are tested bit-equal to brute force. The signed field's normals
+//!    tree or order; beyond that, one kiddo k-d tree query per vertex (kiddo 6's immutable
+//!    tree, which takes any number of coincident points), skipping runs of vertices that the
+//!    1-Lipschitz bound proves out of reach; the signed field takes the lowest-indexed of
+//!    equidistant nearest points on both paths. Both paths are tested bit-equal to brute force. The signed field's normals
 //!    use kiddo k-nearest queries with a canonical (distance, index) tie-break.
 //! 3. **Contour** (rayon, per block): a 256-case table *derived* at start-up (not typed in) from
 //!    one rule per cube face, with the face ambiguity resolved by the asymptotic decider (Nielson
