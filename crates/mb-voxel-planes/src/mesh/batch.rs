@@ -83,9 +83,9 @@ impl VoxelMap {
     /// planar ones. The mesh equals `self.mesh(params).to_triangle_mesh()`, but no polygon
     /// array is made: each polygon is cut on the stack and fan-triangulated onto the end of
     /// its run's mesh at once, so the triangulation is timed within `cut`; `triangulate` joins
-    /// the runs ([`batch_run`]) in order. Against cutting into a polygon array first, 224
+    /// the runs (`batch_run`) in order. Against cutting into a polygon array first, 224
     /// bytes per voxel less memory written and read (10% faster at 10⁷ points on one thread).
-    pub(crate) fn triangle_mesh_timed(
+    pub fn triangle_mesh_timed(
         &self,
         params: &MeshParams,
         timings: &mut PhaseTimings,

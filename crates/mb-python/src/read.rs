@@ -1,0 +1,92 @@
+//! `meshbench.read`, `meshbench.read_mesh` and `Mesh.write`: the command line's readers and
+//! writers.
+
+use std::ffi::CString;
+use std::path::PathBuf;
+
+use pyo3::exceptions::{PyUserWarning, PyValueError};
+use pyo3::prelude::*;
+
+use crate::cloud::Cloud;
+use crate::errors::io_error;
+use crate::interrupt::interruptible;
+use crate::mesh_arrays::{mesh_dict, mesh_from_py, wrap_mesh};
+
+/// Read a point-cloud file (PLY, PCD, XYZ/TXT/CSV, LAS/LAZ) or a 3DTK scan folder.
+///
+/// Points come back in metres, right-handed, z up; NaN/Inf points are dropped (and counted)
+/// unless `strict_nonfinite`. The options are the command line's `--format`, `--columns`,
+/// `--start`, `--end`, `--strict-nonfinite` and `--reflectance-is-temperature`. The reader's
+/// warnings are issued as `UserWarning`s and kept in `Cloud.warnings`.
+#[pyfunction]
+#[pyo3(signature = (path, *, format=None, columns=None, start=None, end=None, strict_nonfinite=false, reflectance_is_temperature=false))]
+#[allow(clippy::too_many_arguments)]
+pub fn read(
+    py: Python<'_>,
+    path: PathBuf,
+    format: Option<&str>,
+    columns: Option<String>,
+    start: Option<usize>,
+    end: Option<usize>,
+    strict_nonfinite: bool,
+    reflectance_is_temperature: bool,
+) -> PyResult<Cloud> {
+    let format = match format {
+        None => None,
+        Some(name) => Some(mb_io::InputFormat::from_name(name).ok_or_else(|| {
+            PyValueError::new_err(format!(
+                "unknown format `{name}`: give one of ply, pcd, xyz (txt, csv, pts), las (laz), 3dtk"
+            ))
+        })?),
+    };
+    let options = mb_io::ReadOptions {
+        format,
+        columns,
+        start,
+        end,
+        strict_nonfinite,
+        reflectance_is_temperature,
+    };
+    let loaded = interruptible(py, move || mb_io::read_input(&path, &options))?.map_err(io_error)?;
+    for w in &loaded.warnings {
+        let message = CString::new(w.as_str()).map_err(|e| PyValueError::new_err(e.to_string()))?;
+        PyErr::warn(py, &py.get_type::<PyUserWarning>(), &message, 1)?;
+    }
+    Ok(Cloud::new(loaded))
+}
+
+/// Read a triangle mesh from a PLY file (meshbench's own, or PCL's, VTK's, Open3D's): polygons
+/// are fan-triangulated; face normals, colours and scalar face properties are kept.
+#[pyfunction]
+pub fn read_mesh(py: Python<'_>, path: PathBuf) -> PyResult<Bound<'_, PyAny>> {
+    let mesh = interruptible(py, move || mb_io::read_mesh_ply(&path))?.map_err(io_error)?;
+    wrap_mesh(py, mesh_dict(py, mesh)?)
+}
+
+/// Write `mesh` (anything with `vertices` and `triangles`) to `path`: `.ply` (binary, or ASCII
+/// with `ascii=True`) or `.obj`, atomically (a complete file or none). Returns the bytes written.
+#[pyfunction]
+#[pyo3(signature = (mesh, path, ascii=false))]
+pub fn write_mesh(py: Python<'_>, mesh: &Bound<'_, PyAny>, path: PathBuf, ascii: bool) -> PyResult<u64> {
+    let (mesh, georef_offset) = mesh_from_py(mesh)?;
+    let format = match path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+        .as_deref()
+    {
+        Some("ply") if ascii => mb_io::MeshFormat::PlyAscii,
+        Some("ply") => mb_io::MeshFormat::PlyBinary,
+        Some("obj") => mb_io::MeshFormat::Obj,
+        _ => {
+            return Err(PyValueError::new_err(format!(
+                "{}: output must end in .ply or .obj",
+                path.display()
+            )))
+        }
+    };
+    let options = mb_io::WriteOptions { georef_offset };
+    let bytes = interruptible(py, move || mb_io::write_mesh_with(&path, &mesh, format, &options))?
+        .map_err(io_error)?;
+    Ok(bytes)
+}

@@ -1,0 +1,78 @@
+//! One scan's points and attributes borrowed from numpy or a `Cloud`, and inserting it into a
+//! voxel map the way the command line's readers would hand it over.
+
+use mb_core::Scan;
+use mb_voxel_planes::{PointAttributes, VoxelMap, VoxelMapError};
+use nalgebra::Point3;
+use pyo3::prelude::*;
+
+use crate::arrays::{keep_finite, nonfinite_error, warn_dropped, FinitePoints};
+use crate::errors::map_error;
+use crate::interrupt::detached;
+
+/// One scan's points and attributes, borrowed.
+pub struct ScanRef<'a> {
+    /// Name used in error messages.
+    pub name: &'a str,
+    /// Points in the world frame.
+    pub points: &'a [Point3<f64>],
+    /// The sensor's position, to orient normals.
+    pub origin: Option<Point3<f64>>,
+    /// Intensity per point.
+    pub intensity: Option<&'a [f32]>,
+    /// Temperature per point.
+    pub temperature: Option<&'a [f32]>,
+}
+
+impl<'a> ScanRef<'a> {
+    /// A reader's scan.
+    pub fn of_scan(scan: &'a Scan) -> Self {
+        Self {
+            name: &scan.name,
+            points: &scan.cloud.positions,
+            origin: scan.sensor_origin_in_world,
+            intensity: scan.cloud.intensity.as_deref(),
+            temperature: scan.cloud.temperature.as_deref(),
+        }
+    }
+
+    /// The per-point attributes as the map takes them.
+    pub fn attributes(&self) -> PointAttributes<'a> {
+        PointAttributes {
+            intensity: self.intensity,
+            temperature: self.temperature,
+        }
+    }
+}
+
+/// Insert one scan into `map` as the command line would see it: non-finite points dropped with
+/// a warning (or refused with `strict_nonfinite`). The map validates before changing, so the
+/// filtering copy is made only when the scan holds such a point; it is returned (`None`: every
+/// point of `scan` went in).
+pub fn insert_finite(
+    py: Python<'_>,
+    map: &mut VoxelMap,
+    scan: &ScanRef<'_>,
+    strict_nonfinite: bool,
+    prefix: &str,
+) -> PyResult<Option<FinitePoints>> {
+    let attributes = scan.attributes();
+    match detached(py, || map.insert(scan.points, scan.origin, attributes))? {
+        Ok(()) => Ok(None),
+        Err(VoxelMapError::NonFinitePoint { index }) => {
+            if strict_nonfinite {
+                return Err(nonfinite_error(scan.name, index));
+            }
+            let finite = keep_finite(scan.points, scan.intensity, scan.temperature);
+            warn_dropped(py, scan.name, finite.dropped)?;
+            let attributes = PointAttributes {
+                intensity: finite.intensity.as_deref(),
+                temperature: finite.temperature.as_deref(),
+            };
+            detached(py, || map.insert(&finite.points, scan.origin, attributes))?
+                .map_err(|e| map_error(e, prefix))?;
+            Ok(Some(finite))
+        }
+        Err(e) => Err(map_error(e, prefix)),
+    }
+}
