@@ -36,8 +36,9 @@ impl Points<'_> {
                 let flat = a
                     .as_slice()
                     .map_err(|e| PyValueError::new_err(format!("points: {e}")))?;
-                bytemuck::try_cast_slice(flat)
-                    .map_err(|e| PyRuntimeError::new_err(format!("points: cannot view as x, y, z: {e}")))
+                bytemuck::try_cast_slice(flat).map_err(|e| {
+                    PyRuntimeError::new_err(format!("points: cannot view as x, y, z: {e}"))
+                })
             }
         }
     }
@@ -58,12 +59,15 @@ fn shape_text(shape: &[usize]) -> String {
 }
 
 /// `numpy.asarray(obj)`, refusing dtypes that are not numbers.
-fn as_numeric_array<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Bound<'py, PyUntypedArray>> {
+fn as_numeric_array<'py>(
+    obj: &Bound<'py, PyAny>,
+    what: &str,
+) -> PyResult<Bound<'py, PyUntypedArray>> {
     let py = obj.py();
     let arr = py.import("numpy")?.call_method1("asarray", (obj,))?;
-    let arr = arr
-        .cast_into::<PyUntypedArray>()
-        .map_err(|_| PyTypeError::new_err(format!("{what}: numpy.asarray did not give an array")))?;
+    let arr = arr.cast_into::<PyUntypedArray>().map_err(|_| {
+        PyTypeError::new_err(format!("{what}: numpy.asarray did not give an array"))
+    })?;
     let kind = arr.dtype().kind();
     if !numeric_kind(kind) {
         return Err(PyTypeError::new_err(format!(
@@ -172,7 +176,10 @@ pub fn origin_arg(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Option<Point3<f64>
             shape_text(arr.shape())
         )));
     }
-    let v: [f64; 3] = arr.call_method1("astype", ("float64",))?.call_method0("tolist")?.extract()?;
+    let v: [f64; 3] = arr
+        .call_method1("astype", ("float64",))?
+        .call_method0("tolist")?
+        .extract()?;
     if !v.iter().all(|c| c.is_finite()) {
         return Err(PyValueError::new_err(format!(
             "sensor_origin ({}, {}, {}) is not finite",

@@ -7,7 +7,6 @@
 use std::sync::{Arc, OnceLock};
 
 use mb_core::{Ensemble, PointCloud};
-use numpy::prelude::*;
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 
@@ -34,35 +33,50 @@ fn cloud_arrays<'py>(
     let all = |f: &dyn Fn(&PointCloud) -> bool| clouds.iter().all(|c| f(c));
     match field {
         Field::Points => cached(py, &cache.points, || {
-            let v: Vec<_> = clouds.iter().flat_map(|c| c.positions.iter().copied()).collect();
+            let v: Vec<_> = clouds
+                .iter()
+                .flat_map(|c| c.positions.iter().copied())
+                .collect();
             Ok(rows3::<_, f64>(py, v)?.into_any())
         }),
         Field::Intensity => cached(py, &cache.intensity, || {
             if !all(&|c| c.intensity.is_some()) {
                 return Ok(py.None().into_bound(py));
             }
-            let v = clouds.iter().flat_map(|c| c.intensity.iter().flatten().copied()).collect();
+            let v = clouds
+                .iter()
+                .flat_map(|c| c.intensity.iter().flatten().copied())
+                .collect();
             Ok(column::<f32>(py, v).into_any())
         }),
         Field::Temperature => cached(py, &cache.temperature, || {
             if !all(&|c| c.temperature.is_some()) {
                 return Ok(py.None().into_bound(py));
             }
-            let v = clouds.iter().flat_map(|c| c.temperature.iter().flatten().copied()).collect();
+            let v = clouds
+                .iter()
+                .flat_map(|c| c.temperature.iter().flatten().copied())
+                .collect();
             Ok(column::<f32>(py, v).into_any())
         }),
         Field::Colors => cached(py, &cache.colors, || {
             if !all(&|c| c.color.is_some()) {
                 return Ok(py.None().into_bound(py));
             }
-            let v: Vec<[u8; 3]> = clouds.iter().flat_map(|c| c.color.iter().flatten().copied()).collect();
+            let v: Vec<[u8; 3]> = clouds
+                .iter()
+                .flat_map(|c| c.color.iter().flatten().copied())
+                .collect();
             Ok(rows3::<_, u8>(py, v)?.into_any())
         }),
         Field::Normals => cached(py, &cache.normals, || {
             if !all(&|c| c.normals.is_some()) {
                 return Ok(py.None().into_bound(py));
             }
-            let v: Vec<_> = clouds.iter().flat_map(|c| c.normals.iter().flatten().copied()).collect();
+            let v: Vec<_> = clouds
+                .iter()
+                .flat_map(|c| c.normals.iter().flatten().copied())
+                .collect();
             Ok(rows3::<_, f32>(py, v)?.into_any())
         }),
     }
@@ -258,7 +272,9 @@ impl Scan {
     #[getter]
     fn world_from_scan<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let m = self.scan()?.world_from_scan.to_homogeneous();
-        let rows: Vec<Vec<f64>> = (0..4).map(|r| (0..4).map(|c| m[(r, c)]).collect()).collect();
+        let rows: Vec<Vec<f64>> = (0..4)
+            .map(|r| (0..4).map(|c| m[(r, c)]).collect())
+            .collect();
         PyArray2::from_vec2(py, &rows)
             .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))
     }

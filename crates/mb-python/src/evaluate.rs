@@ -56,7 +56,8 @@ fn measure(
         return Ok(row);
     }
     let md = MeshDistance::new(mesh)?;
-    let d = metrics::point_to_surface_distances(points, &md, settings.max_error_points, settings.seed);
+    let d =
+        metrics::point_to_surface_distances(points, &md, settings.max_error_points, settings.seed);
     let p2s = DistanceStats::from_distances(d.clone());
     distance_columns(
         &mut row,
@@ -158,11 +159,16 @@ pub fn evaluate<'py>(
         mesh_samples,
         seed,
     };
-    let row = interruptible(py, move || measure(&mesh, &points, truth.as_ref(), &settings))?
-        .map_err(eval_error)?;
+    let row = interruptible(py, move || {
+        measure(&mesh, &points, truth.as_ref(), &settings)
+    })?
+    .map_err(eval_error)?;
     let d = PyDict::new(py);
     for (k, v) in row {
-        if matches!(k, "vertices" | "triangles" | "input_bytes" | "output_bytes" | "p2s_points") {
+        if matches!(
+            k,
+            "vertices" | "triangles" | "input_bytes" | "output_bytes" | "p2s_points"
+        ) {
             d.set_item(k, v as u64)?;
         } else {
             d.set_item(k, v)?;

@@ -190,15 +190,32 @@ pub fn mesh_from_py(obj: &Bound<'_, PyAny>) -> PyResult<(TriangleMesh, Vector3<f
     let face_normals = match attr(obj, "face_normals")? {
         None => None,
         Some(n) => {
-            let (flat, _) = owned::<f32>(&n, "face_normals", "float32", (Some(t), Some(3)), false, None)?;
-            Some(flat.chunks_exact(3).map(|c| Vector3::new(c[0], c[1], c[2])).collect())
+            let (flat, _) = owned::<f32>(
+                &n,
+                "face_normals",
+                "float32",
+                (Some(t), Some(3)),
+                false,
+                None,
+            )?;
+            Some(
+                flat.chunks_exact(3)
+                    .map(|c| Vector3::new(c[0], c[1], c[2]))
+                    .collect(),
+            )
         }
     };
     let face_colors = match attr(obj, "face_colors")? {
         None => None,
         Some(c) => {
-            let (flat, _) =
-                owned::<u8>(&c, "face_colors", "uint8", (Some(t), Some(3)), true, Some((0, 255)))?;
+            let (flat, _) = owned::<u8>(
+                &c,
+                "face_colors",
+                "uint8",
+                (Some(t), Some(3)),
+                true,
+                Some((0, 255)),
+            )?;
             Some(flat.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect())
         }
     };
@@ -210,14 +227,16 @@ pub fn mesh_from_py(obj: &Bound<'_, PyAny>) -> PyResult<(TriangleMesh, Vector3<f
         for (name, values) in s.iter() {
             let name: String = name.extract()?;
             let what = format!("face scalar `{name}`");
-            let (values, _) = owned::<f32>(&values, &what, "float32", (Some(t), None), false, None)?;
+            let (values, _) =
+                owned::<f32>(&values, &what, "float32", (Some(t), None), false, None)?;
             face_scalars.push(FaceScalar { name, values });
         }
     }
     let georef_offset = match attr(obj, "georef_offset")? {
         None => Vector3::zeros(),
         Some(o) => {
-            let (v, _) = owned::<f64>(&o, "georef_offset", "float64", (Some(3), None), false, None)?;
+            let (v, _) =
+                owned::<f64>(&o, "georef_offset", "float64", (Some(3), None), false, None)?;
             Vector3::new(v[0], v[1], v[2])
         }
     };

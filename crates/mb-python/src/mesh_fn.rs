@@ -10,8 +10,8 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use mb_core::{Ensemble, MeshError, MeshOutput, MesherSettings, PointCloud, Scan};
-use mb_voxel_planes::{PointAttributes, VoxelMap, VoxelMapError};
-use nalgebra::{Isometry3, Point3};
+use mb_voxel_planes::VoxelMap;
+use nalgebra::Isometry3;
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -20,12 +20,12 @@ use crate::arrays::{
     first_nonfinite, keep_finite, nonfinite_error, origin_arg, points_arg, scalars_arg,
     warn_dropped,
 };
-use crate::scan_ref::{insert_finite, ScanRef};
 use crate::cloud::Cloud;
 use crate::errors::{map_error, mesh_error};
 use crate::interrupt::{detached, interruptible};
 use crate::mesh_arrays::{mesh_result_to_py, MeshResult};
 use crate::params;
+use crate::scan_ref::{insert_finite, ScanRef};
 
 /// The name voxel planes is registered under.
 const VOXEL_PLANES: &str = mb_voxel_planes::mesher::NAME;
@@ -46,14 +46,11 @@ fn voxel_planes(
     let mut map = VoxelMap::new(voxel_size)
         .map_err(|e| map_error(e, &prefix))?
         .without_change_tracking();
-    let mut points = 0;
     for scan in scans {
-        points += match insert_finite(py, &mut map, scan, strict_nonfinite, &prefix)? {
-            None => scan.points.len(),
-            Some(finite) => finite.points.len(),
-        };
+        insert_finite(py, &mut map, scan, false, strict_nonfinite, &prefix)?;
         py.check_signals()?;
     }
+    let points = map.point_count();
     if points == 0 {
         return Err(mesh_error(MeshError::EmptyInput));
     }

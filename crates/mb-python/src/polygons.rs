@@ -8,7 +8,9 @@
 
 use std::sync::OnceLock;
 
-use mb_voxel_planes::{polygons_to_mesh, MeshDelta, PlanarityClass, Polygon, VoxelKey};
+use mb_voxel_planes::{
+    polygons_to_mesh, FaceScalars, MeshDelta, PlanarityClass, Polygon, VoxelKey,
+};
 use nalgebra::Point3;
 use pyo3::prelude::*;
 
@@ -56,6 +58,7 @@ struct PolygonArrays {
     planarity: OnceLock<Py<PyAny>>,
     classes: OnceLock<Py<PyAny>>,
     window_points: OnceLock<Py<PyAny>>,
+    plane_source: OnceLock<Py<PyAny>>,
     intensity: OnceLock<Py<PyAny>>,
     temperature: OnceLock<Py<PyAny>>,
 }
@@ -64,8 +67,7 @@ struct PolygonArrays {
 #[pyclass(frozen, module = "meshbench._native")]
 pub struct Polygons {
     store: Store,
-    has_intensity: bool,
-    has_temperature: bool,
+    scalars: FaceScalars,
     arrays: PolygonArrays,
 }
 
@@ -73,9 +75,8 @@ impl Polygons {
     /// The polygons of a map.
     pub fn new(polys: mb_voxel_planes::VoxelPolygons) -> Self {
         Self {
+            scalars: polys.face_scalars(),
             store: Store::Plain(polys.polygons),
-            has_intensity: polys.has_intensity,
-            has_temperature: polys.has_temperature,
             arrays: PolygonArrays::default(),
         }
     }
@@ -95,7 +96,11 @@ impl Polygons {
             if !present {
                 return Ok(py.None().into_bound(py));
             }
-            let v: Vec<f32> = self.store.iter().map(|p| value(p).unwrap_or(f32::NAN)).collect();
+            let v: Vec<f32> = self
+                .store
+                .iter()
+                .map(|p| value(p).unwrap_or(f32::NAN))
+                .collect();
             Ok(column(py, v).into_any())
         })
     }
@@ -146,7 +151,11 @@ impl Polygons {
     #[getter]
     fn normals<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         cached(py, &self.arrays.normals, || {
-            let v: Vec<[f64; 3]> = self.store.iter().map(|p| [p.normal.x, p.normal.y, p.normal.z]).collect();
+            let v: Vec<[f64; 3]> = self
+                .store
+                .iter()
+                .map(|p| [p.normal.x, p.normal.y, p.normal.z])
+                .collect();
             Ok(rows3::<_, f64>(py, v)?.into_any())
         })
     }
@@ -178,26 +187,44 @@ impl Polygons {
         })
     }
 
+    /// Where each polygon's plane came from, (P,) float32: 0 its own window, 1 the octant
+    /// window (the fill's first step), 2-4 the coarser levels 2s-8s, -1 a splat; None when
+    /// the fill is off (`fill="none"`).
+    #[getter]
+    fn plane_source<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        self.scalar(py, self.scalars.source, &self.arrays.plane_source, |p| {
+            Some(p.source.as_scalar())
+        })
+    }
+
     /// Mean intensity of each voxel's points, (P,) float32 (NaN where its points had none), or
     /// None when no inserted scan carried intensity.
     #[getter]
     fn intensity<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        self.scalar(py, self.has_intensity, &self.arrays.intensity, |p| p.intensity)
+        self.scalar(py, self.scalars.intensity, &self.arrays.intensity, |p| {
+            p.intensity
+        })
     }
 
     /// Mean temperature of each voxel's points, like `intensity`.
     #[getter]
     fn temperature<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        self.scalar(py, self.has_temperature, &self.arrays.temperature, |p| p.temperature)
+        self.scalar(
+            py,
+            self.scalars.temperature,
+            &self.arrays.temperature,
+            |p| p.temperature,
+        )
     }
 
     /// The polygons fan-triangulated into a `meshbench.Mesh` (vertices not shared between
-    /// polygons; face normals and the `planarity` face scalar, plus `intensity` /
-    /// `temperature` when the map has them), exactly as the map's `mesh()` triangulates.
+    /// polygons; face normals and the `planarity` face scalar, plus `intensity`,
+    /// `temperature` and `plane_source` when the map has them), exactly as the map's `mesh()`
+    /// triangulates.
     fn to_mesh<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let polys = self.to_vec();
-        let (i, t) = (self.has_intensity, self.has_temperature);
-        let mesh = crate::interrupt::detached(py, || polygons_to_mesh(&polys, i, t))?;
+        let scalars = self.scalars;
+        let mesh = crate::interrupt::detached(py, || polygons_to_mesh(&polys, scalars))?;
         wrap_mesh(py, mesh_dict(py, mesh)?)
     }
 
@@ -226,8 +253,11 @@ impl Polygons {
         out.extend(new.copied());
         Polygons {
             store: Store::Plain(out),
-            has_intensity: self.has_intensity || changed.has_intensity,
-            has_temperature: self.has_temperature || changed.has_temperature,
+            scalars: FaceScalars {
+                intensity: self.scalars.intensity || changed.scalars.intensity,
+                temperature: self.scalars.temperature || changed.scalars.temperature,
+                source: self.scalars.source || changed.scalars.source,
+            },
             arrays: PolygonArrays::default(),
         }
     }
@@ -253,16 +283,10 @@ pub struct MapDelta {
 
 impl MapDelta {
     /// A delta as Python sees it; no polygon is copied.
-    pub fn new(
-        py: Python<'_>,
-        delta: MeshDelta,
-        has_intensity: bool,
-        has_temperature: bool,
-    ) -> PyResult<Self> {
+    pub fn new(py: Python<'_>, delta: MeshDelta, scalars: FaceScalars) -> PyResult<Self> {
         let changed = Polygons {
             store: Store::Keyed(delta.changed),
-            has_intensity,
-            has_temperature,
+            scalars,
             arrays: PolygonArrays::default(),
         };
         Ok(Self {

@@ -7,6 +7,7 @@ use std::path::PathBuf;
 use pyo3::exceptions::{PyUserWarning, PyValueError};
 use pyo3::prelude::*;
 
+use crate::arrays::origin_arg;
 use crate::cloud::Cloud;
 use crate::errors::io_error;
 use crate::interrupt::interruptible;
@@ -16,10 +17,12 @@ use crate::mesh_arrays::{mesh_dict, mesh_from_py, wrap_mesh};
 ///
 /// Points come back in metres, right-handed, z up; NaN/Inf points are dropped (and counted)
 /// unless `strict_nonfinite`. The options are the command line's `--format`, `--columns`,
-/// `--start`, `--end`, `--strict-nonfinite` and `--reflectance-is-temperature`. The reader's
-/// warnings are issued as `UserWarning`s and kept in `Cloud.warnings`.
+/// `--start`, `--end`, `--strict-nonfinite`, `--reflectance-is-temperature` and
+/// `--sensor-origin` (where the sensor was, `(x, y, z)` in the file's frame, for a single-scan
+/// file without one, e.g. `(0, 0, 0)` for a KITTI sweep). The reader's warnings are issued as
+/// `UserWarning`s and kept in `Cloud.warnings`.
 #[pyfunction]
-#[pyo3(signature = (path, *, format=None, columns=None, start=None, end=None, strict_nonfinite=false, reflectance_is_temperature=false))]
+#[pyo3(signature = (path, *, format=None, columns=None, start=None, end=None, strict_nonfinite=false, reflectance_is_temperature=false, sensor_origin=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn read(
     py: Python<'_>,
@@ -30,12 +33,13 @@ pub fn read(
     end: Option<usize>,
     strict_nonfinite: bool,
     reflectance_is_temperature: bool,
+    sensor_origin: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Cloud> {
     let format = match format {
         None => None,
         Some(name) => Some(mb_io::InputFormat::from_name(name).ok_or_else(|| {
             PyValueError::new_err(format!(
-                "unknown format `{name}`: give one of ply, pcd, xyz (txt, csv, pts), las (laz), 3dtk"
+                "unknown format `{name}`: give one of ply, pcd, xyz (txt, csv, pts), las (laz), raw, 3dtk"
             ))
         })?),
     };
@@ -46,8 +50,10 @@ pub fn read(
         end,
         strict_nonfinite,
         reflectance_is_temperature,
+        sensor_origin: origin_arg(sensor_origin)?,
     };
-    let loaded = interruptible(py, move || mb_io::read_input(&path, &options))?.map_err(io_error)?;
+    let loaded =
+        interruptible(py, move || mb_io::read_input(&path, &options))?.map_err(io_error)?;
     for w in &loaded.warnings {
         let message = CString::new(w.as_str()).map_err(|e| PyValueError::new_err(e.to_string()))?;
         PyErr::warn(py, &py.get_type::<PyUserWarning>(), &message, 1)?;
@@ -67,7 +73,12 @@ pub fn read_mesh(py: Python<'_>, path: PathBuf) -> PyResult<Bound<'_, PyAny>> {
 /// with `ascii=True`) or `.obj`, atomically (a complete file or none). Returns the bytes written.
 #[pyfunction]
 #[pyo3(signature = (mesh, path, ascii=false))]
-pub fn write_mesh(py: Python<'_>, mesh: &Bound<'_, PyAny>, path: PathBuf, ascii: bool) -> PyResult<u64> {
+pub fn write_mesh(
+    py: Python<'_>,
+    mesh: &Bound<'_, PyAny>,
+    path: PathBuf,
+    ascii: bool,
+) -> PyResult<u64> {
     let (mesh, georef_offset) = mesh_from_py(mesh)?;
     let format = match path
         .extension()
@@ -86,7 +97,9 @@ pub fn write_mesh(py: Python<'_>, mesh: &Bound<'_, PyAny>, path: PathBuf, ascii:
         }
     };
     let options = mb_io::WriteOptions { georef_offset };
-    let bytes = interruptible(py, move || mb_io::write_mesh_with(&path, &mesh, format, &options))?
-        .map_err(io_error)?;
+    let bytes = interruptible(py, move || {
+        mb_io::write_mesh_with(&path, &mesh, format, &options)
+    })?
+    .map_err(io_error)?;
     Ok(bytes)
 }

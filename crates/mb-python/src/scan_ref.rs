@@ -2,11 +2,11 @@
 //! voxel map the way the command line's readers would hand it over.
 
 use mb_core::Scan;
-use mb_voxel_planes::{PointAttributes, VoxelMap, VoxelMapError};
+use mb_voxel_planes::{Contribution, PointAttributes, VoxelMap, VoxelMapError};
 use nalgebra::Point3;
 use pyo3::prelude::*;
 
-use crate::arrays::{keep_finite, nonfinite_error, warn_dropped, FinitePoints};
+use crate::arrays::{keep_finite, nonfinite_error, warn_dropped};
 use crate::errors::map_error;
 use crate::interrupt::detached;
 
@@ -47,18 +47,25 @@ impl<'a> ScanRef<'a> {
 
 /// Insert one scan into `map` as the command line would see it: non-finite points dropped with
 /// a warning (or refused with `strict_nonfinite`). The map validates before changing, so the
-/// filtering copy is made only when the scan holds such a point; it is returned (`None`: every
-/// point of `scan` went in).
+/// filtering copy is made only when the scan holds such a point. With `keep`, returns what the
+/// insert added ([`VoxelMap::insert_kept`]), so that it can be removed exactly later.
 pub fn insert_finite(
     py: Python<'_>,
     map: &mut VoxelMap,
     scan: &ScanRef<'_>,
+    keep: bool,
     strict_nonfinite: bool,
     prefix: &str,
-) -> PyResult<Option<FinitePoints>> {
-    let attributes = scan.attributes();
-    match detached(py, || map.insert(scan.points, scan.origin, attributes))? {
-        Ok(()) => Ok(None),
+) -> PyResult<Option<Contribution>> {
+    let insert = |map: &mut VoxelMap, points: &[Point3<f64>], attributes: PointAttributes<'_>| {
+        if keep {
+            map.insert_kept(points, scan.origin, attributes).map(Some)
+        } else {
+            map.insert(points, scan.origin, attributes).map(|()| None)
+        }
+    };
+    match detached(py, || insert(map, scan.points, scan.attributes()))? {
+        Ok(kept) => Ok(kept),
         Err(VoxelMapError::NonFinitePoint { index }) => {
             if strict_nonfinite {
                 return Err(nonfinite_error(scan.name, index));
@@ -69,9 +76,8 @@ pub fn insert_finite(
                 intensity: finite.intensity.as_deref(),
                 temperature: finite.temperature.as_deref(),
             };
-            detached(py, || map.insert(&finite.points, scan.origin, attributes))?
-                .map_err(|e| map_error(e, prefix))?;
-            Ok(Some(finite))
+            detached(py, || insert(map, &finite.points, attributes))?
+                .map_err(|e| map_error(e, prefix))
         }
         Err(e) => Err(map_error(e, prefix)),
     }

@@ -22,7 +22,8 @@ pub fn _scene_sweep<'py>(
     seed: u64,
     sector_points: Option<usize>,
 ) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
-    let mut scanner = SweepScanner::full(Point3::new(origin[0], origin[1], origin[2]), points, seed);
+    let mut scanner =
+        SweepScanner::full(Point3::new(origin[0], origin[1], origin[2]), points, seed);
     if let Some(n) = sector_points {
         // The example's `sector_scan`: whole columns over the matching azimuth span.
         let full = scanner.columns;

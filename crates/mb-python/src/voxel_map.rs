@@ -3,16 +3,16 @@
 //! `insert` a sweep with its sensor origin (the points are read in place when they are a
 //! C-contiguous float64 array), `update` to get the polygons that changed, `remove` a scan to
 //! correct the map. Removal must subtract exactly what was inserted, so `insert(keep=True)`
-//! keeps a copy of the scan's points until it is removed (`kept_bytes`); `keep=False` keeps
-//! nothing and the scan cannot be removed.
+//! keeps the statistics the scan added (a [`Contribution`], about 100 bytes per voxel it
+//! touched, not its points) until it is removed (`kept_bytes`); `keep=False` keeps nothing and
+//! the scan cannot be removed.
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 use mb_core::{MeshOutput, MesherSettings};
 use mb_voxel_planes::mesher::params_from_settings;
-use mb_voxel_planes::{MeshParams, PointAttributes};
-use nalgebra::Point3;
+use mb_voxel_planes::{Contribution, MeshParams};
 use pyo3::exceptions::PyKeyError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -25,22 +25,6 @@ use crate::params;
 use crate::polygons::{MapDelta, Polygons};
 use crate::scan_ref::{insert_finite, ScanRef};
 
-/// A scan kept so that it can be removed exactly.
-struct KeptScan {
-    points: Vec<Point3<f64>>,
-    origin: Option<Point3<f64>>,
-    intensity: Option<Vec<f32>>,
-    temperature: Option<Vec<f32>>,
-}
-
-impl KeptScan {
-    fn bytes(&self) -> usize {
-        self.points.len() * std::mem::size_of::<Point3<f64>>()
-            + 4 * (self.intensity.as_ref().map_or(0, Vec::len)
-                + self.temperature.as_ref().map_or(0, Vec::len))
-    }
-}
-
 /// The incremental voxel-planes map (Ryde, Dhiman & Platt 2013): per-voxel sufficient
 /// statistics of every point inserted, meshed as one plane polygon per voxel, re-meshed only
 /// around what changed.
@@ -49,7 +33,7 @@ pub struct PyVoxelMap {
     map: mb_voxel_planes::VoxelMap,
     settings: MesherSettings,
     params: MeshParams,
-    kept: BTreeMap<u64, KeptScan>,
+    kept: BTreeMap<u64, Contribution>,
     next_scan: u64,
 }
 
@@ -72,7 +56,8 @@ impl PyVoxelMap {
 impl PyVoxelMap {
     /// An empty map of voxels of edge `voxel_size` metres. Keyword arguments are the meshing
     /// parameters by their command-line names: `window` ("single", "anchored", "octant"),
-    /// `min_points`, `planarity_min`, `skip_nonplanar`.
+    /// `min_points`, `planarity_min`, `skip_nonplanar`, `fill` ("none", "lod", "lod+splat"),
+    /// `fill_levels`, `splat_scale` (see `meshbench.methods()`).
     #[new]
     #[pyo3(signature = (voxel_size, **params))]
     fn new(voxel_size: f64, params: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
@@ -110,24 +95,10 @@ impl PyVoxelMap {
             intensity: intensity.as_ref().map(|s| s.as_slice()).transpose()?,
             temperature: temperature.as_ref().map(|s| s.as_slice()).transpose()?,
         };
-        let finite = insert_finite(py, &mut self.map, &scan, strict_nonfinite, PREFIX)?;
+        let kept = insert_finite(py, &mut self.map, &scan, keep, strict_nonfinite, PREFIX)?;
         let id = self.next_scan;
         self.next_scan += 1;
-        if keep {
-            let kept = match finite {
-                Some(f) => KeptScan {
-                    points: f.points,
-                    origin: scan.origin,
-                    intensity: f.intensity,
-                    temperature: f.temperature,
-                },
-                None => KeptScan {
-                    points: scan.points.to_vec(),
-                    origin: scan.origin,
-                    intensity: scan.intensity.map(<[f32]>::to_vec),
-                    temperature: scan.temperature.map(<[f32]>::to_vec),
-                },
-            };
+        if let Some(kept) = kept {
             self.kept.insert(id, kept);
         }
         Ok(id)
@@ -144,13 +115,8 @@ impl PyVoxelMap {
                 self.kept.keys().collect::<Vec<_>>()
             )));
         };
-        let attributes = PointAttributes {
-            intensity: kept.intensity.as_deref(),
-            temperature: kept.temperature.as_deref(),
-        };
         let map = &mut self.map;
-        detached(py, || map.remove(&kept.points, kept.origin, attributes))?
-            .map_err(|e| map_error(e, PREFIX))?;
+        detached(py, || map.remove_contribution(kept))?.map_err(|e| map_error(e, PREFIX))?;
         self.kept.remove(&scan_id);
         Ok(())
     }
@@ -162,8 +128,7 @@ impl PyVoxelMap {
         let map = &mut self.map;
         let params = &self.params;
         let delta = detached(py, || map.update(params))?;
-        let (has_intensity, has_temperature) = self.map.has_attributes();
-        MapDelta::new(py, delta, has_intensity, has_temperature)
+        MapDelta::new(py, delta, self.map.face_scalars(&self.params))
     }
 
     /// The polygons as of the last `update`, sorted by voxel key.
@@ -211,7 +176,11 @@ impl PyVoxelMap {
     /// as for the constructor. The first `update` re-meshes it whole.
     #[staticmethod]
     #[pyo3(signature = (path, **params))]
-    fn load(py: Python<'_>, path: PathBuf, params: Option<&Bound<'_, PyDict>>) -> PyResult<PyVoxelMap> {
+    fn load(
+        py: Python<'_>,
+        path: PathBuf,
+        params: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<PyVoxelMap> {
         let map = detached(py, || mb_voxel_planes::VoxelMap::load(&path))?
             .map_err(|e| map_error(e, PREFIX))?;
         let settings = params::settings(map.voxel_size(), params)?;
@@ -247,10 +216,10 @@ impl PyVoxelMap {
         self.map.cache_bytes()
     }
 
-    /// Bytes of the scans kept for `remove`.
+    /// Bytes of the statistics kept for `remove` (one entry per voxel a kept scan touched).
     #[getter]
     fn kept_bytes(&self) -> usize {
-        self.kept.values().map(KeptScan::bytes).sum()
+        self.kept.values().map(Contribution::heap_bytes).sum()
     }
 
     /// All of the above: the memory the map holds.

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# The Python package's CI: a fresh venv, maturin + pytest + numpy from PyPI, the package built
+# and installed from this folder, the command-line binary the tests compare against, pytest.
+# Needs python3 (>= 3.9, with venv) and the Rust toolchain. Reuses the workspace's target/
+# (CARGO_TARGET_DIR) so a second run builds nothing new.
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$root/target}"
+export CARGO_TERM_COLOR=never
+venv="${MESHBENCH_VENV:-$CARGO_TARGET_DIR/python-ci-venv}"
+
+echo "== python venv $venv ($(python3 --version))"
+python3 -m venv "$venv"
+# shellcheck disable=SC1091
+. "$venv/bin/activate"
+python -m pip install --quiet --upgrade pip
+python -m pip install --quiet "maturin>=1.5,<2" pytest numpy
+
+echo "== build + install the meshbench wheel (abi3, release)"
+rm -rf "$CARGO_TARGET_DIR/wheels-ci"
+maturin build --release --locked --manifest-path "$here/Cargo.toml" --out "$CARGO_TARGET_DIR/wheels-ci"
+python -m pip install --quiet --force-reinstall --no-deps "$CARGO_TARGET_DIR"/wheels-ci/meshbench-*.whl
+
+echo "== the command line the tests compare against"
+(cd "$root" && cargo build --release --locked -p meshbench)
+export MESHBENCH_CLI="$CARGO_TARGET_DIR/release/meshbench"
+
+echo "== pytest"
+# Run from the tests folder so `import meshbench` is the installed wheel, not the source tree.
+cd "$here/python/tests"
+python -m pytest -q "$@"

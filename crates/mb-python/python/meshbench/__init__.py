@@ -1,0 +1,76 @@
+"""meshbench: surface meshes from point clouds, for numpy.
+
+The meshers of the meshbench tools (voxel planes, its incremental map, Poisson, greedy
+projection, ball pivoting, marching cubes, ...), their readers and writers and the
+harness's metrics, with the command line's parameter names and error messages.
+
+>>> import numpy as np, meshbench
+>>> xy = np.random.default_rng(1).uniform(0, 2, size=(20_000, 2))
+>>> points = np.column_stack([xy, 0.1 * xy[:, 0]])
+>>> mesh = meshbench.mesh(points, voxel_size=0.1, sensor_origin=(1, 1, 3))
+>>> bool((mesh.face_normals[:, 2] > 0).all())
+True
+
+Arrays in: an N x 3 C-contiguous float64 (or float32) array is read in place; other layouts
+are converted once; wrong shapes and non-numeric dtypes raise ``ValueError``/``TypeError``.
+NaN/Inf points are dropped with a ``UserWarning`` as the command line's readers drop them
+(``strict_nonfinite=True`` raises instead). The GIL is released while a call computes;
+Ctrl-C raises ``KeyboardInterrupt``; ``set_threads(n)`` sizes the worker pool.
+"""
+
+from . import _native
+from ._mesh import Mesh
+from ._native import (
+    Cloud,
+    MapDelta,
+    Polygons,
+    Scan,
+    VoxelMap,
+    evaluate,
+    get_threads,
+    methods,
+    read,
+    set_threads,
+)
+
+__version__: str = _native.__version__
+
+__all__ = [
+    "Cloud",
+    "MapDelta",
+    "Mesh",
+    "Polygons",
+    "Scan",
+    "VoxelMap",
+    "evaluate",
+    "get_threads",
+    "mesh",
+    "methods",
+    "read",
+    "read_mesh",
+    "set_threads",
+]
+
+
+def mesh(points, method="voxel-planes", voxel_size=None, sensor_origin=None, **params):
+    """Mesh a point cloud with a registered method; returns a :class:`Mesh`.
+
+    ``points`` is an N x 3 array of x, y, z (float64 read in place, float32 or anything
+    else converted once) or a :class:`Cloud` from :func:`read` (meshed exactly as
+    ``meshbench mesh FILE`` meshes it: every scan with its own sensor origin).
+    ``voxel_size`` (metres) is the common scale of every method (``--voxel-size``);
+    ``sensor_origin`` (x, y, z) orients the normals. Further keyword arguments are the
+    method's parameters by their command-line names (``window="octant"``, ``min_points=4``,
+    ``fill="lod"``, ...; see :func:`methods`), plus ``intensity=``/``temperature=`` (one
+    value per point) and ``strict_nonfinite=``. Unknown names and bad values raise
+    ``ValueError`` with the command line's message.
+    """
+    return _native.mesh(points, method, voxel_size, sensor_origin, **params)
+
+
+def read_mesh(path):
+    """Read a triangle mesh from a PLY file (meshbench's own, PCL's, VTK's, Open3D's).
+
+    Polygons are fan-triangulated; face normals, colours and scalar face properties are kept.
+    """
+    return _native.read_mesh(path)
