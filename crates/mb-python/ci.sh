@@ -2,7 +2,9 @@
 # The Python package's CI: a fresh venv, maturin + pytest + numpy from PyPI, the package built
 # and installed from this folder, the command-line binary the tests compare against, pytest.
 # Needs python3 (>= 3.9, with venv) and the Rust toolchain. Reuses the workspace's target/
-# (CARGO_TARGET_DIR) so a second run builds nothing new.
+# (CARGO_TARGET_DIR): the first run compiles the workspace in release once, later runs only
+# relink. The command line is built together with mb-python (`-p meshbench -p mb-python`) so
+# both share one feature resolution and one set of compiled dependencies.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -23,7 +25,7 @@ maturin build --release --locked --manifest-path "$here/Cargo.toml" --out "$CARG
 python -m pip install --quiet --force-reinstall --no-deps "$CARGO_TARGET_DIR"/wheels-ci/meshbench-*.whl
 
 echo "== the command line the tests compare against"
-(cd "$root" && cargo build --release --locked -p meshbench)
+(cd "$root" && cargo build --release --locked -p meshbench -p mb-python)
 export MESHBENCH_CLI="$CARGO_TARGET_DIR/release/meshbench"
 
 echo "== pytest"

@@ -56,7 +56,7 @@ def main():
     sector = sweep((5.0, -6.0, 1.4), 4_000_000, seed=9, sector_points=100_000)
     rust, lean, kept = [], [], []
     rust_changed, py_changed = [], []
-    for _ in range(rounds):
+    for round_index in range(rounds):
         out = subprocess.run(
             [str(EXAMPLE), str(REPS), str(threads)], check=True, capture_output=True, text=True
         ).stdout
@@ -65,10 +65,14 @@ def main():
                 ms, changed, _deleted = line.split()
                 rust.append(float(ms))
                 rust_changed.append(int(changed))
-        t, c, n = python_round(sweeps, sector, keep=False)
-        lean += t
-        py_changed += c
-        kept += python_round(sweeps, sector, keep=True)[0]
+        # Alternate which variant runs first, so neither always follows the Rust process.
+        for keep in (False, True) if round_index % 2 == 0 else (True, False):
+            t, c, n = python_round(sweeps, sector, keep=keep)
+            if keep:
+                kept += t
+            else:
+                lean += t
+                py_changed += c
     assert rust_changed == py_changed, f"deltas differ: rust {rust_changed} python {py_changed}"
     r = statistics.median(rust)
     print(f"map {n - REPS * len(sector)} points + {len(sector)}-point sector x {REPS}, "

@@ -111,6 +111,7 @@ fn measure(
 /// keyed by the `results.csv` column names.
 #[pyfunction]
 #[pyo3(signature = (mesh, points, voxel_size=None, *, max_error_points=500_000, mesh_samples=200_000, seed=1, truth=None))]
+#[allow(clippy::too_many_arguments)]
 pub fn evaluate<'py>(
     py: Python<'py>,
     mesh: &Bound<'py, PyAny>,

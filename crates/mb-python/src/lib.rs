@@ -14,7 +14,7 @@
 //!
 //! ## Conventions
 //! * **Arrays in**: an N×3 C-contiguous float64 array is read in place (no copy); float32 is
-//!   widened once; anything else numpy can convert is converted once; wrong shapes and
+//!   widened to float64 once (the meshers compute in float64); anything else numpy can convert is converted once; wrong shapes and
 //!   non-numeric dtypes raise with what was given. NaN/Inf points are dropped with a
 //!   `UserWarning`, as the command line's readers drop them (`strict_nonfinite=True` raises).
 //! * **Arrays out**: the meshers' vectors are handed to numpy without a copy.
@@ -28,11 +28,12 @@
 //!   (a voxel-planes mesh checks between scans) and the interrupt is raised right after.
 //!
 //! ## Performance
-//! Against the same Rust calls on the project's 2-core x86-64 VM, 1 M points: `meshbench.mesh`
-//! with voxel planes within a few percent of `VoxelPlanesMesher::mesh`, and a 100k-point sweep
-//! inserted into a 3 M-point map with its delta fetched as arrays close to the Rust
-//! `incremental` example (`python crates/mb-python/benches/bench_overhead.py` and
-//! `bench_incremental.py`; the figures are in `benches/README.md`).
+//! On a 2-core x86-64 VM, one worker thread: `meshbench.mesh` with voxel planes on a 1 M-point
+//! simulated sweep takes 0.92× the time of `VoxelPlanesMesher::mesh` on the same points (the
+//! binding reads the array in place and skips the ensemble's copy and check), and inserting a
+//! 100k-point sector into a 3 M-point map and fetching its delta as arrays 1.04–1.10× the same
+//! Rust steps (`python crates/mb-python/benches/bench_overhead.py` and `bench_incremental.py`
+//! after `cargo build --release -p mb-python --examples`; tables in `benches/README.md`).
 //!
 //! ## Example (Python)
 //! ```python

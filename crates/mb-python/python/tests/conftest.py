@@ -23,8 +23,8 @@ def sample():
 
 @pytest.fixture(scope="session")
 def cli():
-    """The meshbench binary: $MESHBENCH_CLI, else target/release/meshbench (built here with
-    `cargo build --release -p meshbench` if missing)."""
+    """The meshbench binary: $MESHBENCH_CLI, else target/release/meshbench (built here if
+    missing, with mb-python so that both share one set of compiled dependencies)."""
     given = os.environ.get("MESHBENCH_CLI")
     if given:
         return pathlib.Path(given)
@@ -32,7 +32,7 @@ def cli():
     binary = target / "release" / "meshbench"
     if not binary.exists():
         subprocess.run(
-            ["cargo", "build", "--release", "--locked", "-p", "meshbench"], cwd=ROOT, check=True
+            ["cargo", "build", "--release", "--locked", "-p", "meshbench", "-p", "mb-python"], cwd=ROOT, check=True
         )
     return binary
 
