@@ -16,16 +16,13 @@ use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::arrays::{
-    first_nonfinite, keep_finite, nonfinite_error, origin_arg, points_arg, scalars_arg,
-    warn_dropped,
-};
+use crate::arrays::{first_nonfinite, keep_finite, nonfinite_error, warn_dropped};
 use crate::cloud::Cloud;
 use crate::errors::{map_error, mesh_error};
 use crate::interrupt::{detached, interruptible};
 use crate::mesh_arrays::{mesh_result_to_py, MeshResult};
 use crate::params;
-use crate::scan_ref::{insert_finite, ScanRef};
+use crate::scan_ref::{insert_finite, ScanArrays, ScanRef};
 
 /// The name voxel planes is registered under.
 const VOXEL_PLANES: &str = mb_voxel_planes::mesher::NAME;
@@ -159,18 +156,8 @@ pub fn mesh<'py>(
         };
         (out, georef)
     } else {
-        let array = points_arg(points, "points")?;
-        let slice = array.as_slice()?;
-        let n = slice.len();
-        let intensity = scalars_arg(intensity, n, "intensity")?;
-        let temperature = scalars_arg(temperature, n, "temperature")?;
-        let scan = ScanRef {
-            name: "points",
-            points: slice,
-            origin: origin_arg(sensor_origin)?,
-            intensity: intensity.as_ref().map(|s| s.as_slice()).transpose()?,
-            temperature: temperature.as_ref().map(|s| s.as_slice()).transpose()?,
-        };
+        let arrays = ScanArrays::from_py(points, sensor_origin, intensity, temperature)?;
+        let scan = arrays.scan_ref()?;
         let out = if method_name == VOXEL_PLANES {
             voxel_planes(py, &[scan], &settings, strict_nonfinite)?
         } else {

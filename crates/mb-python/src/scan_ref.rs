@@ -6,7 +6,10 @@ use mb_voxel_planes::{Contribution, PointAttributes, VoxelMap, VoxelMapError};
 use nalgebra::Point3;
 use pyo3::prelude::*;
 
-use crate::arrays::{keep_finite, nonfinite_error, warn_dropped};
+use crate::arrays::{
+    keep_finite, nonfinite_error, origin_arg, points_arg, scalars_arg, warn_dropped, Points,
+    Scalars,
+};
 use crate::errors::map_error;
 use crate::interrupt::detached;
 
@@ -42,6 +45,48 @@ impl<'a> ScanRef<'a> {
             intensity: self.intensity,
             temperature: self.temperature,
         }
+    }
+}
+
+/// One scan's arrays from Python, held so that a [`ScanRef`] can borrow them.
+pub struct ScanArrays<'py> {
+    points: Points<'py>,
+    origin: Option<Point3<f64>>,
+    intensity: Option<Scalars<'py>>,
+    temperature: Option<Scalars<'py>>,
+}
+
+impl<'py> ScanArrays<'py> {
+    /// The N×3 `points`, the sensor origin and the optional per-point values, checked.
+    pub fn from_py(
+        points: &Bound<'py, PyAny>,
+        sensor_origin: Option<&Bound<'py, PyAny>>,
+        intensity: Option<&Bound<'py, PyAny>>,
+        temperature: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Self> {
+        let points = points_arg(points, "points")?;
+        let n = points.as_slice()?.len();
+        Ok(Self {
+            origin: origin_arg(sensor_origin)?,
+            intensity: scalars_arg(intensity, n, "intensity")?,
+            temperature: scalars_arg(temperature, n, "temperature")?,
+            points,
+        })
+    }
+
+    /// The scan, borrowing the arrays.
+    pub fn scan_ref(&self) -> PyResult<ScanRef<'_>> {
+        Ok(ScanRef {
+            name: "points",
+            points: self.points.as_slice()?,
+            origin: self.origin,
+            intensity: self.intensity.as_ref().map(Scalars::as_slice).transpose()?,
+            temperature: self
+                .temperature
+                .as_ref()
+                .map(Scalars::as_slice)
+                .transpose()?,
+        })
     }
 }
 

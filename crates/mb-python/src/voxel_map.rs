@@ -17,13 +17,12 @@ use pyo3::exceptions::PyKeyError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::arrays::{origin_arg, points_arg, scalars_arg};
 use crate::errors::{map_error, mesh_error};
 use crate::interrupt::detached;
 use crate::mesh_arrays::{json_to_py, mesh_result_to_py, MeshResult};
 use crate::params;
 use crate::polygons::{MapDelta, Polygons};
-use crate::scan_ref::{insert_finite, ScanRef};
+use crate::scan_ref::{insert_finite, ScanArrays};
 
 /// The incremental voxel-planes map (Ryde, Dhiman & Platt 2013): per-voxel sufficient
 /// statistics of every point inserted, meshed as one plane polygon per voxel, re-meshed only
@@ -84,17 +83,8 @@ impl PyVoxelMap {
         keep: bool,
         strict_nonfinite: bool,
     ) -> PyResult<u64> {
-        let array = points_arg(points, "points")?;
-        let slice = array.as_slice()?;
-        let intensity = scalars_arg(intensity, slice.len(), "intensity")?;
-        let temperature = scalars_arg(temperature, slice.len(), "temperature")?;
-        let scan = ScanRef {
-            name: "points",
-            points: slice,
-            origin: origin_arg(sensor_origin)?,
-            intensity: intensity.as_ref().map(|s| s.as_slice()).transpose()?,
-            temperature: temperature.as_ref().map(|s| s.as_slice()).transpose()?,
-        };
+        let arrays = ScanArrays::from_py(points, sensor_origin, intensity, temperature)?;
+        let scan = arrays.scan_ref()?;
         let kept = insert_finite(py, &mut self.map, &scan, keep, strict_nonfinite, PREFIX)?;
         let id = self.next_scan;
         self.next_scan += 1;
