@@ -52,20 +52,10 @@ fn voxel_planes(
         return Err(mesh_error(MeshError::EmptyInput));
     }
     out.timings.push("accumulate", t0.elapsed());
-    let timings = &mut out.timings;
-    let (mesh, polygons, planar) = detached(py, || map.triangle_mesh_timed(&params, timings))?;
-    out.mesh = mesh;
-    // The counters `VoxelPlanesMesher::mesh` records.
-    let c = &mut out.counters;
-    c.insert("occupied_voxels".into(), map.len() as f64);
-    c.insert("polygons".into(), polygons as f64);
-    c.insert("planar_voxels".into(), planar as f64);
-    c.insert("map_bytes".into(), map.map_bytes() as f64);
-    c.insert(
-        "map_bytes_per_voxel".into(),
-        map.map_bytes() as f64 / map.len().max(1) as f64,
-    );
-    c.insert("points".into(), points as f64);
+    let out_ref = &mut out;
+    detached(py, || {
+        mb_voxel_planes::mesher::mesh_map(&map, &params, points, out_ref)
+    })?;
     Ok(out)
 }
 

@@ -223,8 +223,10 @@ impl Mesher for VoxelPlanesMesher {
     }
 }
 
-/// Mesh a built map into `out` (the phases after `accumulate`, and the counters).
-fn mesh_map(map: &VoxelMap, params: &MeshParams, points: u64, out: &mut MeshOutput) {
+/// Mesh a built map into `out`: the phases after `accumulate` and the counters
+/// (`occupied_voxels`, `polygons`, `planar_voxels`, `map_bytes`, `map_bytes_per_voxel`,
+/// `points`) that [`VoxelPlanesMesher`] reports, for callers that build the map themselves.
+pub fn mesh_map(map: &VoxelMap, params: &MeshParams, points: u64, out: &mut MeshOutput) {
     let (mesh, polygons, planar) = map.triangle_mesh_timed(params, &mut out.timings);
     out.mesh = mesh;
     let c = &mut out.counters;
