@@ -251,3 +251,35 @@ fn a_truncated_input_fails_located_and_writes_nothing() {
     assert!(String::from_utf8_lossy(&run.stderr).contains("streamed 1500000 points"));
     assert!(out.exists());
 }
+
+#[test]
+fn a_map_that_will_not_fit_is_refused_with_the_voxel_size_that_would() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("scene.ply");
+    mb_io::write_cloud_ply(&input, &shuffled_scene(1_500_000, 13), true).unwrap();
+    let out = dir.path().join("mesh.ply");
+    let run = |limit_mib: &str, s: &str| {
+        Command::new(env!("CARGO_BIN_EXE_meshbench"))
+            .env("MESHBENCH_MEM_LIMIT_MB", limit_mib)
+            .args(["mesh", "-s", s, "-o"])
+            .arg(&out)
+            .arg(&input)
+            .output()
+            .unwrap()
+    };
+    // At 5 mm the 1.4 M voxels' map and mesh need far more than 300 MiB less the reserve.
+    let refused = run("300", "0.005");
+    let stderr = String::from_utf8_lossy(&refused.stderr);
+    assert!(!refused.status.success());
+    assert!(stderr.contains("would fit"), "{stderr}");
+    assert!(stderr.contains("MESHBENCH_MEM_LIMIT_MB"), "{stderr}");
+    assert!(!out.exists());
+    // The same input at a coarse voxel size fits in the same limit.
+    let fits = run("300", "0.5");
+    assert!(
+        fits.status.success(),
+        "{}",
+        String::from_utf8_lossy(&fits.stderr)
+    );
+    assert!(out.exists());
+}
