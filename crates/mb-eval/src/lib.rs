@@ -82,6 +82,7 @@
 //! ```
 
 pub mod atomic;
+pub mod calibration;
 pub mod error;
 pub mod fonts;
 pub mod metrics;

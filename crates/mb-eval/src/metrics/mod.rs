@@ -10,6 +10,7 @@
 mod compression;
 mod distance;
 mod gt;
+mod protocol;
 mod sampling;
 mod stats;
 mod topology;
@@ -20,6 +21,10 @@ pub use distance::{
     point_segment_distance, point_triangle_distance, ClosestPoint, MeshDistance,
 };
 pub use gt::{ground_truth_metrics, GtMetrics};
+pub use protocol::{
+    crop_to_box, protocol_scores, published_protocol, voxel_downsample, ProtocolMetrics,
+    ProtocolParams,
+};
 pub use sampling::{
     reverse_distance, reverse_distance_points, sample_mesh_area_uniform, PointIndex,
 };
