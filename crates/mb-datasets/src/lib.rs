@@ -47,6 +47,7 @@
 //! assert_eq!(street.state, DatasetState::SimulateOnDemand);
 //! ```
 
+pub mod calibration;
 pub mod fetch;
 pub mod manifest;
 pub mod registry;
@@ -55,7 +56,7 @@ pub mod resolve;
 use std::path::PathBuf;
 
 pub use fetch::fetch;
-pub use manifest::{ArchiveKind, Manifest, ReadSettings, Simulation, Source};
+pub use manifest::{ArchiveKind, Calibration, Manifest, ReadSettings, Simulation, Source};
 pub use registry::{
     default_cache_dir, default_manifest_dir, DatasetState, DatasetStatus, Registry,
 };

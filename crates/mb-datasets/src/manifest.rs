@@ -38,6 +38,34 @@ pub struct Manifest {
     pub source: Option<Source>,
     /// The simulated look-alike.
     pub simulation: Option<Simulation>,
+    /// Real clouds the look-alike is calibrated against (`[[calibration]]` tables).
+    #[serde(default)]
+    pub calibration: Vec<Calibration>,
+}
+
+/// A real cloud of the look-alike's sensor class, and the profile at which the look-alike is
+/// simulated to be compared with it (`meshbench sim-compare`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Calibration {
+    /// The `mb-sim` calibration profile of the recipe (`mb_sim::calibration_profile`).
+    pub profile: String,
+    /// Sensor class: `terrestrial`, `lidar` or `depth-camera`.
+    pub sensor_class: String,
+    /// The real cloud: a file or 3DTK folder, relative to the workspace root (or absolute).
+    pub real: String,
+    /// Further files of the same real ensemble (e.g. the other frames of a depth-camera
+    /// sequence), whose scans follow those of `real`.
+    #[serde(default)]
+    pub more_real: Vec<String>,
+    /// Reader column spec for text or raw-record files, e.g. `x,y,z,intensity`.
+    pub columns: Option<String>,
+    /// Sensor origin (metres, the cloud's frame) for a real cloud that carries none.
+    pub sensor_origin: Option<[f64; 3]>,
+    /// Voxel size of the comparison (metres).
+    pub voxel_size: f64,
+    /// What the real cloud is, for listings.
+    pub note: Option<String>,
 }
 
 /// Reader settings for the real data.
@@ -202,6 +230,38 @@ impl Manifest {
                         "source.sha256 must be 64 hex digits (or omitted), got `{h}`"
                     )));
                 }
+            }
+        }
+        for c in &self.calibration {
+            let Some(sim) = &self.simulation else {
+                return Err(bad(
+                    "[[calibration]] needs a [simulation] to calibrate".into()
+                ));
+            };
+            if !mb_sim::CALIBRATION_PROFILES.contains(&(sim.scene.as_str(), c.profile.as_str())) {
+                return Err(bad(format!(
+                    "calibration profile `{}` is not one of mb-sim's for recipe `{}` ({})",
+                    c.profile,
+                    sim.scene,
+                    mb_sim::CALIBRATION_PROFILES
+                        .iter()
+                        .filter(|(r, _)| *r == sim.scene)
+                        .map(|(_, p)| *p)
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )));
+            }
+            if !["terrestrial", "lidar", "depth-camera"].contains(&c.sensor_class.as_str()) {
+                return Err(bad(format!(
+                    "calibration sensor_class `{}` must be terrestrial, lidar or depth-camera",
+                    c.sensor_class
+                )));
+            }
+            if !(c.voxel_size.is_finite() && c.voxel_size > 0.0) {
+                return Err(bad(format!(
+                    "calibration voxel_size must be positive metres, got {}",
+                    c.voxel_size
+                )));
             }
         }
         if let Some(sim) = &self.simulation {

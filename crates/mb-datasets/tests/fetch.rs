@@ -141,6 +141,7 @@ fn manifest(url: String, sha256: Option<String>, archive: ArchiveKind) -> Manife
             note: None,
         }),
         simulation: None,
+        calibration: Vec::new(),
     }
 }
 

@@ -5,7 +5,8 @@
 #![allow(clippy::expect_used)]
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use mb_sim::sensor::{simulate_scan, Sensor, TerrestrialScanner};
+use mb_sim::sensor::{Sensor, TerrestrialScanner};
+use mb_sim::simulate_scan;
 use nalgebra::Point3;
 
 fn bench(c: &mut Criterion) {
@@ -19,12 +20,14 @@ fn bench(c: &mut Criterion) {
         b.iter(|| simulate_scan(scene, &sensor, &recipe.poses[0], 0, 1).len())
     });
     let mut rng = mb_core::synth::SplitMix64::new(3);
+    // Anywhere in the square up to 15 m above its ground (the scene's box minus the outskirts).
+    let b = scene.bounds().expect("non-empty scene");
     let queries: Vec<Point3<f64>> = (0..10_000)
         .map(|_| {
             Point3::new(
-                rng.range(-45.0, 45.0),
-                rng.range(-35.0, 35.0),
-                rng.range(0.0, 15.0),
+                rng.range(b.min.x + 20.0, b.max.x - 20.0),
+                rng.range(b.min.y + 20.0, b.max.y - 20.0),
+                rng.range(b.min.z, b.min.z + 15.0),
             )
         })
         .collect();

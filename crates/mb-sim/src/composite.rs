@@ -191,6 +191,29 @@ impl Facade {
     }
 }
 
+impl Facade {
+    /// Window sills: a slab under every window, 10 cm wider than it, sticking 6 cm out of the
+    /// wall surface.
+    pub fn sills(&self, m: MaterialId) -> Vec<(Shape, MaterialId)> {
+        let rot = Rotation3::from_axis_angle(&Vector3::z_axis(), self.yaw);
+        self.openings
+            .iter()
+            .filter(|o| !o.door && o.z0 > 0.1)
+            .map(|o| {
+                let c = Vector3::new((o.x0 + o.x1) / 2.0, 0.0, o.z0 - 0.03);
+                (
+                    Shape::Cuboid(Cuboid {
+                        center: self.origin + rot * c,
+                        world_from_local: rot,
+                        half_extents: Vector3::new((o.x1 - o.x0) / 2.0 + 0.05, 0.06, 0.03),
+                    }),
+                    m,
+                )
+            })
+            .collect()
+    }
+}
+
 /// A street lamp: a pole of `height` and a spherical lantern on top.
 pub fn lamp_post(
     foot: Point3<f64>,

@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 use nalgebra::{Isometry3, Matrix3, Point3, Vector3};
 use rayon::prelude::*;
 
-use crate::sensor::SimScan;
+use crate::simulate::SimScan;
 use crate::SimError;
 
 /// The column layout written, as 3DTK names it.

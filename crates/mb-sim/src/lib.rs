@@ -1,51 +1,68 @@
 //! # mb-sim: scan simulator with exact ground truth
 //!
-//! Deterministic simulation of laser-scan ensembles of scenes built from analytic primitives,
-//! written in the 3DTK layout so that simulated and real data take the same reading path.
+//! Deterministic simulation of scan ensembles of scenes built from analytic primitives, with
+//! the artefacts of real sensors, written in the 3DTK layout so that simulated and real data
+//! take the same reading path.
 //!
 //! - [`shape`]: rectangles, oriented boxes, capped cylinders, spheres with exact closest-point,
-//!   distance and ray queries.
-//! - [`composite`]: façades with recessed windows and doors, lamp posts, benches, a column
-//!   monument, tables, cabinets, pipes, trees, cars.
+//!   distance and ray queries, and rigid motions of them.
+//! - [`composite`], [`clutter`]: façades with recessed windows, doors, sills and drainpipes, an
+//!   arcade, lamp posts, benches, a column monument, tables, chairs, cabinets, pipes, cars,
+//!   people, bicycles, bollards, bins, railings, overhead cables, café furniture, signs; trees
+//!   with several crown blobs, hedges and bushes.
 //! - [`scene`]: [`Scene`] with a bounding-volume hierarchy (median split, ≤ 4 primitives per leaf)
 //!   for ray casting and branch-and-bound nearest-surface queries; [`Scene::distance`],
-//!   [`Scene::closest_point`] and [`Scene::ground_truth_mesh`] are the ground truth.
-//! - [`sensor`]: a terrestrial scanner like the Riegl VZ-400 (360° × 100°, configurable steps,
-//!   3 mm range noise, max range, grazing-angle dropout) and a spinning 32-beam LiDAR moved along
-//!   a [`sensor::trajectory`]; per-point reflectance (albedo · cos incidence), colour and
-//!   temperature (a smooth per-surface field) and the noise-free hit of every ray.
+//!   [`Scene::closest_point`] and [`Scene::ground_truth_mesh`] are the ground truth. Materials
+//!   may be volumetric scatterers (foliage).
+//! - [`sensor`]: scan patterns: a rotating-head terrestrial scanner (Riegl VZ-400-like), a SICK
+//!   LMS nodded on a tilt unit (3DTK's Kurt3D robot), spinning multi-beam LiDARs (HDL-32E,
+//!   HDL-64E) over a field of view, a structured-light depth camera (Kinect v1).
+//! - [`model`]: what a ray measures ([`MeasurementModel`]): range- and reflectance-dependent
+//!   detection, range- and incidence-dependent noise, mixed pixels at depth edges, spurious
+//!   returns, no-echo readings at the maximum range, range resolution; per sensor class.
+//! - [`dynamics`]: people and cars that move between the scans, the sensor's own platform, and
+//!   the registration error of the recorded poses.
+//! - [`simulate`]: the two-pass simulation of one scan ([`SimScan`], each point labelled with
+//!   its [`ReturnKind`]).
 //! - [`dtk`]: `uos_rrgbt` writer (`x y z reflectance r g b temperature`, cm, left-handed y-up,
 //!   points in the scan frame, `scanNNN.pose` with `R = Rx·Ry·Rz`).
-//! - [`recipes`]: versioned look-alikes `thermogauss`, `thermolab`, `lidar-street`.
+//! - [`recipes`]: versioned look-alikes `thermogauss`, `thermolab`, `lidar-street`,
+//!   `tabletop`, and their calibration profiles ([`calibration_profile`]: a recipe's scene and
+//!   sensor model at the acquisition profile of a real cloud of its sensor class).
 //!
-//! **Algorithm.** Whitted-style ray casting (one primary ray per laser shot, no multiple
-//! returns) through a BVH (Wald, "On fast construction of SAH-based bounding volume
-//! hierarchies", 2007, here with the simpler median split); range noise Gaussian along the ray;
-//! dropout probability rising quadratically between two incidence angles. Each azimuth line has
-//! its own random stream seeded from `(seed, scan, line)` ([`sensor::stream_seed`]), so the
-//! output is bit-identical for every rayon thread count.
+//! **Algorithm.** Ray casting (one primary ray per shot, the first interaction only) through a
+//! BVH (Wald, "On fast construction of SAH-based bounding volume hierarchies", 2007, here with
+//! the simpler median split). Foliage scatters a ray after an exponentially distributed free
+//! path (Beer–Lambert attenuation) or lets it through. The measurement model follows the
+//! radar equation for detection (echo power ∝ ρ·cos θ / r²), a beam-footprint term for the
+//! incidence-dependent noise, the axial noise model of Nguyen, Izadi and Lovell (3DIMPVT 2012)
+//! and disparity quantisation for the depth camera. Every ray draws from its own generator
+//! seeded by `(seed, scan, line, ray)` ([`simulate::ray_seed`]), so the output is bit-identical
+//! for every rayon thread count. Only returns from static opaque surfaces
+//! ([`ReturnKind::Surface`]) are ground truth.
 //!
 //! **How it differs from its neighbours.** `mb_core::synth` samples surfaces directly (no
-//! sensor, no occlusion); this crate models the sensor: occlusion, angular sampling, range
-//! noise, dropouts and the scan-order structure the meshers see in real data. It does not depend
-//! on `mb-io`; `mb-datasets` reads the written folders back with the 3DTK reader.
+//! sensor, no occlusion); this crate models the sensor and the scene's disorder: occlusion,
+//! angular sampling, dropout, noise, edges, vegetation, clutter, motion and pose error, the
+//! scan-order structure the meshers see in real data. It does not depend on `mb-io`;
+//! `mb-datasets` reads the written folders back with the 3DTK reader and holds which real cloud
+//! each look-alike is calibrated against.
 //!
-//! **Performance** (2-core shared VM, release, medians of this machine's noisy runs): the
-//! thermogauss recipe — 3 scans of ≈1.9 M rays, 3.59 M points in all — generates *and* writes
-//! (175 MB of text) in 5.3–5.6 s:
-//! `cargo run --release -p mb-sim --example generate -- thermogauss /tmp/tg` (prints the time).
-//! Ray casting runs at ≈2.1 M rays/s on 2 threads; exact distance queries through the BVH at
-//! ≈1.1 M/s for points anywhere in the square, ≈9× the linear scan over its 593 primitives
-//! (`cargo bench -p mb-sim --bench raycast -- --warm-up-time 1 --measurement-time 3`).
+//! **Performance** (2-core shared VM under a load average of 8–9, release): the thermogauss
+//! recipe — 3 scans of 2.04 M rays, 3.61 M points in all — simulates *and* writes (176 MB of
+//! text) in 13.5 s: `cargo run --release -p mb-sim --example generate -- thermogauss /tmp/tg`
+//! (prints the time; `MB_SIM_KINDS=1` also counts the points of each kind).
 //!
-//! **Caveats.** Scanners are levelled (poses are position + yaw). The LiDAR scan is taken at one
-//! pose (no motion distortion within a revolution). Faces shared by touching primitives count as
-//! surface for [`Scene::distance`] (they are inside solids, where no measured point lies). The
-//! ground-truth mesh approximates curved surfaces with polygons; use the exact distance for
-//! metrics. Reflectance is a unitless `[0, 1]` value, not Riegl's dB scale.
+//! **Caveats.** A multi-beam sweep is taken at one pose (no motion distortion within a
+//! revolution). Faces shared by touching primitives count as surface for [`Scene::distance`]
+//! (they are inside solids, where no measured point lies). The ground-truth mesh approximates
+//! curved surfaces with polygons; use the exact distance for metrics. Foliage's ground truth is
+//! its envelope (the crown blobs). Reflectance is a unitless `[0, 1]` value, not Riegl's dB
+//! scale. The depth camera's noise is independent per pixel (a real one's is correlated over
+//! its matching window).
 //!
 //! ```
-//! use mb_sim::{SceneBuilder, Material, shape::{Shape, Cuboid, Rect}, sensor::*};
+//! use mb_sim::{SceneBuilder, Material, ReturnKind, shape::{Shape, Cuboid, Rect}, sensor::*};
 //! use nalgebra::Point3;
 //!
 //! let mut b = SceneBuilder::new("demo");
@@ -54,29 +71,43 @@
 //! b.add(Shape::Cuboid(Cuboid::from_corners(Point3::new(3.0, -1.0, 0.0), Point3::new(5.0, 1.0, 2.0))), grey);
 //! let scene = b.build();
 //! let sensor = Sensor::Terrestrial(TerrestrialScanner::riegl_vz400(2.0, 2.0));
-//! let scan = simulate_scan(&scene, &sensor, &ScanPose::new(0.0, 0.0, 1.5, 30.0), 0, 42);
+//! let pose = ScanPose::new(0.0, 0.0, 1.5, 30.0);
+//! let scan = mb_sim::simulate_scan(&scene, &sensor, &pose, 0, 42);
 //! assert!(scan.len() > 1000);
-//! // Every noise-free hit lies exactly on the scene's surface.
-//! assert!(scan.true_points_in_world.iter().all(|p| scene.distance(p) < 1e-9));
+//! // The noise-free point of every surface return lies exactly on the scene's surface.
+//! for (p, kind) in scan.true_points_in_world.iter().zip(&scan.kind) {
+//!     if *kind == ReturnKind::Surface {
+//!         assert!(scene.distance(p) < 1e-9);
+//!     }
+//! }
+//! // No foliage, nothing moving: no vegetation or moving returns.
+//! assert_eq!(scan.count(ReturnKind::Vegetation) + scan.count(ReturnKind::Moving), 0);
 //! // Same seed, same scan.
-//! assert_eq!(scan, simulate_scan(&scene, &sensor, &ScanPose::new(0.0, 0.0, 1.5, 30.0), 0, 42));
+//! assert_eq!(scan, mb_sim::simulate_scan(&scene, &sensor, &pose, 0, 42));
 //! ```
 
+pub mod clutter;
 pub mod composite;
 pub mod dtk;
+pub mod dynamics;
+pub mod model;
 pub mod recipes;
 pub mod scene;
 pub mod sensor;
 pub mod shape;
+pub mod simulate;
 
 use std::path::PathBuf;
 
-pub use recipes::{recipe, Recipe, RECIPE_NAMES};
+pub use dynamics::{Mover, RegistrationError};
+pub use model::MeasurementModel;
+pub use recipes::{calibration_profile, recipe, Recipe, CALIBRATION_PROFILES, RECIPE_NAMES};
 pub use scene::{
     Closest, Material, MaterialId, Primitive, Scene, SceneBuilder, SceneHit, ThermalModel,
 };
-pub use sensor::{simulate_scan, MultiBeamLidar, ScanPose, Sensor, SimScan, TerrestrialScanner};
+pub use sensor::{DepthCamera, MultiBeamLidar, ScanPose, Sensor, TerrestrialScanner};
 pub use shape::{Ray, Shape};
+pub use simulate::{simulate_scan, ReturnKind, SimScan};
 
 /// Errors of the simulator.
 #[derive(Debug, thiserror::Error)]
@@ -93,7 +124,7 @@ pub enum SimError {
     },
     /// No built-in recipe of that name.
     #[error(
-        "unknown simulation recipe `{0}`; known recipes: thermogauss, thermolab, lidar-street"
+        "unknown simulation recipe `{0}`; known recipes: thermogauss, thermolab, lidar-street, tabletop"
     )]
     UnknownRecipe(String),
 }

@@ -23,6 +23,10 @@ pub struct Material {
     pub temperature_c: f32,
     /// Amplitude of the smooth spatial temperature variation in °C.
     pub temperature_variation_c: f32,
+    /// Mean free path of a laser ray inside the primitive (metres) for volumetric scatterers
+    /// such as foliage: returns come from an exponentially distributed depth inside the volume
+    /// and some rays pass through. 0 for an opaque surface.
+    pub mean_free_path_m: f64,
 }
 
 impl Material {
@@ -40,7 +44,19 @@ impl Material {
             color,
             temperature_c,
             temperature_variation_c,
+            mean_free_path_m: 0.0,
         }
+    }
+
+    /// The material as a volumetric scatterer with the given mean free path (metres).
+    pub fn volumetric(mut self, mean_free_path_m: f64) -> Self {
+        self.mean_free_path_m = mean_free_path_m.max(0.0);
+        self
+    }
+
+    /// True for a volumetric scatterer.
+    pub fn is_volumetric(&self) -> bool {
+        self.mean_free_path_m > 0.0
     }
 }
 
@@ -146,6 +162,26 @@ impl SceneBuilder {
         }
     }
 
+    /// A builder that starts with `materials` (e.g. a scene's, for objects that move between
+    /// scans and must share its material ids).
+    pub fn with_materials(name: &str, materials: Vec<Material>) -> Self {
+        Self {
+            name: name.into(),
+            materials,
+            ..Self::default()
+        }
+    }
+
+    /// Move every primitive added so far rigidly by `motion` (e.g. into the frame of the first
+    /// scan).
+    pub fn transform(&mut self, motion: &nalgebra::Isometry3<f64>) -> &mut Self {
+        for p in &mut self.primitives {
+            p.shape = p.shape.transformed(motion);
+        }
+        self.thermal.sun_direction = motion.rotation * self.thermal.sun_direction;
+        self
+    }
+
     /// Register a material, returning its id.
     pub fn material(&mut self, m: Material) -> MaterialId {
         self.materials.push(m);
@@ -164,6 +200,11 @@ impl SceneBuilder {
             self.add(shape, material);
         }
         self
+    }
+
+    /// Number of primitives added so far.
+    pub fn primitive_count(&self) -> usize {
+        self.primitives.len()
     }
 
     /// Set the temperature field.

@@ -6,7 +6,7 @@
 //! surface, never zero inside the solid.
 
 use mb_core::Aabb;
-use nalgebra::{Point3, Rotation3, Unit, Vector3};
+use nalgebra::{Isometry3, Point3, Rotation3, Unit, Vector3};
 
 /// A ray `origin + t * dir`, `dir` of unit length, in the world frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -226,6 +226,33 @@ fn quadratic_roots(oo: f64, od: f64, dd: f64, r: f64) -> Option<(f64, f64)> {
 }
 
 impl Shape {
+    /// The same surface moved rigidly by `motion` (world to world).
+    pub fn transformed(&self, motion: &Isometry3<f64>) -> Shape {
+        let r = motion.rotation;
+        match self {
+            Shape::Rect(x) => Shape::Rect(Rect {
+                center: motion * x.center,
+                u: r * x.u,
+                v: r * x.v,
+                ..*x
+            }),
+            Shape::Cuboid(c) => Shape::Cuboid(Cuboid {
+                center: motion * c.center,
+                world_from_local: r.to_rotation_matrix() * c.world_from_local,
+                half_extents: c.half_extents,
+            }),
+            Shape::Cylinder(c) => Shape::Cylinder(Cylinder {
+                base: motion * c.base,
+                axis: Unit::new_normalize(r * c.axis.into_inner()),
+                ..*c
+            }),
+            Shape::Sphere(s) => Shape::Sphere(Sphere {
+                center: motion * s.center,
+                radius: s.radius,
+            }),
+        }
+    }
+
     /// Axis-aligned bounds.
     pub fn aabb(&self) -> Aabb {
         match self {

@@ -209,8 +209,9 @@ fn ground_truth_mesh_is_valid_and_close_to_the_surface() {
     let mesh = recipe.scene.ground_truth_mesh();
     assert!(mesh.validate().is_ok());
     assert!(mesh.triangle_count() > 100);
-    // Flat primitives are exact; curved ones are within the polygon sagitta (r·(1−cos(π/32))).
-    let max_sag = 0.7 * (1.0 - (std::f64::consts::PI / 32.0).cos()) + 1e-9;
+    // Flat primitives are exact; curved ones are within the polygon sagitta of their largest
+    // radius (0.7 m here): r·(1−cos(π/16)), the spheres' 16 rings being the coarser direction.
+    let max_sag = 0.7 * (1.0 - (std::f64::consts::PI / 16.0).cos()) + 1e-9;
     for v in &mesh.vertices {
         assert!(
             recipe.scene.distance(v) < 1e-9,
@@ -224,7 +225,8 @@ fn ground_truth_mesh_is_valid_and_close_to_the_surface() {
                 + mesh.vertices[t[2] as usize].coords)
                 / 3.0,
         );
-        assert!(recipe.scene.distance(&c) <= max_sag);
+        let d = recipe.scene.distance(&c);
+        assert!(d <= max_sag, "triangle centre {c} is {d} m off the surface");
     }
 }
 

@@ -4,8 +4,8 @@
 
 use mb_sim::dtk::{self, UosPose};
 use mb_sim::recipes;
-use mb_sim::sensor::{estimate_points, ScanPose, Sensor, TerrestrialScanner};
-use mb_sim::simulate_scan;
+use mb_sim::sensor::{ScanPose, Sensor, TerrestrialScanner};
+use mb_sim::{simulate_scan, ReturnKind};
 use nalgebra::{Point3, Vector3};
 
 fn in_pool<T: Send>(n: usize, f: impl FnOnce() -> T + Send) -> T {
@@ -36,32 +36,52 @@ fn deterministic_for_a_seed_and_thread_count_independent() {
 }
 
 #[test]
-fn hits_lie_on_the_surface_and_noise_is_millimetres() {
+fn surface_returns_lie_on_the_surface_with_millimetre_noise() {
     let r = recipes::thermogauss(true);
     let scan = r.simulate_scan(0, 1).unwrap();
-    let world_from_scan = scan.world_from_scan;
     let mut sq = 0.0;
-    for (p, t) in scan
+    let mut n = 0usize;
+    for ((p, t), k) in scan
         .points_in_scan
         .iter()
         .zip(&scan.true_points_in_world)
+        .zip(&scan.kind)
         .step_by(13)
     {
+        if *k != ReturnKind::Surface {
+            continue;
+        }
         assert!(r.scene.distance(t) < 1e-9, "true hit off surface");
-        let e = (world_from_scan * p - t).norm();
-        assert!(e < 0.03, "noise {e} too large for sigma 3 mm");
+        // Points are measured from the true pose; the recorded one (scan 0: exact) is stored.
+        let e = (scan.true_world_from_scan * p - t).norm();
+        // Far grazing hits spread by the footprint: 0.35 mrad · 100 m · tan 85° / √12 ≈ 0.1 m.
+        assert!(e < 0.6, "noise {e} m");
         sq += e * e;
+        n += 1;
     }
-    let rms = (sq / (scan.len() / 13) as f64).sqrt();
-    assert!(rms > 0.002 && rms < 0.004, "rms range noise {rms}");
+    let rms = (sq / n as f64).sqrt();
+    // 3 mm at normal incidence, more on oblique surfaces (the footprint term).
+    assert!(rms > 0.002 && rms < 0.008, "rms range noise {rms}");
+    assert_eq!(scan.world_from_scan, scan.true_world_from_scan);
     assert!(scan.temperature.iter().all(|t| (-10.0..80.0).contains(t)));
     assert!(scan.reflectance.iter().all(|v| (0.0..=1.0).contains(v)));
+    // Every effect shows up in a scan of the square.
+    for kind in [
+        ReturnKind::Surface,
+        ReturnKind::Vegetation,
+        ReturnKind::Mixed,
+        ReturnKind::Moving,
+        ReturnKind::Spurious,
+    ] {
+        assert!(scan.count(kind) > 0, "no {kind:?} returns");
+    }
+    assert!(scan.count(ReturnKind::Surface) * 10 > scan.len() * 8);
 }
 
 #[test]
 fn grazing_dropout_and_max_range() {
     // A flat ground only: with the scanner 1.6 m up, incidence 88° is reached 46 m out, so no
-    // point lies beyond; points beyond 75° (6 m) are thinned.
+    // surface point lies beyond.
     let mut b = mb_sim::SceneBuilder::new("ground");
     let m = b.material(mb_sim::Material::new("g", 0.3, [9, 9, 9], 10.0, 0.0));
     b.add(
@@ -73,71 +93,169 @@ fn grazing_dropout_and_max_range() {
     let scene = b.build();
     let sensor = Sensor::Terrestrial(TerrestrialScanner::riegl_vz400(1.0, 0.25));
     let scan = simulate_scan(&scene, &sensor, &ScanPose::new(0.0, 0.0, 1.6, 0.0), 0, 3);
+    let surface = |k: &ReturnKind| *k == ReturnKind::Surface;
     let max_r = scan
         .true_points_in_world
         .iter()
-        .map(|p| (p.x * p.x + p.y * p.y).sqrt())
+        .zip(&scan.kind)
+        .filter(|(_, k)| surface(k))
+        .map(|(p, _)| (p.x * p.x + p.y * p.y).sqrt())
         .fold(0.0, f64::max);
     assert!(max_r < 1.6 * 88f64.to_radians().tan() + 1e-6, "{max_r}");
     assert!(max_r > 20.0);
+    // One continuous surface has no depth edges, hence no mixed pixels.
+    assert_eq!(scan.count(ReturnKind::Mixed), 0);
 }
 
 #[test]
 fn recipe_point_counts_in_range() {
-    // Estimated from a strided subset of the full-resolution rays (cheap in a debug test).
-    let r = recipes::thermogauss(false);
-    assert_eq!(r.poses.len(), 3);
-    for p in &r.poses {
-        let est = estimate_points(&r.scene, &r.sensor, p, 8);
-        println!("thermogauss estimate {est}");
-        assert!(
-            (1.0e6..1.45e6).contains(&est),
-            "thermogauss scan estimate {est}"
-        );
-    }
-    let lab = recipes::thermolab(false);
-    assert_eq!(lab.poses.len(), 8);
-    for p in &lab.poses {
-        let est = estimate_points(&lab.scene, &lab.sensor, p, 4);
-        println!("thermolab estimate {est}");
-        assert!(
-            (3.0e5..4.5e5).contains(&est),
-            "thermolab scan estimate {est}"
-        );
-    }
-    let street = recipes::lidar_street(false);
-    assert!(street.poses.len() >= 100);
-    let est = estimate_points(&street.scene, &street.sensor, &street.poses[60], 2);
-    println!("street estimate {est}");
-    assert!(
-        (2.5e4..5.0e4).contains(&est),
-        "lidar-street scan estimate {est}"
-    );
-    // Real counts of a quick scan match the estimate.
+    // The quick variants, fully simulated (the full ones have 16x the rays).
     let q = recipes::thermogauss(true);
-    let real = q.simulate_scan(1, 5).unwrap().len() as f64;
-    let est = estimate_points(&q.scene, &q.sensor, &q.poses[1], 1);
-    assert!(
-        (real - est).abs() / est < 0.02,
-        "real {real} vs estimate {est}"
+    assert_eq!(
+        (q.poses.len(), recipes::thermogauss(false).poses.len()),
+        (3, 3)
     );
+    for i in 0..3 {
+        let n = q.simulate_scan(i, 1).unwrap().len();
+        assert!(
+            (55_000..95_000).contains(&n),
+            "thermogauss quick scan {i}: {n}"
+        );
+    }
+    let lab = recipes::thermolab(true);
+    assert_eq!(lab.poses.len(), 8);
+    let n = lab.simulate_scan(3, 1).unwrap().len();
+    assert!((18_000..32_000).contains(&n), "thermolab quick scan: {n}");
+    let street = recipes::lidar_street(true);
+    assert_eq!(street.poses.len(), 30);
+    let n = street.simulate_scan(15, 1).unwrap().len();
+    assert!(
+        (12_000..25_000).contains(&n),
+        "lidar-street quick scan: {n}"
+    );
+    let table = recipes::tabletop(true);
+    let n = table.simulate_scan(0, 1).unwrap().len();
+    assert!((200_000..290_000).contains(&n), "tabletop frame: {n}");
 }
 
 #[test]
 fn lidar_street_moves_along_the_trajectory() {
     let r = recipes::lidar_street(true);
     assert_eq!(r.poses.len(), 30);
-    let first = r.poses[0].position_in_world;
-    let last = r.poses[29].position_in_world;
+    // The world frame is the first scan's sensor frame.
+    let first = r.poses[0].position_in_world();
+    assert!(first.coords.norm() < 1e-9);
+    let last = r.poses[29].position_in_world();
     assert!((last - first).norm() > 100.0);
     let scan = r.simulate_scan(10, 2).unwrap();
     assert!(scan.len() > 3_000, "{}", scan.len());
-    assert!(scan
-        .true_points_in_world
-        .iter()
-        .all(|p| r.scene.distance(p) < 1e-9));
+    for (p, k) in scan.true_points_in_world.iter().zip(&scan.kind) {
+        if *k == ReturnKind::Surface {
+            assert!(r.scene.distance(p) < 1e-9);
+        }
+    }
+    // The recorded pose is off the true one by about a centimetre.
+    let err = (scan.world_from_scan.translation.vector
+        - scan.true_world_from_scan.translation.vector)
+        .norm();
+    assert!(err > 1e-4 && err < 0.05, "{err}");
 }
 
+#[test]
+fn all_effects_are_thread_count_independent() {
+    // Mixed pixels read neighbouring lines, foliage scatters, people move, poses are off,
+    // the depth camera quantises: none of it may depend on the number of threads.
+    let tg = mb_sim::calibration_profile("thermogauss", "3dtk-sample").unwrap();
+    let cam = recipes::tabletop(true);
+    let one = in_pool(1, || {
+        (
+            tg.simulate_scan(1, 4).unwrap(),
+            cam.simulate_scan(0, 4).unwrap(),
+        )
+    });
+    for n in [2, 8] {
+        let other = in_pool(n, || {
+            (
+                tg.simulate_scan(1, 4).unwrap(),
+                cam.simulate_scan(0, 4).unwrap(),
+            )
+        });
+        assert!(one == other, "{n} threads differ from 1");
+    }
+    assert!(one.0.count(ReturnKind::Platform) > 0 && one.0.count(ReturnKind::NoEcho) > 0);
+}
+
+#[test]
+fn depth_camera_quantises_depth_and_casts_projector_shadows() {
+    let cam = recipes::tabletop(true);
+    let Sensor::DepthCamera(k) = &cam.sensor else {
+        panic!("tabletop has a depth camera");
+    };
+    let scan = cam.simulate_scan(0, 2).unwrap();
+    let fb = k.disparity_focal_px * k.baseline_m;
+    for p in scan.points_in_scan.iter().step_by(97) {
+        // Depth along the optical axis sits on the disparity lattice fb / (m·step).
+        let steps = fb / p.x / k.disparity_step_px;
+        assert!(
+            (steps - steps.round()).abs() < 1e-6,
+            "depth {} off the lattice",
+            p.x
+        );
+    }
+    // Fewer returns than valid pixels: the projector's shadows beside the boxes, dropouts.
+    let valid = (k.width - 7 - 32) * (k.height - 16 - 5);
+    assert!(scan.rays_cast == valid && scan.len() < valid && scan.len() > valid * 8 / 10);
+}
+
+#[test]
+fn foliage_scatters_inside_and_lets_rays_through() {
+    // A foliage ball 1.5 m in radius in front of a wall, seen from 10 m.
+    let mut b = mb_sim::SceneBuilder::new("crown");
+    let wall = b.material(mb_sim::Material::new("wall", 0.6, [9, 9, 9], 10.0, 0.0));
+    let leaves =
+        b.material(mb_sim::Material::new("leaves", 0.5, [9, 90, 9], 10.0, 0.0).volumetric(0.7));
+    b.add(
+        mb_sim::Shape::Rect(mb_sim::shape::Rect::new(
+            Point3::new(15.0, 0.0, 0.0),
+            Vector3::y(),
+            Vector3::z(),
+            10.0,
+            10.0,
+        )),
+        wall,
+    );
+    let crown = mb_sim::shape::Sphere {
+        center: Point3::new(10.0, 0.0, 0.0),
+        radius: 1.5,
+    };
+    b.add(mb_sim::Shape::Sphere(crown), leaves);
+    let scene = b.build();
+    let mut scanner = TerrestrialScanner::riegl_vz400(0.25, 0.25);
+    scanner.azimuth_range_deg = (-8.0, 8.0);
+    scanner.min_elevation_deg = -8.0;
+    scanner.max_elevation_deg = 8.0;
+    let sensor = Sensor::Terrestrial(scanner);
+    let scan = simulate_scan(&scene, &sensor, &ScanPose::new(0.0, 0.0, 0.0, 0.0), 0, 9);
+    let mut inside = 0;
+    let mut behind = 0;
+    for (t, k) in scan.true_points_in_world.iter().zip(&scan.kind) {
+        let d = (t - crown.center).norm();
+        match k {
+            ReturnKind::Vegetation => {
+                assert!(
+                    d <= crown.radius + 1e-6,
+                    "vegetation return outside the crown"
+                );
+                inside += 1;
+            }
+            ReturnKind::Surface if t.x > 14.9 && t.y.abs() < 1.0 && t.z.abs() < 1.0 => behind += 1,
+            _ => {}
+        }
+    }
+    assert!(inside > 500, "{inside}");
+    // The wall right behind the crown centre is seen through gaps.
+    assert!(behind > 5, "{behind}");
+}
 // ---- 3DTK output: a tiny independent parser -------------------------------------------
 
 fn parse_pose(text: &str) -> ([f64; 3], [f64; 3]) {
@@ -163,16 +281,18 @@ fn rot_deg(a: [f64; 3]) -> nalgebra::Matrix3<f64> {
 #[test]
 fn dtk_output_round_trips_through_an_independent_parser() {
     let r = recipes::thermolab(true);
-    let scan = r.simulate_scan(2, 9).unwrap();
+    // Scan 1 turns 45° from scan 0 (the world frame): far from the angles' gimbal lock at 90°.
+    let scan = r.simulate_scan(1, 9).unwrap();
     let dir = tempfile::tempdir().unwrap();
     let (path, bytes) = dtk::write_scan(dir.path(), &scan).unwrap();
-    assert_eq!(path.file_name().unwrap(), "scan002.3d");
+    assert_eq!(path.file_name().unwrap(), "scan001.3d");
     assert!(bytes > 0);
-    let pose_text = std::fs::read_to_string(dir.path().join("scan002.pose")).unwrap();
+    let pose_text = std::fs::read_to_string(dir.path().join("scan001.pose")).unwrap();
     let (t, a) = parse_pose(&pose_text);
-    // Yaw-only pose: rotation about the uos y axis only, and non-zero.
+    // A levelled pose (yaw about the uos y axis) with a registration error of hundredths of
+    // a degree in the other angles.
     assert!(
-        a[0].abs() < 1e-9 && a[2].abs() < 1e-9 && a[1].abs() > 1.0,
+        a[0].abs() < 0.3 && a[2].abs() < 0.3 && a[1].abs() > 1.0,
         "{a:?}"
     );
     let rot = rot_deg(a);

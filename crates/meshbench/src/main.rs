@@ -1,9 +1,12 @@
 //! `meshbench`: mesh point-cloud ensembles with voxel planes, marching cubes or greedy
 //! projection, and measure them side by side (speed, point-to-surface error, compression).
 //!
-//! Subcommands: `info`, `mesh`, `methods`, `datasets`, `eval`. Run `meshbench help <cmd>`.
+//! Subcommands: `info`, `mesh`, `methods`, `datasets`, `eval`, `sim-compare`. Run
+//! `meshbench help <cmd>`.
 
 use meshbench::{alloc, commands, eval, params, ReadArgs};
+
+mod sim_compare;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -68,6 +71,9 @@ enum Command {
     },
     /// Run the evaluation on a named dataset or a path; writes results/<name>/
     Eval(eval::EvalArgs),
+    /// Compare a simulated cloud with a real one: the statistics that decide how meshers
+    /// behave, their total-variation distances, CSV and overlaid plots
+    SimCompare(sim_compare::SimCompareArgs),
 }
 
 #[derive(Subcommand, Debug)]
@@ -128,10 +134,13 @@ fn main() -> ExitCode {
             Ok(())
         }
         Command::Datasets { action, cache } => match action {
-            None | Some(DatasetAction::List) => commands::datasets_list(cache),
+            None | Some(DatasetAction::List) => {
+                commands::datasets_list(cache).and_then(|()| sim_compare::print_calibrations())
+            }
             Some(DatasetAction::Fetch { name }) => commands::datasets_fetch(&name, cache),
         },
         Command::Eval(args) => eval::run(args, given),
+        Command::SimCompare(args) => sim_compare::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
