@@ -15,7 +15,9 @@
 //! - **Isolated returns**: a share of the rays returns from dust, insects or spray somewhere in
 //!   front of the target (or in empty space), uniformly in range.
 //! - **No-return readings**: some sensors report a ray without an echo at their maximum range
-//!   (SICK LMS does); `max_range_reports` is the share of echo-less rays that do.
+//!   (SICK LMS does): `max_range_reports` is the share of the shots at a surface that return no
+//!   detectable echo (too dark, too far, too oblique) which do, `open_sky_reports` the share of
+//!   those that hit nothing at all.
 
 /// The measurement model of one sensor.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -49,8 +51,10 @@ pub struct MeasurementModel {
     pub isolated_return_share: f64,
     /// Spurious returns lie within this range (metres).
     pub isolated_return_max_range_m: f64,
-    /// Share of echo-less rays reported at the maximum range.
+    /// Share of the undetected shots at a surface reported at the maximum range.
     pub max_range_reports: f64,
+    /// Share of the shots that hit nothing reported at the maximum range.
+    pub open_sky_reports: f64,
     /// Range resolution of the output (metres); 0 for none.
     pub range_resolution_m: f64,
 }
@@ -76,13 +80,15 @@ impl MeasurementModel {
             isolated_return_share: 2e-4,
             isolated_return_max_range_m: 60.0,
             max_range_reports: 0.0,
+            open_sky_reports: 0.0,
             range_resolution_m: 0.0,
         }
     }
 
     /// A SICK LMS 2xx-like model (time of flight, 32 m mode): 0.1–32.77 m, σ 12 mm, 0.25°
     /// divergence (a footprint of 4.4 cm at 10 m, so edges mix), half-detection at 30 m for
-    /// ρ = 0.1, echo-less rays reported at 32.77 m, millimetre output.
+    /// ρ = 0.1, half of the undetected shots at a surface reported at 32.77 m (none into open
+    /// sky), millimetre output.
     pub fn sick_lms() -> Self {
         Self {
             min_range_m: 0.08,
@@ -99,7 +105,8 @@ impl MeasurementModel {
             mixed_pixel_share: 1.0,
             isolated_return_share: 2e-3,
             isolated_return_max_range_m: 32.0,
-            max_range_reports: 0.1,
+            max_range_reports: 0.5,
+            open_sky_reports: 0.0,
             range_resolution_m: 0.001,
         }
     }
@@ -107,7 +114,9 @@ impl MeasurementModel {
     /// A Velodyne HDL-like model: 1–120 m, σ 5 mm + 0.4 mm per metre (plane-fit residuals of
     /// the KITTI sweep: 5 mm within 8 m, 8 mm at 8–15 m; the data sheet's "< 2 cm" is a bound),
     /// 2 mrad divergence, half-detection at 120 m for ρ = 0.8 (≈ 50 m on ρ = 0.1 pavement, the
-    /// data sheet's figures), grazing dropout 80°–89°.
+    /// data sheet's figures), grazing dropout 80°–89°, a third of the footprint-straddling
+    /// edge rays mixed (the strongest echo wins more often than not: about 4 % of a KITTI-like
+    /// sweep's points are mixed).
     pub fn velodyne() -> Self {
         Self {
             min_range_m: 1.0,
@@ -121,10 +130,11 @@ impl MeasurementModel {
             detection_steepness: 6.0,
             grazing_start_deg: 80.0,
             grazing_max_deg: 89.0,
-            mixed_pixel_share: 1.0,
+            mixed_pixel_share: 0.3,
             isolated_return_share: 5e-4,
             isolated_return_max_range_m: 30.0,
             max_range_reports: 0.0,
+            open_sky_reports: 0.0,
             range_resolution_m: 0.002,
         }
     }
@@ -151,6 +161,7 @@ impl MeasurementModel {
             isolated_return_share: 0.0,
             isolated_return_max_range_m: 0.0,
             max_range_reports: 0.0,
+            open_sky_reports: 0.0,
             range_resolution_m: 0.0,
         }
     }

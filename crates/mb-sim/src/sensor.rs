@@ -135,11 +135,11 @@ impl TerrestrialScanner {
     }
 
     /// A SICK LMS 2xx nodded on a pan-tilt unit, as on the Kurt3D robot of 3DTK's sample scans:
-    /// fans of 180° at 0.5°, 226 pitches 0.5169° apart from −48.7° to +67.6°.
+    /// fans of 180° at 0.5°, 226 pitches 0.51688° apart from −48.7° to +67.6°.
     pub fn pitching_sick() -> Self {
         Self {
             horizontal_step_deg: 0.5,
-            vertical_step_deg: 0.5169,
+            vertical_step_deg: 0.51688,
             min_elevation_deg: -48.7,
             max_elevation_deg: 67.6,
             azimuth_range_deg: (-90.0, 90.0),

@@ -468,8 +468,9 @@ fn measure(
         out.k.push(temp + 0.1 * n_temp as f32);
         out.id.push(id);
     };
-    let no_echo = |push: &mut dyn FnMut(f64, Point3<f64>, ReturnKind, f64, Rgb, f32, u32)| {
-        if u_no_echo < model.max_range_reports {
+    let no_echo = |push: &mut dyn FnMut(f64, Point3<f64>, ReturnKind, f64, Rgb, f32, u32),
+                   share: f64| {
+        if u_no_echo < share {
             let r = model.max_range_m;
             push(
                 r,
@@ -500,7 +501,7 @@ fn measure(
                 u32::MAX,
             );
         } else {
-            no_echo(&mut push);
+            no_echo(&mut push, model.open_sky_reports);
         }
         return;
     }
@@ -517,7 +518,7 @@ fn measure(
     if cast.t < model.min_range_m
         || u_detect >= model.detection_probability(cast.t, albedo, cos_inc)
     {
-        no_echo(&mut push);
+        no_echo(&mut push, model.max_range_reports);
         return;
     }
     let hit_point = ray.at(cast.t);

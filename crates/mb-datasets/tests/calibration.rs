@@ -1,0 +1,83 @@
+//! Every look-alike stays calibrated: at each `[[calibration]]` profile of its manifest, the
+//! simulated cloud's calibration statistics (spacing over range, points per voxel, planarity,
+//! sparse-voxel share) are within a total variation of 0.15 of the real cloud's. A recipe
+//! change that drifts outside fails here. Entries whose real cloud is absent or unreadable
+//! (e.g. raw float32 records before `mb_io` reads them) are skipped with a notice.
+
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use mb_datasets::calibration as cal;
+use mb_datasets::Registry;
+use mb_eval::calibration::{compare, CalibrationStatistics, StatisticsOptions};
+
+/// The calibration target of issue 17.
+const TARGET: f64 = 0.15;
+
+#[test]
+fn every_look_alike_is_within_the_target_of_its_real_cloud() {
+    let registry = Registry::load(&mb_datasets::default_manifest_dir()).unwrap();
+    let root = cal::workspace_root(&registry);
+    let entries = cal::calibrations(&registry);
+    // Every profile mb-sim offers is registered against a real cloud.
+    for (recipe, profile) in mb_sim::CALIBRATION_PROFILES {
+        assert!(
+            entries.iter().any(|(m, c)| {
+                m.simulation.as_ref().is_some_and(|s| s.scene == recipe) && c.profile == profile
+            }),
+            "profile {recipe}/{profile} is in no manifest's [[calibration]]"
+        );
+    }
+    let mut failures = Vec::new();
+    let mut checked = 0;
+    for (manifest, entry) in entries {
+        let (real, path) = match cal::read_real(entry, &root) {
+            Ok(r) => r,
+            Err(e) => {
+                println!(
+                    "NOTICE: skipping {} at {}: the real cloud is not readable here ({e})",
+                    manifest.name, entry.profile
+                );
+                continue;
+            }
+        };
+        let t0 = std::time::Instant::now();
+        let (simulated, version, seed) = cal::simulate_profile(manifest, entry).unwrap();
+        let s = entry.voxel_size;
+        let sim = CalibrationStatistics::of_ensemble(&simulated, s, &StatisticsOptions::default())
+            .unwrap();
+        let real = CalibrationStatistics::of_ensemble(
+            &real,
+            s,
+            &StatisticsOptions {
+                fallback_sensor_origin: entry.sensor_origin.map(nalgebra::Point3::from),
+            },
+        )
+        .unwrap();
+        println!(
+            "{} v{version} seed {seed} at {} against {} ({:.1} s):",
+            manifest.name,
+            entry.profile,
+            path.display(),
+            t0.elapsed().as_secs_f64()
+        );
+        for row in compare(&sim, &real) {
+            println!(
+                "  {:<20} simulated {:>9.5} real {:>9.5} distance {:.3}",
+                row.statistic, row.simulated, row.real, row.distance
+            );
+            if !(row.distance <= TARGET) {
+                failures.push(format!(
+                    "{} at {}: {} distance {:.3} > {TARGET}",
+                    manifest.name, entry.profile, row.statistic, row.distance
+                ));
+            }
+        }
+        checked += 1;
+    }
+    println!("{checked} calibration(s) checked");
+    assert!(
+        failures.is_empty(),
+        "recipes drifted:\n{}",
+        failures.join("\n")
+    );
+}
