@@ -1,15 +1,19 @@
 //! # mb-datasets: named datasets, fetch, and resolution to real or simulated data
 //!
 //! The registry of the evaluation data. `datasets/` at the workspace root holds one TOML
-//! [`Manifest`] per named set (`thermogauss`, `thermolab`, `lidar-street`) with its provenance,
-//! format, units, scan count, default voxel sizes, a download [`manifest::Source`] (archive
-//! address, optional SHA-256) and/or a [`manifest::Simulation`] recipe of `mb-sim`.
+//! [`Manifest`] per named set (`thermogauss`, `thermolab`, `lidar-street`, `tabletop`) with its
+//! provenance, format, units, scan count, default voxel sizes, a download [`manifest::Source`]
+//! (archive address, optional SHA-256) and/or a [`manifest::Simulation`] recipe of `mb-sim`,
+//! and the real clouds the look-alike is calibrated against ([`manifest::Calibration`]).
 //!
 //! - [`Registry::load`] reads the manifests; [`Registry::list`] reports each set's
 //!   [`DatasetState`] (present, simulated, downloadable, simulate-on-demand) in the cache.
 //! - [`fetch`] downloads (ureq), verifies the checksum when recorded, unpacks `.tar.gz`, `.tar`
 //!   or `.zip` inside `<cache>/.partial/`, checks the scans read with `mb_io::read_input`, and
 //!   only then renames them to `<cache>/real/NAME/`: a failed download leaves nothing behind.
+//! - [`calibration`]: the `[[calibration]]` entries of the manifests — which real cloud of its
+//!   sensor class each look-alike is compared with, at which mb-sim profile and voxel size — and
+//!   the pair of ensembles to compare ([`calibration::load_pair`]).
 //! - [`resolve`] turns a name or a path into a [`Resolved`] ensemble with its [`Provenance`]
 //!   (`real` / `simulated` / `user`, seed and recipe version) for every CSV row. A registered
 //!   name uses the real data when cached; otherwise the simulated look-alike is generated once
@@ -23,8 +27,8 @@
 //! `<workspace>/cache`, or `$MESHBENCH_CACHE`, see [`default_cache_dir`]) writes its own
 //! `.gitignore` so generated data never enter git.
 //!
-//! **Performance** (2-core shared VM, release): resolving `thermogauss` the first time
-//! generates and writes the 3 × 1.2 M-point simulation in ≈6 s, then reads it back through
+//! **Performance** (2-core shared VM under load, release): resolving `thermogauss` the first
+//! time generates and writes the 3 × 1.2 M-point simulation in ≈14 s, then reads it back through
 //! `mb_io`; later runs only read. Measure with
 //! `cargo test --release -p mb-datasets --test resolve -- --ignored --nocapture`.
 //!

@@ -18,7 +18,7 @@ fn registry_in(cache: &Path) -> Registry {
 fn shipped_manifests_load_and_list() {
     let cache = tempfile::tempdir().unwrap();
     let reg = registry_in(cache.path());
-    assert_eq!(reg.names(), "lidar-street, thermogauss, thermolab");
+    assert_eq!(reg.names(), "lidar-street, tabletop, thermogauss, thermolab");
     let tg = reg.get("thermogauss").unwrap();
     assert_eq!(tg.scan_count, 3);
     assert!(tg.read.reflectance_is_temperature);
@@ -44,6 +44,7 @@ fn shipped_manifests_load_and_list() {
         states,
         vec![
             ("lidar-street".to_string(), DatasetState::SimulateOnDemand),
+            ("tabletop".to_string(), DatasetState::SimulateOnDemand),
             ("thermogauss".to_string(), DatasetState::Downloadable),
             ("thermolab".to_string(), DatasetState::Downloadable),
         ]
@@ -169,18 +170,21 @@ fn simulated_quick_set_is_generated_once_labelled_and_read_back_like_real_data()
         .iter()
         .step_by(101)
         .all(|q| gt.scene.distance(q) < 1e-9));
-    // The measured points are within a few sigma of the true surface.
-    let worst = read
+    // Nearly all measured points are within a few sigma of the true surface (people, foliage,
+    // mixed pixels and spurious returns are not on it; the pose is off by about a centimetre).
+    let sampled: Vec<f64> = read
         .cloud
         .positions
         .iter()
         .step_by(53)
         .map(|q| gt.scene.distance(q))
-        .fold(0.0, f64::max);
-    assert!(worst < 0.03, "{worst}");
+        .collect();
+    let near = sampled.iter().filter(|d| **d < 0.03).count();
+    assert!(near * 100 > sampled.len() * 95, "{near} of {}", sampled.len());
 
     // Second resolve reuses the cache (marker untouched) and says so.
-    let dir = registry::sim_dir(cache.path(), "thermolab", 1, 1, true);
+    let v = mb_sim::recipes::recipe_version("thermolab").unwrap();
+    let dir = registry::sim_dir(cache.path(), "thermolab", v, 1, true);
     let t_marker = std::fs::metadata(dir.join(SIM_MARKER))
         .unwrap()
         .modified()
@@ -216,7 +220,8 @@ fn simulated_quick_set_is_generated_once_labelled_and_read_back_like_real_data()
 fn stale_or_incomplete_simulation_is_regenerated() {
     let cache = tempfile::tempdir().unwrap();
     let reg = registry_in(cache.path());
-    let dir = registry::sim_dir(cache.path(), "lidar-street", 1, 1, true);
+    let v = mb_sim::recipes::recipe_version("lidar-street").unwrap();
+    let dir = registry::sim_dir(cache.path(), "lidar-street", v, 1, true);
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("scan000.3d"), "garbage half written\n").unwrap();
     let r = resolve("lidar-street", &reg, cache.path(), true).unwrap();

@@ -12,6 +12,15 @@
 //!   LiDAR mapping papers such as SHINE-Mapping and PIN-SLAM after Knapitsch et al.'s Tanks and
 //!   Temples), compression in bytes and counts ([`metrics::Compression`]) and a topology
 //!   summary ([`metrics::topology_summary`]).
+//! - [`metrics::published_protocol`]: the mesh-evaluation protocol of SHINE-Mapping and
+//!   PIN-SLAM (crop to the reference's box, area-uniform samples, voxel down-sampling,
+//!   accuracy truncated, completeness clamped, Chamfer-L1/L2, precision / recall / F-score at τ;
+//!   [`metrics::ProtocolParams::mai_city`], [`metrics::ProtocolParams::newer_college`]), so
+//!   figures can be set beside published tables.
+//! - [`calibration`]: the statistics that decide how meshers behave on a cloud (exact
+//!   nearest-neighbour spacing over range, points per voxel, per-voxel planarity, sparse-voxel
+//!   share), their total-variation distance between a simulated and a real cloud, and overlaid
+//!   plots.
 //! - [`plots`]: line, scatter and grouped bar charts with plotters, PNG and SVG, titles, units,
 //!   legends (placed where they cover the fewest points), log axes with 1-2-5 ticks.
 //! - [`render`]: a deterministic CPU rasteriser (z-buffer, two-sided Lambert + ambient, colour

@@ -5,6 +5,7 @@
 //! - [`reverse_distance`]: area-uniform mesh samples ([`sample_mesh_area_uniform`]) → nearest
 //!   input point ([`PointIndex`], kiddo).
 //! - [`ground_truth_metrics`]: accuracy, completeness, Chamfer-L1, precision/recall/F-score.
+//! - [`published_protocol`]: SHINE-Mapping / PIN-SLAM's `eval_mesh` against reference points.
 //! - [`Compression`], [`topology_summary`].
 
 mod compression;
