@@ -43,30 +43,16 @@ pub struct SimCompareArgs {
     /// Calibration profile to use instead of matching REAL's path
     #[arg(long)]
     pub profile: Option<String>,
-    /// Sensor origin `x,y,z` (metres) for real scans without one
-    #[arg(long, value_parser = parse_point)]
-    pub sensor_origin: Option<Point3<f64>>,
     /// Dataset cache folder (default: ./cache, or $MESHBENCH_CACHE)
     #[arg(long)]
     pub cache: Option<PathBuf>,
     /// Worker threads (default: all cores)
     #[arg(long)]
     pub threads: Option<usize>,
-    /// Reader options for REAL when it is a path
+    /// Reader options for REAL when it is a path (`--sensor-origin` also serves a registered
+    /// real cloud whose scans have no sensor position)
     #[command(flatten)]
     pub read: ReadArgs,
-}
-
-fn parse_point(s: &str) -> Result<Point3<f64>, String> {
-    let v: Vec<f64> = s
-        .split(',')
-        .map(|t| t.trim().parse::<f64>())
-        .collect::<Result<_, _>>()
-        .map_err(|e| format!("`{s}`: {e} (expected x,y,z in metres)"))?;
-    match v.as_slice() {
-        [x, y, z] if v.iter().all(|c| c.is_finite()) => Ok(Point3::new(*x, *y, *z)),
-        _ => Err(format!("`{s}`: expected three finite numbers x,y,z")),
-    }
 }
 
 /// One side of the comparison.
@@ -167,7 +153,7 @@ fn run_in_pool(args: SimCompareArgs) -> Result<()> {
         }
         None => from_path_or_dataset(&args.real, &registry, &cache, &args.read)?,
     };
-    real.fallback_origin = args.sensor_origin.or(entry_origin);
+    real.fallback_origin = args.read.sensor_origin.map(Point3::from).or(entry_origin);
     let Some(voxel_size) = args.voxel_size.or(entry.map(|e| e.voxel_size)) else {
         bail!(
             "--voxel-size is needed: `{}` has no calibration entry for {}",
