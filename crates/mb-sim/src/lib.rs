@@ -48,10 +48,11 @@
 //! `mb-datasets` reads the written folders back with the 3DTK reader and holds which real cloud
 //! each look-alike is calibrated against.
 //!
-//! **Performance** (2-core shared VM under a load average of 8–9, release): the thermogauss
+//! **Performance** (2-core shared VM under a load average of 10–11, release): the thermogauss
 //! recipe — 3 scans of 2.04 M rays, 3.61 M points in all — simulates *and* writes (176 MB of
-//! text) in 13.5 s: `cargo run --release -p mb-sim --example generate -- thermogauss /tmp/tg`
-//! (prints the time; `MB_SIM_KINDS=1` also counts the points of each kind).
+//! text) in 17.8 s wall, 4.9 s of user CPU (median of 3):
+//! `cargo run --release -p mb-sim --example generate -- thermogauss /tmp/tg` (prints the time;
+//! `MB_SIM_KINDS=1` also counts the points of each kind).
 //!
 //! **Caveats.** A multi-beam sweep is taken at one pose (no motion distortion within a
 //! revolution). Faces shared by touching primitives count as surface for [`Scene::distance`]
