@@ -65,7 +65,7 @@ fn every_look_alike_is_within_the_target_of_its_real_cloud() {
                 "  {:<20} simulated {:>9.5} real {:>9.5} distance {:.3}",
                 row.statistic, row.simulated, row.real, row.distance
             );
-            if !(row.distance <= TARGET) {
+            if row.distance.is_nan() || row.distance > TARGET {
                 failures.push(format!(
                     "{} at {}: {} distance {:.3} > {TARGET}",
                     manifest.name, entry.profile, row.statistic, row.distance

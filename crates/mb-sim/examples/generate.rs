@@ -20,7 +20,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let pos: Vec<&String> = args
         .iter()
         .enumerate()
-        .filter(|(i, a)| !a.starts_with("--") && !(*i > 0 && args[i - 1] == "--profile"))
+        .filter(|(i, a)| !a.starts_with("--") && (*i == 0 || args[i - 1] != "--profile"))
         .map(|(_, a)| a)
         .collect();
     let name = pos.first().map(|s| s.as_str()).unwrap_or("thermogauss");

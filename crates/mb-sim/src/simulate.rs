@@ -487,7 +487,7 @@ fn measure(
         let lo = model.min_range_m;
         let hi = limit.min(model.isolated_return_max_range_m);
         (u_spurious < model.isolated_return_share && hi > lo)
-            .then(|| lo + u_spurious_range * (hi - lo))
+            .then_some(lo + u_spurious_range * (hi - lo))
     };
     if !cast.is_hit() {
         if let Some(r) = spurious_below(model.max_range_m) {

@@ -36,7 +36,11 @@ pub fn loiterers(
             parts: clutter::person(Point3::new(0.0, 0.0, z), 0.0, clothes, skin),
             placements: (0..scans)
                 .map(|_| {
-                    let (x, y, yaw) = (rng.range(x0, x1), rng.range(y0, y1), rng.range(0.0, 6.283));
+                    let (x, y, yaw) = (
+                        rng.range(x0, x1),
+                        rng.range(y0, y1),
+                        rng.range(0.0, std::f64::consts::TAU),
+                    );
                     if rng.uniform() < absent {
                         None
                     } else {
