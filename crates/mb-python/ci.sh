@@ -19,14 +19,23 @@ python3 -m venv "$venv"
 python -m pip install --quiet --upgrade pip
 python -m pip install --quiet "maturin>=1.5,<2" pytest numpy
 
-echo "== build + install the meshbench wheel (abi3, release)"
+# The Cargo profile of the wheel and of the command line: release for users; the workspace CI
+# passes MESHBENCH_PY_PROFILE=dev to reuse the test build (the results are the same bytes).
+profile="${MESHBENCH_PY_PROFILE:-release}"
+case "$profile" in
+    release) out_dir=release ;;
+    dev) out_dir=debug ;;
+    *) echo "MESHBENCH_PY_PROFILE must be release or dev, not $profile" >&2; exit 2 ;;
+esac
+
+echo "== build + install the meshbench wheel (abi3, $profile)"
 rm -rf "$CARGO_TARGET_DIR/wheels-ci"
-maturin build --release --locked --manifest-path "$here/Cargo.toml" --out "$CARGO_TARGET_DIR/wheels-ci"
+maturin build --profile "$profile" --locked --manifest-path "$here/Cargo.toml" --out "$CARGO_TARGET_DIR/wheels-ci"
 python -m pip install --quiet --force-reinstall --no-deps "$CARGO_TARGET_DIR"/wheels-ci/meshbench-*.whl
 
-echo "== the command line the tests compare against"
-(cd "$root" && cargo build --release --locked -p meshbench -p mb-python)
-export MESHBENCH_CLI="$CARGO_TARGET_DIR/release/meshbench"
+echo "== the command line the tests compare against ($profile)"
+(cd "$root" && cargo build --profile "$profile" --locked -p meshbench -p mb-python)
+export MESHBENCH_CLI="$CARGO_TARGET_DIR/$out_dir/meshbench"
 
 echo "== pytest"
 # Run from the tests folder so `import meshbench` is the installed wheel, not the source tree.
