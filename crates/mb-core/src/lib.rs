@@ -50,7 +50,7 @@ pub mod synth;
 pub use cloud::{Aabb, AttributeSet, CloudError, Ensemble, PointCloud, Rgb, Scan};
 pub use mesh::{FaceScalar, MeshValidationError, TriangleMesh};
 pub use mesher::{
-    check_input, IncrementalMesher, MeshError, MeshOutput, Mesher, MesherFactory, MesherSettings,
-    ParamKind, ParamSpec, PhaseTimings, UpdateStats,
+    check_input, Ablation, IncrementalMesher, MeshError, MeshOutput, Mesher, MesherFactory,
+    MesherSettings, ParamKind, ParamSpec, PhaseTimings, UpdateStats,
 };
 pub use nalgebra;

@@ -147,6 +147,19 @@ pub struct ParamSpec {
     pub help: &'static str,
 }
 
+/// A parameter the evaluation varies on its own (the others at their defaults) to show what
+/// it does: the ablation experiment measures one mesh per value, and the report lists them
+/// with the default and, when it differs, the published algorithm's choice marked.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Ablation {
+    /// The parameter varied ([`ParamSpec::name`]).
+    pub param: &'static str,
+    /// The values measured, in the order the report lists them.
+    pub values: &'static [&'static str],
+    /// The value the published algorithm uses, when the mesher's default is another one.
+    pub paper: Option<&'static str>,
+}
+
 /// Settings handed to [`MesherFactory::create`]: the run's voxel size (the common scale every
 /// mesher derives its defaults from) and any explicitly given parameter values, as text.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -325,6 +338,12 @@ pub trait MesherFactory: Send + Sync {
 
     /// Build a configured mesher. Fails on unknown or invalid parameters.
     fn create(&self, settings: &MesherSettings) -> Result<Box<dyn Mesher>, MeshError>;
+
+    /// The parameters the evaluation's ablation experiment varies, one at a time (none by
+    /// default). Each is one [`Ablation`] entry: a new variant to measure is one more entry.
+    fn ablations(&self) -> &'static [Ablation] {
+        &[]
+    }
 
     /// Build an incremental mesher, if the algorithm supports incremental updates.
     fn create_incremental(

@@ -3,8 +3,8 @@
 use std::time::Instant;
 
 use mb_core::{
-    check_input, Ensemble, IncrementalMesher, MeshError, MeshOutput, Mesher, MesherFactory,
-    MesherSettings, ParamKind, ParamSpec, Scan, TriangleMesh, UpdateStats,
+    check_input, Ablation, Ensemble, IncrementalMesher, MeshError, MeshOutput, Mesher,
+    MesherFactory, MesherSettings, ParamKind, ParamSpec, Scan, TriangleMesh, UpdateStats,
 };
 
 use crate::error::VoxelMapError;
@@ -40,6 +40,14 @@ const PARAMS: &[ParamSpec] = &[
         help: "emit no polygon for voxels not classed planar",
     },
 ];
+
+/// What the evaluation's ablation varies: every window mode (`single` is the plane fit without
+/// a window).
+const ABLATIONS: &[Ablation] = &[Ablation {
+    param: "window",
+    values: WindowMode::NAMES,
+    paper: None,
+}];
 
 /// The factory of the voxel-planes mesher.
 #[derive(Debug, Clone, Copy, Default)]
@@ -80,6 +88,10 @@ impl MesherFactory for VoxelPlanesFactory {
 
     fn params(&self) -> &'static [ParamSpec] {
         PARAMS
+    }
+
+    fn ablations(&self) -> &'static [Ablation] {
+        ABLATIONS
     }
 
     fn create(&self, settings: &MesherSettings) -> Result<Box<dyn Mesher>, MeshError> {

@@ -7,39 +7,12 @@ use std::time::Instant;
 use anyhow::{bail, Context, Result};
 use mb_core::{Ensemble, MesherSettings};
 
+use crate::interrupt::Stop;
 use crate::params;
+use crate::paths::{cache_dir, datasets_dir};
+use crate::pools::pool;
 use crate::registry;
 use crate::ReadArgs;
-
-/// Folder of the dataset manifests: `$MESHBENCH_DATASETS`, else `./datasets` when it exists,
-/// else the workspace's own `datasets/`.
-pub fn datasets_dir() -> PathBuf {
-    if let Some(p) = std::env::var_os("MESHBENCH_DATASETS") {
-        return PathBuf::from(p);
-    }
-    let local = PathBuf::from("datasets");
-    if local.join("README.md").exists() {
-        return local;
-    }
-    workspace_root().join("datasets")
-}
-
-/// Dataset cache: the option, else `$MESHBENCH_CACHE`, else `<workspace>/cache`.
-pub fn cache_dir(option: Option<PathBuf>) -> PathBuf {
-    option
-        .or_else(|| std::env::var_os("MESHBENCH_CACHE").map(PathBuf::from))
-        .unwrap_or_else(|| workspace_root().join("cache"))
-}
-
-/// The workspace root this binary was built from, or the current folder when that is gone.
-pub fn workspace_root() -> PathBuf {
-    let built = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    if built.join("Cargo.toml").exists() {
-        built.canonicalize().unwrap_or(built)
-    } else {
-        PathBuf::from(".")
-    }
-}
 
 /// Read an input and print the reader's warnings once.
 pub fn load(input: &Path, read: &ReadArgs) -> Result<mb_io::Loaded> {
@@ -179,18 +152,6 @@ pub struct MeshJob {
     pub params: BTreeMap<String, String>,
 }
 
-/// Build a thread pool of `threads` workers (all cores when `None`).
-pub fn pool(threads: Option<usize>) -> Result<rayon::ThreadPool> {
-    let mut b = rayon::ThreadPoolBuilder::new();
-    if let Some(n) = threads {
-        if n == 0 {
-            bail!("--threads must be at least 1");
-        }
-        b = b.num_threads(n);
-    }
-    b.build().context("cannot start the thread pool")
-}
-
 /// `meshbench mesh`.
 pub fn mesh(job: MeshJob) -> Result<()> {
     let Some(factory) = registry::find(&job.method) else {
@@ -220,7 +181,7 @@ pub fn mesh(job: MeshJob) -> Result<()> {
     let mesher = factory.create(&settings)?;
     // Ctrl-C / SIGTERM stop between steps (a second one stops at once): the output is written
     // completely or not at all.
-    let stop = crate::eval::Stop::install()?;
+    let stop = Stop::install()?;
     crate::guard::check_input_memory(&job.input, crate::guard::MESH_BYTES_PER_POINT, "mesh")?;
     let loaded = load(&job.input, &job.read)?;
     stop.check()?;

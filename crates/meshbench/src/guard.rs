@@ -10,11 +10,12 @@
 //! `/proc/meminfo`. `MESHBENCH_MEM_LIMIT_MB` overrides the available figure (to cap a run on
 //! a shared machine, or to force a run whose estimate is wrong: set it high).
 //!
-//! Wiring (meshbench `eval::run`): before `mb_datasets::resolve`, when `args.target` is an
-//! existing path, call [`check_input_memory`]`(path, EVAL_BYTES_PER_POINT, "eval")?`; after
-//! resolving (named datasets), call [`check_points_memory`]`(data.ensemble.point_count(),
-//! EVAL_BYTES_PER_POINT, "eval")?` before `measure::Runner::new`. In `commands::mesh`, call
-//! `check_input_memory(&job.input, MESH_BYTES_PER_POINT, "mesh")?` before `load`.
+//! Wiring (meshbench `eval`'s context preparation): before `mb_datasets::resolve`, when
+//! `args.target` is an existing path, call [`check_input_memory`]`(path, EVAL_BYTES_PER_POINT,
+//! "eval")?`; after resolving (named datasets), call [`check_points_memory`]`(data.ensemble
+//! .point_count(), EVAL_BYTES_PER_POINT, "eval")?` before any measurement. In
+//! `commands::mesh`, call `check_input_memory(&job.input, MESH_BYTES_PER_POINT, "mesh")?`
+//! before `load`.
 
 use std::io::Read;
 use std::path::Path;

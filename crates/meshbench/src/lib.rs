@@ -1,12 +1,17 @@
-//! The meshbench harness as a library: the mesher registry, command-line pieces and the
+//! The meshbench harness as a library: the mesher registry and the paper's claims beside it,
+//! command-line pieces, the shared environment (paths, thread pools, interruption) and the
 //! evaluation (`meshbench eval`). The binary in `main.rs` is a thin shell over it; integration
 //! tests use the registry to run every mesher.
 
 pub mod alloc;
+pub mod claims;
 pub mod commands;
 pub mod eval;
 pub mod guard;
+pub mod interrupt;
 pub mod params;
+pub mod paths;
+pub mod pools;
 pub mod registry;
 
 use clap::{Args, ValueEnum};

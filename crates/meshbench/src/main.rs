@@ -3,7 +3,7 @@
 //!
 //! Subcommands: `info`, `mesh`, `methods`, `datasets`, `eval`. Run `meshbench help <cmd>`.
 
-use meshbench::{alloc, commands, eval, params, ReadArgs};
+use meshbench::{alloc, commands, eval, interrupt, params, ReadArgs};
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -136,7 +136,9 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            if let Some(eval::Interrupted(sig, code)) = e.downcast_ref::<eval::Interrupted>() {
+            if let Some(interrupt::Interrupted(sig, code)) =
+                e.downcast_ref::<interrupt::Interrupted>()
+            {
                 eprintln!("meshbench: interrupted by {sig}; results written so far are intact");
                 return ExitCode::from(*code);
             }

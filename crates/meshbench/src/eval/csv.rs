@@ -113,6 +113,18 @@ pub struct Row {
     pub incremental_equals_batch: Option<bool>,
     /// Mesh file, relative to the results folder.
     pub mesh_path: String,
+    /// Ablation: the parameter this row varies and its value (the value is also in `params`).
+    #[serde(skip)]
+    pub variant: Option<Variant>,
+}
+
+/// The parameter an ablation row varies, and its value.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Variant {
+    /// The parameter varied.
+    pub param: &'static str,
+    /// Its value in this row.
+    pub value: &'static str,
 }
 
 /// The header the writer produces (kept in sync with [`Row`] by a test).

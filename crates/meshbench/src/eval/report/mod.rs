@@ -4,63 +4,14 @@ use std::fmt::Write as _;
 
 use anyhow::Result;
 
+mod claims;
+mod format;
+
+use super::context::EvalContext;
 use super::csv::Row;
-use super::measure::Renders;
-use super::EvalContext;
-
-fn f(v: Option<f64>, digits: usize) -> String {
-    match v {
-        Some(x) if x.is_finite() => format!("{x:.digits$}"),
-        _ => "–".into(),
-    }
-}
-
-fn mm(v: Option<f64>) -> String {
-    f(v.map(|x| x * 1000.0), 2)
-}
-
-/// Machine description from /proc (Linux), else a placeholder.
-fn machine() -> String {
-    let cpu = std::fs::read_to_string("/proc/cpuinfo")
-        .ok()
-        .and_then(|s| {
-            s.lines()
-                .find(|l| l.starts_with("model name"))
-                .and_then(|l| l.split(':').nth(1))
-                .map(|m| m.trim().to_string())
-        })
-        .unwrap_or_else(|| "unknown CPU".into());
-    let mem = std::fs::read_to_string("/proc/meminfo")
-        .ok()
-        .and_then(|s| {
-            s.lines()
-                .find(|l| l.starts_with("MemTotal"))
-                .and_then(|l| l.split_whitespace().nth(1))
-                .and_then(|kb| kb.parse::<f64>().ok())
-        })
-        .map(|kb| format!("{:.1} GiB", kb / 1024.0 / 1024.0))
-        .unwrap_or_else(|| "unknown memory".into());
-    let cores = std::thread::available_parallelism()
-        .map(|n| n.get())
-        .unwrap_or(1);
-    format!("{cpu}, {cores} cores, {mem}")
-}
-
-fn find<'a>(rows: &'a [Row], exp: &str, method: &str, s: f64) -> Option<&'a Row> {
-    rows.iter().find(|r| {
-        r.experiment == exp
-            && r.method == method
-            && r.status == "ok"
-            && (r.voxel_size - s).abs() < 1e-12
-    })
-}
-
-fn ratio(a: Option<f64>, b: Option<f64>) -> Option<f64> {
-    match (a, b) {
-        (Some(a), Some(b)) if b > 0.0 && a.is_finite() && b.is_finite() => Some(a / b),
-        _ => None,
-    }
-}
+use super::experiments::ablation;
+use super::renders::Renders;
+use format::{f, find, machine, mm, ratio};
 
 /// Write `report.md` (atomically). `partial` marks a run stopped by a signal.
 pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) -> Result<()> {
@@ -117,50 +68,7 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
         ctx.args.max_error_points
     );
 
-    // The paper's claims.
-    let _ = writeln!(md, "\n## The paper's three claims, measured\n");
-    let _ = writeln!(
-        md,
-        "| voxel size | MC time / VP time ({} thr) | MC time / VP time (1 thr) | MC error / VP error | VP compression / GP compression |",
-        ctx.threads
-    );
-    let _ = writeln!(md, "|---|---|---|---|---|");
-    let paper = "| paper | ≈ 3× | ≈ 3× | ≈ 10× | ≈ 300× |";
-    let _ = writeln!(md, "{paper}");
-    for &s in &ctx.voxel_sizes {
-        let vp = find(rows, "main", "voxel-planes", s);
-        let mc = find(rows, "main", "marching-cubes", s);
-        let gp = find(rows, "main", "greedy-projection", s);
-        let speed = ratio(mc.and_then(|r| r.time_s), vp.and_then(|r| r.time_s));
-        let speed1 = if (s - ctx.reference_size).abs() < 1e-12 {
-            let one = |m: &str| {
-                rows.iter()
-                    .find(|r| r.experiment == "single-thread" && r.method == m && r.status == "ok")
-                    .and_then(|r| r.time_s)
-            };
-            ratio(one("marching-cubes"), one("voxel-planes"))
-        } else {
-            None
-        };
-        let err = ratio(mc.and_then(|r| r.p2s_mean), vp.and_then(|r| r.p2s_mean));
-        let comp = ratio(
-            vp.and_then(|r| r.compression_bytes),
-            gp.and_then(|r| r.compression_bytes),
-        );
-        let x = |v: Option<f64>| v.map(|v| format!("{v:.1}×")).unwrap_or_else(|| "–".into());
-        let _ = writeln!(
-            md,
-            "| {s} m | {} | {} | {} | {} |",
-            x(speed),
-            x(speed1),
-            x(err),
-            x(comp)
-        );
-    }
-    let _ = writeln!(
-        md,
-        "\nRatios are taken within this one run (same machine, same moment). VP = voxel planes, MC = marching cubes (the parameters in the CSV say which field), GP = greedy projection."
-    );
+    claims::write(&mut md, ctx, rows);
 
     let _ = writeln!(md, "\n## Results per method and voxel size\n");
     let _ = writeln!(
@@ -247,11 +155,12 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
             );
         }
     }
-    let abl: Vec<&Row> = rows.iter().filter(|r| r.experiment == "ablation").collect();
-    if !abl.is_empty() {
+    for group in ablation::groups(rows) {
         let _ = writeln!(
             md,
-            "\n## Voxel-planes window ablation (s = {} m)\n",
+            "\n## {} {} ablation (s = {} m)\n",
+            capitalised(group.method),
+            group.param,
             ctx.reference_size
         );
         let _ = writeln!(
@@ -259,7 +168,7 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
             "| parameters | time (s) | triangles | p2s mean (mm) | reverse mean (mm) | coverage |"
         );
         let _ = writeln!(md, "|---|---|---|---|---|---|");
-        for r in abl {
+        for r in group.rows {
             let _ = writeln!(
                 md,
                 "| `{}` | {} | {} | {} | {} | {} |",
@@ -332,8 +241,14 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
             ("error_vs_compression", "Error against compression"),
             ("time_vs_points", "Time against points (scaling)"),
             ("incremental_latency", "Incremental latency per scan"),
-            ("window_ablation", "Window ablation"),
-        ] {
+        ]
+        .into_iter()
+        .map(|(name, caption)| (name.to_string(), caption.to_string()))
+        .chain(
+            ablation::groups(rows)
+                .into_iter()
+                .map(|g| (g.plot_name, format!("{} ablation", capitalised(g.param)))),
+        ) {
             if plots_dir.join(format!("{name}.png")).exists() {
                 let _ = writeln!(
                     md,
@@ -351,4 +266,13 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
         std::io::Write::write_all(w, &bytes)
     })?;
     Ok(())
+}
+
+/// `text` with its first letter in upper case.
+fn capitalised(text: &str) -> String {
+    let mut chars = text.chars();
+    match chars.next() {
+        Some(c) => c.to_uppercase().chain(chars).collect(),
+        None => String::new(),
+    }
 }

@@ -1,17 +1,13 @@
-//! Plots and rendered images of an evaluation.
+//! The plots of an evaluation (PNG and SVG).
+
+use std::path::Path;
 
 use anyhow::Result;
 use mb_eval::plots::{self, BarChartSpec, BarSeries, ChartSpec, Series};
-use mb_eval::render::{self, Camera, ColorMode, Colormap, PointScalar};
-use nalgebra::{Point3, Vector3};
 
+use super::context::EvalContext;
 use super::csv::Row;
-use super::measure::{RenderMesh, Renders};
-use super::EvalContext;
-
-/// Render size of each panel.
-const W: u32 = 960;
-const H: u32 = 640;
+use super::experiments::ablation;
 
 fn ok<'a>(rows: &'a [Row], experiment: &'a str) -> impl Iterator<Item = &'a Row> + 'a {
     rows.iter()
@@ -53,11 +49,16 @@ fn series_by_method(
 pub fn plots(ctx: &EvalContext, rows: &[Row]) -> Result<()> {
     let dir = ctx.out.join("plots");
     std::fs::create_dir_all(&dir)?;
+    method_bars(ctx, &dir, rows)?;
+    curves(ctx, &dir, rows)?;
+    ablation_bars(ctx, &dir, rows)
+}
+
+/// Time, error and compression per method at the reference voxel size.
+fn method_bars(ctx: &EvalContext, dir: &Path, rows: &[Row]) -> Result<()> {
     let title = |t: &str| format!("{} — {t}", ctx.name);
     let s_ref = ctx.reference_size;
     let at_ref = |r: &&Row| (r.voxel_size - s_ref).abs() < 1e-12;
-
-    // Per-method bars at the reference voxel size.
     let main_ref: Vec<&Row> = ok(rows, "main").filter(at_ref).collect();
     let single: Vec<&Row> = ok(rows, "single-thread").collect();
     if !main_ref.is_empty() {
@@ -133,7 +134,14 @@ pub fn plots(ctx: &EvalContext, rows: &[Row]) -> Result<()> {
             },
         )?;
     }
+    Ok(())
+}
 
+/// Error, compression and time against voxel size, error against compression, scaling and
+/// incremental latency: one curve per method.
+fn curves(ctx: &EvalContext, dir: &Path, rows: &[Row]) -> Result<()> {
+    let title = |t: &str| format!("{} — {t}", ctx.name);
+    let s_ref = ctx.reference_size;
     let line = |name: &str, spec: ChartSpec| -> Result<()> {
         if spec.series.is_empty() {
             return Ok(());
@@ -229,29 +237,44 @@ pub fn plots(ctx: &EvalContext, rows: &[Row]) -> Result<()> {
             ..ChartSpec::default()
         },
     )?;
-    let ablation: Vec<&Row> = ok(rows, "ablation").collect();
-    if !ablation.is_empty() {
-        let window = |r: &Row| {
-            serde_json::from_str::<serde_json::Value>(&r.params)
-                .ok()
-                .and_then(|v| v.get("window").and_then(|w| w.as_str().map(String::from)))
-                .unwrap_or_else(|| "?".into())
-        };
+    Ok(())
+}
+
+/// Error of each value of every declared ablation.
+fn ablation_bars(ctx: &EvalContext, dir: &Path, rows: &[Row]) -> Result<()> {
+    let title = |t: &str| format!("{} — {t}", ctx.name);
+    let s_ref = ctx.reference_size;
+    for group in ablation::groups(rows) {
+        let measured: Vec<&Row> = group
+            .rows
+            .iter()
+            .copied()
+            .filter(|r| r.status == "ok")
+            .collect();
+        if measured.is_empty() {
+            continue;
+        }
         plots::bar_chart(
-            &dir.join("window_ablation"),
+            &dir.join(&group.plot_name),
             &BarChartSpec {
-                title: title(&format!("voxel-planes window modes at s = {s_ref} m")),
+                title: title(&format!(
+                    "{} {} modes at s = {s_ref} m",
+                    group.method, group.param
+                )),
                 y_label: "distance (mm)".into(),
                 log_y: false,
-                categories: ablation.iter().map(|r| window(r)).collect(),
+                categories: measured
+                    .iter()
+                    .map(|r| r.variant.map_or("?", |v| v.value).to_string())
+                    .collect(),
                 series: vec![
                     bar(
                         "point-to-surface mean",
-                        ablation.iter().map(|r| mm(r.p2s_mean)).collect(),
+                        measured.iter().map(|r| mm(r.p2s_mean)).collect(),
                     ),
                     bar(
                         "mesh-to-points mean",
-                        ablation.iter().map(|r| mm(r.s2p_mean)).collect(),
+                        measured.iter().map(|r| mm(r.s2p_mean)).collect(),
                     ),
                 ],
                 ..BarChartSpec::default()
@@ -271,132 +294,4 @@ fn bar(name: impl Into<String>, values: Vec<f64>) -> BarSeries {
 
 fn mm(v: Option<f64>) -> f64 {
     v.map(|x| x * 1000.0).unwrap_or(f64::NAN)
-}
-
-/// Render each kept mesh and the input points from one camera, and the side-by-side pictures.
-pub fn renders(
-    ctx: &EvalContext,
-    points: &[Point3<f64>],
-    meshes: &[RenderMesh],
-) -> Result<Renders> {
-    let dir = ctx.out.join("renders");
-    std::fs::create_dir_all(&dir)?;
-    let mut out = Renders::default();
-    let Some(bounds) = robust_bounds(points) else {
-        return Ok(out);
-    };
-    let camera = Camera::fit(&bounds, Vector3::new(-0.55, -0.75, -0.45));
-    let columns = (normal_columns(meshes.len() + 1)).max(1);
-    let temps: Option<Vec<f32>> = {
-        let c = ctx.data.ensemble.merged_cloud();
-        c.temperature
-    };
-    let step = (points.len() / 2_000_000).max(1);
-    let shown: Vec<Point3<f64>> = points.iter().step_by(step).copied().collect();
-    let mut normal_panels = vec![(
-        "input points".to_string(),
-        render::render_points(&shown, None, &camera, W, H, 1)?,
-    )];
-    for m in meshes {
-        normal_panels.push((
-            m.method.clone(),
-            render::render_mesh(&m.mesh, &camera, W, H, &ColorMode::Normal)?,
-        ));
-    }
-    for (label, img) in &normal_panels {
-        let rel = format!("renders/{}.png", label.replace(' ', "_"));
-        render::save_png(&ctx.out.join(&rel), img)?;
-        let how = if label == "input points" {
-            "shaded by depth"
-        } else {
-            "coloured by normal"
-        };
-        out.images.push((format!("{label} ({how})"), rel));
-    }
-    let side = render::compose_grid(&normal_panels, columns)?;
-    render::save_png(&dir.join("side_by_side.png"), &side)?;
-    out.images.insert(
-        0,
-        (
-            "side by side, coloured by normal".into(),
-            "renders/side_by_side.png".into(),
-        ),
-    );
-    if let Some(t) = temps {
-        let t_shown: Vec<f32> = t.iter().step_by(step).copied().collect();
-        let (lo, hi) = render::robust_range(&t_shown, 2.0, 98.0).unwrap_or((0.0, 1.0));
-        let scalar = PointScalar {
-            values: &t_shown,
-            min: lo,
-            max: hi,
-            colormap: Colormap::Inferno,
-        };
-        let mut panels = vec![(
-            "input points".to_string(),
-            render::render_points(&shown, Some(&scalar), &camera, W, H, 1)?,
-        )];
-        for m in meshes {
-            if m.mesh.face_scalar("temperature").is_some() {
-                panels.push((
-                    m.method.clone(),
-                    render::render_mesh(
-                        &m.mesh,
-                        &camera,
-                        W,
-                        H,
-                        &ColorMode::Scalar {
-                            name: "temperature".into(),
-                            min: lo,
-                            max: hi,
-                            colormap: Colormap::Inferno,
-                        },
-                    )?,
-                ));
-            }
-        }
-        let columns = normal_columns(panels.len());
-        let side = render::compose_grid(&panels, columns)?;
-        let side = render::add_color_bar(&side, Colormap::Inferno, lo, hi, "temperature (°C)")?;
-        render::save_png(&dir.join("side_by_side_temperature.png"), &side)?;
-        out.images.insert(
-            1,
-            (
-                format!("side by side, coloured by temperature ({lo:.1} to {hi:.1} °C)"),
-                "renders/side_by_side_temperature.png".into(),
-            ),
-        );
-    }
-    Ok(out)
-}
-
-/// Panels per row: a roughly square grid (3 columns for 5 panels).
-fn normal_columns(panels: usize) -> usize {
-    (panels as f64).sqrt().ceil().max(1.0) as usize
-}
-
-/// The box holding the central 98 % of the points on each axis, so a few far stray returns do
-/// not shrink the scene to a dot in the picture.
-fn robust_bounds(points: &[Point3<f64>]) -> Option<mb_core::Aabb> {
-    if points.is_empty() {
-        return None;
-    }
-    let step = (points.len() / 200_000).max(1);
-    let mut axes: [Vec<f64>; 3] = [Vec::new(), Vec::new(), Vec::new()];
-    for p in points.iter().step_by(step) {
-        for (k, axis) in axes.iter_mut().enumerate() {
-            axis.push(p[k]);
-        }
-    }
-    let mut lo = [0.0; 3];
-    let mut hi = [0.0; 3];
-    for (k, axis) in axes.iter_mut().enumerate() {
-        axis.sort_by(f64::total_cmp);
-        let n = axis.len();
-        lo[k] = axis[n / 100];
-        hi[k] = axis[(n * 99 / 100).min(n - 1)];
-    }
-    Some(mb_core::Aabb {
-        min: Point3::new(lo[0], lo[1], lo[2]),
-        max: Point3::new(hi[0], hi[1], hi[2]),
-    })
 }

@@ -1,0 +1,125 @@
+//! The paper's claims, as data beside the registry: which method is held against which, on
+//! what quantity, and the factor the paper reports. `meshbench eval` measures each claim in
+//! every run and its report puts the measured factor under the paper's; the harness itself
+//! names no mesher.
+//!
+//! Ryde, Dhiman & Platt (IROS 2013) report voxel planes about 3× faster than marching cubes
+//! over a distance field, with about 10× lower point-to-surface error, and about 300× the
+//! compression of greedy projection triangulation.
+
+/// What a claim compares.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Quantity {
+    /// Median wall time of the mesh step (lower is better).
+    Time,
+    /// Mean point-to-surface distance (lower is better).
+    Error,
+    /// Input bytes over output bytes (higher is better).
+    Compression,
+}
+
+impl Quantity {
+    /// The word the report uses.
+    pub fn word(self) -> &'static str {
+        match self {
+            Quantity::Time => "time",
+            Quantity::Error => "error",
+            Quantity::Compression => "compression",
+        }
+    }
+
+    /// Whether a larger value is the better one.
+    pub fn higher_is_better(self) -> bool {
+        matches!(self, Quantity::Compression)
+    }
+}
+
+/// One claim: `subject` is `paper_factor` times better than `baseline` on `quantity`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Claim {
+    /// The method the claim is about (a registered mesher name).
+    pub subject: &'static str,
+    /// The method it is held against (a registered mesher name).
+    pub baseline: &'static str,
+    /// The quantity compared.
+    pub quantity: Quantity,
+    /// The factor as the paper states it, for the report (`≈ 3×`).
+    pub paper_factor: &'static str,
+    /// Also measure the claim on one thread at the reference voxel size.
+    pub one_thread: bool,
+}
+
+/// The short and long name of a method in the claim tables.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct MethodLabel {
+    /// The registered name.
+    pub method: &'static str,
+    /// The abbreviation in column headers.
+    pub short: &'static str,
+    /// What the abbreviation stands for (the legend under the table).
+    pub long: &'static str,
+}
+
+/// The paper's claims, in the order the report lists them.
+pub static CLAIMS: &[Claim] = &[
+    Claim {
+        subject: "voxel-planes",
+        baseline: "marching-cubes",
+        quantity: Quantity::Time,
+        paper_factor: "≈ 3×",
+        one_thread: true,
+    },
+    Claim {
+        subject: "voxel-planes",
+        baseline: "marching-cubes",
+        quantity: Quantity::Error,
+        paper_factor: "≈ 10×",
+        one_thread: false,
+    },
+    Claim {
+        subject: "voxel-planes",
+        baseline: "greedy-projection",
+        quantity: Quantity::Compression,
+        paper_factor: "≈ 300×",
+        one_thread: false,
+    },
+];
+
+/// Labels of the methods the claims name.
+pub static LABELS: &[MethodLabel] = &[
+    MethodLabel {
+        method: "voxel-planes",
+        short: "VP",
+        long: "voxel planes",
+    },
+    MethodLabel {
+        method: "marching-cubes",
+        short: "MC",
+        long: "marching cubes (the parameters in the CSV say which field)",
+    },
+    MethodLabel {
+        method: "greedy-projection",
+        short: "GP",
+        long: "greedy projection",
+    },
+];
+
+/// The label of `method`, if it has one.
+pub fn label(method: &str) -> Option<&'static MethodLabel> {
+    LABELS.iter().find(|l| l.method == method)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_claim_names_registered_methods_with_labels() {
+        for c in CLAIMS {
+            for m in [c.subject, c.baseline] {
+                assert!(crate::registry::find(m).is_some(), "{m} is not registered");
+                assert!(label(m).is_some(), "{m} has no label");
+            }
+        }
+    }
+}

@@ -1,0 +1,129 @@
+//! The main sweep (every method at every voxel size, all threads) and the one-thread run at the
+//! reference size: time the mesh step, write the mesh, score it.
+
+use anyhow::Result;
+use mb_core::MesherFactory;
+
+use super::{failed, fmt_size, settings_for, Bench, Experiment};
+use crate::eval::context::EvalContext;
+use crate::eval::csv::{Row, Variant};
+use crate::eval::renders::RenderMesh;
+use crate::eval::timing::{fill_timing, timed};
+
+/// One timed measurement of one mesher.
+pub struct SweepUnit {
+    /// The mesher.
+    pub factory: &'static dyn MesherFactory,
+    /// Voxel size in metres.
+    pub voxel_size: f64,
+    /// Worker threads.
+    pub threads: usize,
+    /// Main, single-thread or ablation.
+    pub experiment: Experiment,
+    /// The parameter value an ablation sets.
+    pub variant: Option<Variant>,
+}
+
+impl SweepUnit {
+    /// The progress bar's text.
+    pub fn describe(&self) -> String {
+        let name = self.factory.name();
+        match (self.experiment, &self.variant) {
+            (_, Some(v)) => format!("{name} {}={}", v.param, v.value),
+            (Experiment::SingleThread, None) => format!("{name} one thread"),
+            _ => format!("{name} s={} m", self.voxel_size),
+        }
+    }
+}
+
+/// Every selected method at each of its sweep's voxel sizes, on the run's threads.
+pub fn plan_main(ctx: &EvalContext) -> Vec<SweepUnit> {
+    let mut plan = Vec::new();
+    for f in &ctx.methods {
+        for s in ctx.sizes_for(f.name()) {
+            plan.push(SweepUnit {
+                factory: *f,
+                voxel_size: s,
+                threads: ctx.threads,
+                experiment: Experiment::Main,
+                variant: None,
+            });
+        }
+    }
+    plan
+}
+
+/// Every selected method at the reference size on one thread (nothing when the run is on one
+/// thread already).
+pub fn plan_single_thread(ctx: &EvalContext) -> Vec<SweepUnit> {
+    if ctx.threads == 1 {
+        return Vec::new();
+    }
+    ctx.methods
+        .iter()
+        .map(|f| SweepUnit {
+            factory: *f,
+            voxel_size: ctx.reference_size,
+            threads: 1,
+            experiment: Experiment::SingleThread,
+            variant: None,
+        })
+        .collect()
+}
+
+/// Time `mesh` `repeats` times, then (main sweep) write the mesh and (except one-thread runs)
+/// score it; main-sweep meshes at the reference size are kept for the renders.
+pub fn run(unit: &SweepUnit, ctx: &EvalContext, bench: &mut Bench) -> Result<Row> {
+    let (f, s) = (unit.factory, unit.voxel_size);
+    let mut row = bench.base_row(ctx, unit.experiment, f.name(), s);
+    row.threads = unit.threads;
+    row.repeats = ctx.repeats;
+    row.variant = unit.variant;
+    let mut settings = settings_for(ctx, f, s);
+    if let Some(v) = unit.variant {
+        settings.values.insert(v.param.into(), v.value.into());
+    }
+    let pool = bench.pools.get(unit.threads)?;
+    let run = match timed(
+        f,
+        &settings,
+        &ctx.data.ensemble,
+        pool,
+        ctx.repeats,
+        ctx.args.repeat_budget_s,
+    ) {
+        Ok(t) => t,
+        Err(e) => return Ok(failed(row, &e)),
+    };
+    row.params = run.params;
+    row.repeats = run.repeats.len();
+    fill_timing(
+        &mut row,
+        &run.output.timings,
+        &run.repeats,
+        Some(run.peak_bytes),
+    );
+    let mesh = run.output.mesh;
+    if unit.experiment == Experiment::Main {
+        let rel = format!("meshes/{}_{}.ply", f.name(), fmt_size(s));
+        row.ply_bytes = Some(mb_io::write_mesh_with(
+            &ctx.out.join(&rel),
+            &mesh,
+            mb_io::MeshFormat::PlyBinary,
+            &mb_io::WriteOptions {
+                georef_offset: ctx.data.ensemble.georef_offset,
+            },
+        )?);
+        row.mesh_path = rel;
+    }
+    if unit.experiment != Experiment::SingleThread {
+        bench.scorer.score(ctx, &mut row, &mesh, s)?;
+    }
+    if unit.experiment == Experiment::Main && ctx.is_reference(s) {
+        bench.kept.push(RenderMesh {
+            method: f.name().to_string(),
+            mesh,
+        });
+    }
+    Ok(row)
+}

@@ -1,0 +1,156 @@
+//! Rendered images of an evaluation: the input points and every kept mesh from one camera,
+//! each alone and side by side (by normal, and by temperature when the input has one).
+
+use anyhow::Result;
+use mb_core::TriangleMesh;
+use mb_eval::render::{self, Camera, ColorMode, Colormap, PointScalar};
+use nalgebra::{Point3, Vector3};
+
+use super::context::EvalContext;
+
+/// Render size of each panel.
+const W: u32 = 960;
+const H: u32 = 640;
+
+/// A mesh kept for the renders.
+pub struct RenderMesh {
+    /// Method name.
+    pub method: String,
+    /// The mesh.
+    pub mesh: TriangleMesh,
+}
+
+/// What the renders produced (paths relative to the results folder).
+#[derive(Default)]
+pub struct Renders {
+    /// `(caption, relative path)` pairs.
+    pub images: Vec<(String, String)>,
+}
+
+/// Render each kept mesh and the input points from one camera, and the side-by-side pictures.
+pub fn renders(
+    ctx: &EvalContext,
+    points: &[Point3<f64>],
+    meshes: &[RenderMesh],
+) -> Result<Renders> {
+    let dir = ctx.out.join("renders");
+    std::fs::create_dir_all(&dir)?;
+    let mut out = Renders::default();
+    let Some(bounds) = robust_bounds(points) else {
+        return Ok(out);
+    };
+    let camera = Camera::fit(&bounds, Vector3::new(-0.55, -0.75, -0.45));
+    let columns = (normal_columns(meshes.len() + 1)).max(1);
+    let temps: Option<Vec<f32>> = {
+        let c = ctx.data.ensemble.merged_cloud();
+        c.temperature
+    };
+    let step = (points.len() / 2_000_000).max(1);
+    let shown: Vec<Point3<f64>> = points.iter().step_by(step).copied().collect();
+    let mut normal_panels = vec![(
+        "input points".to_string(),
+        render::render_points(&shown, None, &camera, W, H, 1)?,
+    )];
+    for m in meshes {
+        normal_panels.push((
+            m.method.clone(),
+            render::render_mesh(&m.mesh, &camera, W, H, &ColorMode::Normal)?,
+        ));
+    }
+    for (label, img) in &normal_panels {
+        let rel = format!("renders/{}.png", label.replace(' ', "_"));
+        render::save_png(&ctx.out.join(&rel), img)?;
+        let how = if label == "input points" {
+            "shaded by depth"
+        } else {
+            "coloured by normal"
+        };
+        out.images.push((format!("{label} ({how})"), rel));
+    }
+    let side = render::compose_grid(&normal_panels, columns)?;
+    render::save_png(&dir.join("side_by_side.png"), &side)?;
+    out.images.insert(
+        0,
+        (
+            "side by side, coloured by normal".into(),
+            "renders/side_by_side.png".into(),
+        ),
+    );
+    if let Some(t) = temps {
+        let t_shown: Vec<f32> = t.iter().step_by(step).copied().collect();
+        let (lo, hi) = render::robust_range(&t_shown, 2.0, 98.0).unwrap_or((0.0, 1.0));
+        let scalar = PointScalar {
+            values: &t_shown,
+            min: lo,
+            max: hi,
+            colormap: Colormap::Inferno,
+        };
+        let mut panels = vec![(
+            "input points".to_string(),
+            render::render_points(&shown, Some(&scalar), &camera, W, H, 1)?,
+        )];
+        for m in meshes {
+            if m.mesh.face_scalar("temperature").is_some() {
+                panels.push((
+                    m.method.clone(),
+                    render::render_mesh(
+                        &m.mesh,
+                        &camera,
+                        W,
+                        H,
+                        &ColorMode::Scalar {
+                            name: "temperature".into(),
+                            min: lo,
+                            max: hi,
+                            colormap: Colormap::Inferno,
+                        },
+                    )?,
+                ));
+            }
+        }
+        let columns = normal_columns(panels.len());
+        let side = render::compose_grid(&panels, columns)?;
+        let side = render::add_color_bar(&side, Colormap::Inferno, lo, hi, "temperature (°C)")?;
+        render::save_png(&dir.join("side_by_side_temperature.png"), &side)?;
+        out.images.insert(
+            1,
+            (
+                format!("side by side, coloured by temperature ({lo:.1} to {hi:.1} °C)"),
+                "renders/side_by_side_temperature.png".into(),
+            ),
+        );
+    }
+    Ok(out)
+}
+
+/// Panels per row: a roughly square grid (3 columns for 5 panels).
+fn normal_columns(panels: usize) -> usize {
+    (panels as f64).sqrt().ceil().max(1.0) as usize
+}
+
+/// The box holding the central 98 % of the points on each axis, so a few far stray returns do
+/// not shrink the scene to a dot in the picture.
+fn robust_bounds(points: &[Point3<f64>]) -> Option<mb_core::Aabb> {
+    if points.is_empty() {
+        return None;
+    }
+    let step = (points.len() / 200_000).max(1);
+    let mut axes: [Vec<f64>; 3] = [Vec::new(), Vec::new(), Vec::new()];
+    for p in points.iter().step_by(step) {
+        for (k, axis) in axes.iter_mut().enumerate() {
+            axis.push(p[k]);
+        }
+    }
+    let mut lo = [0.0; 3];
+    let mut hi = [0.0; 3];
+    for (k, axis) in axes.iter_mut().enumerate() {
+        axis.sort_by(f64::total_cmp);
+        let n = axis.len();
+        lo[k] = axis[n / 100];
+        hi[k] = axis[(n * 99 / 100).min(n - 1)];
+    }
+    Some(mb_core::Aabb {
+        min: Point3::new(lo[0], lo[1], lo[2]),
+        max: Point3::new(hi[0], hi[1], hi[2]),
+    })
+}

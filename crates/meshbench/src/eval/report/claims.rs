@@ -1,0 +1,140 @@
+//! The report's claim table: each claim of [`crate::claims::CLAIMS`] measured at every voxel
+//! size of the sweep, under the paper's factor.
+
+use std::fmt::Write as _;
+
+use super::format::{find, ratio};
+use crate::claims::{self, Claim, Quantity, CLAIMS};
+use crate::eval::context::EvalContext;
+use crate::eval::csv::Row;
+use crate::eval::experiments::Experiment;
+
+/// The value a claim compares in `row`.
+fn value(quantity: Quantity, row: &Row) -> Option<f64> {
+    match quantity {
+        Quantity::Time => row.time_s,
+        Quantity::Error => row.p2s_mean,
+        Quantity::Compression => row.compression_bytes,
+    }
+}
+
+/// The abbreviation of `method` (its name when it has none).
+fn short(method: &str) -> &str {
+    claims::label(method).map_or(method, |l| l.short)
+}
+
+/// One column of the table: a claim, on the run's threads or on one thread.
+struct Column<'a> {
+    claim: &'a Claim,
+    one_thread: bool,
+}
+
+impl Column<'_> {
+    fn header(&self, threads: usize) -> String {
+        let q = self.claim.quantity;
+        let (top, bottom) = if q.higher_is_better() {
+            (self.claim.subject, self.claim.baseline)
+        } else {
+            (self.claim.baseline, self.claim.subject)
+        };
+        let mut h = format!(
+            "{} {} / {} {}",
+            short(top),
+            q.word(),
+            short(bottom),
+            q.word()
+        );
+        if q == Quantity::Time {
+            let t = if self.one_thread { 1 } else { threads };
+            let _ = write!(h, " ({t} thr)");
+        }
+        h
+    }
+
+    /// The measured factor at voxel size `s` (one-thread columns: at the reference size only).
+    fn factor(&self, ctx: &EvalContext, rows: &[Row], s: f64) -> Option<f64> {
+        let q = self.claim.quantity;
+        let of = |method: &str| -> Option<f64> {
+            let row = if self.one_thread {
+                if !ctx.is_reference(s) {
+                    return None;
+                }
+                rows.iter().find(|r| {
+                    r.experiment == Experiment::SingleThread.name()
+                        && r.method == method
+                        && r.status == "ok"
+                })
+            } else {
+                find(rows, Experiment::Main.name(), method, s)
+            };
+            row.and_then(|r| value(q, r))
+        };
+        let (subject, baseline) = (of(self.claim.subject), of(self.claim.baseline));
+        if q.higher_is_better() {
+            ratio(subject, baseline)
+        } else {
+            ratio(baseline, subject)
+        }
+    }
+}
+
+/// A count as a word, for the section title.
+fn count_word(n: usize) -> String {
+    const WORDS: [&str; 11] = [
+        "no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
+    ];
+    WORDS
+        .get(n)
+        .map_or_else(|| n.to_string(), |w| (*w).to_string())
+}
+
+/// Append the claim section to `md`.
+pub fn write(md: &mut String, ctx: &EvalContext, rows: &[Row]) {
+    let columns: Vec<Column<'_>> = CLAIMS
+        .iter()
+        .flat_map(|claim| {
+            let one = claim.one_thread.then_some(Column {
+                claim,
+                one_thread: true,
+            });
+            std::iter::once(Column {
+                claim,
+                one_thread: false,
+            })
+            .chain(one)
+        })
+        .collect();
+    let _ = writeln!(
+        md,
+        "\n## The paper's {} claims, measured\n",
+        count_word(CLAIMS.len())
+    );
+    let headers: Vec<String> = columns.iter().map(|c| c.header(ctx.threads)).collect();
+    let _ = writeln!(md, "| voxel size | {} |", headers.join(" | "));
+    let _ = writeln!(md, "|---|{}", "---|".repeat(columns.len()));
+    let paper: Vec<&str> = columns.iter().map(|c| c.claim.paper_factor).collect();
+    let _ = writeln!(md, "| paper | {} |", paper.join(" | "));
+    let x = |v: Option<f64>| v.map(|v| format!("{v:.1}×")).unwrap_or_else(|| "–".into());
+    for &s in &ctx.voxel_sizes {
+        let cells: Vec<String> = columns.iter().map(|c| x(c.factor(ctx, rows, s))).collect();
+        let _ = writeln!(md, "| {s} m | {} |", cells.join(" | "));
+    }
+    let mut named: Vec<&str> = Vec::new();
+    for c in CLAIMS {
+        for m in [c.subject, c.baseline] {
+            if !named.contains(&m) {
+                named.push(m);
+            }
+        }
+    }
+    let legend: Vec<String> = named
+        .iter()
+        .filter_map(|m| claims::label(m))
+        .map(|l| format!("{} = {}", l.short, l.long))
+        .collect();
+    let _ = writeln!(
+        md,
+        "\nRatios are taken within this one run (same machine, same moment). {}.",
+        legend.join(", ")
+    );
+}
