@@ -265,7 +265,10 @@ fn ablation_bars(ctx: &EvalContext, dir: &Path, rows: &[Row]) -> Result<()> {
                 log_y: false,
                 categories: measured
                     .iter()
-                    .map(|r| r.variant.map_or("?", |v| v.value).to_string())
+                    .map(|r| {
+                        r.variant
+                            .map_or_else(|| "?".into(), |v| group.label(v.value))
+                    })
                     .collect(),
                 series: vec![
                     bar(

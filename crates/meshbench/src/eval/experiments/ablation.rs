@@ -6,6 +6,7 @@ use super::sweep::SweepUnit;
 use super::Experiment;
 use crate::eval::context::EvalContext;
 use crate::eval::csv::{Row, Variant};
+use crate::registry;
 
 /// One measurement per declared value of every selected method's ablations.
 pub fn plan(ctx: &EvalContext) -> Vec<SweepUnit> {
@@ -40,6 +41,28 @@ pub struct AblationGroup<'a> {
     /// The plot's file stem: `<param>_ablation`, prefixed by the method when two meshers vary
     /// a parameter of the same name.
     pub plot_name: String,
+}
+
+impl AblationGroup<'_> {
+    /// What `value` is to its mesher: `default`, `paper` (the published algorithm's choice,
+    /// when the factory declares one) or nothing.
+    pub fn role(&self, value: &str) -> Option<&'static str> {
+        let factory = registry::find(self.method)?;
+        let declared = factory.ablations().iter().find(|a| a.param == self.param);
+        if declared.and_then(|a| a.paper) == Some(value) {
+            return Some("paper");
+        }
+        let spec = factory.params().iter().find(|p| p.name == self.param)?;
+        (spec.default == value).then_some("default")
+    }
+
+    /// `value` with its role, e.g. `octant (default)`.
+    pub fn label(&self, value: &str) -> String {
+        match self.role(value) {
+            Some(role) => format!("{value} ({role})"),
+            None => value.to_string(),
+        }
+    }
 }
 
 /// The ablation rows grouped by mesher and parameter, in the order of their first row.
@@ -77,4 +100,69 @@ pub fn groups(rows: &[Row]) -> Vec<AblationGroup<'_>> {
         g.plot_name = name;
     }
     groups
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used, clippy::expect_used)]
+    use super::*;
+
+    #[test]
+    fn every_declared_ablation_measures_valid_values_and_marks_default_and_paper() {
+        for f in registry::FACTORIES {
+            for a in f.ablations() {
+                let spec = f
+                    .params()
+                    .iter()
+                    .find(|p| p.name == a.param)
+                    .expect("an ablation of a parameter the factory does not take");
+                assert!(a.values.contains(&spec.default), "{}: {a:?}", f.name());
+                for v in a.values {
+                    let settings = mb_core::MesherSettings::new(0.1).with(a.param, v);
+                    assert!(f.create(&settings).is_ok(), "{} {}={v}", f.name(), a.param);
+                }
+                let group = AblationGroup {
+                    method: f.name(),
+                    param: a.param,
+                    rows: Vec::new(),
+                    plot_name: String::new(),
+                };
+                assert_eq!(group.role(spec.default), Some("default"));
+                if let Some(paper) = a.paper {
+                    assert!(a.values.contains(&paper) && paper != spec.default);
+                    assert_eq!(group.label(paper), format!("{paper} (paper)"));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn groups_follow_the_rows_and_name_shared_parameters_by_method() {
+        let row = |method: &str, param: &'static str, value: &'static str| Row {
+            experiment: Experiment::Ablation.name().into(),
+            method: method.into(),
+            variant: Some(Variant { param, value }),
+            ..Row::default()
+        };
+        let rows = vec![
+            row("a", "window", "one"),
+            row("a", "window", "two"),
+            row("a", "fill", "none"),
+            row("b", "fill", "none"),
+            Row::default(),
+        ];
+        let groups = groups(&rows);
+        let names: Vec<(&str, &str, usize, &str)> = groups
+            .iter()
+            .map(|g| (g.method, g.param, g.rows.len(), g.plot_name.as_str()))
+            .collect();
+        assert_eq!(
+            names,
+            [
+                ("a", "window", 2, "window_ablation"),
+                ("a", "fill", 1, "a_fill_ablation"),
+                ("b", "fill", 1, "b_fill_ablation"),
+            ]
+        );
+    }
 }

@@ -165,13 +165,15 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
         );
         let _ = writeln!(
             md,
-            "| parameters | time (s) | triangles | p2s mean (mm) | reverse mean (mm) | coverage |"
+            "| {} | parameters | time (s) | triangles | p2s mean (mm) | reverse mean (mm) | coverage |",
+            group.param
         );
-        let _ = writeln!(md, "|---|---|---|---|---|---|");
-        for r in group.rows {
+        let _ = writeln!(md, "|---|---|---|---|---|---|---|");
+        for r in &group.rows {
             let _ = writeln!(
                 md,
-                "| `{}` | {} | {} | {} | {} | {} |",
+                "| {} | `{}` | {} | {} | {} | {} | {} |",
+                r.variant.map_or_else(String::new, |v| group.label(v.value)),
                 r.params,
                 f(r.time_s, 3),
                 r.triangles
