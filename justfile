@@ -42,9 +42,9 @@ lint:
     cargo fmt --all --check
     cargo clippy --workspace --all-targets -- -D warnings
 
-# Install the reference peers (PCL, VTK, Open3D) into ../peers-build for side-by-side runs (root, 3-5 min)
+# Install the peers `eval --peers` runs (PCL 1.13, VTK 9, Open3D from Debian 12) and build the PCL runner into target/peers (root, 3-5 min)
 peers:
-    rm -rf ../peers-build && cp -r ../shared/peers ../peers-build && chmod -R u+w ../peers-build && bash ../peers-build/setup.sh
+    bash scripts/peers/install.sh
 
 # Regenerate the README's pictures from a fresh `just eval thermogauss`
 docs: (eval "thermogauss")

@@ -5,7 +5,8 @@
 //!
 //! Ryde, Dhiman & Platt (IROS 2013) report voxel planes about 3× faster than marching cubes
 //! over a distance field, with about 10× lower point-to-surface error, and about 300× the
-//! compression of greedy projection triangulation.
+//! compression of greedy projection triangulation. With `--peers`, each claim is also measured
+//! against the libraries' implementations of its baseline.
 
 /// What a claim compares.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -47,6 +48,9 @@ pub struct Claim {
     pub paper_factor: &'static str,
     /// Also measure the claim on one thread at the reference voxel size.
     pub one_thread: bool,
+    /// Peers ([`crate::peers::PEERS`]) that implement the baseline in other libraries: with
+    /// `--peers`, the claim is also measured against each of them.
+    pub peer_baselines: &'static [&'static str],
 }
 
 /// The short and long name of a method in the claim tables.
@@ -68,6 +72,11 @@ pub static CLAIMS: &[Claim] = &[
         quantity: Quantity::Time,
         paper_factor: "≈ 3×",
         one_thread: true,
+        peer_baselines: &[
+            "vtk-unsigned-distance",
+            "vtk-signed-distance",
+            "pcl-marching-cubes-hoppe",
+        ],
     },
     Claim {
         subject: "voxel-planes",
@@ -75,6 +84,11 @@ pub static CLAIMS: &[Claim] = &[
         quantity: Quantity::Error,
         paper_factor: "≈ 10×",
         one_thread: false,
+        peer_baselines: &[
+            "vtk-unsigned-distance",
+            "vtk-signed-distance",
+            "pcl-marching-cubes-hoppe",
+        ],
     },
     Claim {
         subject: "voxel-planes",
@@ -82,6 +96,7 @@ pub static CLAIMS: &[Claim] = &[
         quantity: Quantity::Compression,
         paper_factor: "≈ 300×",
         one_thread: false,
+        peer_baselines: &["pcl-greedy-projection"],
     },
 ];
 
@@ -102,6 +117,26 @@ pub static LABELS: &[MethodLabel] = &[
         short: "GP",
         long: "greedy projection",
     },
+    MethodLabel {
+        method: "vtk-unsigned-distance",
+        short: "VTK-UD",
+        long: "VTK's unsigned distance + marching cubes",
+    },
+    MethodLabel {
+        method: "vtk-signed-distance",
+        short: "VTK-SD",
+        long: "VTK's signed distance + marching cubes",
+    },
+    MethodLabel {
+        method: "pcl-marching-cubes-hoppe",
+        short: "PCL-MC",
+        long: "PCL's marching cubes (Hoppe)",
+    },
+    MethodLabel {
+        method: "pcl-greedy-projection",
+        short: "PCL-GP",
+        long: "PCL's greedy projection",
+    },
 ];
 
 /// The label of `method`, if it has one.
@@ -119,6 +154,10 @@ mod tests {
             for m in [c.subject, c.baseline] {
                 assert!(crate::registry::find(m).is_some(), "{m} is not registered");
                 assert!(label(m).is_some(), "{m} has no label");
+            }
+            for p in c.peer_baselines {
+                assert!(crate::peers::find(p).is_some(), "{p} is not a peer");
+                assert!(label(p).is_some(), "{p} has no label");
             }
         }
     }

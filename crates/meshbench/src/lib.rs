@@ -1,4 +1,5 @@
-//! The meshbench harness as a library: the mesher registry and the paper's claims beside it,
+//! The meshbench harness as a library: the mesher registry, the paper's claims and the peers
+//! (PCL, VTK, Open3D) beside it,
 //! command-line pieces, the shared environment (paths, thread pools, interruption) and the
 //! evaluation (`meshbench eval`). The binary in `main.rs` is a thin shell over it; integration
 //! tests use the registry to run every mesher.
@@ -11,6 +12,7 @@ pub mod guard;
 pub mod interrupt;
 pub mod params;
 pub mod paths;
+pub mod peers;
 pub mod pools;
 pub mod registry;
 

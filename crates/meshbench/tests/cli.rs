@@ -225,3 +225,99 @@ fn eval_on_a_user_cloud_writes_csv_report_plots_and_renders() {
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(report.contains("The paper's three claims"), "{report}");
 }
+
+/// The rows of a results.csv with a column lookup.
+fn read_results(path: &Path) -> (Vec<String>, Vec<csv::StringRecord>) {
+    let mut reader = csv::Reader::from_path(path).unwrap();
+    let cols = reader.headers().unwrap().iter().map(String::from).collect();
+    let rows = reader.records().map(|r| r.unwrap()).collect();
+    (cols, rows)
+}
+
+/// A quick eval of the small cloud with `--peers`, only the main sweep of voxel planes and
+/// marching cubes at 0.2 m, with extra environment.
+fn eval_with_peers(tmp: &Path, env: &[(&str, &Path)]) -> (String, PathBuf) {
+    let cloud = small_cloud(tmp);
+    let out = tmp.join("results");
+    let mut cmd = bin();
+    cmd.arg("eval").arg(&cloud).arg("--out").arg(&out).args([
+        "--methods",
+        "voxel-planes,marching-cubes,greedy-projection",
+        "--voxel-sizes",
+        "0.2",
+        "--repeats",
+        "1",
+        "--skip",
+        "single-thread,ablation,scaling,incremental",
+        "--peers",
+    ]);
+    for (k, v) in env {
+        cmd.env(k, v);
+    }
+    let (_, stderr) = run_ok(&mut cmd);
+    (stderr, out)
+}
+
+#[test]
+fn eval_with_peers_missing_says_so_once_and_goes_on() {
+    let tmp = tempfile::tempdir().unwrap();
+    let empty = tmp.path().join("no-peers");
+    std::fs::create_dir_all(&empty).unwrap();
+    let no_python = tmp.path().join("no-python3");
+    let (stderr, out) = eval_with_peers(
+        tmp.path(),
+        &[
+            ("MESHBENCH_PEERS", &empty),
+            ("MESHBENCH_PEER_PYTHON", &no_python),
+        ],
+    );
+    assert_eq!(stderr.matches("note: --peers:").count(), 1, "{stderr}");
+    assert!(stderr.contains("just peers"), "{stderr}");
+    let (cols, rows) = read_results(&out.join("results.csv"));
+    let col = |name: &str| cols.iter().position(|c| c == name).unwrap();
+    assert_eq!(rows.len(), 3);
+    for r in &rows {
+        assert_eq!(&r[col("implementation")], "meshbench");
+        assert!(r[col("library")].starts_with("meshbench "));
+    }
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.contains("Not installed, so not run"), "{report}");
+}
+
+#[test]
+fn eval_with_peers_puts_them_in_the_csv_report_and_renders() {
+    let missing = meshbench::peers::discover::Installed::discover().missing();
+    if !missing.is_empty() {
+        eprintln!("NOTICE: peers not installed ({missing:?}); skipping the peer run (`just peers` installs them)");
+        return;
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let (stderr, out) = eval_with_peers(tmp.path(), &[]);
+    assert!(!stderr.contains("note: --peers"), "{stderr}");
+    let (cols, rows) = read_results(&out.join("results.csv"));
+    let col = |name: &str| cols.iter().position(|c| c == name).unwrap();
+    for p in meshbench::peers::PEERS {
+        let r = rows
+            .iter()
+            .find(|r| &r[col("method")] == p.name)
+            .unwrap_or_else(|| panic!("no row of {}", p.name));
+        assert_eq!(&r[col("status")], "ok", "{}: {}", p.name, &r[col("error")]);
+        assert_eq!(&r[col("implementation")], "peer");
+        assert!(
+            r[col("library")].starts_with(p.library.name()),
+            "{}",
+            &r[col("library")]
+        );
+        let p2s: f64 = r[col("p2s_mean")].parse().unwrap();
+        assert!(p2s.is_finite() && p2s < 0.2, "{}: {p2s}", p.name);
+        assert!(out.join(&r[col("mesh_path")]).is_file());
+        assert!(out.join(format!("renders/{}.png", p.name)).is_file());
+    }
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.contains("## Peers"), "{report}");
+    assert!(report.contains("VTK-UD time / VP time"), "{report}");
+    assert!(
+        report.contains("VP compression / PCL-GP compression"),
+        "{report}"
+    );
+}

@@ -40,6 +40,11 @@ pub struct EvalArgs {
     /// Experiments to skip, comma-separated: single-thread, ablation, scaling, incremental, renders
     #[arg(long, value_delimiter = ',')]
     pub skip: Vec<String>,
+    /// Also run the peers (PCL greedy projection and marching cubes Hoppe, VTK unsigned and
+    /// signed distance + marching cubes, Open3D Poisson) in the main sweep; `just peers`
+    /// installs them
+    #[arg(long)]
+    pub peers: bool,
     /// Seed for every sampled quantity (subsamples, mesh samples)
     #[arg(long, default_value_t = 1)]
     pub seed: u64,

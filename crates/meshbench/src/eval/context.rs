@@ -7,6 +7,7 @@ use std::path::PathBuf;
 use anyhow::{bail, Context, Result};
 
 use super::args::EvalArgs;
+use crate::peers::PeerSetup;
 use crate::{guard, paths, registry};
 
 /// Everything one run of the evaluation knows.
@@ -31,6 +32,8 @@ pub struct EvalContext {
     pub methods: Vec<&'static dyn mb_core::MesherFactory>,
     /// Mesher parameter values given on the command line.
     pub params: BTreeMap<String, String>,
+    /// The peers that run beside our meshers.
+    pub peers: PeerSetup,
 }
 
 impl EvalContext {
@@ -88,15 +91,22 @@ impl EvalContext {
             .out
             .clone()
             .unwrap_or_else(|| PathBuf::from("results").join(&data.provenance.dataset));
-        Self::new(args, params, data, out)
+        let peers = if args.peers {
+            PeerSetup::discover()
+        } else {
+            PeerSetup::default()
+        };
+        Self::new(args, params, data, out, peers)
     }
 
-    /// The context of a run on resolved `data` writing into `out`.
+    /// The context of a run on resolved `data` writing into `out`, with `peers` beside our
+    /// meshers.
     pub fn new(
         args: EvalArgs,
         params: BTreeMap<String, String>,
         data: mb_datasets::Resolved,
         out: PathBuf,
+        peers: PeerSetup,
     ) -> Result<Self> {
         let name = data.provenance.dataset.clone();
         std::fs::create_dir_all(out.join("meshes"))
@@ -145,13 +155,14 @@ impl EvalContext {
             reference_size,
             methods,
             params,
+            peers,
         })
     }
 
     /// One line saying what this run measures.
     pub fn announce(&self) {
         eprintln!(
-            "eval {}: {} points in {} scans ({}), methods {}, voxel sizes {:?} m, {} threads, {} repeats",
+            "eval {}: {} points in {} scans ({}), methods {}{}, voxel sizes {:?} m, {} threads, {} repeats",
             self.name,
             self.data.ensemble.point_count(),
             self.data.ensemble.scans.len(),
@@ -161,6 +172,11 @@ impl EvalContext {
                 .map(|m| m.name())
                 .collect::<Vec<_>>()
                 .join(","),
+            self.peers
+                .runnable
+                .iter()
+                .map(|p| format!(",{}", p.name))
+                .collect::<String>(),
             self.voxel_sizes,
             self.threads,
             self.repeats

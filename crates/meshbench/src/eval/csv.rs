@@ -113,6 +113,10 @@ pub struct Row {
     pub incremental_equals_batch: Option<bool>,
     /// Mesh file, relative to the results folder.
     pub mesh_path: String,
+    /// `meshbench` (our meshers) or `peer` (PCL, VTK, Open3D through `--peers`).
+    pub implementation: String,
+    /// The library and version that made the mesh (`meshbench 0.1.0`, `PCL 1.13.0`, ...).
+    pub library: String,
     /// Ablation: the parameter this row varies and its value (the value is also in `params`).
     #[serde(skip)]
     pub variant: Option<Variant>,
@@ -128,7 +132,11 @@ pub struct Variant {
 }
 
 /// The header the writer produces (kept in sync with [`Row`] by a test).
-pub const HEADER: &str = "experiment,dataset,provenance,source,seed,recipe_version,input_points,input_scans,method,voxel_size,params,threads,repeats,status,error,time_s,time_min_s,time_max_s,phases,peak_mem_bytes,vertices,triangles,ply_bytes,input_bytes,output_bytes,compression_bytes,points_per_vertex,points_per_triangle,p2s_mean,p2s_rms,p2s_median,p2s_p95,p2s_max,p2s_points,coverage,s2p_mean,s2p_rms,s2p_median,s2p_p95,s2p_max,gt_tau,gt_accuracy_mean,gt_completeness_mean,gt_chamfer_l1,gt_precision,gt_recall,gt_fscore,subsample_fraction,scan_index,update_s,update_recomputed,incremental_equals_batch,mesh_path";
+pub const HEADER: &str = "experiment,dataset,provenance,source,seed,recipe_version,input_points,input_scans,method,voxel_size,params,threads,repeats,status,error,time_s,time_min_s,time_max_s,phases,peak_mem_bytes,vertices,triangles,ply_bytes,input_bytes,output_bytes,compression_bytes,points_per_vertex,points_per_triangle,p2s_mean,p2s_rms,p2s_median,p2s_p95,p2s_max,p2s_points,coverage,s2p_mean,s2p_rms,s2p_median,s2p_p95,s2p_max,gt_tau,gt_accuracy_mean,gt_completeness_mean,gt_chamfer_l1,gt_precision,gt_recall,gt_fscore,subsample_fraction,scan_index,update_s,update_recomputed,incremental_equals_batch,mesh_path,implementation,library";
+
+/// The columns of the first published schema: later columns are only ever appended after them.
+#[cfg(test)]
+const FIRST_COLUMNS: &str = "experiment,dataset,provenance,source,seed,recipe_version,input_points,input_scans,method,voxel_size,params,threads,repeats,status,error,time_s,time_min_s,time_max_s,phases,peak_mem_bytes,vertices,triangles,ply_bytes,input_bytes,output_bytes,compression_bytes,points_per_vertex,points_per_triangle,p2s_mean,p2s_rms,p2s_median,p2s_p95,p2s_max,p2s_points,coverage,s2p_mean,s2p_rms,s2p_median,s2p_p95,s2p_max,gt_tau,gt_accuracy_mean,gt_completeness_mean,gt_chamfer_l1,gt_precision,gt_recall,gt_fscore,subsample_fraction,scan_index,update_s,update_recomputed,incremental_equals_batch,mesh_path";
 
 /// Serialise rows to CSV text (header first).
 pub fn to_csv(rows: &[Row]) -> anyhow::Result<Vec<u8>> {
@@ -157,5 +165,33 @@ mod tests {
         let out = String::from_utf8(to_csv(&[Row::default()]).unwrap()).unwrap();
         assert_eq!(out.lines().next().unwrap(), HEADER);
         assert_eq!(out.lines().count(), 2);
+    }
+
+    #[test]
+    fn columns_are_only_appended() {
+        assert!(HEADER.starts_with(&format!("{FIRST_COLUMNS},")), "{HEADER}");
+    }
+
+    #[test]
+    fn the_readme_documents_every_column_in_order() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../README.md");
+        let readme = std::fs::read_to_string(path).unwrap();
+        let start = readme.find("### `results.csv` schema").unwrap();
+        let section = &readme[start..];
+        let section = &section[..section[4..].find("\n#").map_or(section.len(), |e| e + 4)];
+        // Column names are the backticked snake_case words of the section, in order.
+        let documented: Vec<&str> = section
+            .split('`')
+            .skip(1)
+            .step_by(2)
+            .filter(|w| HEADER.split(',').any(|c| c == *w))
+            .collect();
+        let mut first_mentions: Vec<&str> = Vec::new();
+        for w in documented {
+            if !first_mentions.contains(&w) {
+                first_mentions.push(w);
+            }
+        }
+        assert_eq!(first_mentions.join(","), HEADER);
     }
 }

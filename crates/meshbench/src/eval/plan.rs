@@ -5,6 +5,7 @@ use anyhow::Result;
 use super::context::EvalContext;
 use super::csv::Row;
 use super::experiments::incremental::{self, IncrementalUnit};
+use super::experiments::peers::{self, PeerUnit};
 use super::experiments::scaling::{self, ScalingUnit};
 use super::experiments::sweep::{self, SweepUnit};
 use super::experiments::{ablation, Bench, Experiment};
@@ -13,6 +14,8 @@ use super::experiments::{ablation, Bench, Experiment};
 pub enum Step {
     /// Main sweep, one-thread run or ablation.
     Sweep(SweepUnit),
+    /// A peer in the main sweep.
+    Peer(PeerUnit),
     /// A subsample.
     Scaling(ScalingUnit),
     /// Scans one at a time.
@@ -24,6 +27,7 @@ impl Step {
     pub fn describe(&self) -> String {
         match self {
             Step::Sweep(u) => u.describe(),
+            Step::Peer(u) => u.describe(),
             Step::Scaling(u) => u.describe(),
             Step::Incremental(u) => u.describe(),
         }
@@ -39,6 +43,7 @@ impl Step {
     ) -> Result<Vec<Row>> {
         Ok(match self {
             Step::Sweep(u) => vec![sweep::run(u, ctx, bench)?],
+            Step::Peer(u) => vec![peers::run(u, ctx, bench)?],
             Step::Scaling(u) => vec![scaling::run(u, ctx, bench, rows)?],
             Step::Incremental(u) => incremental::run(u, ctx, bench, check)?,
         })
@@ -50,6 +55,7 @@ pub fn plan(ctx: &EvalContext) -> Vec<Step> {
     let mut steps: Vec<Step> = Vec::new();
     let wanted = |e: Experiment| e == Experiment::Main || !ctx.skips(e.name());
     steps.extend(sweep::plan_main(ctx).into_iter().map(Step::Sweep));
+    steps.extend(peers::plan(ctx).into_iter().map(Step::Peer));
     if wanted(Experiment::SingleThread) {
         steps.extend(sweep::plan_single_thread(ctx).into_iter().map(Step::Sweep));
     }

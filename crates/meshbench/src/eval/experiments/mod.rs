@@ -1,10 +1,12 @@
 //! The experiments of an evaluation. A mesher takes part through its factory: every registered
 //! mesher is in the main sweep, the one-thread run and the scaling experiment; the ablation
 //! measures the parameters its factory declares ([`mb_core::MesherFactory::ablations`]); the
-//! incremental experiment takes the meshers whose factory builds an incremental mesher.
+//! incremental experiment takes the meshers whose factory builds an incremental mesher. The
+//! peers (`--peers`) join the main sweep.
 
 pub mod ablation;
 pub mod incremental;
+pub mod peers;
 pub mod scaling;
 pub mod sweep;
 
@@ -15,6 +17,7 @@ use super::csv::Row;
 use super::renders::RenderMesh;
 use super::scoring::Scorer;
 use crate::params;
+use crate::peers::input::PeerInput;
 use crate::pools::Pools;
 
 /// The experiments, in the order a run makes them. Their names are the CSV's `experiment`
@@ -55,6 +58,8 @@ pub struct Bench {
     pub scorer: Scorer,
     /// Meshes of the main sweep at the reference size, for the renders.
     pub kept: Vec<RenderMesh>,
+    /// The peers' input, written when the first peer runs.
+    peer_input: Option<PeerInput>,
 }
 
 impl Bench {
@@ -64,7 +69,18 @@ impl Bench {
             pools: Pools::default(),
             scorer: Scorer::new(ctx)?,
             kept: Vec::new(),
+            peer_input: None,
         })
+    }
+
+    /// The peers' input file, written on first use.
+    pub fn peer_input(&mut self, ctx: &EvalContext) -> anyhow::Result<&PeerInput> {
+        if self.peer_input.is_none() {
+            self.peer_input = Some(PeerInput::write(&ctx.data.ensemble)?);
+        }
+        self.peer_input
+            .as_ref()
+            .ok_or_else(|| anyhow::anyhow!("the peers' input was not written"))
     }
 
     /// The row every measurement starts from.
@@ -81,6 +97,8 @@ impl Bench {
             input_scans: ctx.data.ensemble.scans.len(),
             method: method.into(),
             voxel_size: s,
+            implementation: "meshbench".into(),
+            library: concat!("meshbench ", env!("CARGO_PKG_VERSION")).into(),
             ..Row::default()
         }
     }

@@ -23,9 +23,11 @@ fn short(method: &str) -> &str {
     claims::label(method).map_or(method, |l| l.short)
 }
 
-/// One column of the table: a claim, on the run's threads or on one thread.
+/// One column of the table: a claim against its baseline or one of the baseline's peers, on
+/// the run's threads or on one thread.
 struct Column<'a> {
     claim: &'a Claim,
+    baseline: &'a str,
     one_thread: bool,
 }
 
@@ -33,9 +35,9 @@ impl Column<'_> {
     fn header(&self, threads: usize) -> String {
         let q = self.claim.quantity;
         let (top, bottom) = if q.higher_is_better() {
-            (self.claim.subject, self.claim.baseline)
+            (self.claim.subject, self.baseline)
         } else {
-            (self.claim.baseline, self.claim.subject)
+            (self.baseline, self.claim.subject)
         };
         let mut h = format!(
             "{} {} / {} {}",
@@ -69,7 +71,7 @@ impl Column<'_> {
             };
             row.and_then(|r| value(q, r))
         };
-        let (subject, baseline) = (of(self.claim.subject), of(self.claim.baseline));
+        let (subject, baseline) = (of(self.claim.subject), of(self.baseline));
         if q.higher_is_better() {
             ratio(subject, baseline)
         } else {
@@ -88,40 +90,70 @@ fn count_word(n: usize) -> String {
         .map_or_else(|| n.to_string(), |w| (*w).to_string())
 }
 
-/// Append the claim section to `md`.
+/// Append the claim section to `md`: the claims against our baselines, one column each, and,
+/// when peers ran, the claims against their implementations of the baselines, one row each.
 pub fn write(md: &mut String, ctx: &EvalContext, rows: &[Row]) {
-    let columns: Vec<Column<'_>> = CLAIMS
-        .iter()
-        .flat_map(|claim| {
-            let one = claim.one_thread.then_some(Column {
-                claim,
-                one_thread: true,
-            });
-            std::iter::once(Column {
-                claim,
-                one_thread: false,
-            })
-            .chain(one)
-        })
-        .collect();
+    let measured = |method: &str| {
+        rows.iter()
+            .any(|r| r.experiment == Experiment::Main.name() && r.method == method)
+    };
+    let mut ours: Vec<Column<'_>> = Vec::new();
+    let mut peers: Vec<Column<'_>> = Vec::new();
+    for claim in CLAIMS {
+        let column = |baseline, one_thread| Column {
+            claim,
+            baseline,
+            one_thread,
+        };
+        ours.push(column(claim.baseline, false));
+        if claim.one_thread {
+            ours.push(column(claim.baseline, true));
+        }
+        for peer in claim.peer_baselines.iter().filter(|p| measured(p)) {
+            peers.push(column(peer, false));
+        }
+    }
     let _ = writeln!(
         md,
         "\n## The paper's {} claims, measured\n",
         count_word(CLAIMS.len())
     );
-    let headers: Vec<String> = columns.iter().map(|c| c.header(ctx.threads)).collect();
-    let _ = writeln!(md, "| voxel size | {} |", headers.join(" | "));
-    let _ = writeln!(md, "|---|{}", "---|".repeat(columns.len()));
-    let paper: Vec<&str> = columns.iter().map(|c| c.claim.paper_factor).collect();
-    let _ = writeln!(md, "| paper | {} |", paper.join(" | "));
     let x = |v: Option<f64>| v.map(|v| format!("{v:.1}×")).unwrap_or_else(|| "–".into());
+    let headers: Vec<String> = ours.iter().map(|c| c.header(ctx.threads)).collect();
+    let _ = writeln!(md, "| voxel size | {} |", headers.join(" | "));
+    let _ = writeln!(md, "|---|{}", "---|".repeat(ours.len()));
+    let paper: Vec<&str> = ours.iter().map(|c| c.claim.paper_factor).collect();
+    let _ = writeln!(md, "| paper | {} |", paper.join(" | "));
     for &s in &ctx.voxel_sizes {
-        let cells: Vec<String> = columns.iter().map(|c| x(c.factor(ctx, rows, s))).collect();
+        let cells: Vec<String> = ours.iter().map(|c| x(c.factor(ctx, rows, s))).collect();
         let _ = writeln!(md, "| {s} m | {} |", cells.join(" | "));
     }
+    if !peers.is_empty() {
+        let sizes: Vec<String> = ctx.voxel_sizes.iter().map(|s| format!("{s} m")).collect();
+        let _ = writeln!(
+            md,
+            "\nThe same claims against the libraries' implementations of the baselines (`--peers`):\n"
+        );
+        let _ = writeln!(md, "| claim | paper | {} |", sizes.join(" | "));
+        let _ = writeln!(md, "|---|---|{}", "---|".repeat(sizes.len()));
+        for c in &peers {
+            let cells: Vec<String> = ctx
+                .voxel_sizes
+                .iter()
+                .map(|&s| x(c.factor(ctx, rows, s)))
+                .collect();
+            let _ = writeln!(
+                md,
+                "| {} | {} | {} |",
+                c.header(ctx.threads),
+                c.claim.paper_factor,
+                cells.join(" | ")
+            );
+        }
+    }
     let mut named: Vec<&str> = Vec::new();
-    for c in CLAIMS {
-        for m in [c.subject, c.baseline] {
+    for c in ours.iter().chain(&peers) {
+        for m in [c.claim.subject, c.baseline] {
             if !named.contains(&m) {
                 named.push(m);
             }

@@ -6,6 +6,7 @@ use anyhow::Result;
 
 mod claims;
 mod format;
+mod peers;
 
 use super::context::EvalContext;
 use super::csv::Row;
@@ -221,6 +222,7 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
             );
         }
     }
+    peers::write(&mut md, ctx, rows);
     if !renders.images.is_empty() {
         let _ = writeln!(md, "\n## Pictures\n");
         for (caption, path) in &renders.images {
