@@ -32,3 +32,12 @@ pub fn cache_dir(option: Option<PathBuf>) -> PathBuf {
         .or_else(|| std::env::var_os("MESHBENCH_CACHE").map(PathBuf::from))
         .unwrap_or_else(|| workspace_root().join("cache"))
 }
+
+/// The real clouds of the suite (`meshbench eval real`): the option, else
+/// `$MESHBENCH_REAL_DATA`, else `<workspace>/../shared/data`.
+pub fn real_data_dir(option: Option<PathBuf>) -> PathBuf {
+    let dir = option
+        .or_else(|| std::env::var_os("MESHBENCH_REAL_DATA").map(PathBuf::from))
+        .unwrap_or_else(|| workspace_root().join("../shared/data"));
+    dir.canonicalize().unwrap_or(dir)
+}

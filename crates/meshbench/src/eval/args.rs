@@ -7,7 +7,8 @@ use clap::Args;
 /// Options of `meshbench eval`.
 #[derive(Args, Debug, Clone)]
 pub struct EvalArgs {
-    /// A dataset name (see `meshbench datasets`) or a path to a point-cloud file / 3DTK folder
+    /// A dataset name (see `meshbench datasets`), a path to a point-cloud file / 3DTK folder, or
+    /// `real`: the real-data suite (every cloud of `datasets/real/`, each at its cell)
     pub target: String,
     /// Methods to run, comma-separated (default: all registered)
     #[arg(long, value_delimiter = ',')]
@@ -38,6 +39,7 @@ pub struct EvalArgs {
     #[arg(long, default_value_t = 20.0)]
     pub repeat_budget_s: f64,
     /// Experiments to skip, comma-separated: single-thread, ablation, scaling, incremental, renders
+    /// (the real-data suite skips scaling unless --skip is given)
     #[arg(long, value_delimiter = ',')]
     pub skip: Vec<String>,
     /// Also run the peers (PCL greedy projection and marching cubes Hoppe, VTK unsigned and
@@ -45,6 +47,10 @@ pub struct EvalArgs {
     /// installs them
     #[arg(long)]
     pub peers: bool,
+    /// The real-data suite: the folder its manifests' paths start from (default:
+    /// $MESHBENCH_REAL_DATA, else ../shared/data beside the workspace)
+    #[arg(long)]
+    pub real_data: Option<PathBuf>,
     /// Seed for every sampled quantity (subsamples, mesh samples)
     #[arg(long, default_value_t = 1)]
     pub seed: u64,

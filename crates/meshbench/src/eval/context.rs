@@ -34,6 +34,9 @@ pub struct EvalContext {
     pub params: BTreeMap<String, String>,
     /// The peers that run beside our meshers.
     pub peers: PeerSetup,
+    /// The folder under `meshes/` and `renders/` this dataset's files go to (the real-data
+    /// suite gives each cloud one); `None`: straight in.
+    pub subfolder: Option<String>,
 }
 
 impl EvalContext {
@@ -156,7 +159,26 @@ impl EvalContext {
             methods,
             params,
             peers,
+            subfolder: None,
         })
+    }
+
+    /// Put this dataset's meshes and renders under `meshes/<name>/` and `renders/<name>/`.
+    pub fn with_subfolder(mut self, name: &str) -> Result<Self> {
+        self.subfolder = Some(name.to_string());
+        let meshes = self.out.join(self.file("meshes", ""));
+        std::fs::create_dir_all(&meshes)
+            .with_context(|| format!("cannot create {}", meshes.display()))?;
+        Ok(self)
+    }
+
+    /// The path, relative to the results folder, of file `name` of kind `kind` (`meshes`,
+    /// `renders`) of this dataset.
+    pub fn file(&self, kind: &str, name: &str) -> String {
+        match &self.subfolder {
+            Some(sub) => format!("{kind}/{sub}/{name}"),
+            None => format!("{kind}/{name}"),
+        }
     }
 
     /// One line saying what this run measures.

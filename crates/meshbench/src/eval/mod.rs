@@ -6,7 +6,8 @@
 //! the scaling experiment (seeded subsamples 1/16..1) and the incremental experiment (scans fed
 //! one at a time). Every measurement is one CSV row; the CSV is rewritten atomically after each
 //! row, so an interrupted run leaves a complete, parseable file. Then plots, renders and
-//! `report.md`, whose claim tables come from [`crate::claims`].
+//! `report.md`, whose claim tables come from [`crate::claims`]. `eval real` runs the real-data
+//! suite ([`suite`]): the same on every real cloud, into one report.
 
 mod args;
 mod context;
@@ -19,6 +20,7 @@ mod report;
 mod row_log;
 mod runner;
 mod scoring;
+mod suite;
 mod timing;
 
 use std::collections::BTreeMap;
@@ -35,6 +37,9 @@ use row_log::RowLog;
 
 /// Run the evaluation.
 pub fn run(args: EvalArgs, params: BTreeMap<String, String>) -> Result<()> {
+    if args.target == suite::TARGET {
+        return suite::run(args, params);
+    }
     let stop = Stop::install()?;
     let t0 = Instant::now();
     let ctx = EvalContext::prepare(args, params)?;

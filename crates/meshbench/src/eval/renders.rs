@@ -33,8 +33,7 @@ pub fn renders(
     points: &[Point3<f64>],
     meshes: &[RenderMesh],
 ) -> Result<Renders> {
-    let dir = ctx.out.join("renders");
-    std::fs::create_dir_all(&dir)?;
+    std::fs::create_dir_all(ctx.out.join(ctx.file("renders", "")))?;
     let mut out = Renders::default();
     let Some(bounds) = robust_bounds(points) else {
         return Ok(out);
@@ -58,7 +57,7 @@ pub fn renders(
         ));
     }
     for (label, img) in &normal_panels {
-        let rel = format!("renders/{}.png", label.replace(' ', "_"));
+        let rel = ctx.file("renders", &format!("{}.png", label.replace(' ', "_")));
         render::save_png(&ctx.out.join(&rel), img)?;
         let how = if label == "input points" {
             "shaded by depth"
@@ -68,14 +67,10 @@ pub fn renders(
         out.images.push((format!("{label} ({how})"), rel));
     }
     let side = render::compose_grid(&normal_panels, columns)?;
-    render::save_png(&dir.join("side_by_side.png"), &side)?;
-    out.images.insert(
-        0,
-        (
-            "side by side, coloured by normal".into(),
-            "renders/side_by_side.png".into(),
-        ),
-    );
+    let rel = ctx.file("renders", "side_by_side.png");
+    render::save_png(&ctx.out.join(&rel), &side)?;
+    out.images
+        .insert(0, ("side by side, coloured by normal".into(), rel));
     if let Some(t) = temps {
         let t_shown: Vec<f32> = t.iter().step_by(step).copied().collect();
         let (lo, hi) = render::robust_range(&t_shown, 2.0, 98.0).unwrap_or((0.0, 1.0));
@@ -111,12 +106,13 @@ pub fn renders(
         let columns = normal_columns(panels.len());
         let side = render::compose_grid(&panels, columns)?;
         let side = render::add_color_bar(&side, Colormap::Inferno, lo, hi, "temperature (°C)")?;
-        render::save_png(&dir.join("side_by_side_temperature.png"), &side)?;
+        let rel = ctx.file("renders", "side_by_side_temperature.png");
+        render::save_png(&ctx.out.join(&rel), &side)?;
         out.images.insert(
             1,
             (
                 format!("side by side, coloured by temperature ({lo:.1} to {hi:.1} °C)"),
-                "renders/side_by_side_temperature.png".into(),
+                rel,
             ),
         );
     }

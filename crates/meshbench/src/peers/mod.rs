@@ -111,7 +111,7 @@ pub static PEERS: &[Peer] = &[
 
 /// The peers of one run: none unless `--peers` asked for them; then those whose library is
 /// installed.
-#[derive(Default)]
+#[derive(Clone, Default)]
 pub struct PeerSetup {
     /// Whether `--peers` asked for them.
     pub requested: bool,

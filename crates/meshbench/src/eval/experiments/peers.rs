@@ -73,7 +73,7 @@ pub fn run(unit: &PeerUnit, ctx: &EvalContext, bench: &mut Bench) -> Result<Row>
     row.params = run.params.to_string();
     row.repeats = run.repeats.len();
     fill_timing(&mut row, &run.repeats[0], &run.repeats, None);
-    let rel = format!("meshes/{tag}.ply");
+    let rel = ctx.file("meshes", &format!("{tag}.ply"));
     row.ply_bytes = Some(mb_io::write_mesh_with(
         &ctx.out.join(&rel),
         &run.mesh,

@@ -105,7 +105,7 @@ pub fn run(unit: &SweepUnit, ctx: &EvalContext, bench: &mut Bench) -> Result<Row
     );
     let mesh = run.output.mesh;
     if unit.experiment == Experiment::Main {
-        let rel = format!("meshes/{}_{}.ply", f.name(), fmt_size(s));
+        let rel = ctx.file("meshes", &format!("{}_{}.ply", f.name(), fmt_size(s)));
         row.ply_bytes = Some(mb_io::write_mesh_with(
             &ctx.out.join(&rel),
             &mesh,

@@ -1,5 +1,6 @@
-//! The report's claim table: each claim of [`crate::claims::CLAIMS`] measured at every voxel
-//! size of the sweep, under the paper's factor.
+//! The report's claim tables: each claim of [`crate::claims::CLAIMS`] measured at every voxel
+//! size of the sweep (or, in the real-data suite, on every cloud at its cell), under the
+//! paper's factor.
 
 use std::fmt::Write as _;
 
@@ -81,7 +82,7 @@ impl Column<'_> {
 }
 
 /// A count as a word, for the section title.
-fn count_word(n: usize) -> String {
+pub fn count_word(n: usize) -> String {
     const WORDS: [&str; 11] = [
         "no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
     ];
@@ -90,15 +91,29 @@ fn count_word(n: usize) -> String {
         .map_or_else(|| n.to_string(), |w| (*w).to_string())
 }
 
-/// Append the claim section to `md`: the claims against our baselines, one column each, and,
-/// when peers ran, the claims against their implementations of the baselines, one row each.
-pub fn write(md: &mut String, ctx: &EvalContext, rows: &[Row]) {
+/// Where one line of the claim table is measured: a label, the dataset's context and rows, and
+/// the voxel size.
+pub struct At<'a> {
+    /// The line's label (`0.2 m`, or a cloud's name and cell).
+    pub label: String,
+    /// The dataset's context.
+    pub ctx: &'a EvalContext,
+    /// The dataset's rows.
+    pub rows: &'a [Row],
+    /// The voxel size.
+    pub s: f64,
+}
+
+/// The claims against our baselines (one column each, the one-thread column where the claim
+/// asks for it) and, among the peers measured in `rows`, against their implementations of the
+/// baselines.
+fn columns(rows: &[Row]) -> (Vec<Column<'static>>, Vec<Column<'static>>) {
     let measured = |method: &str| {
         rows.iter()
             .any(|r| r.experiment == Experiment::Main.name() && r.method == method)
     };
-    let mut ours: Vec<Column<'_>> = Vec::new();
-    let mut peers: Vec<Column<'_>> = Vec::new();
+    let mut ours: Vec<Column<'static>> = Vec::new();
+    let mut peers: Vec<Column<'static>> = Vec::new();
     for claim in CLAIMS {
         let column = |baseline, one_thread| Column {
             claim,
@@ -113,39 +128,64 @@ pub fn write(md: &mut String, ctx: &EvalContext, rows: &[Row]) {
             peers.push(column(peer, false));
         }
     }
+    (ours, peers)
+}
+
+/// Append the claim section to `md` for one dataset: a line per voxel size of the sweep.
+pub fn write(md: &mut String, ctx: &EvalContext, rows: &[Row]) {
+    let lines: Vec<At<'_>> = ctx
+        .voxel_sizes
+        .iter()
+        .map(|&s| At {
+            label: format!("{s} m"),
+            ctx,
+            rows,
+            s,
+        })
+        .collect();
     let _ = writeln!(
         md,
         "\n## The paper's {} claims, measured\n",
         count_word(CLAIMS.len())
     );
+    tables(md, "voxel size", &lines, rows);
+}
+
+/// Append the claim tables measured at `lines` to `md` (`first` heads the label column); `all`
+/// are every row of the run (which peers ran).
+pub fn tables(md: &mut String, first: &str, lines: &[At<'_>], all: &[Row]) {
+    let (ours, peers) = columns(all);
+    let threads = lines.first().map_or(1, |l| l.ctx.threads);
     let x = |v: Option<f64>| v.map(|v| format!("{v:.1}×")).unwrap_or_else(|| "–".into());
-    let headers: Vec<String> = ours.iter().map(|c| c.header(ctx.threads)).collect();
-    let _ = writeln!(md, "| voxel size | {} |", headers.join(" | "));
+    let headers: Vec<String> = ours.iter().map(|c| c.header(threads)).collect();
+    let _ = writeln!(md, "| {first} | {} |", headers.join(" | "));
     let _ = writeln!(md, "|---|{}", "---|".repeat(ours.len()));
     let paper: Vec<&str> = ours.iter().map(|c| c.claim.paper_factor).collect();
     let _ = writeln!(md, "| paper | {} |", paper.join(" | "));
-    for &s in &ctx.voxel_sizes {
-        let cells: Vec<String> = ours.iter().map(|c| x(c.factor(ctx, rows, s))).collect();
-        let _ = writeln!(md, "| {s} m | {} |", cells.join(" | "));
+    for at in lines {
+        let cells: Vec<String> = ours
+            .iter()
+            .map(|c| x(c.factor(at.ctx, at.rows, at.s)))
+            .collect();
+        let _ = writeln!(md, "| {} | {} |", at.label, cells.join(" | "));
     }
     if !peers.is_empty() {
-        let sizes: Vec<String> = ctx.voxel_sizes.iter().map(|s| format!("{s} m")).collect();
+        let labels: Vec<&str> = lines.iter().map(|l| l.label.as_str()).collect();
         let _ = writeln!(
             md,
             "\nThe same claims against the libraries' implementations of the baselines (`--peers`):\n"
         );
-        let _ = writeln!(md, "| claim | paper | {} |", sizes.join(" | "));
-        let _ = writeln!(md, "|---|---|{}", "---|".repeat(sizes.len()));
+        let _ = writeln!(md, "| claim | paper | {} |", labels.join(" | "));
+        let _ = writeln!(md, "|---|---|{}", "---|".repeat(labels.len()));
         for c in &peers {
-            let cells: Vec<String> = ctx
-                .voxel_sizes
+            let cells: Vec<String> = lines
                 .iter()
-                .map(|&s| x(c.factor(ctx, rows, s)))
+                .map(|at| x(c.factor(at.ctx, at.rows, at.s)))
                 .collect();
             let _ = writeln!(
                 md,
                 "| {} | {} | {} |",
-                c.header(ctx.threads),
+                c.header(threads),
                 c.claim.paper_factor,
                 cells.join(" | ")
             );

@@ -1,0 +1,194 @@
+//! The report's sections, each for the rows of one dataset; `h` is the heading level (`##` in
+//! a dataset's report, `###` under a cloud in the real-data suite's).
+
+use std::fmt::Write as _;
+
+use super::format::{capitalised, f, find, mm, ratio};
+use crate::eval::context::EvalContext;
+use crate::eval::csv::Row;
+use crate::eval::experiments::ablation;
+use crate::eval::renders::Renders;
+
+/// Every main-sweep row: time, counts, compression, error both ways, coverage, memory.
+pub fn results(md: &mut String, h: &str, rows: &[Row]) {
+    let _ = writeln!(md, "\n{h} Results per method and voxel size\n");
+    let _ = writeln!(
+        md,
+        "| method | s (m) | time (s) | vertices | triangles | compression | p2s mean (mm) | p2s p95 (mm) | reverse mean (mm) | coverage | peak MB | status |"
+    );
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|---|");
+    for r in rows.iter().filter(|r| r.experiment == "main") {
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            r.method,
+            r.voxel_size,
+            f(r.time_s, 3),
+            r.vertices
+                .map(|v| v.to_string())
+                .unwrap_or_else(|| "–".into()),
+            r.triangles
+                .map(|v| v.to_string())
+                .unwrap_or_else(|| "–".into()),
+            f(r.compression_bytes, 1),
+            mm(r.p2s_mean),
+            mm(r.p2s_p95),
+            mm(r.s2p_mean),
+            f(r.coverage, 3),
+            f(r.peak_mem_bytes.map(|b| b as f64 / 1e6), 0),
+            if r.status == "ok" {
+                "ok".to_string()
+            } else {
+                format!("failed: {}", r.error)
+            }
+        );
+    }
+}
+
+/// Accuracy, completeness and F-score against the exact surface (simulated data only).
+pub fn ground_truth(md: &mut String, h: &str, rows: &[Row]) {
+    if rows.iter().any(|r| r.gt_fscore.is_some()) {
+        let _ = writeln!(
+            md,
+            "\n{h} Against the exact ground truth (simulated data)\n"
+        );
+        let _ = writeln!(
+            md,
+            "| method | s (m) | accuracy (mm) | completeness (mm) | Chamfer-L1 (mm) | precision | recall | F-score (τ = s) |"
+        );
+        let _ = writeln!(md, "|---|---|---|---|---|---|---|---|");
+        for r in rows
+            .iter()
+            .filter(|r| r.experiment == "main" && r.gt_fscore.is_some())
+        {
+            let _ = writeln!(
+                md,
+                "| {} | {} | {} | {} | {} | {} | {} | {} |",
+                r.method,
+                r.voxel_size,
+                mm(r.gt_accuracy_mean),
+                mm(r.gt_completeness_mean),
+                mm(r.gt_chamfer_l1),
+                f(r.gt_precision, 3),
+                f(r.gt_recall, 3),
+                f(r.gt_fscore, 3)
+            );
+        }
+    }
+}
+
+/// One thread against the run's threads at the reference size.
+pub fn single_thread(md: &mut String, h: &str, ctx: &EvalContext, rows: &[Row]) {
+    let single: Vec<&Row> = rows
+        .iter()
+        .filter(|r| r.experiment == "single-thread")
+        .collect();
+    if !single.is_empty() {
+        let _ = writeln!(
+            md,
+            "\n{h} One thread vs {} threads (s = {} m)\n",
+            ctx.threads, ctx.reference_size
+        );
+        let _ = writeln!(
+            md,
+            "| method | 1 thread (s) | {} threads (s) | speed-up |",
+            ctx.threads
+        );
+        let _ = writeln!(md, "|---|---|---|---|");
+        for r in single {
+            let multi = find(rows, "main", &r.method, ctx.reference_size).and_then(|m| m.time_s);
+            let _ = writeln!(
+                md,
+                "| {} | {} | {} | {} |",
+                r.method,
+                f(r.time_s, 3),
+                f(multi, 3),
+                f(ratio(r.time_s, multi), 2)
+            );
+        }
+    }
+}
+
+/// One table per declared ablation.
+pub fn ablations(md: &mut String, h: &str, ctx: &EvalContext, rows: &[Row]) {
+    for group in ablation::groups(rows) {
+        let _ = writeln!(
+            md,
+            "\n{h} {} {} ablation (s = {} m)\n",
+            capitalised(group.method),
+            group.param,
+            ctx.reference_size
+        );
+        let _ = writeln!(
+            md,
+            "| {} | parameters | time (s) | triangles | p2s mean (mm) | reverse mean (mm) | coverage |",
+            group.param
+        );
+        let _ = writeln!(md, "|---|---|---|---|---|---|---|");
+        for r in &group.rows {
+            let _ = writeln!(
+                md,
+                "| {} | `{}` | {} | {} | {} | {} | {} |",
+                r.variant.map_or_else(String::new, |v| group.label(v.value)),
+                r.params,
+                f(r.time_s, 3),
+                r.triangles
+                    .map(|v| v.to_string())
+                    .unwrap_or_else(|| "–".into()),
+                mm(r.p2s_mean),
+                mm(r.s2p_mean),
+                f(r.coverage, 3)
+            );
+        }
+    }
+}
+
+/// Latency per scan and whether the final incremental mesh equals the batch mesh.
+pub fn incremental(md: &mut String, h: &str, ctx: &EvalContext, rows: &[Row]) {
+    let inc: Vec<&Row> = rows
+        .iter()
+        .filter(|r| r.experiment == "incremental")
+        .collect();
+    if !inc.is_empty() {
+        let _ = writeln!(
+            md,
+            "\n{h} Incremental updates (s = {} m)\n",
+            ctx.reference_size
+        );
+        let _ = writeln!(md, "| method | scans | median latency per scan (ms) | max (ms) | final mesh equals batch |");
+        let _ = writeln!(md, "|---|---|---|---|---|");
+        let mut names: Vec<&str> = inc.iter().map(|r| r.method.as_str()).collect();
+        names.dedup();
+        for m in names {
+            let mut lat: Vec<f64> = inc
+                .iter()
+                .filter(|r| r.method == m)
+                .filter_map(|r| r.update_s)
+                .collect();
+            lat.sort_by(f64::total_cmp);
+            let eq = inc
+                .iter()
+                .filter(|r| r.method == m)
+                .find_map(|r| r.incremental_equals_batch)
+                .map(|b| if b { "yes" } else { "NO" })
+                .unwrap_or("–");
+            let _ = writeln!(
+                md,
+                "| {m} | {} | {} | {} | {eq} |",
+                lat.len(),
+                f(lat.get(lat.len() / 2).map(|t| t * 1000.0), 1),
+                f(lat.last().map(|t| t * 1000.0), 1)
+            );
+        }
+    }
+}
+
+/// The renders, side by side first.
+pub fn pictures(md: &mut String, h: &str, renders: &Renders) {
+    if !renders.images.is_empty() {
+        let _ = writeln!(md, "\n{h} Pictures\n");
+        for (caption, path) in &renders.images {
+            let _ = writeln!(md, "**{caption}**\n\n![{caption}]({path})\n");
+        }
+    }
+}
