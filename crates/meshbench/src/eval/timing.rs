@@ -21,6 +21,20 @@ pub struct TimedRun {
     pub params: String,
 }
 
+impl TimedRun {
+    /// Record the parameters, the repeats that ran, the times and the peak memory in `row`.
+    pub fn fill(&self, row: &mut Row) {
+        row.params = self.params.clone();
+        row.repeats = self.repeats.len();
+        fill_timing(
+            row,
+            &self.output.timings,
+            &self.repeats,
+            Some(self.peak_bytes),
+        );
+    }
+}
+
 /// Build the mesher and run `mesh` on `pool` up to `repeats` times, stopping early once the
 /// repeats have taken `budget_s` seconds (at least one run).
 pub fn timed(

@@ -7,7 +7,7 @@ use mb_core::{Ensemble, MesherFactory, PointCloud, Scan};
 use super::{failed, settings_for, Bench, Experiment};
 use crate::eval::context::EvalContext;
 use crate::eval::csv::Row;
-use crate::eval::timing::{fill_timing, timed};
+use crate::eval::timing::timed;
 
 /// The fractions of the input measured.
 const FRACTIONS: [f64; 5] = [1.0 / 16.0, 1.0 / 8.0, 1.0 / 4.0, 1.0 / 2.0, 1.0];
@@ -77,14 +77,7 @@ pub fn run(unit: &ScalingUnit, ctx: &EvalContext, bench: &mut Bench, rows: &[Row
         ctx.args.repeat_budget_s,
     ) {
         Ok(run) => {
-            row.params = run.params;
-            row.repeats = run.repeats.len();
-            fill_timing(
-                &mut row,
-                &run.output.timings,
-                &run.repeats,
-                Some(run.peak_bytes),
-            );
+            run.fill(&mut row);
             row.vertices = Some(run.output.mesh.vertex_count());
             row.triangles = Some(run.output.mesh.triangle_count());
             Ok(row)

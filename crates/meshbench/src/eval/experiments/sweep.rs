@@ -8,7 +8,7 @@ use super::{failed, fmt_size, settings_for, Bench, Experiment};
 use crate::eval::context::EvalContext;
 use crate::eval::csv::{Row, Variant};
 use crate::eval::renders::RenderMesh;
-use crate::eval::timing::{fill_timing, timed};
+use crate::eval::timing::timed;
 
 /// One timed measurement of one mesher.
 pub struct SweepUnit {
@@ -95,14 +95,7 @@ pub fn run(unit: &SweepUnit, ctx: &EvalContext, bench: &mut Bench) -> Result<Row
         Ok(t) => t,
         Err(e) => return Ok(failed(row, &e)),
     };
-    row.params = run.params;
-    row.repeats = run.repeats.len();
-    fill_timing(
-        &mut row,
-        &run.output.timings,
-        &run.repeats,
-        Some(run.peak_bytes),
-    );
+    run.fill(&mut row);
     let mesh = run.output.mesh;
     if unit.experiment == Experiment::Main {
         let rel = ctx.file("meshes", &format!("{}_{}.ply", f.name(), fmt_size(s)));

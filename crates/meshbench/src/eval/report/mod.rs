@@ -13,7 +13,7 @@ use super::context::EvalContext;
 use super::csv::Row;
 use super::experiments::ablation;
 use super::renders::Renders;
-use format::{capitalised, machine};
+use format::capitalised;
 
 /// Write `report.md` (atomically). `partial` marks a run stopped by a signal.
 pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) -> Result<()> {
@@ -53,12 +53,7 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
         let _ = writeln!(md, "- attributes: {}", attrs.join(", "));
     }
     let _ = writeln!(md, "\n## Machine and settings\n");
-    let _ = writeln!(md, "- {}", machine());
-    let _ = writeln!(
-        md,
-        "- {} threads for the main runs (plus one-thread runs), median of {} repeats",
-        ctx.threads, ctx.repeats
-    );
+    sections::machine_and_threads(&mut md, ctx);
     let _ = writeln!(
         md,
         "- voxel sizes {:?} m; reference size {} m (one-thread, ablation, scaling, incremental, renders)",

@@ -3,11 +3,21 @@
 
 use std::fmt::Write as _;
 
-use super::format::{capitalised, f, find, mm, ratio};
+use super::format::{capitalised, f, find, machine, mm, ratio};
 use crate::eval::context::EvalContext;
 use crate::eval::csv::Row;
 use crate::eval::experiments::ablation;
 use crate::eval::renders::Renders;
+
+/// The machine, the threads and the repeats of the run (two list lines).
+pub fn machine_and_threads(md: &mut String, ctx: &EvalContext) {
+    let _ = writeln!(md, "- {}", machine());
+    let _ = writeln!(
+        md,
+        "- {} threads for the main runs (plus one-thread runs), median of {} repeats",
+        ctx.threads, ctx.repeats
+    );
+}
 
 /// Every main-sweep row: time, counts, compression, error both ways, coverage, memory.
 pub fn results(md: &mut String, h: &str, rows: &[Row]) {

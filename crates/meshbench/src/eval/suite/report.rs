@@ -10,7 +10,6 @@ use crate::eval::context::EvalContext;
 use crate::eval::csv::Row;
 use crate::eval::renders::Renders;
 use crate::eval::report::claims::{self, At};
-use crate::eval::report::format::machine;
 use crate::eval::report::{peers, sections};
 
 /// The plots across clouds: file stem and caption.
@@ -54,12 +53,7 @@ pub fn write(suite: &SuiteRun, rows: &[Row], partial: bool) -> Result<()> {
     clouds_table(&mut md, suite);
     if let Some((first, _)) = measured.first() {
         let _ = writeln!(md, "\n## Machine and settings\n");
-        let _ = writeln!(md, "- {}", machine());
-        let _ = writeln!(
-            md,
-            "- {} threads for the main runs (plus one-thread runs), median of {} repeats",
-            first.threads, first.repeats
-        );
+        sections::machine_and_threads(&mut md, first);
         let _ = writeln!(
             md,
             "- point-to-surface over at most {} input points per cloud (seeded sample), reverse distance from 200,000 area-uniform mesh samples",
