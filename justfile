@@ -42,7 +42,7 @@ lint:
     cargo fmt --all --check
     cargo clippy --workspace --all-targets -- -D warnings
 
-# Install the peers `eval --peers` runs (PCL 1.13, VTK 9, Open3D from Debian 12) and build the PCL runner into target/peers (root, 3-5 min)
+# Install the peers `eval --peers` runs (PCL 1.13, VTK 9, Open3D from Debian 12; root, 3-5 min, skipped when installed) and build the PCL runner into target/peers
 peers:
     bash scripts/peers/install.sh
 

@@ -142,7 +142,7 @@ pub struct BarChartSpec {
     pub y_label: String,
     /// Logarithmic y axis (bars start at the axis minimum).
     pub log_y: bool,
-    /// Category names along x.
+    /// Category names along x; a `\n` starts another line below.
     pub categories: Vec<String>,
     /// The series (bars of one colour).
     pub series: Vec<BarSeries>,
@@ -668,6 +668,19 @@ where
     Ok(())
 }
 
+/// The height of one line of a category name (names may span lines, split at `\n`).
+const CATEGORY_LINE_PX: f64 = 21.0;
+
+/// The most lines a category name of `spec` spans.
+fn category_lines(spec: &BarChartSpec) -> usize {
+    spec.categories
+        .iter()
+        .map(|c| c.lines().count())
+        .max()
+        .unwrap_or(1)
+        .max(1)
+}
+
 fn draw_bars<DB, Y>(
     root: &DrawingArea<DB, Shift>,
     spec: &BarChartSpec,
@@ -686,7 +699,8 @@ where
     let mut chart = ChartBuilder::on(root)
         .caption(&spec.title, (FONT_FAMILY, px(30.0)))
         .margin(px(18.0))
-        .x_label_area_size(px(if spec.x_label.is_empty() { 50.0 } else { 80.0 }))
+        .x_label_area_size(px(if spec.x_label.is_empty() { 50.0 } else { 80.0 }
+            + CATEGORY_LINE_PX * (category_lines(spec) - 1) as f64))
         .y_label_area_size(px(100.0))
         .build_cartesian_2d(0.0..n as f64, y)
         .map_err(de)?;
@@ -758,12 +772,17 @@ where
     let (ox, oy) = root.get_base_pixel();
     for (ci, name) in spec.categories.iter().enumerate() {
         let (cx, _) = chart.backend_coord(&(ci as f64 + 0.5, y_floor));
-        root.draw(&Text::new(
-            name.clone(),
-            (cx - ox, y_bottom - oy + px(8.0)),
-            cat_style.clone(),
-        ))
-        .map_err(de)?;
+        for (li, line) in name.lines().enumerate() {
+            root.draw(&Text::new(
+                line.to_string(),
+                (
+                    cx - ox,
+                    y_bottom - oy + px(8.0 + CATEGORY_LINE_PX * li as f64),
+                ),
+                cat_style.clone(),
+            ))
+            .map_err(de)?;
+        }
     }
     let legend = if spec.legend == LegendPosition::Auto {
         let yr = chart.y_range();

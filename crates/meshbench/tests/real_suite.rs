@@ -24,8 +24,12 @@ fn shared_data() -> Option<PathBuf> {
 
 /// `eval real` with only voxel planes' main sweep and a small error sample.
 fn quick_suite(data: &Path, out: &Path) -> Output {
-    bin()
-        .args(["eval", "real", "--out"])
+    quick_suite_command(data, out).output().unwrap()
+}
+
+fn quick_suite_command(data: &Path, out: &Path) -> Command {
+    let mut cmd = bin();
+    cmd.args(["eval", "real", "--out"])
         .arg(out)
         .arg("--real-data")
         .arg(data)
@@ -38,9 +42,8 @@ fn quick_suite(data: &Path, out: &Path) -> Output {
             "20000",
             "--skip",
             "single-thread,ablation,scaling,incremental,renders",
-        ])
-        .output()
-        .unwrap()
+        ]);
+    cmd
 }
 
 #[test]
@@ -73,45 +76,64 @@ fn the_suite_measures_every_readable_cloud_at_its_cell() {
     let Some(data) = shared_data() else { return };
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("results");
-    let run = quick_suite(&data, &out);
+    // With `--peers` but none installed: one notice for the whole suite, and it goes on.
+    let no_peers = tmp.path().join("no-peers");
+    std::fs::create_dir_all(&no_peers).unwrap();
+    let run = quick_suite_command(&data, &out)
+        .arg("--peers")
+        .env("MESHBENCH_PEERS", &no_peers)
+        .env("MESHBENCH_PEER_PYTHON", tmp.path().join("no-python3"))
+        .output()
+        .unwrap();
     let stderr = String::from_utf8_lossy(&run.stderr);
     assert!(run.status.success(), "{stderr}");
+    assert_eq!(stderr.matches("note: --peers:").count(), 1, "{stderr}");
     let mut reader = csv::Reader::from_path(out.join("results.csv")).unwrap();
     let cols: Vec<String> = reader.headers().unwrap().iter().map(String::from).collect();
     let col = |name: &str| cols.iter().position(|c| c == name).unwrap();
     let rows: Vec<csv::StringRecord> = reader.records().map(|r| r.unwrap()).collect();
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
-    // Each cloud at its cell; the raw float32 clouds only once this build reads them.
-    for (cloud, cell, raw) in [
-        ("3dtk-sample", "0.2", false),
-        ("4-6-crop", "2.0", false),
-        ("five-people", "0.05", false),
-        ("kinect-table", "0.01", false),
-        ("lone-star", "0.2", false),
-        ("kitti-000008", "0.5", true),
-        ("sunrgbd-000017", "0.1", true),
+    // Each cloud at its cell, the two raw float32 clouds (read with the manifest's columns and
+    // sensor origin) included: 275,808 bytes of 16-byte and 1,200,000 of 24-byte records.
+    let raw_points = [("kitti-000008", "17238"), ("sunrgbd-000017", "50000")];
+    for (cloud, cell) in [
+        ("3dtk-sample", "0.2"),
+        ("4-6-crop", "2.0"),
+        ("five-people", "0.05"),
+        ("kinect-table", "0.01"),
+        ("lone-star", "0.2"),
+        ("kitti-000008", "0.5"),
+        ("sunrgbd-000017", "0.1"),
     ] {
-        let row = rows.iter().find(|r| &r[col("dataset")] == cloud);
-        match row {
-            Some(r) => {
-                assert_eq!(&r[col("status")], "ok", "{cloud}: {}", &r[col("error")]);
-                assert_eq!(&r[col("provenance")], "real");
-                assert_eq!(&r[col("voxel_size")], cell, "{cloud}");
-                let p2s: f64 = r[col("p2s_mean")].parse().unwrap();
-                let coverage: f64 = r[col("coverage")].parse().unwrap();
-                assert!(
-                    p2s.is_finite() && (0.0..=1.0).contains(&coverage),
-                    "{cloud}"
-                );
-                assert!(out.join(&r[col("mesh_path")]).is_file(), "{cloud}");
-                assert!(report.contains(&format!("## {cloud}: ")), "{cloud}");
-            }
-            None => {
-                assert!(raw, "{cloud} was not measured:\n{stderr}");
-                assert!(stderr.contains(&format!("skipping {cloud}")), "{stderr}");
-            }
+        assert!(!stderr.contains(&format!("skipping {cloud}")), "{stderr}");
+        let r = rows
+            .iter()
+            .find(|r| &r[col("dataset")] == cloud)
+            .unwrap_or_else(|| panic!("{cloud} was not measured:\n{stderr}"));
+        assert_eq!(&r[col("status")], "ok", "{cloud}: {}", &r[col("error")]);
+        assert_eq!(&r[col("provenance")], "real");
+        assert_eq!(&r[col("voxel_size")], cell, "{cloud}");
+        if let Some(points) = raw_points.iter().find(|(c, _)| *c == cloud).map(|(_, n)| n) {
+            assert_eq!(
+                &r[col("input_points")],
+                points,
+                "{cloud}: every raw record read"
+            );
         }
+        let p2s: f64 = r[col("p2s_mean")].parse().unwrap();
+        let coverage: f64 = r[col("coverage")].parse().unwrap();
+        assert!(
+            p2s.is_finite() && (0.0..=1.0).contains(&coverage),
+            "{cloud}"
+        );
+        assert!(out.join(&r[col("mesh_path")]).is_file(), "{cloud}");
+        assert!(report.contains(&format!("## {cloud}: ")), "{cloud}");
     }
+    assert!(
+        rows.iter()
+            .all(|r| &r[col("implementation")] == "meshbench"),
+        "a peer ran although none is installed"
+    );
     assert!(report.contains("claims on real clouds"), "{report}");
     assert!(out.join("plots/error_per_cloud.png").is_file());
 }

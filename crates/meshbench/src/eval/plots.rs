@@ -8,6 +8,10 @@ use mb_eval::plots::{self, BarChartSpec, BarSeries, ChartSpec, Series};
 use super::context::EvalContext;
 use super::csv::Row;
 use super::experiments::ablation;
+use crate::peers::label;
+
+/// The characters of a method's name per line under its bars (at most nine groups across).
+const CATEGORY_WIDTH: usize = 13;
 
 fn ok<'a>(rows: &'a [Row], experiment: &'a str) -> impl Iterator<Item = &'a Row> + 'a {
     rows.iter()
@@ -62,7 +66,10 @@ fn method_bars(ctx: &EvalContext, dir: &Path, rows: &[Row]) -> Result<()> {
     let main_ref: Vec<&Row> = ok(rows, "main").filter(at_ref).collect();
     let single: Vec<&Row> = ok(rows, "single-thread").collect();
     if !main_ref.is_empty() {
-        let cats: Vec<String> = main_ref.iter().map(|r| r.method.clone()).collect();
+        let cats: Vec<String> = main_ref
+            .iter()
+            .map(|r| label::stacked(&r.method, &r.params, CATEGORY_WIDTH))
+            .collect();
         let mut time_series = vec![bar(
             format!("{} threads", ctx.threads),
             main_ref
@@ -73,11 +80,12 @@ fn method_bars(ctx: &EvalContext, dir: &Path, rows: &[Row]) -> Result<()> {
         if !single.is_empty() {
             time_series.push(bar(
                 "1 thread",
-                cats.iter()
+                main_ref
+                    .iter()
                     .map(|m| {
                         single
                             .iter()
-                            .find(|r| &r.method == m)
+                            .find(|r| r.method == m.method)
                             .and_then(|r| r.time_s)
                             .unwrap_or(f64::NAN)
                     })

@@ -9,6 +9,7 @@
 
 pub mod discover;
 pub mod input;
+pub mod label;
 pub mod options;
 pub mod run;
 
@@ -56,6 +57,8 @@ pub struct Peer {
     pub mirrors: Option<&'static str>,
     /// How it is configured like ours, and where it cannot be, for the report.
     pub configured: &'static str,
+    /// The parameters (keys of the runner's result line) that label it in tables and plots.
+    pub label_keys: &'static [&'static str],
     /// The runner's options at a voxel size.
     pub options: fn(&Scale<'_>) -> Result<RunnerOptions>,
 }
@@ -69,6 +72,7 @@ pub static PEERS: &[Peer] = &[
         algorithm: "pcl::NormalEstimationOMP (k nearest) + pcl::GreedyProjectionTriangulation (Marton et al. 2009)",
         mirrors: Some("greedy-projection"),
         configured: "as our greedy projection: normals from the same k nearest neighbours (20 by default), each flipped towards its scan's sensor; search radius, mu, maximum nearest neighbours, surface and triangle angles and normal consistency are our resolved values. PCL keeps every point with a normal as a vertex, as ours does",
+        label_keys: &["normal_k", "search_radius", "mu"],
         options: options::pcl_greedy_projection,
     },
     Peer {
@@ -78,6 +82,7 @@ pub static PEERS: &[Peer] = &[
         algorithm: "pcl::NormalEstimationOMP (k nearest) + pcl::MarchingCubesHoppe (Hoppe et al. 1992 signed distance) on a dense grid; the triangle soup welded into shared vertices (timed)",
         mirrors: Some("marching-cubes"),
         configured: "as our marching cubes with `--field signed`: grid cell = our grid spacing, iso 0, vertices farther than our max_distance from every point left empty, normals from our normal_k nearest neighbours flipped towards each scan's sensor. PCL's grid is dense over the bounding box (extended so the thinnest axis gains two cells each side) and filled on one thread with a nearest-neighbour query per cell, so grids over 3 M cells are refused",
+        label_keys: &["cell", "iso", "dist_ignore", "normal_k"],
         options: options::pcl_marching_cubes_hoppe,
     },
     Peer {
@@ -87,6 +92,7 @@ pub static PEERS: &[Peer] = &[
         algorithm: "vtkUnsignedDistance + vtkMarchingCubes: a two-sided shell around the points, the paper's baseline",
         mirrors: Some("marching-cubes"),
         configured: "as our marching cubes (unsigned field, the default): grid spacing and iso are our resolved values; the distance is computed within 2 grid spacings of the points (VTK's radius); the grid is dense over the points' box plus 2 cells",
+        label_keys: &["cell", "iso", "radius"],
         options: options::vtk_unsigned_distance,
     },
     Peer {
@@ -96,6 +102,7 @@ pub static PEERS: &[Peer] = &[
         algorithm: "vtkPCANormalEstimation + vtkSignedDistance + vtkExtractSurface (marching cubes over the signed distance, empty cells skipped)",
         mirrors: Some("marching-cubes"),
         configured: "as our marching cubes with `--field signed`: grid spacing, the radius (our max_distance) and the normals' k (our normal_k) are our resolved values; normals flipped towards each scan's sensor",
+        label_keys: &["cell", "radius", "normal_k"],
         options: options::vtk_signed_distance,
     },
     Peer {
@@ -105,6 +112,7 @@ pub static PEERS: &[Peer] = &[
         algorithm: "Open3D estimate_normals (k nearest) + create_from_point_cloud_poisson (screened Poisson, Kazhdan & Hoppe 2013), trimmed to the points",
         mirrors: None,
         configured: "no mesher of ours does this; normals from the k nearest neighbours (our greedy projection's k, 20 by default) flipped towards each scan's sensor, octree depth the smallest whose leaf is at most the voxel size; Poisson closes the surface also where there are no points, so vertices farther than our signed marching cubes' max_distance (2 voxels) from every point are removed (timed)",
+        label_keys: &["depth", "normal_k", "trim"],
         options: options::open3d_poisson,
     },
 ];

@@ -7,6 +7,7 @@ use super::Experiment;
 use crate::eval::context::EvalContext;
 use crate::eval::csv::{Row, Variant};
 use crate::registry;
+use mb_core::MesherFactory;
 
 /// One measurement per declared value of every selected method's ablations.
 pub fn plan(ctx: &EvalContext) -> Vec<SweepUnit> {
@@ -47,13 +48,7 @@ impl AblationGroup<'_> {
     /// What `value` is to its mesher: `default`, `paper` (the published algorithm's choice,
     /// when the factory declares one) or nothing.
     pub fn role(&self, value: &str) -> Option<&'static str> {
-        let factory = registry::find(self.method)?;
-        let declared = factory.ablations().iter().find(|a| a.param == self.param);
-        if declared.and_then(|a| a.paper) == Some(value) {
-            return Some("paper");
-        }
-        let spec = factory.params().iter().find(|p| p.name == self.param)?;
-        (spec.default == value).then_some("default")
+        value_role(registry::find(self.method)?, self.param, value)
     }
 
     /// `value` with its role, e.g. `octant (default)`.
@@ -63,6 +58,17 @@ impl AblationGroup<'_> {
             None => value.to_string(),
         }
     }
+}
+
+/// What `value` of `param` is to `factory`: `paper` when its declared ablation of `param` names
+/// it as the published algorithm's choice, `default` when it is the parameter's default.
+fn value_role(factory: &dyn MesherFactory, param: &str, value: &str) -> Option<&'static str> {
+    let declared = factory.ablations().iter().find(|a| a.param == param);
+    if declared.and_then(|a| a.paper) == Some(value) {
+        return Some("paper");
+    }
+    let spec = factory.params().iter().find(|p| p.name == param)?;
+    (spec.default == value).then_some("default")
 }
 
 /// The ablation rows grouped by mesher and parameter, in the order of their first row.
@@ -134,6 +140,79 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// A mesher declaring two ablations with text values, as voxel planes does (`window` with
+    /// the paper's `octant`, `fill` with the paper's `none`).
+    struct TwoAblations;
+
+    impl MesherFactory for TwoAblations {
+        fn name(&self) -> &'static str {
+            "two-ablations"
+        }
+        fn summary(&self) -> &'static str {
+            "test mesher"
+        }
+        fn params(&self) -> &'static [mb_core::ParamSpec] {
+            &[
+                mb_core::ParamSpec {
+                    name: "window",
+                    kind: mb_core::ParamKind::Choice(&["single", "anchored", "octant"]),
+                    default: "single",
+                    help: "",
+                },
+                mb_core::ParamSpec {
+                    name: "fill",
+                    kind: mb_core::ParamKind::Choice(&["none", "lod", "lod+splat"]),
+                    default: "lod+splat",
+                    help: "",
+                },
+            ]
+        }
+        fn ablations(&self) -> &'static [mb_core::Ablation] {
+            &[
+                mb_core::Ablation {
+                    param: "window",
+                    values: &["single", "anchored", "octant"],
+                    paper: Some("octant"),
+                },
+                mb_core::Ablation {
+                    param: "fill",
+                    values: &["none", "lod", "lod+splat"],
+                    paper: Some("none"),
+                },
+            ]
+        }
+        fn create(
+            &self,
+            _: &mb_core::MesherSettings,
+        ) -> Result<Box<dyn mb_core::Mesher>, mb_core::MeshError> {
+            Err(mb_core::MeshError::EmptyInput)
+        }
+    }
+
+    #[test]
+    fn each_of_two_declared_ablations_marks_its_own_default_and_paper_value() {
+        let f = TwoAblations;
+        let roles: Vec<(&str, &str, Option<&str>)> = f
+            .ablations()
+            .iter()
+            .flat_map(|a| a.values.iter().map(|v| (a.param, *v)))
+            .map(|(param, v)| (param, v, value_role(&f, param, v)))
+            .collect();
+        assert_eq!(
+            roles,
+            [
+                ("window", "single", Some("default")),
+                ("window", "anchored", None),
+                ("window", "octant", Some("paper")),
+                ("fill", "none", Some("paper")),
+                ("fill", "lod", None),
+                ("fill", "lod+splat", Some("default")),
+            ]
+        );
+        assert_eq!(value_role(&f, "window", "none"), None);
+        assert_eq!(value_role(&f, "radius", "single"), None);
     }
 
     #[test]

@@ -8,6 +8,7 @@ use crate::eval::context::EvalContext;
 use crate::eval::csv::Row;
 use crate::eval::experiments::ablation;
 use crate::eval::renders::Renders;
+use crate::peers::label;
 
 /// The machine, the threads and the repeats of the run (two list lines).
 pub fn machine_and_threads(md: &mut String, ctx: &EvalContext) {
@@ -31,7 +32,7 @@ pub fn results(md: &mut String, h: &str, rows: &[Row]) {
         let _ = writeln!(
             md,
             "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
-            r.method,
+            label::inline(&r.method, &r.params),
             r.voxel_size,
             f(r.time_s, 3),
             r.vertices
@@ -74,7 +75,7 @@ pub fn ground_truth(md: &mut String, h: &str, rows: &[Row]) {
             let _ = writeln!(
                 md,
                 "| {} | {} | {} | {} | {} | {} | {} | {} |",
-                r.method,
+                label::inline(&r.method, &r.params),
                 r.voxel_size,
                 mm(r.gt_accuracy_mean),
                 mm(r.gt_completeness_mean),

@@ -4,7 +4,6 @@
 use std::path::{Path, PathBuf};
 
 use clap::ValueEnum;
-use mb_core::nalgebra::Point3;
 use mb_core::Ensemble;
 use mb_datasets::{Provenance, ProvenanceKind, Resolved};
 use sha2::{Digest, Sha256};
@@ -36,7 +35,7 @@ pub enum Skip {
         url: String,
     },
     /// This build's readers do not know the manifest's format.
-    #[error("this build cannot read `--format {0}` (the reader for it is not in this build yet)")]
+    #[error("`--format {0}` is not a format meshbench reads (ply, pcd, xyz, las, raw, 3dtk)")]
     Format(String),
     /// Reading or checking failed.
     #[error("{0:#}")]
@@ -64,12 +63,6 @@ pub fn resolve(cloud: &CloudManifest, data_root: &Path) -> Result<Resolved, Skip
         ensemble.georef_offset = loaded.ensemble.georef_offset;
         ensemble.scans.extend(loaded.ensemble.scans);
         warnings.extend(loaded.warnings);
-    }
-    if let Some(origin) = cloud.read.sensor_origin {
-        for scan in &mut ensemble.scans {
-            let at = Point3::new(origin[0], origin[1], origin[2]);
-            scan.sensor_origin_in_world = Some(scan.world_from_scan * at);
-        }
     }
     guard::check_points_memory(
         ensemble.point_count() as u64,
@@ -107,6 +100,7 @@ fn read_args(cloud: &CloudManifest) -> Result<ReadArgs, Skip> {
     Ok(ReadArgs {
         format,
         columns: cloud.read.columns.clone(),
+        sensor_origin: cloud.read.sensor_origin,
         ..ReadArgs::default()
     })
 }
@@ -147,6 +141,109 @@ fn check_file(path: &Path, sha256: &str, url: &str) -> Result<(), Skip> {
 mod tests {
     #![allow(clippy::unwrap_used)]
     use super::*;
+    use crate::eval::suite::manifest::{CloudFile, CloudRead};
+
+    /// A one-file manifest of `bytes` written to `<data>/cloud.bin`, read as `read`.
+    fn one_file_cloud(data: &Path, bytes: &[u8], read: CloudRead) -> CloudManifest {
+        std::fs::write(data.join("cloud.bin"), bytes).unwrap();
+        CloudManifest {
+            name: "cloud".into(),
+            description: "a test cloud".into(),
+            voxel_size: 0.5,
+            inputs: vec!["cloud.bin".into()],
+            read,
+            repository: "https://example.org/repo".into(),
+            licence: "test".into(),
+            files: vec![CloudFile {
+                path: "cloud.bin".into(),
+                sha256: format!("{:x}", Sha256::digest(bytes)),
+                url: "https://example.org/cloud.bin".into(),
+            }],
+        }
+    }
+
+    /// Little-endian float32 records.
+    fn float32_records(values: &[f32]) -> Vec<u8> {
+        values.iter().flat_map(|v| v.to_le_bytes()).collect()
+    }
+
+    fn raw_read(columns: &str) -> CloudRead {
+        CloudRead {
+            format: Some("raw".into()),
+            columns: Some(columns.into()),
+            sensor_origin: Some([1.0, 2.0, 3.0]),
+        }
+    }
+
+    #[test]
+    fn raw_float32_clouds_are_read_with_the_manifest_columns_and_sensor_origin() {
+        let tmp = tempfile::tempdir().unwrap();
+        let bytes = float32_records(&[
+            1.0, 0.0, 0.5, 0.25, //
+            0.0, 2.0, -0.5, 0.5, //
+            -3.0, 1.5, 4.0, 0.75,
+        ]);
+        let cloud = one_file_cloud(tmp.path(), &bytes, raw_read("x,y,z,intensity"));
+        let resolved = resolve(&cloud, tmp.path()).unwrap();
+        assert_eq!(resolved.provenance.kind, ProvenanceKind::Real);
+        assert_eq!(resolved.voxel_sizes, [0.5]);
+        let scans = &resolved.ensemble.scans;
+        assert_eq!(scans.len(), 1);
+        let positions: Vec<[f64; 3]> = scans[0]
+            .cloud
+            .positions
+            .iter()
+            .map(|p| {
+                let w = scans[0].world_from_scan * p;
+                [w.x, w.y, w.z]
+            })
+            .collect();
+        assert_eq!(
+            positions,
+            [[1.0, 0.0, 0.5], [0.0, 2.0, -0.5], [-3.0, 1.5, 4.0]]
+        );
+        let origin = scans[0].sensor_origin_in_world.unwrap();
+        assert_eq!([origin.x, origin.y, origin.z], [1.0, 2.0, 3.0]);
+    }
+
+    #[test]
+    fn a_raw_file_that_is_not_whole_records_is_refused_naming_it() {
+        let tmp = tempfile::tempdir().unwrap();
+        let bytes = float32_records(&[1.0, 0.0, 0.5, 0.25, 0.0, 2.0]);
+        let cloud = one_file_cloud(tmp.path(), &bytes, raw_read("x,y,z,intensity"));
+        let e = resolve(&cloud, tmp.path()).unwrap_err();
+        assert!(matches!(e, Skip::Failed(_)), "{e}");
+        assert!(e.to_string().contains("cloud.bin"), "{e}");
+    }
+
+    #[test]
+    fn an_unknown_format_is_refused_before_reading() {
+        let tmp = tempfile::tempdir().unwrap();
+        let read = CloudRead {
+            format: Some("e57".into()),
+            ..CloudRead::default()
+        };
+        let cloud = one_file_cloud(tmp.path(), b"whatever", read);
+        let e = resolve(&cloud, tmp.path()).unwrap_err();
+        assert!(matches!(&e, Skip::Format(f) if f == "e57"), "{e}");
+    }
+
+    #[test]
+    fn resolve_checks_every_file_before_reading() {
+        let tmp = tempfile::tempdir().unwrap();
+        let bytes = float32_records(&[1.0, 0.0, 0.5, 0.25]);
+        let mut cloud = one_file_cloud(tmp.path(), &bytes, raw_read("x,y,z,intensity"));
+        cloud.files[0].sha256 = "f".repeat(64);
+        let e = resolve(&cloud, tmp.path()).unwrap_err();
+        assert!(matches!(e, Skip::Checksum { .. }), "{e}");
+        std::fs::remove_file(tmp.path().join("cloud.bin")).unwrap();
+        let e = resolve(&cloud, tmp.path()).unwrap_err();
+        assert!(matches!(e, Skip::Missing { .. }), "{e}");
+        assert!(
+            e.to_string().contains("https://example.org/cloud.bin"),
+            "{e}"
+        );
+    }
 
     #[test]
     fn a_changed_or_absent_file_is_refused_with_its_upstream_address() {
