@@ -315,6 +315,10 @@ fn eval_with_peers_puts_them_in_the_csv_report_and_renders() {
     }
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(report.contains("## Peers"), "{report}");
+    assert!(
+        report.contains("| vtk-unsigned-distance (cell=0.2, iso="),
+        "peers are named with their parameters in the tables: {report}"
+    );
     assert!(report.contains("VTK-UD time / VP time"), "{report}");
     assert!(
         report.contains("VP compression / PCL-GP compression"),

@@ -116,7 +116,7 @@ fn the_suite_measures_every_readable_cloud_at_its_cell() {
         if let Some(points) = raw_points.iter().find(|(c, _)| *c == cloud).map(|(_, n)| n) {
             assert_eq!(
                 &r[col("input_points")],
-                points,
+                *points,
                 "{cloud}: every raw record read"
             );
         }
