@@ -77,7 +77,10 @@ pub fn plots(suite: &SuiteRun, rows: &[Row]) -> Result<()> {
                 title: format!("real clouds — {}", caption.to_lowercase()),
                 y_label: y_label.into(),
                 log_y,
-                categories: clouds.iter().map(|(c, s)| format!("{c} ({s} m)")).collect(),
+                categories: clouds
+                    .iter()
+                    .map(|(c, s)| format!("{c}\n({s} m)"))
+                    .collect(),
                 series,
                 ..BarChartSpec::default()
             },
