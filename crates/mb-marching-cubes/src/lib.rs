@@ -29,11 +29,15 @@
 //!    `max_memory_mb` is refused with [`MeshError::ResourceLimit`], whose suggestion names a grid
 //!    spacing that was re-estimated to fit.
 //! 2. **Field** (rayon, per block): exact nearest-point distances. When the reach is at most one
-//!    block (all defaults), points are bucketed by block and splatted onto the vertices within
-//!    reach (ties go to the lower point index, so the result is independent of any tree); beyond
-//!    that, one kiddo 5 k-d tree query per vertex, skipping runs of vertices that the
-//!    1-Lipschitz bound proves out of reach. Both paths are tested bit-equal to brute force.
-//!    The signed field's normals use kiddo k-nearest queries with a canonical tie-break.
+//!    block (all defaults), points are splatted onto the vertices within reach, each vertex
+//!    keeping the smallest squared distance (unsigned: every point is listed under the blocks it
+//!    reaches, and a block updates a row of x at a time; signed: points bucketed by block, read
+//!    from the 27 around, ties to the lower point index), so the result is independent of any
+//!    tree or order; beyond that, one kiddo k-d tree query per vertex (kiddo 6's immutable
+//!    tree, which takes any number of coincident points), skipping runs of vertices that the
+//!    1-Lipschitz bound proves out of reach; the signed field takes the lowest-indexed of
+//!    equidistant nearest points on both paths. Both paths are tested bit-equal to brute force. The signed field's normals
+//!    use kiddo k-nearest queries with a canonical (distance, index) tie-break.
 //! 3. **Contour** (rayon, per block): a 256-case table *derived* at start-up (not typed in) from
 //!    one rule per cube face, with the face ambiguity resolved by the asymptotic decider (Nielson
 //!    & Hamann 1991), so neighbouring cells always agree; 632 of the 256 × 64 (case, face
@@ -71,10 +75,12 @@
 //! contour 22 M/s, whole mesh 1.5 s (mostly PCA normals).
 //!
 //! Against VTK 9.1 (`vtkUnsignedDistance` radius 2 h + `vtkMarchingCubes`, the peer
-//! `/work/peers/mesh_vtk.py vtk_udist`) on the same points, spacing and iso, in one run of
-//! `cargo run --release -p mb-marching-cubes --example compare_vtk -- 0.1`:
-//! iso 0.5 h: ours 0.52 s vs VTK 12.3 s (23.8x); iso 0.85 h: ours 0.62 s vs VTK 12.3 s (19.8x),
-//! with equal triangle counts (218,320 vs 218,110). VTK samples a dense grid over the bounds.
+//! `mesh_vtk.py vtk_udist`, TBB on 2 threads) on the same points, cell and iso 0.5 h, the mesh
+//! step on nine real clouds (3DTK, KITTI, SUN RGB-D, four Kinect frames, two airborne/terrestrial
+//! LAS/LAZ; 17 k–519 k points) takes 0.07–0.43 of VTK's time at 2 threads, medians of 5
+//! interleaved rounds on the 2-core VM at load ≈ 14 (`python3
+//! crates/mb-marching-cubes/benches/vtk_real.py --reps 5`; table in `benches/README.md`), with
+//! triangle counts within 10 % of VTK's. VTK samples a dense grid over the bounds.
 //!
 //! ## Caveats
 //! - Unsigned output is two-sided by design (area ≈ twice the surface's) and offset by `iso`;
@@ -112,6 +118,7 @@ mod engine;
 mod field;
 mod grid;
 mod table;
+mod unsigned_splat;
 
 use std::time::Instant;
 
@@ -385,13 +392,12 @@ pub fn contour_function(
 #[doc(hidden)]
 /// Internals exposed for the crate's own tests and benches (not a stable API).
 pub mod internals {
-    pub use crate::field::{build_tree, canonical_knn, dist2, pca_normal, Tree};
+    pub use crate::field::{
+        build_tree, canonical_knn, dist2, nearest_lowest_item, nearest_sqr_dist, pca_normal, Tree,
+    };
     /// Distance from grid vertex `g` to the nearest point (no band clamp).
     pub fn nearest_distance(tree: &Tree, g: [i64; 3], h: f64) -> f64 {
-        let v = crate::field::vertex_position(g, h);
-        tree.nearest_one::<kiddo::SquaredEuclidean>(&v)
-            .distance
-            .sqrt()
+        nearest_sqr_dist(tree, &crate::field::vertex_position(g, h)).sqrt()
     }
     /// The unsigned field of block `key` by the splat path (`splat`) or the k-d tree path.
     pub fn unsigned_block(
@@ -402,13 +408,13 @@ pub mod internals {
         splat: bool,
     ) -> Vec<f32> {
         if splat {
-            let mut b = crate::field::Buckets::default();
-            b.add(points, 0..points.len() as u32, h);
-            crate::field::sample_unsigned_splat(points, &b, key, h, band)
+            let mut b = crate::unsigned_splat::ReachBuckets::default();
+            b.add(points, 0..points.len() as u32, band, h);
+            crate::unsigned_splat::sample_unsigned_splat(points, &b, key, h, band)
         } else {
             match build_tree(points) {
-                Some(t) => crate::field::sample_unsigned(&t, key, h, band),
-                None => vec![f32::INFINITY; 512],
+                Ok(Some(t)) => crate::field::sample_unsigned(&t, key, h, band),
+                _ => vec![f32::INFINITY; 512],
             }
         }
     }

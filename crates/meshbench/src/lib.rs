@@ -15,6 +15,7 @@ pub mod paths;
 pub mod peers;
 pub mod pools;
 pub mod registry;
+pub mod stream_mesh;
 
 use clap::{Args, ValueEnum};
 

@@ -1,0 +1,172 @@
+//! Points in scan order or scattered: when to sort a run of points by voxel before accumulating.
+//!
+//! The ingest sums runs of consecutive points that share a voxel, and merges each chunk's
+//! voxels into the map's blocks. Points in scan order arrive voxel by voxel; points in random
+//! order (a cloud exported after filtering or merging) hit a different voxel and a different
+//! block at every point, so the chunk tables hold one entry per point and the merge misses the
+//! cache on every entry. Such a run is grouped by block first. The sums are exact, so the order
+//! changes nothing but the speed.
+
+use nalgebra::Point3;
+use rayon::prelude::*;
+
+use crate::key::floor_i32;
+use crate::map::attributes::PointAttributes;
+
+/// Points looked at to decide whether a run is scattered.
+const SAMPLE: usize = 4097;
+
+/// Whether the run's consecutive points are far apart: the median distance between the
+/// consecutive points of its first [`SAMPLE`] is over four voxels (scan lines step by a point
+/// spacing, random order by the cloud's extent).
+pub(crate) fn scattered(points: &[Point3<f64>], voxel_size: f64) -> bool {
+    let sample = &points[..points.len().min(SAMPLE)];
+    if sample.len() < 64 {
+        return false;
+    }
+    let mut steps: Vec<f64> = sample
+        .windows(2)
+        .map(|w| (w[1] - w[0]).norm_squared())
+        .collect();
+    let mid = steps.len() / 2;
+    let (_, median, _) = steps.select_nth_unstable_by(mid, f64::total_cmp);
+    *median > (4.0 * voxel_size) * (4.0 * voxel_size)
+}
+
+/// Buckets of the counting sort: 2^16, far more than the blocks a run touches, so a bucket
+/// holds one block's points (the few hash collisions only mix two blocks in a bucket).
+const BUCKET_BITS: u32 = 16;
+
+/// The points of a run grouped by 8×8×8 block of voxels, with their attributes: a stable
+/// counting sort on a hash of the block (two linear passes that move each point once), so
+/// each block's points are consecutive and in their original order. Points must be finite
+/// and in range (`inv` = 1 / voxel size).
+pub(crate) struct BlockGrouped {
+    pub points: Vec<Point3<f64>>,
+    pub intensity: Option<Vec<f32>>,
+    pub temperature: Option<Vec<f32>>,
+}
+
+impl BlockGrouped {
+    pub(crate) fn new(points: &[Point3<f64>], inv: f64, attributes: PointAttributes<'_>) -> Self {
+        let buckets: Vec<u16> = points
+            .par_iter()
+            .map(|p| {
+                let b = [p.x, p.y, p.z].map(|c| (floor_i32(c * inv) >> 3) as u32 as u64);
+                let h = b[0].wrapping_mul(0x9E37_79B9_7F4A_7C15)
+                    ^ b[1].wrapping_mul(0xC2B2_AE3D_27D4_EB4F)
+                    ^ b[2].wrapping_mul(0x1656_67B1_9E37_79F9);
+                (h >> (64 - BUCKET_BITS)) as u16
+            })
+            .collect();
+        let mut start = vec![0usize; 1 << BUCKET_BITS];
+        for &b in &buckets {
+            start[b as usize] += 1;
+        }
+        let mut next = 0;
+        for s in &mut start {
+            let count = *s;
+            *s = next;
+            next += count;
+        }
+        BlockGrouped {
+            points: permute(points, &buckets, &start),
+            intensity: attributes.intensity.map(|v| permute(v, &buckets, &start)),
+            temperature: attributes.temperature.map(|v| permute(v, &buckets, &start)),
+        }
+    }
+
+    pub(crate) fn attributes(&self) -> PointAttributes<'_> {
+        PointAttributes {
+            intensity: self.intensity.as_deref(),
+            temperature: self.temperature.as_deref(),
+        }
+    }
+}
+
+/// `values` moved to their buckets' ranges (`start`: each bucket's first position), in order.
+fn permute<T: Copy>(values: &[T], buckets: &[u16], start: &[usize]) -> Vec<T> {
+    let mut at = start.to_vec();
+    let mut out = values.to_vec();
+    for (v, &b) in values.iter().zip(buckets) {
+        out[at[b as usize]] = *v;
+        at[b as usize] += 1;
+    }
+    out
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+    use mb_core::synth::SplitMix64;
+
+    #[test]
+    fn scan_lines_are_not_scattered_and_shuffled_points_are() {
+        // A scan line stepping 1 cm at 0.1 m voxels, and the same points shuffled.
+        let line: Vec<Point3<f64>> = (0..20_000)
+            .map(|i| Point3::new((i % 2000) as f64 * 0.01, (i / 2000) as f64 * 0.05, 0.0))
+            .collect();
+        assert!(!scattered(&line, 0.1));
+        let mut shuffled = line.clone();
+        let mut rng = SplitMix64::new(3);
+        for i in (1..shuffled.len()).rev() {
+            shuffled.swap(i, (rng.next_u64() % (i as u64 + 1)) as usize);
+        }
+        assert!(scattered(&shuffled, 0.1));
+    }
+
+    #[test]
+    fn grouping_keeps_every_point_and_makes_each_block_one_run() {
+        let mut rng = SplitMix64::new(4);
+        let pts: Vec<Point3<f64>> = (0..50_000)
+            .map(|_| {
+                Point3::new(
+                    rng.range(-5.0, 5.0),
+                    rng.range(-5.0, 5.0),
+                    rng.range(-1.0, 1.0),
+                )
+            })
+            .collect();
+        let intensity: Vec<f32> = (0..pts.len()).map(|i| i as f32).collect();
+        let grouped = BlockGrouped::new(
+            &pts,
+            10.0,
+            PointAttributes {
+                intensity: Some(&intensity),
+                temperature: None,
+            },
+        );
+        // A permutation, the attributes moved with their points (the intensity is the index).
+        let order: Vec<usize> = grouped
+            .intensity
+            .as_ref()
+            .unwrap()
+            .iter()
+            .map(|&v| v as usize)
+            .collect();
+        let mut seen = order.clone();
+        seen.sort_unstable();
+        assert!(seen.iter().enumerate().all(|(i, &v)| v == i));
+        assert!(order
+            .iter()
+            .zip(&grouped.points)
+            .all(|(&i, p)| pts[i] == *p));
+        // Each block's points form one run, in their original order (brute force over runs;
+        // a bucket shared by two blocks would show as a split block).
+        let block = |p: &Point3<f64>| [p.x, p.y, p.z].map(|c| floor_i32(c * 10.0) >> 3);
+        let mut finished = std::collections::HashSet::new();
+        let mut current = block(&grouped.points[0]);
+        let mut splits = 0;
+        for (w, p) in order.windows(2).zip(&grouped.points[1..]) {
+            let b = block(p);
+            if b != current {
+                splits += usize::from(!finished.insert(current));
+                current = b;
+            } else {
+                assert!(w[0] < w[1], "not stable");
+            }
+        }
+        assert!(splits <= 2, "{splits} blocks split");
+    }
+}
