@@ -5,11 +5,13 @@
 //! - [`reverse_distance`]: area-uniform mesh samples ([`sample_mesh_area_uniform`]) → nearest
 //!   input point ([`PointIndex`], kiddo).
 //! - [`ground_truth_metrics`]: accuracy, completeness, Chamfer-L1, precision/recall/F-score.
+//! - [`published_protocol`]: SHINE-Mapping / PIN-SLAM's `eval_mesh` against reference points.
 //! - [`Compression`], [`topology_summary`].
 
 mod compression;
 mod distance;
 mod gt;
+mod protocol;
 mod sampling;
 mod stats;
 mod topology;
@@ -20,6 +22,10 @@ pub use distance::{
     point_segment_distance, point_triangle_distance, ClosestPoint, MeshDistance,
 };
 pub use gt::{ground_truth_metrics, GtMetrics};
+pub use protocol::{
+    crop_to_box, protocol_scores, published_protocol, voxel_downsample, ProtocolMetrics,
+    ProtocolParams,
+};
 pub use sampling::{
     reverse_distance, reverse_distance_points, sample_mesh_area_uniform, PointIndex,
 };

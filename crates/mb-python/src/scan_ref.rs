@@ -1,0 +1,129 @@
+//! One scan's points and attributes borrowed from numpy or a `Cloud`, and inserting it into a
+//! voxel map the way the command line's readers would hand it over.
+
+use mb_core::Scan;
+use mb_voxel_planes::{Contribution, PointAttributes, VoxelMap, VoxelMapError};
+use nalgebra::Point3;
+use pyo3::prelude::*;
+
+use crate::arrays::{
+    keep_finite, nonfinite_error, origin_arg, points_arg, scalars_arg, warn_dropped, Points,
+    Scalars,
+};
+use crate::errors::map_error;
+use crate::interrupt::detached;
+
+/// One scan's points and attributes, borrowed.
+pub struct ScanRef<'a> {
+    /// Name used in error messages.
+    pub name: &'a str,
+    /// Points in the world frame.
+    pub points: &'a [Point3<f64>],
+    /// The sensor's position, to orient normals.
+    pub origin: Option<Point3<f64>>,
+    /// Intensity per point.
+    pub intensity: Option<&'a [f32]>,
+    /// Temperature per point.
+    pub temperature: Option<&'a [f32]>,
+}
+
+impl<'a> ScanRef<'a> {
+    /// A reader's scan.
+    pub fn of_scan(scan: &'a Scan) -> Self {
+        Self {
+            name: &scan.name,
+            points: &scan.cloud.positions,
+            origin: scan.sensor_origin_in_world,
+            intensity: scan.cloud.intensity.as_deref(),
+            temperature: scan.cloud.temperature.as_deref(),
+        }
+    }
+
+    /// The per-point attributes as the map takes them.
+    pub fn attributes(&self) -> PointAttributes<'a> {
+        PointAttributes {
+            intensity: self.intensity,
+            temperature: self.temperature,
+        }
+    }
+}
+
+/// One scan's arrays from Python, held so that a [`ScanRef`] can borrow them.
+pub struct ScanArrays<'py> {
+    points: Points<'py>,
+    origin: Option<Point3<f64>>,
+    intensity: Option<Scalars<'py>>,
+    temperature: Option<Scalars<'py>>,
+}
+
+impl<'py> ScanArrays<'py> {
+    /// The N×3 `points`, the sensor origin and the optional per-point values, checked.
+    pub fn from_py(
+        points: &Bound<'py, PyAny>,
+        sensor_origin: Option<&Bound<'py, PyAny>>,
+        intensity: Option<&Bound<'py, PyAny>>,
+        temperature: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Self> {
+        let points = points_arg(points, "points")?;
+        let n = points.as_slice()?.len();
+        Ok(Self {
+            origin: origin_arg(sensor_origin)?,
+            intensity: scalars_arg(intensity, n, "intensity")?,
+            temperature: scalars_arg(temperature, n, "temperature")?,
+            points,
+        })
+    }
+
+    /// The scan, borrowing the arrays.
+    pub fn scan_ref(&self) -> PyResult<ScanRef<'_>> {
+        Ok(ScanRef {
+            name: "points",
+            points: self.points.as_slice()?,
+            origin: self.origin,
+            intensity: self.intensity.as_ref().map(Scalars::as_slice).transpose()?,
+            temperature: self
+                .temperature
+                .as_ref()
+                .map(Scalars::as_slice)
+                .transpose()?,
+        })
+    }
+}
+
+/// Insert one scan into `map` as the command line would see it: non-finite points dropped with
+/// a warning (or refused with `strict_nonfinite`). The map validates before changing, so the
+/// filtering copy is made only when the scan holds such a point. With `keep`, returns what the
+/// insert added ([`VoxelMap::insert_kept`]), so that it can be removed exactly later.
+pub fn insert_finite(
+    py: Python<'_>,
+    map: &mut VoxelMap,
+    scan: &ScanRef<'_>,
+    keep: bool,
+    strict_nonfinite: bool,
+    prefix: &str,
+) -> PyResult<Option<Contribution>> {
+    let insert = |map: &mut VoxelMap, points: &[Point3<f64>], attributes: PointAttributes<'_>| {
+        if keep {
+            map.insert_kept(points, scan.origin, attributes).map(Some)
+        } else {
+            map.insert(points, scan.origin, attributes).map(|()| None)
+        }
+    };
+    match detached(py, || insert(map, scan.points, scan.attributes()))? {
+        Ok(kept) => Ok(kept),
+        Err(VoxelMapError::NonFinitePoint { index }) => {
+            if strict_nonfinite {
+                return Err(nonfinite_error(scan.name, index));
+            }
+            let finite = keep_finite(scan.points, scan.intensity, scan.temperature);
+            warn_dropped(py, scan.name, finite.dropped)?;
+            let attributes = PointAttributes {
+                intensity: finite.intensity.as_deref(),
+                temperature: finite.temperature.as_deref(),
+            };
+            detached(py, || insert(map, &finite.points, attributes))?
+                .map_err(|e| map_error(e, prefix))
+        }
+        Err(e) => Err(map_error(e, prefix)),
+    }
+}
