@@ -3,9 +3,9 @@
 use std::time::Instant;
 
 use mb_core::{
-    check_input, Ensemble, IncrementalMesher, MeshError, MeshOutput, Mesher, MesherFactory,
-    MesherSettings, ParamKind, ParamSpec, PointCloud, Scan, StreamingMesher, TriangleMesh,
-    UpdateStats,
+    check_input, Ablation, Ensemble, IncrementalMesher, MeshError, MeshOutput, Mesher,
+    MesherFactory, MesherSettings, ParamKind, ParamSpec, PointCloud, Scan, StreamingMesher,
+    TriangleMesh, UpdateStats,
 };
 use nalgebra::Point3;
 
@@ -60,6 +60,14 @@ const PARAMS: &[ParamSpec] = &[
         help: "size of a splat relative to the cut of the whole voxel (0..1]",
     },
 ];
+
+/// What the evaluation's ablation varies: every window mode (`single` is the plane fit without
+/// a window).
+const ABLATIONS: &[Ablation] = &[Ablation {
+    param: "window",
+    values: WindowMode::NAMES,
+    paper: None,
+}];
 
 /// The factory of the voxel-planes mesher.
 #[derive(Debug, Clone, Copy, Default)]
@@ -119,6 +127,10 @@ impl MesherFactory for VoxelPlanesFactory {
 
     fn params(&self) -> &'static [ParamSpec] {
         PARAMS
+    }
+
+    fn ablations(&self) -> &'static [Ablation] {
+        ABLATIONS
     }
 
     fn create(&self, settings: &MesherSettings) -> Result<Box<dyn Mesher>, MeshError> {

@@ -4,7 +4,7 @@
 //! Subcommands: `info`, `mesh`, `methods`, `datasets`, `eval`, `sim-compare`. Run
 //! `meshbench help <cmd>`.
 
-use meshbench::{alloc, commands, eval, params, ReadArgs};
+use meshbench::{alloc, commands, eval, interrupt, params, ReadArgs};
 
 mod sim_compare;
 
@@ -147,7 +147,9 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            if let Some(eval::Interrupted(sig, code)) = e.downcast_ref::<eval::Interrupted>() {
+            if let Some(interrupt::Interrupted(sig, code)) =
+                e.downcast_ref::<interrupt::Interrupted>()
+            {
                 eprintln!("meshbench: interrupted by {sig}; results written so far are intact");
                 return ExitCode::from(*code);
             }

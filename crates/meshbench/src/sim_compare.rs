@@ -63,7 +63,9 @@ struct Cloud {
 }
 
 fn registry() -> Result<mb_datasets::Registry> {
-    Ok(mb_datasets::Registry::load(&commands::datasets_dir())?)
+    Ok(mb_datasets::Registry::load(
+        &meshbench::paths::datasets_dir(),
+    )?)
 }
 
 fn from_path_or_dataset(
@@ -93,13 +95,13 @@ fn from_path_or_dataset(
 
 /// `meshbench sim-compare`.
 pub fn run(args: SimCompareArgs) -> Result<()> {
-    let pool = commands::pool(args.threads)?;
+    let pool = meshbench::pools::pool(args.threads)?;
     pool.install(|| run_in_pool(args))
 }
 
 fn run_in_pool(args: SimCompareArgs) -> Result<()> {
     let registry = registry()?;
-    let cache = commands::cache_dir(args.cache.clone());
+    let cache = meshbench::paths::cache_dir(args.cache.clone());
     let manifest = registry.get(&args.simulated);
     let real_arg = Path::new(&args.real);
     let by_path =

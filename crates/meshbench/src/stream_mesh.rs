@@ -18,8 +18,8 @@ use mb_core::nalgebra::Vector3;
 use mb_core::{MeshOutput, StreamingMesher};
 use mb_io::{InputFormat, IoError, PointStream, Progress, ReadOptions, StreamItem};
 
-use crate::eval::Stop;
 use crate::guard::{available_bytes, LIMIT_ENV, RESERVE_BYTES};
+use crate::interrupt::Stop;
 
 /// Chunks decoded ahead of the ingest (memory: this many chunks of the readers' size).
 const CHUNKS_AHEAD: usize = 2;

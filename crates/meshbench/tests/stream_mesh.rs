@@ -9,7 +9,7 @@ use std::process::Command;
 use mb_core::nalgebra::{Point3, Vector3};
 use mb_core::synth::SplitMix64;
 use mb_core::{MesherFactory, MesherSettings, PointCloud};
-use meshbench::eval::Stop;
+use meshbench::interrupt::Stop;
 use meshbench::stream_mesh::mesh_streamed;
 use meshbench::{commands, ReadArgs};
 
