@@ -9,6 +9,7 @@ mod common;
 use std::collections::HashMap;
 
 use mb_core::synth::SplitMix64;
+use mb_core::MesherFactory;
 use mb_voxel_planes::{
     FillStrategy, MeshParams, PlanarityClass, PlaneSource, PointAttributes, Polygon, VoxelKey,
     VoxelMap, VoxelPolygons, WindowMode,
@@ -461,5 +462,33 @@ proptest! {
                 prop_assert!(polys.to_triangle_mesh().validate().is_ok());
             }
         }
+    }
+}
+
+#[test]
+fn far_from_the_origin_no_triangle_is_degenerate() {
+    // Three coincident points and two on a line, 1e6 m from the origin (the case the
+    // degenerate-cloud property test shrank to): the fill's planes contain the line, and cut
+    // points a hair apart in the voxel round to the same world coordinates; no triangle of the
+    // mesh may have zero area.
+    let pts = [
+        [1e6, 1e6, -0.0],
+        [1e6, 1e6, -0.0],
+        [1e6, 1e6, -0.0],
+        [1000000.2926568629, 1000000.5853137258, -0.2926568628618116],
+        [1000000.2904562884, 1000000.5809125766, -0.29045628834304005],
+    ]
+    .map(Point3::from);
+    let ensemble = mb_core::synth::ensemble(pts.to_vec(), Some(Point3::new(0.0, 0.0, 10.0)));
+    let mesh = mb_voxel_planes::VoxelPlanesFactory
+        .create(&mb_core::MesherSettings::new(0.05))
+        .unwrap()
+        .mesh(&ensemble)
+        .unwrap()
+        .mesh;
+    assert!(mesh.triangle_count() > 0);
+    for t in 0..mesh.triangles.len() {
+        let a = mesh.triangle_area(t);
+        assert!(a > 0.0, "triangle {t} has area {a}");
     }
 }

@@ -94,13 +94,32 @@ impl PlaneRecord {
             shrink(&mut v[..len], f64::from(self.extent));
         }
         let k = [key.x as f64, key.y as f64, key.z as f64];
-        for (dst, src) in out.vertices_in_world.iter_mut().zip(&v) {
-            *dst = Point3::new(
+        // Far from the origin (|x| of 1e6 m and more) cut points a hair apart in the voxel can
+        // round to the same world coordinates: such vertices are merged, and a polygon left
+        // with a zero-area fan triangle is dropped (never a degenerate triangle in the mesh).
+        let mut len_world = 0;
+        for src in &v[..len] {
+            let p = Point3::new(
                 (k[0] + src[0]) * voxel_size,
                 (k[1] + src[1]) * voxel_size,
                 (k[2] + src[2]) * voxel_size,
             );
+            if len_world == 0 || out.vertices_in_world[len_world - 1] != p {
+                out.vertices_in_world[len_world] = p;
+                len_world += 1;
+            }
         }
+        while len_world > 1 && out.vertices_in_world[len_world - 1] == out.vertices_in_world[0] {
+            len_world -= 1;
+        }
+        let w = &out.vertices_in_world[..len_world];
+        let degenerate = len_world < 3
+            || (1..len_world - 1)
+                .any(|i| (w[i] - w[0]).cross(&(w[i + 1] - w[0])) == Vector3::zeros());
+        if degenerate {
+            return false;
+        }
+        let len = len_world;
         for dst in &mut out.vertices_in_world[len..] {
             *dst = Point3::origin();
         }
