@@ -63,11 +63,20 @@ const PARAMS: &[ParamSpec] = &[
 
 /// What the evaluation's ablation varies: every window mode (`single` is the plane fit without
 /// a window).
-const ABLATIONS: &[Ablation] = &[Ablation {
-    param: "window",
-    values: WindowMode::NAMES,
-    paper: None,
-}];
+/// The variants `meshbench eval` measures beside the default: the window (the paper slides
+/// the octant window) and the fill (the paper leaves voxels without a plane empty).
+const ABLATIONS: &[Ablation] = &[
+    Ablation {
+        param: "window",
+        values: WindowMode::NAMES,
+        paper: Some("octant"),
+    },
+    Ablation {
+        param: "fill",
+        values: FillStrategy::NAMES,
+        paper: Some("none"),
+    },
+];
 
 /// The factory of the voxel-planes mesher.
 #[derive(Debug, Clone, Copy, Default)]

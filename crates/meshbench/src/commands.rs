@@ -243,8 +243,13 @@ pub fn mesh(job: MeshJob) -> Result<()> {
                 &pool,
                 &stop,
             )?;
+            let state = streamed
+                .output
+                .counters
+                .get("map_bytes")
+                .map_or(String::new(), |b| format!("; map {:.1} MiB", b / 1048576.0));
             eprintln!(
-                "streamed {} points in {} scan(s) from {} in {:.2} s ({:.1} M points/s)",
+                "streamed {} points in {} scan(s) from {} in {:.2} s ({:.1} M points/s){state}",
                 streamed.points,
                 streamed.scans,
                 display_inputs(&job.inputs),
