@@ -1,7 +1,7 @@
 //! # mb-eval: metrics, plots and renders for the meshbench harness
 //!
-//! The measuring half of the protocol in DESIGN §6, as a library the `meshbench eval` harness
-//! calls. It knows nothing about meshers, CSV or the CLI (the harness owns those).
+//! The measuring half of the protocol in docs/design.md (*Measuring*), as a library the
+//! `meshbench eval` harness calls. It knows nothing about meshers, CSV or the CLI (the harness owns those).
 //!
 //! - [`metrics`]: exact point-to-surface distance ([`metrics::MeshDistance`], parry3d-f64's
 //!   BVH over the triangles, Morton-ordered batches, checked against brute force),

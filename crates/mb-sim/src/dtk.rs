@@ -2,7 +2,7 @@
 //!
 //! Lines are `uos_rrgbt`: `x y z reflectance r g b temperature` in the *uos* frame (centimetres,
 //! left-handed, y up, z forward), points in the scan frame. The conversion from our metric,
-//! right-handed, z-up frame is the inverse of DESIGN §5's:
+//! right-handed, z-up frame is the inverse of the conversion in docs/design.md (*Formats read*):
 //! `x_uos = −100·y`, `y_uos = 100·z`, `z_uos = 100·x`.
 //! The `.pose` holds the translation in cm (uos) on line 1 and rotation angles θx θy θz in degrees
 //! on line 2, with `R = Rx(θx)·Ry(θy)·Rz(θz)` and `point_in_world_uos = R·p + t`.
@@ -29,7 +29,7 @@ pub fn uos_from_metric(p: &Point3<f64>) -> Point3<f64> {
     Point3::new(-p.y * 100.0, p.z * 100.0, p.x * 100.0)
 }
 
-/// A uos point (cm) in metric coordinates (m), per DESIGN §5.
+/// A uos point (cm) in metric coordinates (m), per docs/design.md (*Formats read*).
 pub fn metric_from_uos(p: &Point3<f64>) -> Point3<f64> {
     Point3::new(p.z / 100.0, -p.x / 100.0, p.y / 100.0)
 }

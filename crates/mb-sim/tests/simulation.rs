@@ -305,7 +305,7 @@ fn dtk_output_round_trips_through_an_independent_parser() {
         for c in &v[4..7] {
             let _: u8 = c.parse().unwrap();
         }
-        // uos (cm, scan frame) -> uos world -> metric world (DESIGN §5).
+        // uos (cm, scan frame) -> uos world -> metric world (docs/design.md, *Formats read*).
         let w = rot * Vector3::new(f[0], f[1], f[2]) + Vector3::new(t[0], t[1], t[2]);
         let metric = Point3::new(w.z / 100.0, -w.x / 100.0, w.y / 100.0);
         let expected = scan.world_from_scan * scan.points_in_scan[i];

@@ -1,11 +1,11 @@
-//! Compression in bytes and in counts (DESIGN §6).
+//! Compression in bytes and in counts (docs/design.md, *Measuring*).
 
 use mb_core::TriangleMesh;
 use serde::Serialize;
 
 /// Compression of `input_points` points into a mesh.
 ///
-/// Bytes follow DESIGN §6: input = points × 12 (float32 xyz), output = vertices × 12 +
+/// Bytes follow docs/design.md, *Measuring*: input = points × 12 (float32 xyz), output = vertices × 12 +
 /// triangles × 12 (the binary PLY payload without header, per-face attributes and the
 /// per-face count byte). Ratios are input / output; `f64::INFINITY` when the denominator is 0.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]

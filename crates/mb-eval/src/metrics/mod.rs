@@ -1,4 +1,4 @@
-//! Error, ground-truth, compression and topology metrics (DESIGN §6).
+//! Error, ground-truth, compression and topology metrics (docs/design.md, *Measuring*).
 //!
 //! - [`MeshDistance`]: exact point-to-triangle distance through parry3d-f64's BVH.
 //! - [`point_to_surface`]: input points → mesh, [`DistanceStats`] and [`coverage`].

@@ -1,4 +1,4 @@
-//! Shared test helpers: a tiny 3DTK "uos" loader (DESIGN §5) and mesh checks.
+//! Shared test helpers: a tiny 3DTK "uos" loader (docs/design.md, *Formats read*) and mesh checks.
 #![allow(dead_code, clippy::unwrap_used, clippy::expect_used)]
 
 use std::collections::HashMap;
