@@ -5,8 +5,9 @@ use rayon::prelude::*;
 use crate::block::{key_at, local_of, mask_iter, PendingVoxel};
 use crate::incremental::cache::MeshCache;
 use crate::key::shard_of_block;
+use crate::map::layout::SHARDS;
 use crate::map::shard::Shard;
-use crate::map::voxel_map::{VoxelMap, SHARDS};
+use crate::map::voxel_map::VoxelMap;
 use crate::stats::{AttrSums, VoxelStats};
 
 impl VoxelMap {

@@ -1,6 +1,6 @@
 //! What one insert added to a map, kept so exactly that can be taken away again.
 
-use crate::map::accumulate::ChunkPartial;
+use crate::map::chunk_partial::ChunkPartial;
 
 /// The statistics one insert added to a map ([`crate::VoxelMap::insert_kept`]), kept so that
 /// exactly these can be taken away again ([`crate::VoxelMap::remove_contribution`]) without

@@ -3,8 +3,9 @@
 use crate::block::{local_of, PendingVoxel};
 use crate::error::VoxelMapError;
 use crate::key::{shard_of_block, VoxelKey};
+use crate::map::layout::SHARDS;
 use crate::map::unseen::UnseenSums;
-use crate::map::voxel_map::{VoxelMap, SHARDS};
+use crate::map::voxel_map::VoxelMap;
 use crate::stats::{AttrSums, VoxelStats};
 
 impl VoxelMap {

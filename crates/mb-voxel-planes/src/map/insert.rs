@@ -8,7 +8,8 @@ use crate::error::VoxelMapError;
 use crate::key::VoxelKey;
 use crate::map::attributes::PointAttributes;
 use crate::map::contribution::Contribution;
-use crate::map::voxel_map::{VoxelMap, RUN};
+use crate::map::layout::RUN;
+use crate::map::voxel_map::VoxelMap;
 use crate::stats::MAX_VOXEL_POINTS;
 
 impl VoxelMap {

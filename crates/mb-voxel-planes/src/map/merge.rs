@@ -1,7 +1,7 @@
 //! Merging another map's statistics into this one.
 
 use crate::error::VoxelMapError;
-use crate::map::accumulate::ChunkPartial;
+use crate::map::chunk_partial::ChunkPartial;
 use crate::map::contribution::Contribution;
 use crate::map::voxel_map::VoxelMap;
 

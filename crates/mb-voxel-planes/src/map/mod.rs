@@ -3,10 +3,12 @@
 
 mod accumulate;
 mod attributes;
+mod chunk_partial;
 mod coarsen;
 mod contribution;
 mod from_parts;
 mod insert;
+mod layout;
 mod locality;
 mod merge;
 mod remove;

@@ -1,7 +1,7 @@
 //! The points inserted without a sensor origin, summed: what orients the normals of voxels no
 //! sensor saw.
 
-use crate::map::accumulate::ChunkPartial;
+use crate::map::chunk_partial::ChunkPartial;
 
 /// Sums of the points inserted without a sensor origin, in voxel units (`p/s = key + u`),
 /// kept exactly: the keys as integers, the in-voxel offsets as the exact sums of

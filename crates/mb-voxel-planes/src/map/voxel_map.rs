@@ -11,13 +11,7 @@ use crate::map::unseen::UnseenSums;
 use crate::stats::{AttrSums, VoxelStats};
 use crate::VoxelMapError;
 
-/// Fixed number of shards (independent of the thread count, so results are too).
-pub(crate) const SHARDS: usize = 32;
-/// Fixed number of points per accumulation chunk (independent of the thread count).
-pub(crate) const CHUNK: usize = 1 << 15;
-/// Points an insert accumulates and merges at a time (a multiple of [`CHUNK`]): the unit in
-/// which a scattered run is sorted, and the bound on an insert's working memory.
-pub(crate) const RUN: usize = 1 << 20;
+use crate::map::layout::SHARDS;
 
 /// The sparse voxel map: per occupied voxel of edge `s`, the sufficient statistics of its
 /// points ([`VoxelStats`]), the attribute sums, and (for incremental meshing) the cached polygon.
