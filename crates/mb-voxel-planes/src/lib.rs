@@ -98,9 +98,12 @@
 //!   popcount, across a block face one lookup per block and neighbour, cached.
 //! * **Ingest** (module `map`): per 32,768-point chunk, runs of points in one voxel are summed
 //!   in place (a direct-mapped cache of recent voxels in front of the chunk's hash table;
-//!   validation fused into the same pass; an exact branch-free `floor`). Points in existing
-//!   voxels merge in place; new voxels are grouped per block by a counting sort and each touched
-//!   block is rebuilt once.
+//!   validation fused into the same pass; an exact branch-free `floor`). A 2^20-point run whose
+//!   consecutive points lie far apart (a cloud in random order) is first grouped by block with a
+//!   counting sort. Points in existing voxels merge in place; new voxels are grouped per block
+//!   by a counting sort and each touched block is rebuilt once. Streamed from a binary PLY by
+//!   `meshbench mesh`, file to mesh on disk: about 33 M points per second in scan order and 14 M
+//!   in random order on the 2-core VM (the crate's `scene_ply` example writes the file).
 //! * **Full mesh** (module `mesh`): blocks sorted by key, solved block by block on all threads
 //!   (window merge with shift terms collected per axis, closed-form eigen-solve, plane–cube cut
 //!   by a 256-case table of edge cycles, the general cut only within 1e-9 of a corner); each
