@@ -117,6 +117,23 @@ pub struct Row {
     pub implementation: String,
     /// The library and version that made the mesh (`meshbench 0.1.0`, `PCL 1.13.0`, ...).
     pub library: String,
+    /// Simulated data: the published mesh-evaluation protocol scored (SHINE-Mapping / PIN-SLAM
+    /// `eval_mesh`), by the name of its settings (`newer-college`).
+    pub proto_name: Option<&'static str>,
+    /// Protocol: accuracy, mean over mesh samples within the accuracy truncation (m).
+    pub proto_accuracy_mean: Option<f64>,
+    /// Protocol: completeness, mean of the clamped reference-to-mesh distances (m).
+    pub proto_completeness_mean: Option<f64>,
+    /// Protocol: Chamfer-L1 (m).
+    pub proto_chamfer_l1: Option<f64>,
+    /// Protocol: Chamfer-L2 (m).
+    pub proto_chamfer_l2: Option<f64>,
+    /// Protocol: precision at its τ.
+    pub proto_precision: Option<f64>,
+    /// Protocol: recall at its τ.
+    pub proto_recall: Option<f64>,
+    /// Protocol: F-score at its τ.
+    pub proto_fscore: Option<f64>,
     /// Ablation: the parameter this row varies and its value (the value is also in `params`).
     #[serde(skip)]
     pub variant: Option<Variant>,
@@ -132,7 +149,7 @@ pub struct Variant {
 }
 
 /// The header the writer produces (kept in sync with [`Row`] by a test).
-pub const HEADER: &str = "experiment,dataset,provenance,source,seed,recipe_version,input_points,input_scans,method,voxel_size,params,threads,repeats,status,error,time_s,time_min_s,time_max_s,phases,peak_mem_bytes,vertices,triangles,ply_bytes,input_bytes,output_bytes,compression_bytes,points_per_vertex,points_per_triangle,p2s_mean,p2s_rms,p2s_median,p2s_p95,p2s_max,p2s_points,coverage,s2p_mean,s2p_rms,s2p_median,s2p_p95,s2p_max,gt_tau,gt_accuracy_mean,gt_completeness_mean,gt_chamfer_l1,gt_precision,gt_recall,gt_fscore,subsample_fraction,scan_index,update_s,update_recomputed,incremental_equals_batch,mesh_path,implementation,library";
+pub const HEADER: &str = "experiment,dataset,provenance,source,seed,recipe_version,input_points,input_scans,method,voxel_size,params,threads,repeats,status,error,time_s,time_min_s,time_max_s,phases,peak_mem_bytes,vertices,triangles,ply_bytes,input_bytes,output_bytes,compression_bytes,points_per_vertex,points_per_triangle,p2s_mean,p2s_rms,p2s_median,p2s_p95,p2s_max,p2s_points,coverage,s2p_mean,s2p_rms,s2p_median,s2p_p95,s2p_max,gt_tau,gt_accuracy_mean,gt_completeness_mean,gt_chamfer_l1,gt_precision,gt_recall,gt_fscore,subsample_fraction,scan_index,update_s,update_recomputed,incremental_equals_batch,mesh_path,implementation,library,proto_name,proto_accuracy_mean,proto_completeness_mean,proto_chamfer_l1,proto_chamfer_l2,proto_precision,proto_recall,proto_fscore";
 
 /// The columns of the first published schema: later columns are only ever appended after them.
 #[cfg(test)]

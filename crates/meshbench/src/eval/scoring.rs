@@ -4,6 +4,7 @@
 use anyhow::Result;
 use mb_core::TriangleMesh;
 use mb_eval::metrics::{self, Compression, MeshDistance, PointIndex};
+use mb_eval::metrics::{published_protocol, ProtocolParams};
 use nalgebra::Point3;
 
 use super::context::EvalContext;
@@ -11,6 +12,17 @@ use super::csv::Row;
 
 /// Number of area-uniform mesh samples for the reverse distance and ground-truth accuracy.
 pub const MESH_SAMPLES: usize = 200_000;
+
+/// The published protocol as the harness runs it on simulated data: the Newer College settings
+/// (an outdoor scan at the scale of these sets) with the run's mesh sample count instead of
+/// the papers' 10^7.
+pub fn protocol_params(seed: u64) -> ProtocolParams {
+    ProtocolParams {
+        mesh_samples: MESH_SAMPLES,
+        seed,
+        ..ProtocolParams::newer_college()
+    }
+}
 
 /// The input as the metrics see it, prepared once per run.
 pub struct Scorer {
@@ -103,6 +115,16 @@ impl Scorer {
             row.gt_precision = Some(g.precision);
             row.gt_recall = Some(g.recall);
             row.gt_fscore = Some(g.fscore);
+            let params = protocol_params(ctx.args.seed);
+            let p = published_protocol(mesh, &gt.surface_samples, &params)?;
+            row.proto_name = Some(params.name);
+            row.proto_accuracy_mean = Some(p.accuracy_mean);
+            row.proto_completeness_mean = Some(p.completeness_mean);
+            row.proto_chamfer_l1 = Some(p.chamfer_l1);
+            row.proto_chamfer_l2 = Some(p.chamfer_l2);
+            row.proto_precision = Some(p.precision);
+            row.proto_recall = Some(p.recall);
+            row.proto_fscore = Some(p.fscore);
         }
         Ok(())
     }

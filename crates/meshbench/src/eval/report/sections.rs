@@ -88,6 +88,55 @@ pub fn ground_truth(md: &mut String, h: &str, rows: &[Row]) {
     }
 }
 
+/// The published protocol's figures (simulated data only), beside ours.
+pub fn published_protocol(md: &mut String, h: &str, rows: &[Row]) {
+    let scored: Vec<&Row> = rows
+        .iter()
+        .filter(|r| r.experiment == "main" && r.proto_fscore.is_some())
+        .collect();
+    if scored.is_empty() {
+        return;
+    }
+    let p = crate::eval::scoring::protocol_params(0);
+    let _ = writeln!(
+        md,
+        "\n{h} The published protocol ({} settings of SHINE-Mapping / PIN-SLAM `eval_mesh`)\n",
+        p.name
+    );
+    let _ = writeln!(
+        md,
+        "Mesh cropped to the ground truth's box, {} area-uniform samples, both sets down-sampled \
+         to {} m, accuracy distances of {} m and more dropped, completeness clamped at {} m, \
+         precision / recall at τ = {} m: the figures papers on LiDAR mapping print, to put \
+         beside them (the table above is ours, at τ = s).\n",
+        p.mesh_samples,
+        p.downsample_m,
+        p.truncation_accuracy_m,
+        p.truncation_completeness_m,
+        p.threshold_m
+    );
+    let _ = writeln!(
+        md,
+        "| method | s (m) | accuracy (mm) | completeness (mm) | Chamfer-L1 (mm) | Chamfer-L2 (mm) | precision | recall | F-score |"
+    );
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|");
+    for r in scored {
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            label::inline(&r.method, &r.params),
+            r.voxel_size,
+            mm(r.proto_accuracy_mean),
+            mm(r.proto_completeness_mean),
+            mm(r.proto_chamfer_l1),
+            mm(r.proto_chamfer_l2),
+            f(r.proto_precision, 3),
+            f(r.proto_recall, 3),
+            f(r.proto_fscore, 3)
+        );
+    }
+}
+
 /// One thread against the run's threads at the reference size.
 pub fn single_thread(md: &mut String, h: &str, ctx: &EvalContext, rows: &[Row]) {
     let single: Vec<&Row> = rows
