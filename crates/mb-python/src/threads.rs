@@ -15,7 +15,7 @@ fn build(threads: Option<usize>) -> PyResult<Arc<rayon::ThreadPool>> {
         ));
     }
     // The command line's pool builder, so `threads=None` means what `--threads` unset means.
-    meshbench::commands::pool(threads)
+    meshbench::pools::pool(threads)
         .map(Arc::new)
         .map_err(|e| PyRuntimeError::new_err(format!("{e:#}")))
 }
