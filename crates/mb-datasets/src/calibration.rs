@@ -119,12 +119,7 @@ pub fn simulate_profile(
     manifest: &Manifest,
     entry: &Calibration,
 ) -> Result<(Ensemble, u32, u64), DatasetError> {
-    let sim = manifest
-        .simulation
-        .as_ref()
-        .ok_or_else(|| DatasetError::NotAvailable {
-            name: manifest.name.clone(),
-        })?;
+    let sim = manifest.simulation_or_unavailable()?;
     let recipe = mb_sim::calibration_profile(&sim.scene, &entry.profile).ok_or_else(|| {
         DatasetError::Simulation(mb_sim::SimError::UnknownRecipe(format!(
             "{} at profile {}",

@@ -149,6 +149,15 @@ pub struct Simulation {
 }
 
 impl Manifest {
+    /// The simulated look-alike, or [`DatasetError::NotAvailable`] for a set without one.
+    pub fn simulation_or_unavailable(&self) -> Result<&Simulation, DatasetError> {
+        self.simulation
+            .as_ref()
+            .ok_or_else(|| DatasetError::NotAvailable {
+                name: self.name.clone(),
+            })
+    }
+
     /// Parse and validate a manifest file.
     pub fn load(path: &Path) -> Result<Self, DatasetError> {
         let text = std::fs::read_to_string(path).map_err(|source| DatasetError::Io {

@@ -206,12 +206,7 @@ pub fn simulate_into_cache(
     quick: bool,
     progress: &dyn Fn(usize, usize),
 ) -> Result<SimulatedSet, DatasetError> {
-    let sim = manifest
-        .simulation
-        .as_ref()
-        .ok_or_else(|| DatasetError::NotAvailable {
-            name: manifest.name.clone(),
-        })?;
+    let sim = manifest.simulation_or_unavailable()?;
     let recipe = mb_sim::recipe(&sim.scene, quick).ok_or_else(|| {
         DatasetError::Simulation(mb_sim::SimError::UnknownRecipe(sim.scene.clone()))
     })?;
