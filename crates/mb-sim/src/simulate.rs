@@ -483,14 +483,14 @@ fn measure(
             );
         }
     };
-    let spurious_below = |limit: f64| {
+    // An isolated return (dust, insects, spray) in front of `limit`; true when one was pushed.
+    let spurious = |push: &mut dyn FnMut(f64, Point3<f64>, ReturnKind, f64, Rgb, f32, u32),
+                    limit: f64| {
         let lo = model.min_range_m;
         let hi = limit.min(model.isolated_return_max_range_m);
-        (u_spurious < model.isolated_return_share && hi > lo)
-            .then_some(lo + u_spurious_range * (hi - lo))
-    };
-    if !cast.is_hit() {
-        if let Some(r) = spurious_below(model.max_range_m) {
+        let happens = u_spurious < model.isolated_return_share && hi > lo;
+        if happens {
+            let r = lo + u_spurious_range * (hi - lo);
             push(
                 r,
                 ray.at(r),
@@ -500,7 +500,11 @@ fn measure(
                 AIR_TEMPERATURE_C,
                 u32::MAX,
             );
-        } else {
+        }
+        happens
+    };
+    if !cast.is_hit() {
+        if !spurious(&mut push, model.max_range_m) {
             no_echo(&mut push, model.open_sky_reports);
         }
         return;
@@ -522,16 +526,7 @@ fn measure(
         return;
     }
     let hit_point = ray.at(cast.t);
-    if let Some(r) = spurious_below(cast.t) {
-        push(
-            r,
-            ray.at(r),
-            ReturnKind::Spurious,
-            0.05,
-            [40, 40, 40],
-            AIR_TEMPERATURE_C,
-            u32::MAX,
-        );
+    if spurious(&mut push, cast.t) {
         return;
     }
     let mut kind = match (cast.source, cast.volumetric) {
