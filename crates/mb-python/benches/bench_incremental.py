@@ -41,6 +41,8 @@ def python_round(sweeps, sector, keep):
         _ = c.keys, c.vertices, c.offsets, c.normals, d.deleted
         times.append((time.perf_counter() - t0) * 1e3)
         changed.append(len(c))
+        # Freed outside the timed steps, as the Rust example drops its delta after timing.
+        del c, d
     return times, changed, vmap.point_count
 
 

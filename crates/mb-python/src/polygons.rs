@@ -4,7 +4,9 @@
 //! One polygon per voxel, a convex 3–6-gon; polygons are ordered by voxel key in the map's
 //! order (block-major: by 8×8×8 block, then `(x, y, z)` inside it) and stored ragged: polygon
 //! `i` has the vertices `vertices[offsets[i]:offsets[i+1]]`, counter-clockwise seen from the
-//! side its normal points to. The arrays are built on first access and cached, read-only.
+//! side its normal points to. The arrays are built on first access and cached, read-only; the
+//! four geometry arrays (keys, offsets, vertices, normals) are built together, in one pass over
+//! the polygons, on the first access of any of them.
 
 use std::sync::OnceLock;
 
@@ -49,12 +51,17 @@ impl Store {
     }
 }
 
+/// Keys, offsets, vertices and normals as numpy arrays (read-only).
+struct Geometry {
+    keys: Py<PyAny>,
+    offsets: Py<PyAny>,
+    vertices: Py<PyAny>,
+    normals: Py<PyAny>,
+}
+
 #[derive(Default)]
 struct PolygonArrays {
-    keys: OnceLock<Py<PyAny>>,
-    offsets: OnceLock<Py<PyAny>>,
-    vertices: OnceLock<Py<PyAny>>,
-    normals: OnceLock<Py<PyAny>>,
+    geometry: OnceLock<Geometry>,
     planarity: OnceLock<Py<PyAny>>,
     classes: OnceLock<Py<PyAny>>,
     window_points: OnceLock<Py<PyAny>>,
@@ -85,6 +92,43 @@ impl Polygons {
         self.store.iter().copied().collect()
     }
 
+    /// The geometry arrays, built in one pass: a polygon's data is read from memory once for
+    /// all four, not once per array (a delta's fetch is bound by that read).
+    fn geometry(&self, py: Python<'_>) -> PyResult<&Geometry> {
+        if let Some(g) = self.arrays.geometry.get() {
+            return Ok(g);
+        }
+        let n = self.store.len();
+        let mut keys: Vec<[i32; 3]> = Vec::with_capacity(n);
+        let mut offsets: Vec<i64> = Vec::with_capacity(n + 1);
+        let mut normals: Vec<[f64; 3]> = Vec::with_capacity(n);
+        // At most six vertices a polygon; the slack is given back below.
+        let mut vertices: Vec<Point3<f64>> = Vec::with_capacity(6 * n);
+        offsets.push(0);
+        for p in self.store.iter() {
+            keys.push(p.key.to_array());
+            vertices.extend_from_slice(p.vertices());
+            offsets.push(vertices.len() as i64);
+            normals.push([p.normal.x, p.normal.y, p.normal.z]);
+        }
+        vertices.shrink_to_fit();
+        let read_only = |a: Bound<'_, PyAny>| -> PyResult<Py<PyAny>> {
+            a.getattr("flags")?.setattr("writeable", false)?;
+            Ok(a.unbind())
+        };
+        let g = Geometry {
+            keys: read_only(rows3::<_, i32>(py, keys)?.into_any())?,
+            offsets: read_only(column(py, offsets).into_any())?,
+            vertices: read_only(rows3::<_, f64>(py, vertices)?.into_any())?,
+            normals: read_only(rows3::<_, f64>(py, normals)?.into_any())?,
+        };
+        let _ = self.arrays.geometry.set(g);
+        self.arrays
+            .geometry
+            .get()
+            .ok_or_else(|| pyo3::exceptions::PyRuntimeError::new_err("polygon arrays not built"))
+    }
+
     fn scalar<'py>(
         &self,
         py: Python<'py>,
@@ -112,52 +156,26 @@ impl Polygons {
     /// P×3 int32.
     #[getter]
     fn keys<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        cached(py, &self.arrays.keys, || {
-            let v: Vec<[i32; 3]> = self.store.iter().map(|p| p.key.to_array()).collect();
-            Ok(rows3::<_, i32>(py, v)?.into_any())
-        })
+        Ok(self.geometry(py)?.keys.bind(py).clone())
     }
 
     /// Where each polygon's vertices start in `vertices`, (P+1,) int64 (the last entry is the
     /// vertex count).
     #[getter]
     fn offsets<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        cached(py, &self.arrays.offsets, || {
-            let mut v = Vec::with_capacity(self.store.len() + 1);
-            let mut at = 0i64;
-            v.push(at);
-            for p in self.store.iter() {
-                at += p.vertices().len() as i64;
-                v.push(at);
-            }
-            Ok(column(py, v).into_any())
-        })
+        Ok(self.geometry(py)?.offsets.bind(py).clone())
     }
 
     /// Every polygon's vertices, one after the other, V×3 float64 (world frame, metres).
     #[getter]
     fn vertices<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        cached(py, &self.arrays.vertices, || {
-            let n: usize = self.store.iter().map(|p| p.vertices().len()).sum();
-            let mut v: Vec<Point3<f64>> = Vec::with_capacity(n);
-            for p in self.store.iter() {
-                v.extend_from_slice(p.vertices());
-            }
-            Ok(rows3::<_, f64>(py, v)?.into_any())
-        })
+        Ok(self.geometry(py)?.vertices.bind(py).clone())
     }
 
     /// Unit normal of each polygon (oriented towards the sensors), P×3 float64.
     #[getter]
     fn normals<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        cached(py, &self.arrays.normals, || {
-            let v: Vec<[f64; 3]> = self
-                .store
-                .iter()
-                .map(|p| [p.normal.x, p.normal.y, p.normal.z])
-                .collect();
-            Ok(rows3::<_, f64>(py, v)?.into_any())
-        })
+        Ok(self.geometry(py)?.normals.bind(py).clone())
     }
 
     /// Planarity `(l1 - l0) / l2` of each polygon's window, (P,) float32 in [0, 1].

@@ -97,3 +97,29 @@ def test_remove_errors_and_keep_false():
         meshbench.VoxelMap(0.1, window="diagonal")
     with pytest.raises(ValueError, match="voxel_size"):
         meshbench.VoxelMap(-1.0)
+
+
+def test_polygon_arrays_are_one_consistent_read_only_layout():
+    vmap = meshbench.VoxelMap(0.1)
+    for points, origin in sweeps():
+        vmap.insert(points, origin)
+    delta = vmap.update()
+    for polys in (delta.changed, vmap.polygons()):
+        n = len(polys)
+        offsets, vertices = polys.offsets, polys.vertices
+        assert n > 1000
+        assert polys.keys.shape == (n, 3) and polys.normals.shape == (n, 3)
+        assert offsets.shape == (n + 1,) and offsets[0] == 0 and offsets[-1] == len(vertices)
+        counts = np.diff(offsets)
+        assert counts.min() >= 3 and counts.max() <= 6
+        np.testing.assert_allclose(np.linalg.norm(polys.normals, axis=1), 1.0, atol=1e-9)
+        # Each polygon's vertices lie in its voxel (a little slack for the cut's rounding).
+        lower = np.repeat(polys.keys * 0.1, counts, axis=0)
+        assert np.all(vertices >= lower - 1e-9) and np.all(vertices <= lower + 0.1 + 1e-9)
+        # Cached and read-only: every access is the same array, and writing to it fails.
+        for name in ("keys", "offsets", "vertices", "normals"):
+            a = getattr(polys, name)
+            assert getattr(polys, name) is a
+            with pytest.raises(ValueError):
+                a[0] = 0
+    np.testing.assert_array_equal(delta.changed.vertices, vmap.polygons().vertices)
