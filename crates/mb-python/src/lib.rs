@@ -28,12 +28,12 @@
 //!   (a voxel-planes mesh checks between scans) and the interrupt is raised right after.
 //!
 //! ## Performance
-//! On a 2-core x86-64 VM (one and two worker threads): `meshbench.mesh` with voxel planes on a
-//! 1 M-point simulated sweep takes 0.92–1.03× the time of `VoxelPlanesMesher::mesh` on the same
-//! points (the binding reads the array in place), and inserting a 100k-point sector into a
-//! 3 M-point map and fetching its delta as arrays 1.00–1.10× the same Rust steps (1.04–1.13×
-//! with `keep=True`) (`python crates/mb-python/benches/bench_overhead.py` and `bench_incremental.py`
-//! after `cargo build --release -p mb-python --examples`; tables in `benches/README.md`).
+//! On a 2-core x86-64 VM, quiet, one and two worker threads: `meshbench.mesh` with voxel planes
+//! on a 1 M-point simulated sweep takes 0.88–0.96× the time of `VoxelPlanesMesher::mesh` on the
+//! same points (the binding reads the array in place), and inserting a 100k-point sector into a
+//! 3 M-point map and fetching its delta as arrays about 1.1× the same Rust steps
+//! (`python crates/mb-python/benches/bench_overhead.py` and `bench_incremental.py` after
+//! `cargo build --release -p mb-python --examples`; every run in `benches/README.md`).
 //!
 //! ## Example (Python)
 //! ```python
