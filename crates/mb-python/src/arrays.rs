@@ -278,8 +278,14 @@ pub fn cached<'py>(
     }
     let v = build()?;
     if !v.is_none() {
-        v.getattr("flags")?.setattr("writeable", false)?;
+        read_only(&v)?;
     }
     let _ = slot.set(v.clone().unbind());
     Ok(slot.get().map_or(v, |s| s.bind(py).clone()))
+}
+
+/// Make a numpy array read-only (arrays handed out more than once are shared, so a caller's
+/// write would show in the next access).
+pub fn read_only(array: &Bound<'_, PyAny>) -> PyResult<()> {
+    array.getattr("flags")?.setattr("writeable", false)
 }

@@ -16,7 +16,7 @@ use mb_voxel_planes::{
 use nalgebra::Point3;
 use pyo3::prelude::*;
 
-use crate::arrays::{cached, column, rows3};
+use crate::arrays::{cached, column, read_only, rows3};
 use crate::mesh_arrays::{mesh_dict, wrap_mesh};
 
 /// A polygon's class as stored in `Polygons.classes`.
@@ -112,15 +112,15 @@ impl Polygons {
             normals.push([p.normal.x, p.normal.y, p.normal.z]);
         }
         vertices.shrink_to_fit();
-        let read_only = |a: Bound<'_, PyAny>| -> PyResult<Py<PyAny>> {
-            a.getattr("flags")?.setattr("writeable", false)?;
+        let shared = |a: Bound<'_, PyAny>| -> PyResult<Py<PyAny>> {
+            read_only(&a)?;
             Ok(a.unbind())
         };
         let g = Geometry {
-            keys: read_only(rows3::<_, i32>(py, keys)?.into_any())?,
-            offsets: read_only(column(py, offsets).into_any())?,
-            vertices: read_only(rows3::<_, f64>(py, vertices)?.into_any())?,
-            normals: read_only(rows3::<_, f64>(py, normals)?.into_any())?,
+            keys: shared(rows3::<_, i32>(py, keys)?.into_any())?,
+            offsets: shared(column(py, offsets).into_any())?,
+            vertices: shared(rows3::<_, f64>(py, vertices)?.into_any())?,
+            normals: shared(rows3::<_, f64>(py, normals)?.into_any())?,
         };
         let _ = self.arrays.geometry.set(g);
         self.arrays
