@@ -108,15 +108,12 @@ impl VoxelMap {
             // A scattered run (points in random order) is accumulated grouped by block; the
             // sums are exact, so only the speed changes. Grouping needs every point finite and
             // in range: otherwise the run stays as it is and the check below finds the culprit.
-            let sort = scattered(run, self.voxel_size)
-                && run
-                    .iter()
-                    .all(|p| [p.x, p.y, p.z].iter().all(|c| c.abs() < limit));
-            if sort {
-                let grouped = BlockGrouped::new(run, inv, attrs);
-                partials.extend(chunks_of(&grouped.points, grouped.attributes()));
-            } else {
-                partials.extend(chunks_of(run, attrs));
+            let grouped = scattered(run, self.voxel_size)
+                .then(|| BlockGrouped::new(run, inv, limit, attrs))
+                .flatten();
+            match grouped {
+                Some(g) => partials.extend(chunks_of(&g.points, g.attributes())),
+                None => partials.extend(chunks_of(run, attrs)),
             }
         }
         // The chunks flag points out of range (or not finite) as they go; locate the culprit

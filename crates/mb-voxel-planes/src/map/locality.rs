@@ -39,8 +39,9 @@ const BUCKET_BITS: u32 = 16;
 
 /// The points of a run grouped by 8×8×8 block of voxels, with their attributes: a stable
 /// counting sort on a hash of the block (two linear passes that move each point once), so
-/// each block's points are consecutive and in their original order. Points must be finite
-/// and in range (`inv` = 1 / voxel size).
+/// each block's points are consecutive and in their original order (`inv` = 1 / voxel size).
+/// Grouping needs every coordinate finite and below `limit` in magnitude; [`BlockGrouped::new`]
+/// checks that in its key pass and gives `None` otherwise.
 pub(crate) struct BlockGrouped {
     pub points: Vec<Point3<f64>>,
     pub intensity: Option<Vec<f32>>,
@@ -48,17 +49,27 @@ pub(crate) struct BlockGrouped {
 }
 
 impl BlockGrouped {
-    pub(crate) fn new(points: &[Point3<f64>], inv: f64, attributes: PointAttributes<'_>) -> Self {
+    pub(crate) fn new(
+        points: &[Point3<f64>],
+        inv: f64,
+        limit: f64,
+        attributes: PointAttributes<'_>,
+    ) -> Option<Self> {
         let buckets: Vec<u16> = points
             .par_iter()
             .map(|p| {
-                let b = [p.x, p.y, p.z].map(|c| (floor_i32(c * inv) >> 3) as u32 as u64);
+                let c = [p.x, p.y, p.z];
+                // NaN fails the comparison too.
+                if !c.iter().all(|v| v.abs() < limit) {
+                    return None;
+                }
+                let b = c.map(|v| (floor_i32(v * inv) >> 3) as u32 as u64);
                 let h = b[0].wrapping_mul(0x9E37_79B9_7F4A_7C15)
                     ^ b[1].wrapping_mul(0xC2B2_AE3D_27D4_EB4F)
                     ^ b[2].wrapping_mul(0x1656_67B1_9E37_79F9);
-                (h >> (64 - BUCKET_BITS)) as u16
+                Some((h >> (64 - BUCKET_BITS)) as u16)
             })
-            .collect();
+            .collect::<Option<Vec<u16>>>()?;
         let mut start = vec![0usize; 1 << BUCKET_BITS];
         for &b in &buckets {
             start[b as usize] += 1;
@@ -69,11 +80,11 @@ impl BlockGrouped {
             *s = next;
             next += count;
         }
-        BlockGrouped {
+        Some(BlockGrouped {
             points: permute(points, &buckets, &start),
             intensity: attributes.intensity.map(|v| permute(v, &buckets, &start)),
             temperature: attributes.temperature.map(|v| permute(v, &buckets, &start)),
-        }
+        })
     }
 
     pub(crate) fn attributes(&self) -> PointAttributes<'_> {
@@ -129,14 +140,17 @@ mod tests {
             })
             .collect();
         let intensity: Vec<f32> = (0..pts.len()).map(|i| i as f32).collect();
-        let grouped = BlockGrouped::new(
-            &pts,
-            10.0,
-            PointAttributes {
-                intensity: Some(&intensity),
-                temperature: None,
-            },
-        );
+        let attributes = PointAttributes {
+            intensity: Some(&intensity),
+            temperature: None,
+        };
+        // A point out of range (or not finite) is refused, not grouped.
+        let mut bad = pts.clone();
+        bad[49_999].z = f64::NAN;
+        assert!(BlockGrouped::new(&bad, 10.0, 1e6, attributes).is_none());
+        bad[49_999].z = 2e6;
+        assert!(BlockGrouped::new(&bad, 10.0, 1e6, attributes).is_none());
+        let grouped = BlockGrouped::new(&pts, 10.0, 1e6, attributes).unwrap();
         // A permutation, the attributes moved with their points (the intensity is the index).
         let order: Vec<usize> = grouped
             .intensity
