@@ -178,11 +178,24 @@ use std::path::Path;
 use mb_core::{PointCloud, TriangleMesh};
 use nalgebra::Vector3;
 
+// The layers, lowest first (also `layers.txt`, checked by `tests/layers.rs`); a module
+// imports only from its own layer or lower ones, and the formats not from each other:
+//   error, num, options, local_origin   — errors, number parsing, what a read is asked
+//   bytes, chunk, atomic                — the byte source, the stream's items, atomic output
+//   table                               — text tables and column specs (XYZ, 3DTK, raw)
+//   ply | pcd | xyz | las | raw | dtk | obj — one folder per format: header, whole-file and
+//                                          chunked readers, writer
+//   detect, stream, collect, ensemble   — picking the format of a path, the stream over it,
+//                                          collecting streams into an ensemble
 mod atomic;
+mod bytes;
+mod chunk;
+mod collect;
 mod detect;
 pub mod dtk;
+mod ensemble;
 mod error;
-mod lasio;
+mod las;
 mod local_origin;
 mod num;
 mod obj;
@@ -195,16 +208,17 @@ mod table;
 mod xyz;
 
 pub use atomic::atomic_write;
+pub use chunk::{PointChunk, Progress, ScanInfo, StreamItem, DEFAULT_CHUNK_POINTS};
+pub use collect::{Loaded, StreamCollector};
 pub use detect::detect_format;
+pub use ensemble::read_inputs;
 pub use error::IoError;
 pub use local_origin::{local_origin_for, shift_to_local_origin, shift_warning, LARGE_COORDINATE};
 pub use options::{InputFormat, ReadOptions};
 pub use ply::points_writer::{write_points_ply, PlyCoordinate, PlyPointWriter, PlyPointsLayout};
-pub use stream::collect::{Loaded, StreamCollector};
-pub use stream::types::{PointChunk, Progress, ScanInfo, StreamItem, DEFAULT_CHUNK_POINTS};
 pub use stream::PointStream;
 
-use stream::bytes::{ByteSource, BLOCK_BYTES};
+use bytes::{ByteSource, BLOCK_BYTES};
 
 /// Read a file or a 3DTK folder into an ensemble in metric, right-handed, z-up world
 /// coordinates: [`PointStream::open`] collected by [`PointStream::read_all`]. See the crate doc
@@ -269,7 +283,7 @@ pub fn write_mesh_with(
     match format {
         MeshFormat::PlyBinary => atomic_write(path, |w| ply::write::write_mesh(w, mesh, true, &g)),
         MeshFormat::PlyAscii => atomic_write(path, |w| ply::write::write_mesh(w, mesh, false, &g)),
-        MeshFormat::Obj => atomic_write(path, |w| obj::write_mesh(w, mesh, &g)),
+        MeshFormat::Obj => atomic_write(path, |w| obj::write::write_mesh(w, mesh, &g)),
     }
 }
 

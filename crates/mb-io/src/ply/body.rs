@@ -3,9 +3,9 @@
 //! allocated.
 
 use super::{read_scalar, Element, Encoding, Header, Kind, Scalar};
+use crate::bytes::ByteSource;
 use crate::error::{snippet, IoError};
 use crate::num::parse_f64;
-use crate::stream::bytes::ByteSource;
 
 /// The longest ascii line accepted (a face line of a million-gon is about 10 MiB).
 const MAX_LINE_BYTES: usize = 64 << 20;

@@ -6,8 +6,8 @@ use std::path::Path;
 use nalgebra::Vector3;
 
 use super::{header_err, Element, Encoding, Header, Kind, Property, Scalar};
+use crate::bytes::ByteSource;
 use crate::error::{snippet, IoError};
-use crate::stream::bytes::ByteSource;
 
 /// The longest header read before giving up (real headers are a few hundred bytes).
 const MAX_HEADER_BYTES: usize = 16 << 20;

@@ -7,8 +7,8 @@ use nalgebra::{Point3, Vector3};
 use super::body::Body;
 use super::header::read_header;
 use super::{color_scale, header_err, Encoding, Kind};
+use crate::bytes::ByteSource;
 use crate::error::IoError;
-use crate::stream::bytes::ByteSource;
 use crate::table;
 
 /// Read a triangle mesh (vertices and faces) from a PLY file.

@@ -1,15 +1,16 @@
 //! One-point-per-line text tables (3DTK `.3d`, XYZ/TXT/CSV): column targets, field
 //! splitting, and the parser of one chunk of lines. [`reader`] reads a file block by block and
-//! parses each block's chunks in parallel.
+//! parses each block's chunks in parallel; [`spec`] parses column specs.
 
 use mb_core::{AttributeSet, PointCloud};
 use nalgebra::{Point3, Vector3};
 
+use crate::chunk::empty_cloud;
 use crate::error::snippet;
 use crate::num::{parse_f64, parse_prefix, slow};
-use crate::stream::types::empty_cloud;
 
 pub(crate) mod reader;
+pub(crate) mod spec;
 
 /// The most fields a line may have.
 pub(crate) const MAX_FIELDS: usize = 64;

@@ -11,9 +11,9 @@ use nalgebra::Point3;
 use rayon::prelude::*;
 
 use super::{chunk_bounds, first_data_line, parse_chunk, Columns, LineErr, TableLayout};
+use crate::bytes::ByteSource;
+use crate::chunk::{append_range, ScanSource};
 use crate::error::IoError;
-use crate::stream::bytes::ByteSource;
-use crate::stream::types::{append_range, ScanSource};
 
 /// The longest line accepted.
 const MAX_LINE_BYTES: usize = 8 << 20;

@@ -309,7 +309,7 @@ fn dtk_streams_multi_block_files_exactly() {
     // > 8 MiB, so the reader carries partial lines across blocks and sums line numbers.
     let n = 230_000;
     let text = synthetic_scan_text(n);
-    assert!(text.len() > crate::stream::bytes::BLOCK_BYTES);
+    assert!(text.len() > crate::bytes::BLOCK_BYTES);
     let d = tmp();
     write(d.path(), "scan000.pose", "0 0 0\n0 0 0\n");
     write(d.path(), "scan000.3d", &text);

@@ -11,34 +11,34 @@ use super::*;
 // ---------------------------------------------------------------------------------------------
 
 pub(crate) fn write_las(path: &Path, points: &[(f64, f64, f64, u16, [u16; 3])]) {
-    let mut b = las::Builder::default();
-    b.version = las::Version::new(1, 2);
-    b.point_format = las::point::Format::new(3).unwrap();
-    b.transforms = las::Vector {
-        x: las::Transform {
+    let mut b = ::las::Builder::default();
+    b.version = ::las::Version::new(1, 2);
+    b.point_format = ::las::point::Format::new(3).unwrap();
+    b.transforms = ::las::Vector {
+        x: ::las::Transform {
             scale: 0.001,
             offset: 500_000.0,
         },
-        y: las::Transform {
+        y: ::las::Transform {
             scale: 0.001,
             offset: 5_000_000.0,
         },
-        z: las::Transform {
+        z: ::las::Transform {
             scale: 0.001,
             offset: 0.0,
         },
     };
     let header = b.into_header().unwrap();
-    let mut w = las::Writer::from_path(path, header).unwrap();
+    let mut w = ::las::Writer::from_path(path, header).unwrap();
     for &(x, y, z, i, c) in points {
-        w.write_point(las::Point {
+        w.write_point(::las::Point {
             x,
             y,
             z,
             intensity: i,
-            color: Some(las::Color::new(c[0], c[1], c[2])),
+            color: Some(::las::Color::new(c[0], c[1], c[2])),
             gps_time: Some(0.0),
-            ..las::Point::default()
+            ..::las::Point::default()
         })
         .unwrap();
     }

@@ -65,7 +65,7 @@ pub(crate) fn read_bytes(
         bytes.to_vec(),
         options,
         DEFAULT_CHUNK_POINTS,
-        stream::bytes::BLOCK_BYTES,
+        bytes::BLOCK_BYTES,
     )?
     .read_all()
 }

@@ -7,7 +7,7 @@ use nalgebra::{Isometry3, Point3};
 
 use super::ply_read::attr_cloud;
 use super::*;
-use crate::pcd::Data;
+use crate::pcd::header::Data;
 
 // ---------------------------------------------------------------------------------------------
 // PCD

@@ -6,7 +6,7 @@ use super::las_read::write_las;
 use super::pcd_read::{small_cloud, write_pcd};
 use super::ply_read::{attr_cloud, big_endian_ply, sample_mesh};
 use super::*;
-use crate::stream::bytes::{ByteSource, BLOCK_BYTES};
+use crate::bytes::{ByteSource, BLOCK_BYTES};
 
 // ---------------------------------------------------------------------------------------------
 // No panics on any input
@@ -83,9 +83,9 @@ fn seed_files() -> Vec<Vec<u8>> {
     write_cloud_ply(&p, &attr_cloud(5), true).unwrap();
     out.push(std::fs::read(&p).unwrap());
     for data in [
-        crate::pcd::Data::Ascii,
-        crate::pcd::Data::Binary,
-        crate::pcd::Data::Compressed,
+        crate::pcd::header::Data::Ascii,
+        crate::pcd::header::Data::Binary,
+        crate::pcd::header::Data::Compressed,
     ] {
         out.push(write_pcd(&small_cloud(300), data, 30, 10));
     }

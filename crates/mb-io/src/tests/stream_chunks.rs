@@ -12,7 +12,7 @@ use super::las_read::write_las;
 use super::pcd_read::{small_cloud, write_pcd};
 use super::ply_read::{attr_cloud, big_endian_ply};
 use super::*;
-use crate::pcd::Data;
+use crate::pcd::header::Data;
 
 /// Positions and attributes compared by their bits.
 fn cloud_bits(c: &PointCloud) -> Vec<u64> {

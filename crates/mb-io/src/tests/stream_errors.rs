@@ -9,7 +9,7 @@ use super::las_read::write_las;
 use super::pcd_read::{small_cloud, write_pcd};
 use super::stream_chunks::{list_ply, stream_items};
 use super::*;
-use crate::pcd::Data;
+use crate::pcd::header::Data;
 
 /// The stream delivers `points` points in several chunks and then the whole-file error.
 fn assert_late_error(path: &Path, options: &ReadOptions, points: usize, want: &str) {

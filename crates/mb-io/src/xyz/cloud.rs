@@ -3,12 +3,13 @@
 
 use nalgebra::Point3;
 
-use super::bytes::ByteSource;
-use super::types::{OpenedScan, ScanInfo};
+use super::layout::detect_layout;
+use crate::bytes::ByteSource;
+use crate::chunk::{OpenedScan, ScanInfo};
 use crate::error::IoError;
 use crate::table::reader::{buffer_first_lines, TableReader};
+use crate::table::spec::layout_name;
 use crate::table::{attributes_of, TableLayout};
-use crate::xyz::{detect_layout, layout_name};
 
 /// Find the layout and return the scan's header with its chunk reader.
 pub(crate) fn open(

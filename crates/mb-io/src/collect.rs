@@ -6,11 +6,11 @@ use std::path::{Path, PathBuf};
 
 use mb_core::{Ensemble, Scan};
 
-use super::types::{empty_cloud, reserve_points, PointChunk, ScanInfo, StreamItem};
-use super::PointStream;
+use crate::chunk::{empty_cloud, reserve_points, PointChunk, ScanInfo, StreamItem};
 use crate::error::IoError;
 use crate::local_origin::{shift_to_local_origin, shift_warning};
 use crate::options::InputFormat;
+use crate::stream::PointStream;
 
 /// What [`crate::read_input`] returns.
 #[derive(Debug, Clone, PartialEq)]
@@ -73,7 +73,7 @@ impl StreamCollector {
                     if scan.cloud.is_empty() {
                         scan.cloud = cloud;
                     } else {
-                        super::types::append_range(&mut scan.cloud, &cloud, 0..cloud.len());
+                        crate::chunk::append_range(&mut scan.cloud, &cloud, 0..cloud.len());
                     }
                 }
             }
@@ -83,6 +83,15 @@ impl StreamCollector {
     /// The ensemble with its format name, dropped count and warnings, after the checks of
     /// every read: the non-finite warning, the empty check, the local-origin shift.
     pub fn finish(self) -> Result<Loaded, IoError> {
+        let path = self.path.clone();
+        let mut loaded = self.finish_unshifted()?;
+        apply_local_origin(&path, &mut loaded);
+        Ok(loaded)
+    }
+
+    /// [`StreamCollector::finish`] without the local-origin shift (the points as the file
+    /// holds them, plus a PLY's `georef_offset` comment as the ensemble's offset).
+    pub(crate) fn finish_unshifted(self) -> Result<Loaded, IoError> {
         let StreamCollector {
             path,
             format,
@@ -125,7 +134,7 @@ impl StreamCollector {
             dropped_nonfinite: dropped,
             warnings,
         };
-        finish(&path, &mut loaded, detail.as_deref())?;
+        check(&path, &mut loaded, detail.as_deref())?;
         Ok(loaded)
     }
 }
@@ -133,7 +142,15 @@ impl StreamCollector {
 impl PointStream {
     /// Read the rest of the stream into one [`Loaded`], the result of [`crate::read_input`]:
     /// the chunk readers fill each scan's cloud directly (presized from the header counts).
-    pub fn read_all(mut self) -> Result<Loaded, IoError> {
+    pub fn read_all(self) -> Result<Loaded, IoError> {
+        let path = self.path().to_path_buf();
+        let mut loaded = self.read_all_unshifted()?;
+        apply_local_origin(&path, &mut loaded);
+        Ok(loaded)
+    }
+
+    /// [`PointStream::read_all`] without the local-origin shift.
+    pub(crate) fn read_all_unshifted(mut self) -> Result<Loaded, IoError> {
         let mut collector = StreamCollector::new(self.path(), self.format());
         let chunk = self.chunk_points();
         while let Some(info) = self.start_scan()? {
@@ -154,12 +171,19 @@ impl PointStream {
             }
             collector.dropped += dropped;
         }
-        collector.finish()
+        collector.finish_unshifted()
     }
 }
 
-/// Shared post-processing: the non-finite warning, the empty check, the local-origin shift.
-fn finish(path: &Path, loaded: &mut Loaded, detail: Option<&str>) -> Result<(), IoError> {
+/// The local-origin shift of large coordinates ([`shift_to_local_origin`]) with its warning.
+pub(crate) fn apply_local_origin(path: &Path, loaded: &mut Loaded) {
+    if let Some(off) = shift_to_local_origin(&mut loaded.ensemble) {
+        loaded.warnings.push(shift_warning(path, &off));
+    }
+}
+
+/// The checks of every read: the non-finite warning, the empty check, the range check.
+fn check(path: &Path, loaded: &mut Loaded, detail: Option<&str>) -> Result<(), IoError> {
     if loaded.dropped_nonfinite > 0 {
         loaded.warnings.insert(
             0,
@@ -184,9 +208,14 @@ fn finish(path: &Path, loaded: &mut Loaded, detail: Option<&str>) -> Result<(), 
             },
         });
     }
+    check_range(path, &loaded.ensemble)
+}
+
+/// Refuses coordinates that span more than an f64 holds.
+pub(crate) fn check_range(path: &Path, ensemble: &Ensemble) -> Result<(), IoError> {
     // Finite coordinates can still span more than an f64 holds (±1e308, a corrupt LAS scale):
     // the local-origin shift would turn them into infinities (found by fuzzing).
-    if let Some(b) = loaded.ensemble.bounds() {
+    if let Some(b) = ensemble.bounds() {
         let extent = b.extent();
         if !(extent.x.is_finite() && extent.y.is_finite() && extent.z.is_finite()) {
             return Err(IoError::Corrupt {
@@ -199,9 +228,6 @@ fn finish(path: &Path, loaded: &mut Loaded, detail: Option<&str>) -> Result<(), 
                 ),
             });
         }
-    }
-    if let Some(off) = shift_to_local_origin(&mut loaded.ensemble) {
-        loaded.warnings.push(shift_warning(path, &off));
     }
     Ok(())
 }

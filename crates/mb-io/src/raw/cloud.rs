@@ -5,10 +5,10 @@
 
 use mb_core::PointCloud;
 
-use super::bytes::ByteSource;
-use super::types::{push_finite, OpenedScan, RecordValues, ScanInfo, ScanSource};
+use super::layout::{parse_layout, RawLayout, FIELD_BYTES};
+use crate::bytes::ByteSource;
+use crate::chunk::{push_finite, OpenedScan, RecordValues, ScanInfo, ScanSource};
 use crate::error::IoError;
-use crate::raw::{parse_layout, RawLayout, FIELD_BYTES};
 use crate::table::{attributes_of, to_u8, Target};
 
 /// The chunk reader of a raw record file.

@@ -8,12 +8,12 @@ use std::path::Path;
 
 use mb_core::{AttributeSet, PointCloud};
 
-use super::bytes::ByteSource;
-use super::types::{push_finite, OpenedScan, RecordValues, ScanInfo, ScanSource};
+use super::header::{read_header, Data, Field, PcdHeader, Slot};
+use crate::bytes::scalar::{read_scalar, Scalar};
+use crate::bytes::ByteSource;
+use crate::chunk::{push_finite, OpenedScan, RecordValues, ScanInfo, ScanSource};
 use crate::error::{snippet, IoError};
 use crate::num::parse_f64;
-use crate::pcd::{read_header, Data, Field, PcdHeader, Slot};
-use crate::ply::{read_scalar, Scalar};
 use crate::table;
 
 /// The longest ascii line accepted.

@@ -12,10 +12,10 @@ use std::sync::mpsc::{sync_channel, Receiver, SyncSender};
 use mb_core::{AttributeSet, PointCloud};
 use nalgebra::Point3;
 
-use super::bytes::ReadSeek;
-use super::types::{append_range, OpenedScan, ScanInfo, ScanSource};
+use super::checks::{check_evlrs, color_channel, color_shift, las_err, COLOR_PROBE_POINTS};
+use crate::bytes::ReadSeek;
+use crate::chunk::{append_range, OpenedScan, ScanInfo, ScanSource};
 use crate::error::IoError;
-use crate::lasio::{check_evlrs, color_channel, color_shift, las_err, COLOR_PROBE_POINTS};
 
 /// Points per batch; the first batch is the colour-depth probe.
 const BATCH_POINTS: u64 = COLOR_PROBE_POINTS;

@@ -1,5 +1,5 @@
 //! The readers' view of a file: a forward-only byte source with one bounded, reused look-ahead
-//! buffer, and the byte counter behind [`Progress`](super::types::Progress).
+//! buffer, and the byte counter behind [`Progress`](crate::chunk::Progress).
 
 use std::io::{Read, Seek, SeekFrom};
 use std::path::{Path, PathBuf};
@@ -7,6 +7,8 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Arc;
 
 use crate::error::IoError;
+
+pub(crate) mod scalar;
 
 /// Bytes read from the file per block (the look-ahead buffer holds about one block).
 pub(crate) const BLOCK_BYTES: usize = 8 << 20;

@@ -1,13 +1,13 @@
 //! Headerless little-endian float32 point records — KITTI `.bin` (`x,y,z,intensity`),
 //! nuScenes `.pcd.bin` (`x,y,z,intensity,ring`), SUN RGB-D (`x,y,z,r,g,b`, colour 0–1) — laid
-//! out by a column spec as the XYZ reader's, 4 bytes per field. The records are read in chunks
-//! by `stream::raw`.
+//! out by a column spec as the XYZ reader's, 4 bytes per field. This file parses the layout;
+//! the records are read in chunks by [`super::cloud`].
 
 use std::path::Path;
 
 use crate::error::IoError;
+use crate::table::spec::{layout_name, parse_spec};
 use crate::table::Target;
-use crate::xyz::{layout_name, parse_spec};
 
 /// The layouts of the common datasets, for error messages.
 pub(crate) const KNOWN_LAYOUTS: &str = "KITTI .bin: x,y,z,intensity; nuScenes .pcd.bin: \

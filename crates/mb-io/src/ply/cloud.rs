@@ -7,12 +7,13 @@ use std::path::Path;
 use mb_core::{AttributeSet, PointCloud};
 use nalgebra::Vector3;
 
-use super::bytes::ByteSource;
-use super::types::{push_finite, OpenedScan, RecordValues, ScanInfo, ScanSource};
+use super::body::Body;
+use super::header::read_header;
+use super::{color_scale, header_err, Element, Encoding, Kind};
+use crate::bytes::scalar::{read_scalar, Scalar};
+use crate::bytes::ByteSource;
+use crate::chunk::{push_finite, OpenedScan, RecordValues, ScanInfo, ScanSource};
 use crate::error::IoError;
-use crate::ply::body::Body;
-use crate::ply::header::read_header;
-use crate::ply::{color_scale, header_err, read_scalar, Element, Encoding, Kind, Scalar};
 use crate::table::{self, Target};
 
 /// The attribute a vertex property feeds.

@@ -1,6 +1,6 @@
 //! 3DTK scan folders (`scanNNN.3d` + `scanNNN.pose` / `scanNNN.frames`): the uos ↔ metric
-//! conversions, pose files, scan listing and the column layout of a scan. The scans are read in
-//! chunks by `stream::dtk`.
+//! conversions, pose files, scan listing and the column layout of a scan; the scans are read in
+//! chunks by [`scans`].
 //!
 //! The uos frame is centimetres, left-handed, y up, z forward. The metric, right-handed, z-up
 //! frame is `x = z_uos/100, y = -x_uos/100, z = y_uos/100`, i.e. `p_m = A·p_uos/100` with
@@ -16,6 +16,8 @@ use crate::error::IoError;
 use crate::num::parse_f64;
 use crate::options::ReadOptions;
 use crate::table::{self, Target};
+
+pub(crate) mod scans;
 
 /// The uos → metric axis change (without the 1/100).
 pub(crate) fn axis_change() -> Matrix3<f64> {

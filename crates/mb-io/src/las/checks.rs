@@ -1,6 +1,6 @@
 //! LAS / LAZ through the `las` crate (scale and offset applied by the crate): the checks made
 //! before handing a file to it, and the colour depth rule. The points are read in batches by
-//! `stream::las`, so a lying header cannot make us allocate its claimed size.
+//! [`super::cloud`], so a lying header cannot make us allocate its claimed size.
 
 use std::path::Path;
 

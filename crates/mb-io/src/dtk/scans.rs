@@ -6,9 +6,9 @@ use std::path::{Path, PathBuf};
 
 use nalgebra::{Isometry3, Point3};
 
-use super::bytes::{ByteSource, Tracked};
-use super::types::{OpenedScan, Progress, ScanInfo, ScanOpener};
-use crate::dtk::{list_scans, read_scan_pose, scan_file_index, scan_layout, uos_to_metric};
+use super::{list_scans, read_scan_pose, scan_file_index, scan_layout, uos_to_metric};
+use crate::bytes::{ByteSource, Tracked};
+use crate::chunk::{OpenedScan, Progress, ScanInfo, ScanOpener};
 use crate::error::IoError;
 use crate::options::ReadOptions;
 use crate::table::reader::{buffer_first_lines, TableReader};

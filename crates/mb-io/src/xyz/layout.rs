@@ -1,96 +1,12 @@
-//! XYZ / TXT / CSV / PTS: one point per line, whitespace or comma separated, optional header
-//! line of names, `#` comments, and a column spec. This file finds the layout; the lines are
-//! read in chunks by `stream::xyz`.
+//! The layout of an XYZ / TXT / CSV / PTS file: the column spec given, the header line of
+//! names, or the field count of the first data line.
 
 use std::path::Path;
 
 use crate::error::IoError;
 use crate::num::parse_f64;
+use crate::table::spec::{check_targets, parse_spec};
 use crate::table::{self, Target};
-
-/// Parse a column spec such as `x,y,z,intensity,_,temperature` (commas or blanks).
-pub(crate) fn parse_spec(path: &Path, spec: &str) -> Result<Vec<Target>, IoError> {
-    let mut out = Vec::new();
-    for name in spec
-        .split(|c: char| c == ',' || c.is_whitespace())
-        .filter(|s| !s.is_empty())
-    {
-        match Target::from_name(name) {
-            Some(t) => out.push(t),
-            None => {
-                return Err(IoError::InvalidOption {
-                    path: path.to_path_buf(),
-                    message: format!(
-                        "unknown column '{name}' in column spec '{spec}' (valid: x y z intensity \
-                         temperature r g b nx ny nz, ring (read and discarded), and _ to skip a \
-                         column)"
-                    ),
-                })
-            }
-        }
-    }
-    check_targets(path, &out, &format!("column spec '{spec}'"))?;
-    Ok(out)
-}
-
-fn check_targets(path: &Path, t: &[Target], what: &str) -> Result<(), IoError> {
-    if t.len() > table::MAX_FIELDS {
-        return Err(IoError::InvalidOption {
-            path: path.to_path_buf(),
-            message: format!("{what} has more than {} columns", table::MAX_FIELDS),
-        });
-    }
-    for (axis, tt) in [("x", Target::X), ("y", Target::Y), ("z", Target::Z)] {
-        let c = t.iter().filter(|&&x| x == tt).count();
-        if c != 1 {
-            return Err(IoError::InvalidOption {
-                path: path.to_path_buf(),
-                message: format!(
-                    "{what} must name column '{axis}' exactly once (found {c}); e.g. x,y,z,intensity"
-                ),
-            });
-        }
-    }
-    for tt in [
-        Target::Intensity,
-        Target::Temperature,
-        Target::R,
-        Target::G,
-        Target::B,
-        Target::Nx,
-        Target::Ny,
-        Target::Nz,
-    ] {
-        if t.iter().filter(|&&x| x == tt).count() > 1 {
-            return Err(IoError::InvalidOption {
-                path: path.to_path_buf(),
-                message: format!("{what} names {tt:?} twice"),
-            });
-        }
-    }
-    Ok(())
-}
-
-/// A layout as a column spec (`x,y,z,intensity,_`).
-pub(crate) fn layout_name(t: &[Target]) -> String {
-    t.iter()
-        .map(|t| match t {
-            Target::X => "x",
-            Target::Y => "y",
-            Target::Z => "z",
-            Target::Intensity => "intensity",
-            Target::Temperature => "temperature",
-            Target::R => "r",
-            Target::G => "g",
-            Target::B => "b",
-            Target::Nx => "nx",
-            Target::Ny => "ny",
-            Target::Nz => "nz",
-            Target::Skip => "_",
-        })
-        .collect::<Vec<_>>()
-        .join(",")
-}
 
 /// The layout of a text file, found from its first data line.
 pub(crate) struct XyzLayout {

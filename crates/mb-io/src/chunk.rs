@@ -1,4 +1,4 @@
-//! What a [`PointStream`](super::PointStream) hands out — scan headers, point chunks, byte
+//! What a [`PointStream`](crate::PointStream) hands out — scan headers, point chunks, byte
 //! progress — and the one interface every format's chunk reader implements.
 
 use std::ops::Range;
@@ -11,7 +11,7 @@ use nalgebra::{Isometry3, Point3, Vector3};
 
 use crate::error::IoError;
 
-/// Default points per chunk of a [`PointStream`](super::PointStream): 2²⁰ (about 24 MiB of
+/// Default points per chunk of a [`PointStream`](crate::PointStream): 2²⁰ (about 24 MiB of
 /// positions plus their attributes).
 pub const DEFAULT_CHUNK_POINTS: usize = 1 << 20;
 
@@ -89,7 +89,7 @@ pub struct PointChunk {
     pub dropped_nonfinite: usize,
 }
 
-/// One step of a [`PointStream`](super::PointStream): a scan starts, or a chunk of its points.
+/// One step of a [`PointStream`](crate::PointStream): a scan starts, or a chunk of its points.
 #[derive(Debug, Clone, PartialEq)]
 pub enum StreamItem {
     /// A new scan; its chunks follow.

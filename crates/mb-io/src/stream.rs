@@ -16,25 +16,16 @@ use std::path::{Path, PathBuf};
 
 use mb_core::PointCloud;
 
-pub(crate) mod bytes;
-pub(crate) mod collect;
-pub(crate) mod dtk;
-pub(crate) mod las;
-pub(crate) mod pcd;
-pub(crate) mod ply;
-pub(crate) mod raw;
-pub(crate) mod types;
-pub(crate) mod xyz;
-
-use self::bytes::{ByteSource, ReadSeek, Tracked, BLOCK_BYTES};
-use self::dtk::DtkScans;
-use self::types::{
-    empty_cloud, OneScan, OpenedScan, PointChunk, Progress, ScanInfo, ScanOpener, ScanSource,
+use crate::bytes::{ByteSource, ReadSeek, Tracked, BLOCK_BYTES};
+use crate::chunk::{
+    empty_cloud, stem, OneScan, OpenedScan, PointChunk, Progress, ScanInfo, ScanOpener, ScanSource,
     StreamItem,
 };
 use crate::detect::detect_format;
+use crate::dtk::scans::DtkScans;
 use crate::error::IoError;
 use crate::options::{InputFormat, ReadOptions};
+use crate::{dtk, las, pcd, ply, raw, xyz};
 
 /// The scan being read.
 struct Current {
@@ -61,7 +52,7 @@ pub struct PointStream {
 
 impl PointStream {
     /// Open a file or 3DTK folder for streaming in chunks of at most `chunk_points` points
-    /// ([`DEFAULT_CHUNK_POINTS`](types::DEFAULT_CHUNK_POINTS) is a good size). Detects the
+    /// ([`DEFAULT_CHUNK_POINTS`](crate::DEFAULT_CHUNK_POINTS) is a good size). Detects the
     /// format unless [`ReadOptions::format`] forces one; reads and checks the header of a
     /// single-file input (a claimed size the file cannot hold is refused here, before anything
     /// is allocated), lists the scans of a folder.
@@ -300,16 +291,16 @@ fn open_single(
     let columns = options.columns.as_deref();
     let bytes = |src| ByteSource::new(path, src, len, block);
     let (mut info, source) = match format {
-        InputFormat::Ply => ply::open(bytes(src), strict)?,
-        InputFormat::Pcd => pcd::open(bytes(src), strict)?,
-        InputFormat::Xyz => xyz::open(bytes(src), columns, strict)?,
-        InputFormat::Raw => raw::open(bytes(src), columns, strict)?,
-        InputFormat::Las => las::open(path, src, len, strict)?,
+        InputFormat::Ply => ply::cloud::open(bytes(src), strict)?,
+        InputFormat::Pcd => pcd::cloud::open(bytes(src), strict)?,
+        InputFormat::Xyz => xyz::cloud::open(bytes(src), columns, strict)?,
+        InputFormat::Raw => raw::cloud::open(bytes(src), columns, strict)?,
+        InputFormat::Las => las::cloud::open(path, src, len, strict)?,
         // One `.3d` scan without its folder (bytes in memory): an identity pose. Folders and
         // files on disk go through `DtkScans`, which reads the poses.
-        InputFormat::Dtk => dtk::scan_source(
+        InputFormat::Dtk => dtk::scans::scan_source(
             bytes(src),
-            &types::stem(path),
+            &stem(path),
             nalgebra::Isometry3::identity(),
             options,
         )?,
