@@ -1,6 +1,7 @@
 //! One line per input with a SHA-256 of everything a read returns, whole and streamed, to show
 //! that two builds of the readers (and writers) give the same bits:
-//! `cargo run -p mb-io --example read_digest -- [--columns=SPEC] INPUT... [--write=DIR INPUT]`.
+//! `cargo run -p mb-io --example read_digest -- [--columns=SPEC] INPUT... [--write=DIR INPUT]
+//! [--together=INPUT,INPUT...]`.
 //!
 //! For each input (a file or a 3DTK folder; `--columns=SPEC` applies to the inputs after it)
 //! it prints the point count, the scan count and three digests: [`read_input`], and
@@ -9,15 +10,19 @@
 //! origin, the georeference offset, the format name, the dropped count and the warnings.
 //! `--write=DIR INPUT` reads INPUT whole, writes it as a points PLY (float and double), a cloud
 //! PLY (binary and ascii) and a mesh over its points (binary and ascii PLY, OBJ) into DIR, and
-//! prints the SHA-256 of each file's bytes.
+//! prints the SHA-256 of each file's bytes. `--together=A,B,...` reads the inputs as one
+//! ensemble, whole ([`read_inputs`]) and streamed with every chunk placed in one
+//! [`LocalFrame`], and prints the two ensembles' digests.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use std::path::{Path, PathBuf};
 
 use mb_core::{Ensemble, TriangleMesh};
+use mb_core::Scan;
 use mb_io::{
     read_input, write_cloud_ply_with, write_mesh_with, write_points_ply, Loaded, MeshFormat,
-    PlyCoordinate, PlyPointsLayout, PointStream, ReadOptions, StreamCollector, WriteOptions,
+    PlyCoordinate, PlyPointsLayout, PointStream, ReadOptions, StreamCollector, StreamItem,
+    WriteOptions,
 };
 use nalgebra::Vector3;
 use sha2::{Digest, Sha256};
@@ -98,7 +103,13 @@ fn streamed(path: &Path, options: &ReadOptions, chunk: usize) -> Loaded {
 }
 
 fn digest_input(path: &Path, options: &ReadOptions) {
-    let whole = read_input(path, options).unwrap();
+    let whole = match read_input(path, options) {
+        Ok(whole) => whole,
+        Err(e) => {
+            let name = path.file_name().unwrap().to_string_lossy();
+            return println!("{name} error={e}");
+        }
+    };
     let a = streamed(path, options, 1000);
     let b = streamed(path, options, 77_777);
     println!(
@@ -191,12 +202,77 @@ fn digest_writers(dir: &Path, path: &Path, options: &ReadOptions) {
     }
 }
 
+/// The inputs read whole as one ensemble.
+fn whole_together(inputs: &[PathBuf], options: &ReadOptions) -> Ensemble {
+    mb_io::read_inputs(inputs, options).unwrap().ensemble
+}
+
+/// The inputs streamed, every chunk placed in one frame as a consumer of the streams does.
+fn streamed_together(inputs: &[PathBuf], options: &ReadOptions) -> Ensemble {
+    let mut frame = mb_io::LocalFrame::new();
+    let mut ensemble = Ensemble::default();
+    for path in inputs {
+        for item in PointStream::open(path, options, 10_007).unwrap() {
+            match item.unwrap() {
+                StreamItem::Scan(info) => {
+                    if info.index == 0 {
+                        frame.begin_input(info.georef_offset);
+                    }
+                    ensemble.scans.push(Scan {
+                        name: info.name,
+                        world_from_scan: info.world_from_scan,
+                        sensor_origin_in_world: info.sensor_origin_in_world,
+                        cloud: Default::default(),
+                    });
+                }
+                StreamItem::Chunk(mut c) => {
+                    frame.place(&mut c.cloud.positions);
+                    let scan = ensemble.scans.last_mut().unwrap();
+                    scan.cloud.positions.extend(c.cloud.positions);
+                }
+            }
+        }
+    }
+    ensemble.georef_offset = frame.georef_offset();
+    ensemble
+}
+
+/// Only what both ways of reading several inputs carry: the georeference and the positions.
+fn positions_digest(e: &Ensemble) -> String {
+    let mut h = Sha256::new();
+    vec3(&mut h, &e.georef_offset);
+    for s in &e.scans {
+        h.update((s.cloud.len() as u64).to_le_bytes());
+        f64s(&mut h, s.cloud.positions.iter().flat_map(|p| p.coords.iter().copied()));
+    }
+    hex(h.finalize())
+}
+
+fn digest_together(inputs: &[PathBuf], options: &ReadOptions) {
+    let whole = whole_together(inputs, options);
+    let streamed = streamed_together(inputs, options);
+    let names: Vec<String> = inputs
+        .iter()
+        .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
+        .collect();
+    println!(
+        "together {} points={} whole={} streamed={}",
+        names.join("+"),
+        whole.point_count(),
+        positions_digest(&whole),
+        positions_digest(&streamed),
+    );
+}
+
 fn main() {
     let mut options = ReadOptions::default();
     let mut write_dir: Option<PathBuf> = None;
     for arg in std::env::args().skip(1) {
         if let Some(spec) = arg.strip_prefix("--columns=") {
             options.columns = (!spec.is_empty()).then(|| spec.to_string());
+        } else if let Some(list) = arg.strip_prefix("--together=") {
+            let inputs: Vec<PathBuf> = list.split(',').map(PathBuf::from).collect();
+            digest_together(&inputs, &options);
         } else if let Some(dir) = arg.strip_prefix("--write=") {
             write_dir = Some(PathBuf::from(dir));
         } else if let Some(dir) = write_dir.take() {

@@ -178,15 +178,9 @@ use std::path::Path;
 use mb_core::{PointCloud, TriangleMesh};
 use nalgebra::Vector3;
 
-// The layers, lowest first (also `layers.txt`, checked by `tests/layers.rs`); a module
-// imports only from its own layer or lower ones, and the formats not from each other:
-//   error, num, options, local_origin   — errors, number parsing, what a read is asked
-//   bytes, chunk, atomic                — the byte source, the stream's items, atomic output
-//   table                               — text tables and column specs (XYZ, 3DTK, raw)
-//   ply | pcd | xyz | las | raw | dtk | obj — one folder per format: header, whole-file and
-//                                          chunked readers, writer
-//   detect, stream, collect, ensemble   — picking the format of a path, the stream over it,
-//                                          collecting streams into an ensemble
+// The modules' layers, lowest first, are `layers.txt` (checked by `tests/layers.rs`): the
+// byte source and chunk types, then the text tables, then one folder per format, then the
+// dispatch (detect, stream, collect, ensemble).
 mod atomic;
 mod bytes;
 mod chunk;
@@ -213,7 +207,9 @@ pub use collect::{Loaded, StreamCollector};
 pub use detect::detect_format;
 pub use ensemble::read_inputs;
 pub use error::IoError;
-pub use local_origin::{local_origin_for, shift_to_local_origin, shift_warning, LARGE_COORDINATE};
+pub use local_origin::{
+    local_origin_for, shift_to_local_origin, shift_warning, LocalFrame, LARGE_COORDINATE,
+};
 pub use options::{InputFormat, ReadOptions};
 pub use ply::points_writer::{write_points_ply, PlyCoordinate, PlyPointWriter, PlyPointsLayout};
 pub use stream::PointStream;

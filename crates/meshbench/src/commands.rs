@@ -18,48 +18,34 @@ use crate::ReadArgs;
 pub fn load(input: &Path, read: &ReadArgs) -> Result<mb_io::Loaded> {
     let t0 = Instant::now();
     let loaded = mb_io::read_input(input, &read.options())?;
+    announce(&loaded, &input.display().to_string(), t0);
+    Ok(loaded)
+}
+
+/// Read several inputs as one ensemble, in order ([`mb_io::read_inputs`]: one local frame, the
+/// first input's, placed with the arithmetic of the streamed ingest) and print the warnings once.
+pub fn load_all(inputs: &[PathBuf], read: &ReadArgs) -> Result<Ensemble> {
+    if inputs.is_empty() {
+        bail!("no input given");
+    }
+    let t0 = Instant::now();
+    let loaded = mb_io::read_inputs(inputs, &read.options())?;
+    announce(&loaded, &display_inputs(inputs), t0);
+    Ok(loaded.ensemble)
+}
+
+/// Print a read's warnings and what it read from `what` since `t0`.
+fn announce(loaded: &mb_io::Loaded, what: &str, t0: Instant) {
     for w in &loaded.warnings {
         eprintln!("warning: {w}");
     }
     eprintln!(
-        "read {} points in {} scan(s) from {} ({}) in {:.2} s",
+        "read {} points in {} scan(s) from {what} ({}) in {:.2} s",
         loaded.ensemble.point_count(),
         loaded.ensemble.scans.len(),
-        input.display(),
         loaded.format,
         t0.elapsed().as_secs_f64()
     );
-    Ok(loaded)
-}
-
-/// Read several inputs as one ensemble, in order (each [`load`]ed; the local origin is the
-/// first input's, every later input re-based onto it).
-pub fn load_all(inputs: &[PathBuf], read: &ReadArgs) -> Result<Ensemble> {
-    let mut all: Option<Ensemble> = None;
-    for input in inputs {
-        let mut e = load(input, read)?.ensemble;
-        match all.as_mut() {
-            None => all = Some(e),
-            Some(all) => {
-                // Points of this input in the first input's local frame.
-                let delta = e.georef_offset - all.georef_offset;
-                if delta != mb_core::nalgebra::Vector3::zeros() {
-                    let t = mb_core::nalgebra::Translation3::from(delta);
-                    for s in &mut e.scans {
-                        for p in &mut s.cloud.positions {
-                            *p += delta;
-                        }
-                        s.world_from_scan = t * s.world_from_scan;
-                        if let Some(o) = s.sensor_origin_in_world.as_mut() {
-                            *o += delta;
-                        }
-                    }
-                }
-                all.scans.append(&mut e.scans);
-            }
-        }
-    }
-    all.context("no input given")
 }
 
 /// The inputs for a message: the path, or the first and how many more.

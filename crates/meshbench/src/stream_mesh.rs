@@ -4,10 +4,11 @@
 //! and a guard watches it.
 //!
 //! The points, poses and sensor origins are those of the whole-file read: the same readers
-//! (the whole-file read is the same stream collected), the same local-origin shift (decided by
-//! the first point, [`mb_io::local_origin_for`]), and the streaming meshers' sums are exact
-//! whatever the chunking, so the mesh is byte for byte the one `mesher.mesh(read_input(..))`
-//! gives (tested on every reader and the real clouds).
+//! (the whole-file read is the same stream collected), the same frame for several inputs
+//! ([`mb_io::LocalFrame`]: re-based onto the first input's georeference, shifted by the origin
+//! the first point decides), and the streaming meshers' sums are exact whatever the chunking,
+//! so the mesh is byte for byte the one `mesher.mesh(read_inputs(..))` gives (tested on every
+//! reader, several georeferenced inputs and the real clouds).
 
 use std::path::{Path, PathBuf};
 use std::sync::mpsc::{sync_channel, Receiver};
@@ -16,7 +17,7 @@ use std::time::Instant;
 use anyhow::{bail, Context, Result};
 use mb_core::nalgebra::Vector3;
 use mb_core::{MeshOutput, StreamingMesher};
-use mb_io::{InputFormat, IoError, PointStream, Progress, ReadOptions, StreamItem};
+use mb_io::{IoError, LocalFrame, PointStream, Progress, ReadOptions, StreamItem};
 
 use crate::guard::{available_bytes, LIMIT_ENV, RESERVE_BYTES};
 use crate::interrupt::Stop;
@@ -63,7 +64,6 @@ pub fn mesh_streamed(
         streams.push(stream);
     }
     let progress: Vec<Progress> = streams.iter().map(PointStream::progress).collect();
-    let formats: Vec<InputFormat> = streams.iter().map(PointStream::format).collect();
     let total: u64 = progress.iter().map(Progress::bytes_total).sum();
     let bar = progress_bar(total);
     let (send, receive) = sync_channel::<Tagged>(CHUNKS_AHEAD);
@@ -83,9 +83,7 @@ pub fn mesh_streamed(
         .context("cannot start the reader thread")?;
     let mut ingest = Ingest {
         inputs,
-        formats: &formats,
-        shift: None,
-        georef_offset: Vector3::zeros(),
+        frame: LocalFrame::new(),
         pending: None,
         points: 0,
         scans: 0,
@@ -120,7 +118,7 @@ pub fn mesh_streamed(
     let output = pool.install(|| mesher.finish())?;
     Ok(Streamed {
         output,
-        georef_offset: ingest.georef_offset,
+        georef_offset: ingest.frame.georef_offset(),
         points: ingest.points,
         scans: ingest.scans,
         ingest_seconds,
@@ -155,10 +153,9 @@ fn progress_bar(total: u64) -> indicatif::ProgressBar {
 /// The consumer's state between chunks.
 struct Ingest<'a> {
     inputs: &'a [PathBuf],
-    formats: &'a [InputFormat],
-    /// The local-origin shift, once the first point decided it (`Some(None)`: no shift).
-    shift: Option<Option<Vector3<f64>>>,
-    georef_offset: Vector3<f64>,
+    /// The inputs' shared frame (re-basing and local-origin shift), as the whole-file read
+    /// of several inputs places them ([`mb_io::read_inputs`]).
+    frame: LocalFrame,
     /// The scan announced and not begun yet (it begins with its first chunk, after the shift
     /// is known).
     pending: Option<mb_io::ScanInfo>,
@@ -178,14 +175,8 @@ impl Ingest<'_> {
     ) -> Result<()> {
         match item? {
             StreamItem::Scan(info) => {
-                // The whole-file read takes the georef comment of a PLY input (the first).
-                if self.points == 0
-                    && self.scans == 0
-                    && input == 0
-                    && info.index == 0
-                    && self.formats.first() == Some(&InputFormat::Ply)
-                {
-                    self.georef_offset = info.georef_offset;
+                if info.index == 0 {
+                    self.frame.begin_input(info.georef_offset);
                 }
                 self.pending = Some(info);
             }
@@ -196,34 +187,15 @@ impl Ingest<'_> {
                 if chunk.cloud.is_empty() {
                     return Ok(());
                 }
-                let shift = match self.shift {
-                    Some(shift) => shift,
-                    None => {
-                        let shift = chunk
-                            .cloud
-                            .positions
-                            .first()
-                            .and_then(mb_io::local_origin_for);
-                        if let Some(off) = &shift {
-                            let path = self.inputs.get(input).map_or(Path::new(""), |p| p);
-                            eprintln!("warning: {}", mb_io::shift_warning(path, off));
-                            self.georef_offset += off;
-                        }
-                        self.shift = Some(shift);
-                        shift
-                    }
-                };
+                let frame = &mut self.frame;
+                if let Some(off) = pool.install(|| frame.place(&mut chunk.cloud.positions)) {
+                    let path = self.inputs.get(input).map_or(Path::new(""), |p| p);
+                    eprintln!("warning: {}", mb_io::shift_warning(path, &off));
+                }
                 if let Some(info) = self.pending.take() {
-                    let origin = info.sensor_origin_in_world.map(|o| match shift {
-                        Some(off) => o - off,
-                        None => o,
-                    });
+                    let origin = info.sensor_origin_in_world.map(|o| self.frame.place_point(o));
                     mesher.begin_scan(&info.name, origin);
                     self.scans += 1;
-                }
-                if let Some(off) = shift {
-                    use rayon::prelude::*;
-                    pool.install(|| chunk.cloud.positions.par_iter_mut().for_each(|p| *p -= off));
                 }
                 self.points += chunk.cloud.len() as u64;
                 pool.install(|| mesher.push(&chunk.cloud))

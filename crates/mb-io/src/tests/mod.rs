@@ -11,6 +11,7 @@ use nalgebra::Point3;
 use super::*;
 
 mod dtk_read;
+mod inputs_read;
 mod las_read;
 mod misc;
 mod pcd_read;
