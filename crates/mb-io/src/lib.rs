@@ -11,6 +11,7 @@
 //! | [`read_input`] | a file or 3DTK folder → [`Loaded`] (ensemble, format name, warnings) |
 //! | [`PointStream::open`] | the same input as [`StreamItem`]s: each scan's [`ScanInfo`], then its [`PointChunk`]s |
 //! | [`StreamCollector`] | stream items → the [`Loaded`] that [`read_input`] returns |
+//! | [`read_inputs`] | several inputs → one [`Loaded`], in one [`LocalFrame`] (the frame a consumer of their streams places chunks in) |
 //! | [`detect_format`] | extension, folder layout, then magic bytes → [`InputFormat`] |
 //! | [`write_mesh`], [`write_mesh_with`] | [`TriangleMesh`] → PLY (binary default) / OBJ |
 //! | [`write_cloud_ply`], [`write_cloud_ply_with`] | [`PointCloud`] → PLY with attributes |
