@@ -17,8 +17,8 @@
 
 use std::path::{Path, PathBuf};
 
-use mb_core::{Ensemble, TriangleMesh};
 use mb_core::Scan;
+use mb_core::{Ensemble, TriangleMesh};
 use mb_io::{
     read_input, write_cloud_ply_with, write_mesh_with, write_points_ply, Loaded, MeshFormat,
     PlyCoordinate, PlyPointsLayout, PointStream, ReadOptions, StreamCollector, StreamItem,
@@ -243,7 +243,13 @@ fn positions_digest(e: &Ensemble) -> String {
     vec3(&mut h, &e.georef_offset);
     for s in &e.scans {
         h.update((s.cloud.len() as u64).to_le_bytes());
-        f64s(&mut h, s.cloud.positions.iter().flat_map(|p| p.coords.iter().copied()));
+        f64s(
+            &mut h,
+            s.cloud
+                .positions
+                .iter()
+                .flat_map(|p| p.coords.iter().copied()),
+        );
     }
     hex(h.finalize())
 }

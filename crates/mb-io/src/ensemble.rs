@@ -49,4 +49,3 @@ pub fn read_inputs(inputs: &[PathBuf], options: &ReadOptions) -> Result<Loaded, 
     all.warnings.extend(shift_warning_at);
     Ok(all)
 }
-

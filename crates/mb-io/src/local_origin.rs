@@ -90,7 +90,9 @@ impl LocalFrame {
             _ => None,
         };
         if self.rebase != Vector3::zeros() || self.shift().is_some() {
-            positions.par_iter_mut().for_each(|p| *p = self.place_point(*p));
+            positions
+                .par_iter_mut()
+                .for_each(|p| *p = self.place_point(*p));
         }
         decided
     }
@@ -99,7 +101,9 @@ impl LocalFrame {
     /// decided before), then its points, poses and sensor origins. Returns the shift when this
     /// input decided it.
     pub fn place_scans(&mut self, scans: &mut [Scan]) -> Option<Vector3<f64>> {
-        let first = scans.iter().find_map(|s| s.cloud.positions.first().copied());
+        let first = scans
+            .iter()
+            .find_map(|s| s.cloud.positions.first().copied());
         let decided = first.and_then(|p| self.place(&mut [p]));
         for s in scans {
             self.place(&mut s.cloud.positions);

@@ -193,7 +193,9 @@ impl Ingest<'_> {
                     eprintln!("warning: {}", mb_io::shift_warning(path, &off));
                 }
                 if let Some(info) = self.pending.take() {
-                    let origin = info.sensor_origin_in_world.map(|o| self.frame.place_point(o));
+                    let origin = info
+                        .sensor_origin_in_world
+                        .map(|o| self.frame.place_point(o));
                     mesher.begin_scan(&info.name, origin);
                     self.scans += 1;
                 }

@@ -122,8 +122,20 @@ fn streamed_georeferenced_inputs_are_placed_as_the_whole_read_places_them() {
     // old re-basing then could not restore: it rounded twice where the stream rounds once.
     let a = dir.path().join("a.ply");
     let b = dir.path().join("b.ply");
-    utm_ply(&a, Vector3::new(512_000.0, 5_412_000.0, 0.0), Vector3::zeros(), 20_000, 1);
-    utm_ply(&b, Vector3::new(512_061.0, 5_412_017.0, 0.0), Vector3::zeros(), 20_000, 2);
+    utm_ply(
+        &a,
+        Vector3::new(512_000.0, 5_412_000.0, 0.0),
+        Vector3::zeros(),
+        20_000,
+        1,
+    );
+    utm_ply(
+        &b,
+        Vector3::new(512_061.0, 5_412_017.0, 0.0),
+        Vector3::zeros(),
+        20_000,
+        2,
+    );
     for chunk in [mb_io::DEFAULT_CHUNK_POINTS, 3_001] {
         assert_streamed_points_are_the_whole_reads(&[a.clone(), b.clone()], chunk);
     }
@@ -137,7 +149,13 @@ fn a_later_inputs_georef_comment_is_honoured_when_streaming() {
     let b = dir.path().join("b.ply");
     let base = Vector3::new(512_000.0, 5_412_000.0, 0.0);
     utm_ply(&a, Vector3::zeros(), base, 5_000, 3);
-    utm_ply(&b, Vector3::zeros(), base + Vector3::new(80.0, 0.0, 0.0), 5_000, 4);
+    utm_ply(
+        &b,
+        Vector3::zeros(),
+        base + Vector3::new(80.0, 0.0, 0.0),
+        5_000,
+        4,
+    );
     let inputs = [a, b];
     assert_streamed_points_are_the_whole_reads(&inputs, 1_000);
     let ensemble = commands::load_all(&inputs, &ReadArgs::default()).unwrap();

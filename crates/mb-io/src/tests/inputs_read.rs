@@ -47,7 +47,13 @@ fn tile(x0: f64, y0: f64, n: usize) -> Vec<(f64, f64, f64, u16, [u16; 3])> {
         .map(|i| {
             let k = i as f64;
             let z = ((i * 7919) % 20_001) as f64 * 0.001 - 10.0;
-            (x0 + (k * 0.137) % 50.0, y0 + (k * 0.071) % 50.0, z, 1, [0; 3])
+            (
+                x0 + (k * 0.137) % 50.0,
+                y0 + (k * 0.071) % 50.0,
+                z,
+                1,
+                [0; 3],
+            )
         })
         .collect()
 }
@@ -70,13 +76,20 @@ fn georeferenced_inputs_read_together_equal_the_streams_placed_in_one_frame() {
         Vector3::new(500_010.0, 5_000_020.0, 3.0)
     );
     assert_eq!(whole.ensemble.scans.len(), 2);
-    assert_eq!(whole.format, "las 1.2 point format 3, laz 1.2 point format 3");
+    assert_eq!(
+        whole.format,
+        "las 1.2 point format 3, laz 1.2 point format 3"
+    );
     let shifts = whole.warnings.iter().filter(|w| w.contains("local origin"));
     assert_eq!(shifts.count(), 1, "{:?}", whole.warnings);
     for chunk in [DEFAULT_CHUNK_POINTS, 1_000, 7] {
         let (points, georef) = streamed_in_frame(&inputs, chunk);
         assert_eq!(georef, whole.ensemble.georef_offset);
-        assert_eq!(bits(&points), bits(&all_points(&whole)), "chunks of {chunk}");
+        assert_eq!(
+            bits(&points),
+            bits(&all_points(&whole)),
+            "chunks of {chunk}"
+        );
     }
     // Each input read alone and re-based by the difference of the shifts rounds twice: the
     // heights near 0 of the second tile come out different in the last bit.
@@ -84,9 +97,15 @@ fn georeferenced_inputs_read_together_equal_the_streams_placed_in_one_frame() {
     let delta = second.ensemble.georef_offset - whole.ensemble.georef_offset;
     let twice: Vec<Point3<f64>> = all_points(&second).iter().map(|p| p + delta).collect();
     let once = &all_points(&whole)[ta.len()..];
-    assert!(bits(&twice) != bits(once), "the case no longer exercises the rounding");
+    assert!(
+        bits(&twice) != bits(once),
+        "the case no longer exercises the rounding"
+    );
     // One input: exactly the single read.
-    assert_eq!(read_inputs(&inputs[..1], &ReadOptions::default()).unwrap(), read(&a).unwrap());
+    assert_eq!(
+        read_inputs(&inputs[..1], &ReadOptions::default()).unwrap(),
+        read(&a).unwrap()
+    );
 }
 
 #[test]
@@ -98,11 +117,22 @@ fn a_later_plys_georef_comment_rebases_it_onto_the_first() {
             Point3::new(-0.0, 1.0, 2.0),
             Point3::new(3.0, 4.0, 5.0),
         ]);
-        write_cloud_ply_with(&p, &cloud, true, &WriteOptions { georef_offset: comment }).unwrap();
+        write_cloud_ply_with(
+            &p,
+            &cloud,
+            true,
+            &WriteOptions {
+                georef_offset: comment,
+            },
+        )
+        .unwrap();
         p
     };
     let g = Vector3::new(600_000.0, 4_000_000.0, 100.0);
-    let inputs = vec![ply("a.ply", g), ply("b.ply", g + Vector3::new(10.0, 0.0, -1.0))];
+    let inputs = vec![
+        ply("a.ply", g),
+        ply("b.ply", g + Vector3::new(10.0, 0.0, -1.0)),
+    ];
     let whole = read_inputs(&inputs, &ReadOptions::default()).unwrap();
     assert_eq!(whole.ensemble.georef_offset, g);
     let p = all_points(&whole);
