@@ -11,6 +11,7 @@
 //! | [`read_input`] | a file or 3DTK folder → [`Loaded`] (ensemble, format name, warnings) |
 //! | [`PointStream::open`] | the same input as [`StreamItem`]s: each scan's [`ScanInfo`], then its [`PointChunk`]s |
 //! | [`StreamCollector`] | stream items → the [`Loaded`] that [`read_input`] returns |
+//! | [`read_inputs`] | several inputs → one [`Loaded`], in one [`LocalFrame`] (the frame a consumer of their streams places chunks in) |
 //! | [`detect_format`] | extension, folder layout, then magic bytes → [`InputFormat`] |
 //! | [`write_mesh`], [`write_mesh_with`] | [`TriangleMesh`] → PLY (binary default) / OBJ |
 //! | [`write_cloud_ply`], [`write_cloud_ply_with`] | [`PointCloud`] → PLY with attributes |
@@ -178,11 +179,18 @@ use std::path::Path;
 use mb_core::{PointCloud, TriangleMesh};
 use nalgebra::Vector3;
 
+// The modules' layers, lowest first, are `layers.txt` (checked by `tests/layers.rs`): the
+// byte source and chunk types, then the text tables, then one folder per format, then the
+// dispatch (detect, stream, collect, ensemble).
 mod atomic;
+mod bytes;
+mod chunk;
+mod collect;
 mod detect;
 pub mod dtk;
+mod ensemble;
 mod error;
-mod lasio;
+mod las;
 mod local_origin;
 mod num;
 mod obj;
@@ -195,16 +203,19 @@ mod table;
 mod xyz;
 
 pub use atomic::atomic_write;
+pub use chunk::{PointChunk, Progress, ScanInfo, StreamItem, DEFAULT_CHUNK_POINTS};
+pub use collect::{Loaded, StreamCollector};
 pub use detect::detect_format;
+pub use ensemble::read_inputs;
 pub use error::IoError;
-pub use local_origin::{local_origin_for, shift_to_local_origin, shift_warning, LARGE_COORDINATE};
+pub use local_origin::{
+    local_origin_for, shift_to_local_origin, shift_warning, LocalFrame, LARGE_COORDINATE,
+};
 pub use options::{InputFormat, ReadOptions};
 pub use ply::points_writer::{write_points_ply, PlyCoordinate, PlyPointWriter, PlyPointsLayout};
-pub use stream::collect::{Loaded, StreamCollector};
-pub use stream::types::{PointChunk, Progress, ScanInfo, StreamItem, DEFAULT_CHUNK_POINTS};
 pub use stream::PointStream;
 
-use stream::bytes::{ByteSource, BLOCK_BYTES};
+use bytes::{ByteSource, BLOCK_BYTES};
 
 /// Read a file or a 3DTK folder into an ensemble in metric, right-handed, z-up world
 /// coordinates: [`PointStream::open`] collected by [`PointStream::read_all`]. See the crate doc
@@ -269,7 +280,7 @@ pub fn write_mesh_with(
     match format {
         MeshFormat::PlyBinary => atomic_write(path, |w| ply::write::write_mesh(w, mesh, true, &g)),
         MeshFormat::PlyAscii => atomic_write(path, |w| ply::write::write_mesh(w, mesh, false, &g)),
-        MeshFormat::Obj => atomic_write(path, |w| obj::write_mesh(w, mesh, &g)),
+        MeshFormat::Obj => atomic_write(path, |w| obj::write::write_mesh(w, mesh, &g)),
     }
 }
 

@@ -11,6 +11,7 @@ use nalgebra::Point3;
 use super::*;
 
 mod dtk_read;
+mod inputs_read;
 mod las_read;
 mod misc;
 mod pcd_read;
@@ -65,7 +66,7 @@ pub(crate) fn read_bytes(
         bytes.to_vec(),
         options,
         DEFAULT_CHUNK_POINTS,
-        stream::bytes::BLOCK_BYTES,
+        bytes::BLOCK_BYTES,
     )?
     .read_all()
 }
