@@ -194,4 +194,29 @@ for attrs in (False, True):
     put("voxel_map", f"fixed{int(attrs)}", bytes([1]) + body)
     put("voxel_map", f"raw{int(attrs)}", bytes([0]) + body + struct.pack("<Q", checksum(body)))
 put("voxel_map", "huge_count", bytes([1]) + body[:24] + struct.pack("<Q", 10**12) + body[32:])
+
+# ---- GLB: one triangle (positions, u16 indices), a damaged count, a truncated file
+def glb(count=3, truncate=None):
+    import json
+    pos = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0)
+    idx = struct.pack("<3H", 0, 1, 2) + b"\0\0"
+    doc = {"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+           "nodes": [{"mesh": 0, "translation": [500000.5, 4000000.25, 10]}],
+           "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+           "buffers": [{"byteLength": len(pos) + len(idx)}],
+           "bufferViews": [{"buffer": 0, "byteLength": len(pos)},
+                           {"buffer": 0, "byteOffset": len(pos), "byteLength": 6}],
+           "accessors": [{"bufferView": 0, "componentType": 5126, "count": count, "type": "VEC3",
+                          "min": [0, 0, 0], "max": [1, 1, 0]},
+                         {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"}]}
+    j = json.dumps(doc).encode()
+    j += b" " * (-len(j) % 4)
+    b = pos + idx
+    total = 12 + 8 + len(j) + 8 + len(b)
+    out = struct.pack("<III", 0x46546C67, 2, total) + struct.pack("<II", len(j), 0x4E4F534A) + j
+    out += struct.pack("<II", len(b), 0x004E4942) + b
+    return out[:truncate] if truncate else out
+put("glb", "triangle", glb())
+put("glb", "huge_count", glb(count=10**9))
+put("glb", "truncated", glb(truncate=60))
 print("seeds written to", out)

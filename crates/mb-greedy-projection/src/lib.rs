@@ -37,7 +37,9 @@
 //! a surface on a grid (compact, smoothing); greedy projection keeps every point, so it has
 //! near-zero point-to-surface error and no compression (about 2 triangles per point, i.e. the
 //! output is larger than the input), and leaves holes where sampling is too sparse for the
-//! radius or the angle limits.
+//! radius or the angle limits. Where the points carry RGB, each face takes the mean of its
+//! three corners' colours (the vertices are input points); temperature and intensity likewise
+//! become face scalars.
 //!
 //! **Fidelity.** With the same k = 20 normals and the parameters the PCL peer derives from one
 //! cell size H (search radius 3H, PCL defaults otherwise), the triangle count is within 3 % of
@@ -242,6 +244,20 @@ impl Mesher for GreedyProjection {
                         .collect(),
                 });
             }
+        }
+        // The vertices are the input points: a face's colour is its three corners' mean.
+        if let Some(c) = &cloud.color {
+            mesh.face_colors = Some(
+                mesh.triangles
+                    .iter()
+                    .map(|t| {
+                        let [a, b, d] = t.map(|i| c[i as usize]);
+                        [0, 1, 2].map(|k| {
+                            ((u16::from(a[k]) + u16::from(b[k]) + u16::from(d[k]) + 1) / 3) as u8
+                        })
+                    })
+                    .collect(),
+            );
         }
         let count =
             |keep: fn(PointState) -> bool| res.states.iter().filter(|&&s| keep(s)).count() as f64;

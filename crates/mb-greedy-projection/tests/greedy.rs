@@ -700,3 +700,26 @@ fn plane_front_config() -> front::FrontConfig {
         prefetch: 64,
     }
 }
+
+#[test]
+fn faces_take_the_mean_colour_of_their_corners() {
+    let spacing = 0.05;
+    let pts = plane_points(5, spacing, 0.5, 0.3);
+    let mut input = synth::ensemble(pts, Some(Point3::new(0.0, 0.0, 4.0)));
+    let cloud = &mut input.scans[0].cloud;
+    // Colour = position quantised, so a face's mean is checkable.
+    let colors: Vec<[u8; 3]> = (0..cloud.len())
+        .map(|i| [(i % 251) as u8, (i * 7 % 256) as u8, 255 - (i % 200) as u8])
+        .collect();
+    cloud.color = Some(colors.clone());
+    let m = mesher(3.0 * spacing).mesh(&input).unwrap().mesh;
+    assert!(m.triangle_count() > 0);
+    let fc = m.face_colors.as_ref().expect("coloured input, coloured faces");
+    for (t, c) in m.triangles.iter().zip(fc) {
+        for k in 0..3 {
+            let mean = t.iter().map(|&i| f64::from(colors[i as usize][k])).sum::<f64>() / 3.0;
+            assert!((f64::from(c[k]) - mean).abs() <= 0.5 + 1e-9, "{c:?} vs mean {mean}");
+        }
+    }
+    assert!(m.validate().is_ok());
+}

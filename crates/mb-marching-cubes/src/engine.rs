@@ -4,7 +4,7 @@
 use std::collections::BTreeMap;
 use std::time::Instant;
 
-use mb_core::{MeshError, PhaseTimings, TriangleMesh};
+use mb_core::{MeshError, PhaseTimings, Rgb, TriangleMesh};
 use rayon::prelude::*;
 use rustc_hash::{FxHashMap, FxHashSet};
 
@@ -45,6 +45,8 @@ pub(crate) struct Engine {
     /// Viewpoint per point (its scan's sensor origin, or the world origin).
     pub viewpoints: Vec<[f64; 3]>,
     pub normals: Vec<Option<[f64; 3]>>,
+    /// RGB per point while every inserted scan had colour (`None` from the first without).
+    pub colors: Option<Vec<Rgb>>,
     pub fields: FxHashMap<BlockKey, Box<[f32]>>,
     pub meshes: BTreeMap<BlockKey, BlockMesh>,
     /// All points listed under the blocks they reach (unsigned field, splat path).
@@ -62,6 +64,7 @@ impl Engine {
             points: Vec::new(),
             viewpoints: Vec::new(),
             normals: Vec::new(),
+            colors: Some(Vec::new()),
             fields: FxHashMap::default(),
             meshes: BTreeMap::new(),
             buckets: ReachBuckets::default(),
@@ -83,6 +86,7 @@ impl Engine {
     pub fn insert(
         &mut self,
         points: &[nalgebra::Point3<f64>],
+        colors: Option<&[Rgb]>,
         sensor: Option<nalgebra::Point3<f64>>,
     ) -> Result<(), MeshError> {
         let h = self.cfg.grid_spacing;
@@ -142,6 +146,11 @@ impl Engine {
         let vp = sensor.map(|s| [s.x, s.y, s.z]).unwrap_or([0.0; 3]);
         self.viewpoints.extend(std::iter::repeat_n(vp, new.len()));
         self.normals.extend(std::iter::repeat_n(None, new.len()));
+        match (self.colors.as_mut(), colors) {
+            (Some(all), Some(c)) if c.len() == new.len() => all.extend_from_slice(c),
+            _ if new.is_empty() => {}
+            _ => self.colors = None,
+        }
         self.points.extend(new);
         Ok(())
     }
@@ -376,6 +385,19 @@ impl Engine {
         };
         m.face_normals = Some(m.computed_face_normals());
         m
+    }
+
+    /// [`Engine::mesh`] with face colours from the input points when they all had colour
+    /// (see [`crate::color`]).
+    ///
+    /// # Errors
+    /// As [`crate::color::nearest_point_colors`].
+    pub fn colored_mesh(&self) -> Result<TriangleMesh, MeshError> {
+        let mut m = self.mesh();
+        if let Some(colors) = &self.colors {
+            m.face_colors = crate::color::nearest_point_colors(&m, &self.points, colors)?;
+        }
+        Ok(m)
     }
 
     /// Number of points carrying a normal (signed field).

@@ -48,6 +48,9 @@
 //!    triangles counter-clockwise seen from larger field values, unit face normals set.
 //! 4. **Order**: blocks in key order, cells in z, y, x order, vertices in order of first use: the
 //!    output (and its PLY) is identical for any thread count, and incremental equals batch.
+//! 5. **Colour** (when every input point carries RGB): each face takes the colour of the
+//!    input point nearest to its centroid (one k-d tree query a face, ties to the lowest point
+//!    index), phase `color`.
 //!
 //! **Incremental** ([`MarchingCubesIncremental`]): inserting a scan re-samples only the blocks
 //! within reach of its points (signed: also of old points whose normals changed, i.e. within
@@ -112,6 +115,7 @@
 //! assert!(out.counters["grid_vertices"] > 0.0 && out.timings.get("field").is_some());
 //! ```
 
+mod color;
 mod config;
 mod contour;
 mod engine;
@@ -216,7 +220,11 @@ impl Mesher for MarchingCubes {
         let mut engine = Engine::new(self.config.clone());
         let t0 = Instant::now();
         for scan in &input.scans {
-            engine.insert(&scan.cloud.positions, scan.sensor_origin_in_world)?;
+            engine.insert(
+                &scan.cloud.positions,
+                scan.cloud.color.as_deref(),
+                scan.sensor_origin_in_world,
+            )?;
         }
         let estimate_time = t0.elapsed();
         let rep = engine.update()?;
@@ -238,6 +246,12 @@ impl Mesher for MarchingCubes {
         let t0 = Instant::now();
         out.mesh = engine.mesh();
         out.timings.push("contour", t0.elapsed());
+        if let Some(colors) = &engine.colors {
+            let t0 = Instant::now();
+            out.mesh.face_colors =
+                color::nearest_point_colors(&out.mesh, &engine.points, colors)?;
+            out.timings.push("color", t0.elapsed());
+        }
         let blocks = engine.fields.len();
         let c = &mut out.counters;
         c.insert("blocks".into(), blocks as f64);
@@ -294,8 +308,11 @@ impl IncrementalMesher for MarchingCubesIncremental {
                 index,
             });
         }
-        self.engine
-            .insert(&scan.cloud.positions, scan.sensor_origin_in_world)
+        self.engine.insert(
+            &scan.cloud.positions,
+            scan.cloud.color.as_deref(),
+            scan.sensor_origin_in_world,
+        )
     }
 
     fn update(&mut self) -> Result<UpdateStats, MeshError> {
@@ -311,7 +328,11 @@ impl IncrementalMesher for MarchingCubesIncremental {
     }
 
     fn current_mesh(&self) -> TriangleMesh {
-        self.engine.mesh()
+        // The tree over the inserted points cannot fail here: `update` built one over the
+        // same points (or splats fewer than u32::MAX of them); the plain mesh otherwise.
+        self.engine
+            .colored_mesh()
+            .unwrap_or_else(|_| self.engine.mesh())
     }
 }
 

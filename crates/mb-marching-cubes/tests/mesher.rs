@@ -519,3 +519,54 @@ fn parameters_are_parsed_validated_and_reported() {
         .unwrap()
         .is_ok());
 }
+
+/// Coloured input: every face takes the colour of the point nearest its centroid, the same
+/// incrementally and on any thread count; one scan without colour turns colour off.
+#[test]
+fn faces_take_the_colour_of_the_nearest_point() {
+    let (mut e, _) = random_scans(21, 3);
+    for s in &mut e.scans {
+        s.cloud.color = Some(
+            s.cloud
+                .positions
+                .iter()
+                .map(|p| [(p.x * 40.0 + 128.0) as u8, (p.y * 40.0 + 128.0) as u8, 7])
+                .collect(),
+        );
+    }
+    let settings = MesherSettings::new(0.08);
+    let m = mesh(settings.clone(), &e).unwrap().mesh;
+    let colors = m.face_colors.as_ref().expect("coloured input, coloured faces");
+    let points: Vec<[f64; 3]> = e
+        .scans
+        .iter()
+        .flat_map(|s| s.cloud.positions.iter().map(|p| [p.x, p.y, p.z]))
+        .collect();
+    let all: Vec<[u8; 3]> = e
+        .scans
+        .iter()
+        .flat_map(|s| s.cloud.color.clone().unwrap())
+        .collect();
+    for t in (0..m.triangle_count()).step_by(97) {
+        let [a, b, c] = m.triangle(t);
+        let g = (a.coords + b.coords + c.coords) / 3.0;
+        let g = [g.x, g.y, g.z];
+        let best = (0..points.len())
+            .min_by(|&i, &j| dist2(&points[i], &g).total_cmp(&dist2(&points[j], &g)).then(i.cmp(&j)))
+            .unwrap();
+        assert_eq!(colors[t], all[best], "face {t}");
+    }
+    let mut inc = MarchingCubesFactory
+        .create_incremental(&settings)
+        .unwrap()
+        .unwrap();
+    for s in &e.scans {
+        inc.insert(s).unwrap();
+        inc.update().unwrap();
+    }
+    assert!(inc.current_mesh() == m, "incremental colours differ from batch");
+    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    assert!(one.install(|| mesh(settings.clone(), &e).unwrap().mesh) == m);
+    e.scans[1].cloud.color = None;
+    assert!(mesh(settings, &e).unwrap().mesh.face_colors.is_none());
+}

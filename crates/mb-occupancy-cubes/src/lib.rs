@@ -7,6 +7,9 @@
 //! only by the voxel size and it needs up to 12 triangles per voxel where voxel planes needs at
 //! most 4.
 //!
+//! Where every input point carries RGB, each face takes the mean colour (sRGB bytes, rounded)
+//! of the points in its voxel: the cell average, exact and independent of point order.
+//!
 //! It is also the worked example of *adding a mesher*: this crate plus one registration line in
 //! the harness (`crates/meshbench/src/registry.rs`) make it appear in `meshbench methods`,
 //! `meshbench mesh --method occupancy-cubes` and every `meshbench eval` output.
@@ -31,7 +34,7 @@
 
 use mb_core::{
     check_input, Ensemble, MeshError, MeshOutput, Mesher, MesherFactory, MesherSettings, ParamKind,
-    ParamSpec, PointCloud, StreamingMesher, TriangleMesh,
+    ParamSpec, PointCloud, Rgb, StreamingMesher, TriangleMesh,
 };
 use nalgebra::{Point3, Vector3};
 use rustc_hash::FxHashMap;
@@ -128,7 +131,7 @@ impl Mesher for OccupancyCubes {
             input
                 .scans
                 .iter()
-                .try_for_each(|scan| bins.add(&scan.cloud.positions))
+                .try_for_each(|scan| bins.add(&scan.cloud.positions, scan.cloud.color.as_deref()))
         })?;
         bins.finish_into(&mut out);
         Ok(out)
@@ -136,11 +139,14 @@ impl Mesher for OccupancyCubes {
 }
 
 /// The points per occupied voxel, binned as they arrive: the whole state of the mesher, so it
-/// streams (about 32 bytes per occupied voxel, whatever the number of points).
+/// streams (about 32 bytes per occupied voxel whatever the number of points, 56 with colour).
 #[derive(Debug, Clone)]
 pub struct Bins {
     mesher: OccupancyCubes,
     counts: FxHashMap<Key, u32>,
+    /// Per voxel the sums of its points' red, green and blue bytes, while every point so far
+    /// had a colour (`None` from the first point without one).
+    colors: Option<FxHashMap<Key, [u64; 3]>>,
     bin_time: std::time::Duration,
 }
 
@@ -150,14 +156,20 @@ impl Bins {
         Self {
             mesher,
             counts: FxHashMap::default(),
+            colors: Some(FxHashMap::default()),
             bin_time: std::time::Duration::ZERO,
         }
     }
 
-    /// Count `points` (world frame) into their voxels.
-    pub fn add(&mut self, points: &[Point3<f64>]) -> Result<(), MeshError> {
+    /// Count `points` (world frame) into their voxels, and sum their `colors` (one per point)
+    /// where given; points without colour turn the mesh's colour off.
+    pub fn add(&mut self, points: &[Point3<f64>], colors: Option<&[Rgb]>) -> Result<(), MeshError> {
         let s = self.mesher.voxel_size;
-        for p in points {
+        let colors = colors.filter(|c| c.len() == points.len());
+        if colors.is_none() && !points.is_empty() {
+            self.colors = None;
+        }
+        for (i, p) in points.iter().enumerate() {
             let k = [(p.x / s).floor(), (p.y / s).floor(), (p.z / s).floor()];
             if k.iter().any(|c| c.abs() > MAX_KEY) {
                 return Err(MeshError::invalid(
@@ -169,13 +181,24 @@ impl Bins {
                     ),
                 ));
             }
-            let c = self
-                .counts
-                .entry([k[0] as i64, k[1] as i64, k[2] as i64])
-                .or_insert(0);
+            let key = [k[0] as i64, k[1] as i64, k[2] as i64];
+            let c = self.counts.entry(key).or_insert(0);
             *c = c.saturating_add(1);
+            if let (Some(sums), Some(colors)) = (self.colors.as_mut(), colors) {
+                let sum = sums.entry(key).or_insert([0; 3]);
+                for (s, &c) in sum.iter_mut().zip(&colors[i]) {
+                    *s += u64::from(c);
+                }
+            }
         }
         Ok(())
+    }
+
+    /// The mean colour of the points in voxel `key` (rounded), when colours are kept.
+    fn mean_color(&self, key: &Key) -> Option<Rgb> {
+        let sum = self.colors.as_ref()?.get(key)?;
+        let n = u64::from(*self.counts.get(key)?).max(1);
+        Some(sum.map(|s| ((s + n / 2) / n) as u8))
     }
 
     /// The mesh of the occupied voxels' exposed faces into `out` (phase `faces`, counter
@@ -195,6 +218,7 @@ impl Bins {
             let is_occupied = |k: &Key| counts.get(k).is_some_and(|&n| n as usize >= min_points);
             let mut mesh = TriangleMesh::default();
             let mut normals = Vec::new();
+            let mut colors = Vec::new();
             let mut corner_index: FxHashMap<Key, u32> = FxHashMap::default();
             for key in &occupied {
                 for (dir, corners) in &FACES {
@@ -219,9 +243,13 @@ impl Bins {
                     let n = Vector3::new(dir[0] as f32, dir[1] as f32, dir[2] as f32);
                     normals.push(n);
                     normals.push(n);
+                    if let Some(c) = self.mean_color(key) {
+                        colors.extend([c, c]);
+                    }
                 }
             }
             mesh.face_normals = Some(normals);
+            mesh.face_colors = (self.colors.is_some() && !mesh.triangles.is_empty()).then_some(colors);
             out.counters
                 .insert("occupied_voxels".into(), occupied.len() as f64);
             mesh
@@ -235,18 +263,26 @@ impl StreamingMesher for Bins {
 
     fn push(&mut self, chunk: &PointCloud) -> Result<(), MeshError> {
         let t0 = std::time::Instant::now();
-        self.add(&chunk.positions)?;
+        self.add(&chunk.positions, chunk.color.as_deref())?;
         self.bin_time += t0.elapsed();
         Ok(())
     }
 
     fn state_bytes(&self) -> usize {
-        // The table's buckets: key, count and one control byte each.
+        // The tables' buckets: key and value plus one control byte each.
         self.counts.capacity() * 8 / 7 * (std::mem::size_of::<(Key, u32)>() + 1)
+            + self.colors.as_ref().map_or(0, |c| {
+                c.capacity() * 8 / 7 * (std::mem::size_of::<(Key, [u64; 3])>() + 1)
+            })
     }
 
     fn bytes_per_voxel(&self) -> f64 {
-        (std::mem::size_of::<(Key, u32)>() + 1) as f64 * 8.0 / 7.0 * 1.5
+        let colors = if self.colors.is_some() {
+            std::mem::size_of::<(Key, [u64; 3])>() + 1
+        } else {
+            0
+        };
+        (std::mem::size_of::<(Key, u32)>() + 1 + colors) as f64 * 8.0 / 7.0 * 1.5
     }
 
     fn finish(self: Box<Self>) -> Result<MeshOutput, MeshError> {
@@ -304,6 +340,40 @@ mod tests {
         for (c, n) in computed.iter().zip(m.face_normals.as_ref().unwrap()) {
             assert!((c - n).norm() < 1e-6);
         }
+    }
+
+    #[test]
+    fn faces_take_the_mean_colour_of_their_voxel_and_stream_alike() {
+        let mut e = synth::ensemble(
+            vec![
+                Point3::new(0.05, 0.05, 0.05),
+                Point3::new(0.06, 0.05, 0.05),
+                Point3::new(0.15, 0.05, 0.05),
+            ],
+            None,
+        );
+        e.scans[0].cloud.color = Some(vec![[10, 20, 30], [11, 20, 40], [200, 0, 255]]);
+        let m = OccupancyCubesFactory
+            .create(&MesherSettings::new(0.1))
+            .unwrap();
+        let mesh = m.mesh(&e).unwrap().mesh;
+        let colors = mesh.face_colors.as_ref().unwrap();
+        assert_eq!(colors.len(), mesh.triangle_count());
+        // Voxel (0,0,0) is first (sorted keys): 5 exposed faces, 10 triangles; 10.5 rounds up.
+        assert!(colors[..10].iter().all(|c| *c == [11, 20, 35]));
+        assert!(colors[10..].iter().all(|c| *c == [200, 0, 255]));
+        // Streamed in two chunks: the same mesh.
+        let mut s = OccupancyCubesFactory
+            .create_streaming(&MesherSettings::new(0.1))
+            .unwrap()
+            .unwrap();
+        let cloud = &e.scans[0].cloud;
+        s.push(&cloud.filter_by_index(|i| i == 0)).unwrap();
+        s.push(&cloud.filter_by_index(|i| i > 0)).unwrap();
+        assert_eq!(s.finish().unwrap().mesh, mesh);
+        // A scan without colour turns the colour off.
+        e.scans[0].cloud.color = None;
+        assert!(m.mesh(&e).unwrap().mesh.face_colors.is_none());
     }
 
     #[test]

@@ -188,8 +188,8 @@ pub struct MeshJob {
     pub method: String,
     /// Voxel size in metres.
     pub voxel_size: f64,
-    /// ASCII PLY.
-    pub ascii: bool,
+    /// How the mesh file is written (ASCII PLY, GLB colours and normals).
+    pub write: crate::mesh_file::MeshWriteArgs,
     /// Thread count.
     pub threads: Option<usize>,
     /// Read options.
@@ -207,18 +207,9 @@ pub fn mesh(job: MeshJob) -> Result<()> {
             registry::names()
         );
     };
-    let format = match job
-        .output
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase)
-        .as_deref()
-    {
-        Some("ply") if job.ascii => mb_io::MeshFormat::PlyAscii,
-        Some("ply") => mb_io::MeshFormat::PlyBinary,
-        Some("obj") => mb_io::MeshFormat::Obj,
-        _ => bail!("{}: output must end in .ply or .obj", job.output.display()),
-    };
+    // The format and its options are checked before anything is read or meshed.
+    crate::mesh_file::MeshFile::of(&job.output)?;
+    job.write.glb_options(Default::default())?;
     let settings = MesherSettings {
         voxel_size: job.voxel_size,
         values: job.params.clone(),
@@ -273,12 +264,8 @@ pub fn mesh(job: MeshJob) -> Result<()> {
         }
     };
     stop.check()?;
-    let bytes = mb_io::write_mesh_with(
-        &job.output,
-        &out.mesh,
-        format,
-        &mb_io::WriteOptions { georef_offset },
-    )?;
+    let bytes =
+        crate::mesh_file::write_mesh_file(&job.output, &out.mesh, georef_offset, &job.write)?;
     let phases: Vec<String> = out
         .timings
         .phases
@@ -297,6 +284,27 @@ pub fn mesh(job: MeshJob) -> Result<()> {
         t0.elapsed().as_secs_f64()
     );
     eprintln!("parameters: {}", mesher.params());
+    Ok(())
+}
+
+/// `meshbench convert IN -o OUT`: a mesh from one format to another (by extension), the
+/// georeference offset carried over.
+pub fn convert(input: &Path, output: &Path, write: &crate::mesh_file::MeshWriteArgs) -> Result<()> {
+    crate::mesh_file::MeshFile::of(output)?;
+    write.glb_options(Default::default())?;
+    let t0 = Instant::now();
+    let read = crate::mesh_file::read_mesh_file(input)?;
+    let bytes =
+        crate::mesh_file::write_mesh_file(output, &read.mesh, read.georef_offset, write)?;
+    eprintln!(
+        "{} -> {}: {} vertices, {} triangles, {} bytes in {:.3} s",
+        input.display(),
+        output.display(),
+        read.mesh.vertex_count(),
+        read.mesh.triangle_count(),
+        bytes,
+        t0.elapsed().as_secs_f64()
+    );
     Ok(())
 }
 

@@ -1,9 +1,10 @@
 //! `meshbench`: mesh point-cloud ensembles with voxel planes, marching cubes or greedy
 //! projection, and measure them side by side (speed, point-to-surface error, compression).
 //!
-//! Subcommands: `info`, `mesh`, `methods`, `datasets`, `eval`, `sim-compare`. Run
+//! Subcommands: `info`, `mesh`, `convert`, `methods`, `datasets`, `eval`, `sim-compare`. Run
 //! `meshbench help <cmd>`.
 
+use meshbench::mesh_file::MeshWriteArgs;
 use meshbench::{alloc, commands, eval, interrupt, params, ReadArgs};
 
 mod sim_compare;
@@ -43,7 +44,7 @@ enum Command {
         /// tiles, a shell glob); voxel planes and occupancy cubes stream them scan by scan
         #[arg(required = true, num_args = 1..)]
         inputs: Vec<PathBuf>,
-        /// Output mesh: .ply (binary unless --ascii) or .obj
+        /// Output mesh: .ply (binary unless --ascii), .obj or .glb (glTF binary)
         #[arg(short, long)]
         output: PathBuf,
         /// Meshing method (see `meshbench methods`)
@@ -52,14 +53,23 @@ enum Command {
         /// Voxel size / grid spacing in metres: the common scale of every method
         #[arg(short = 's', long)]
         voxel_size: f64,
-        /// Write ASCII PLY instead of binary
-        #[arg(long)]
-        ascii: bool,
+        #[command(flatten)]
+        write: MeshWriteArgs,
         /// Worker threads (default: all cores)
         #[arg(long)]
         threads: Option<usize>,
         #[command(flatten)]
         read: ReadArgs,
+    },
+    /// Convert a mesh between formats by extension: PLY or GLB in; PLY, OBJ or GLB out
+    Convert {
+        /// The mesh to read (.ply or .glb)
+        input: PathBuf,
+        /// The mesh to write (.ply, .obj or .glb)
+        #[arg(short, long)]
+        output: PathBuf,
+        #[command(flatten)]
+        write: MeshWriteArgs,
     },
     /// List the registered meshers and their parameters
     Methods,
@@ -118,7 +128,7 @@ fn main() -> ExitCode {
             output,
             method,
             voxel_size,
-            ascii,
+            write,
             threads,
             read,
         } => commands::mesh(commands::MeshJob {
@@ -126,11 +136,16 @@ fn main() -> ExitCode {
             output,
             method,
             voxel_size,
-            ascii,
+            write,
             threads,
             read,
             params: given,
         }),
+        Command::Convert {
+            input,
+            output,
+            write,
+        } => commands::convert(&input, &output, &write),
         Command::Methods => {
             commands::methods();
             Ok(())
