@@ -4,7 +4,7 @@ use mb_core::Rgb;
 use nalgebra::{Point3, Vector3};
 
 /// How [`crate::to_glb_bytes`] lays the mesh out.
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, Default)]
 pub struct GlbOptions {
     /// The origin positions are stored relative to (`None`: the centre of the vertices'
     /// bounding box). It is written as the node's `translation`, as JSON doubles.
@@ -33,7 +33,7 @@ pub enum Normals {
 }
 
 /// The `COLOR_0` attribute.
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, Default)]
 pub enum VertexColors {
     /// The mesh's face colours, exact (a vertex is split where its faces' colours differ);
     /// no `COLOR_0` when the mesh has none.
@@ -49,7 +49,7 @@ pub enum VertexColors {
 }
 
 /// A face scalar drawn through a colour map.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct ScalarColors {
     /// The face scalar's name (`planarity`, `temperature`, ...); a missing name is an error.
     pub name: String,

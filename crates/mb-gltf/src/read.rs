@@ -61,6 +61,24 @@ pub fn from_glb_bytes(bytes: &[u8]) -> Result<TriangleMesh, GltfError> {
     };
     let value: Value = serde_json::from_slice(chunks.json).map_err(json_err)?;
     let root = json::Root::from_slice(chunks.json).map_err(json_err)?;
+    // gltf-json's validation indexes the POSITION accessor without a bounds check (1.4.1):
+    // refuse an out-of-range one first.
+    for (m, mesh) in root.meshes.iter().enumerate() {
+        for (p, prim) in mesh.primitives.iter().enumerate() {
+            if let Some(a) = prim.attributes.get(&Checked::Valid(Semantic::Positions)) {
+                if a.value() >= root.accessors.len() {
+                    return Err(GltfError::doc(
+                        format!("/meshes/{m}/primitives/{p}/attributes/POSITION"),
+                        format!(
+                            "accessor {} but the document has {}",
+                            a.value(),
+                            root.accessors.len()
+                        ),
+                    ));
+                }
+            }
+        }
+    }
     let mut first = None;
     root.validate(&root, json::Path::new, &mut |path, err| {
         if first.is_none() {

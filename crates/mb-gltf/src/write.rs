@@ -112,20 +112,13 @@ fn mesh_scalar_names(mesh: &TriangleMesh) -> Vec<String> {
     mesh.face_scalars.iter().map(|s| s.name.clone()).collect()
 }
 
-/// A document with an empty scene (a mesh without triangles: glTF accessors cannot be empty).
+/// A document without a scene (a mesh without triangles: glTF accessors cannot be empty, and
+/// a scene lists at least one node).
 fn empty_root() -> json::Root {
-    let mut root = json::Root {
+    json::Root {
         asset: asset(),
         ..json::Root::default()
-    };
-    let scene = root.push(json::Scene {
-        extensions: None,
-        extras: None,
-        name: None,
-        nodes: Vec::new(),
-    });
-    root.scene = Some(scene);
-    root
+    }
 }
 
 fn asset() -> json::Asset {
@@ -372,4 +365,27 @@ fn min_max(p: &[[f32; 3]]) -> ([f32; 3], [f32; 3]) {
         }
     }
     (lo, hi)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn past_four_gib_is_refused_with_advice() {
+        assert!(check_glb_size(GLB_LIMIT, 1, 1).is_ok());
+        let e = check_glb_size(GLB_LIMIT + 1, 200_000_000, 100_000_000).unwrap_err();
+        let text = e.to_string();
+        assert!(text.contains("4294967296-byte GLB"), "{text}");
+        assert!(text.contains("binary PLY") && text.contains("smaller region"), "{text}");
+        // The bound counts every array: 200 M vertices with normals and colours pass 4 GiB.
+        let mesh = TriangleMesh {
+            face_normals: Some(Vec::new()),
+            face_colors: Some(Vec::new()),
+            ..TriangleMesh::default()
+        };
+        let plan = Plan::new(&mesh, &GlbOptions::default()).unwrap();
+        assert_eq!(bin_bytes(1, 1, &plan), 12 + 12 + 8 + 12);
+        assert!(bin_bytes(200_000_000, 100_000_000, &plan) > GLB_LIMIT);
+    }
 }

@@ -1,7 +1,10 @@
 //! Write → read round trips of synthetic meshes.
 
 use mb_core::{FaceScalar, TriangleMesh};
-use mb_gltf::{from_glb_bytes, read_glb, to_glb_bytes, write_glb, GlbOptions, Normals};
+use mb_gltf::{
+    from_glb_bytes, read_glb, to_glb_bytes, write_glb, GlbOptions, Normals, ScalarColors,
+    VertexColors,
+};
 use nalgebra::{Point3, Vector3};
 
 /// A 3×3 grid of quads (18 triangles) far from the origin, with per-face attributes.
@@ -154,4 +157,80 @@ fn empty_mesh_and_file_round_trip() {
     let e = write_glb(&dir.path().join("bad.glb"), &bad, &GlbOptions::default()).unwrap_err();
     assert!(e.to_string().contains("vertex 99"), "{e}");
     assert!(!dir.path().join("bad.glb").exists());
+}
+
+#[test]
+fn colour_options_smooth_scalar_and_off() {
+    // Two triangles sharing an edge, red and blue, the second twice as large.
+    let mesh = TriangleMesh {
+        vertices: vec![
+            Point3::new(0.0, 0.0, 0.0),
+            Point3::new(1.0, 0.0, 0.0),
+            Point3::new(0.0, 1.0, 0.0),
+            Point3::new(2.0, 2.0, 0.0),
+        ],
+        triangles: vec![[0, 1, 2], [1, 3, 2]],
+        face_normals: Some(vec![Vector3::z(); 2]),
+        face_colors: Some(vec![[255, 0, 0], [0, 0, 255]]),
+        face_scalars: vec![FaceScalar {
+            name: "planarity".into(),
+            values: vec![0.25, 0.75],
+        }],
+    };
+    let read_from = |mesh: &TriangleMesh, colors| {
+        let opts = GlbOptions {
+            colors,
+            ..GlbOptions::default()
+        };
+        from_glb_bytes(&to_glb_bytes(mesh, &opts).unwrap()).unwrap()
+    };
+    let read = |colors| read_from(&mesh, colors);
+    // Smooth (without the scalar, which would split the vertices): 4 shared vertices; the
+    // shared corners mix red and blue by area (1 : 3 in linear light), so each face comes back
+    // between the two.
+    let mut plain = mesh.clone();
+    plain.face_scalars.clear();
+    let smooth = read_from(&plain, VertexColors::SmoothFaces);
+    assert_eq!(smooth.vertex_count(), 4);
+    // Corners 1 and 2: (1 red + 3 blue) / 4; corner 0 red, corner 3 blue. Face means in
+    // linear light (0.5, 0, 0.5) and (1/6, 0, 5/6), as sRGB bytes:
+    assert_eq!(smooth.face_colors.unwrap(), vec![[188, 0, 188], [113, 0, 235]]);
+    // Scalar: the colour map at 0 and 1 of the value range, exact per face.
+    let scalar = read(VertexColors::Scalar(ScalarColors {
+        name: "planarity".into(),
+        range: None,
+        colormap: |t| [(t * 255.0).round() as u8, 7, 9],
+    }));
+    assert_eq!(scalar.face_colors.unwrap(), vec![[0, 7, 9], [255, 7, 9]]);
+    let fixed = read(VertexColors::Scalar(ScalarColors {
+        name: "planarity".into(),
+        range: Some((0.0, 1.0)),
+        colormap: |t| [(t * 100.0).round() as u8, 0, 0],
+    }));
+    assert_eq!(fixed.face_colors.unwrap(), vec![[25, 0, 0], [75, 0, 0]]);
+    // Off: no COLOR_0, and without normals no NORMAL either.
+    assert!(read(VertexColors::Off).face_colors.is_none());
+    let bare = GlbOptions {
+        colors: VertexColors::Off,
+        normals: Normals::Off,
+        ..GlbOptions::default()
+    };
+    let glb = to_glb_bytes(&mesh, &bare).unwrap();
+    let text = String::from_utf8_lossy(&glb);
+    assert!(!text.contains("NORMAL") && !text.contains("COLOR_0"));
+    assert!(from_glb_bytes(&glb).unwrap().face_normals.is_none());
+    // A missing scalar is named with the ones there are.
+    let e = to_glb_bytes(
+        &mesh,
+        &GlbOptions {
+            colors: VertexColors::Scalar(ScalarColors {
+                name: "height".into(),
+                range: None,
+                colormap: |_| [0; 3],
+            }),
+            ..GlbOptions::default()
+        },
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("`height`") && e.to_string().contains("planarity"), "{e}");
 }

@@ -34,6 +34,22 @@ pub fn io_error(e: IoError) -> PyErr {
     }
 }
 
+/// A GLB reader's or writer's error.
+pub fn gltf_error(e: mb_gltf::GltfError) -> PyErr {
+    let kind = match &e {
+        mb_gltf::GltfError::Io { source, .. } => Some(source.kind()),
+        mb_gltf::GltfError::File { source, .. } => match source.as_ref() {
+            mb_gltf::GltfError::Io { source, .. } => Some(source.kind()),
+            _ => None,
+        },
+        _ => None,
+    };
+    match kind {
+        Some(kind) => os_error(kind, e.to_string()),
+        None => PyValueError::new_err(e.to_string()),
+    }
+}
+
 /// A voxel map's error; `prefix` names the mesher as the command line does (`voxel-planes: `).
 pub fn map_error(e: VoxelMapError, prefix: &str) -> PyErr {
     match &e {

@@ -2,14 +2,14 @@
 //! writers.
 
 use std::ffi::CString;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use pyo3::exceptions::{PyUserWarning, PyValueError};
 use pyo3::prelude::*;
 
 use crate::arrays::origin_arg;
 use crate::cloud::Cloud;
-use crate::errors::io_error;
+use crate::errors::{gltf_error, io_error};
 use crate::interrupt::interruptible;
 use crate::mesh_arrays::{mesh_dict, mesh_from_py, wrap_mesh};
 
@@ -61,16 +61,29 @@ pub fn read(
     Ok(Cloud::new(loaded))
 }
 
+/// The lower-cased extension of `path`.
+fn extension(path: &Path) -> Option<String> {
+    path.extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+}
+
 /// Read a triangle mesh from a PLY file (meshbench's own, or PCL's, VTK's, Open3D's): polygons
-/// are fan-triangulated; face normals, colours and scalar face properties are kept.
+/// are fan-triangulated; face normals, colours and scalar face properties are kept. A `.glb`
+/// (glTF binary) is read by mb-gltf, in world coordinates (node transforms applied).
 #[pyfunction]
 pub fn read_mesh(py: Python<'_>, path: PathBuf) -> PyResult<Bound<'_, PyAny>> {
-    let mesh = interruptible(py, move || mb_io::read_mesh_ply(&path))?.map_err(io_error)?;
+    let mesh = if extension(&path).as_deref() == Some("glb") {
+        interruptible(py, move || mb_gltf::read_glb(&path))?.map_err(gltf_error)?
+    } else {
+        interruptible(py, move || mb_io::read_mesh_ply(&path))?.map_err(io_error)?
+    };
     wrap_mesh(py, mesh_dict(py, mesh)?)
 }
 
 /// Write `mesh` (anything with `vertices` and `triangles`) to `path`: `.ply` (binary, or ASCII
-/// with `ascii=True`) or `.obj`, atomically (a complete file or none). Returns the bytes written.
+/// with `ascii=True`), `.obj` or `.glb` (glTF binary, face colours exact), atomically (a
+/// complete file or none). Returns the bytes written.
 #[pyfunction]
 #[pyo3(signature = (mesh, path, ascii=false))]
 pub fn write_mesh(
@@ -80,18 +93,21 @@ pub fn write_mesh(
     ascii: bool,
 ) -> PyResult<u64> {
     let (mesh, georef_offset) = mesh_from_py(mesh)?;
-    let format = match path
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase)
-        .as_deref()
-    {
+    let format = match extension(&path).as_deref() {
+        Some("glb") if !ascii => {
+            let options = mb_gltf::GlbOptions {
+                georef_offset,
+                ..mb_gltf::GlbOptions::default()
+            };
+            return interruptible(py, move || mb_gltf::write_glb(&path, &mesh, &options))?
+                .map_err(gltf_error);
+        }
         Some("ply") if ascii => mb_io::MeshFormat::PlyAscii,
         Some("ply") => mb_io::MeshFormat::PlyBinary,
         Some("obj") => mb_io::MeshFormat::Obj,
         _ => {
             return Err(PyValueError::new_err(format!(
-                "{}: output must end in .ply or .obj",
+                "{}: output must end in .ply, .obj or .glb (ascii=True: .ply only)",
                 path.display()
             )))
         }

@@ -69,7 +69,8 @@ def mesh(points, method="voxel-planes", voxel_size=None, sensor_origin=None, **p
 
 
 def read_mesh(path):
-    """Read a triangle mesh from a PLY file (meshbench's own, PCL's, VTK's, Open3D's).
+    """Read a triangle mesh from a PLY file (meshbench's own, PCL's, VTK's, Open3D's) or a
+    glTF binary ``.glb`` (world coordinates, node transforms applied).
 
     Polygons are fan-triangulated; face normals, colours and scalar face properties are kept.
     """

@@ -53,7 +53,7 @@ class Mesh:
     def __len__(self) -> int:
         """Number of triangles."""
     def write(self, path: _Path, ascii: bool = ...) -> int:
-        """Write .ply (binary or ASCII) or .obj atomically; returns the bytes written."""
+        """Write .ply (binary or ASCII), .obj or .glb atomically; returns the bytes written."""
     def to_open3d(self) -> Any:
         """As an open3d.geometry.TriangleMesh (needs Open3D)."""
     def to_trimesh(self) -> Any:
@@ -265,7 +265,7 @@ def read(
     """Read a point-cloud file or a 3DTK scan folder."""
 
 def read_mesh(path: _Path) -> Mesh:
-    """Read a triangle mesh from a PLY file."""
+    """Read a triangle mesh from a PLY or GLB file."""
 
 def evaluate(
     mesh: Any,

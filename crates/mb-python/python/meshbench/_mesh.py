@@ -106,8 +106,8 @@ class Mesh:
         return f"Mesh({name}{len(self.vertices)} vertices, {len(self.triangles)} triangles)"
 
     def write(self, path, ascii=False):
-        """Write the mesh to ``path`` (``.ply`` binary, or ASCII with ``ascii=True``; ``.obj``)
-        with the command line's writers, atomically (a complete file or none). Returns the
+        """Write the mesh to ``path`` (``.ply`` binary, or ASCII with ``ascii=True``; ``.obj``;
+        ``.glb``, glTF binary with exact face colours) with the command line's writers, atomically (a complete file or none). Returns the
         number of bytes written."""
         return _native.write_mesh(self, str(path), ascii)
 

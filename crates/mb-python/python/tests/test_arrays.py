@@ -115,11 +115,20 @@ def test_results_do_not_depend_on_the_thread_count():
 
 def test_written_mesh_reads_back(tmp_path):
     mesh = meshbench.mesh(tilted_plane(), voxel_size=0.1)
-    for name in ("m.ply", "m.obj"):
+    for name in ("m.ply", "m.obj", "m.glb"):
         assert mesh.write(tmp_path / name) == (tmp_path / name).stat().st_size
     back = meshbench.read_mesh(tmp_path / "m.ply")
     np.testing.assert_array_equal(back.triangles, mesh.triangles)
-    with pytest.raises(ValueError, match=r"\.ply or \.obj"):
+    glb = meshbench.read_mesh(tmp_path / "m.glb")
+    np.testing.assert_array_equal(glb.triangles.shape, mesh.triangles.shape)
+    np.testing.assert_allclose(
+        glb.vertices[glb.triangles], mesh.vertices[mesh.triangles], atol=1e-5
+    )
+    np.testing.assert_allclose(glb.face_normals, mesh.face_normals, atol=1e-6)
+    (tmp_path / "cut.glb").write_bytes((tmp_path / "m.glb").read_bytes()[:100])
+    with pytest.raises(ValueError, match="cut.glb"):
+        meshbench.read_mesh(tmp_path / "cut.glb")
+    with pytest.raises(ValueError, match=r"\.ply, \.obj or \.glb"):
         mesh.write(tmp_path / "m.stl")
     with pytest.raises(FileNotFoundError):
         mesh.write(tmp_path / "no" / "such" / "dir" / "m.ply")
