@@ -53,8 +53,7 @@ fn locate<'a>(root: &json::Root, bin: &'a [u8], index: usize) -> Result<Located<
             "sparse accessors",
         ));
     }
-    let Checked::Valid(json::accessor::GenericComponentType(component)) = a.component_type
-    else {
+    let Checked::Valid(json::accessor::GenericComponentType(component)) = a.component_type else {
         return Err(GltfError::doc(
             pointer(index, "componentType"),
             "not a glTF component type",
@@ -238,10 +237,17 @@ fn decode(b: &[u8], c: ComponentType, normalized: bool) -> f32 {
 }
 
 /// Read an index accessor (unsigned byte, short or int scalars).
-pub(crate) fn read_indices(root: &json::Root, bin: &[u8], index: usize) -> Result<Vec<u32>, GltfError> {
+pub(crate) fn read_indices(
+    root: &json::Root,
+    bin: &[u8],
+    index: usize,
+) -> Result<Vec<u32>, GltfError> {
     let l = locate(root, bin, index)?;
     if l.components != 1 {
-        return Err(GltfError::doc(pointer(index, "type"), "indices must be SCALAR"));
+        return Err(GltfError::doc(
+            pointer(index, "type"),
+            "indices must be SCALAR",
+        ));
     }
     let size = component_size(l.component);
     let read: fn(&[u8]) -> u32 = match l.component {

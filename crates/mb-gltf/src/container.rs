@@ -137,7 +137,10 @@ pub(crate) fn decode(bytes: &[u8]) -> Result<Chunks<'_>, GltfError> {
             CHUNK_BIN | CHUNK_JSON => {
                 return Err(GltfError::container(
                     at as u64 + 4,
-                    format!("a second {} chunk", if kind == CHUNK_BIN { "BIN" } else { "JSON" }),
+                    format!(
+                        "a second {} chunk",
+                        if kind == CHUNK_BIN { "BIN" } else { "JSON" }
+                    ),
                 ))
             }
             // Unknown chunk types are skipped, as the spec requires.

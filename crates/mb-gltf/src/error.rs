@@ -42,7 +42,9 @@ pub enum GltfError {
         reason: String,
     },
     /// The JSON chunk is not valid glTF JSON.
-    #[error("GLB JSON chunk (starts at byte {chunk_offset}), line {line}, column {column}: {reason}")]
+    #[error(
+        "GLB JSON chunk (starts at byte {chunk_offset}), line {line}, column {column}: {reason}"
+    )]
     Json {
         /// Byte offset of the JSON chunk's data in the file.
         chunk_offset: u64,

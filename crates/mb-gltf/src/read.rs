@@ -141,8 +141,15 @@ fn json_pointer(path: &str) -> String {
 
 /// The nodes holding a mesh in the default scene (the first when none is named, every root
 /// node when the file has no scene), with their world transforms.
-fn mesh_instances(root: &json::Root, value: &Value) -> Result<Vec<(usize, Matrix4<f64>)>, GltfError> {
-    let roots: Vec<usize> = match root.scene.map(|s| s.value()).or((!root.scenes.is_empty()).then_some(0)) {
+fn mesh_instances(
+    root: &json::Root,
+    value: &Value,
+) -> Result<Vec<(usize, Matrix4<f64>)>, GltfError> {
+    let roots: Vec<usize> = match root
+        .scene
+        .map(|s| s.value())
+        .or((!root.scenes.is_empty()).then_some(0))
+    {
         Some(s) => root.scenes[s].nodes.iter().map(|n| n.value()).collect(),
         None => {
             let mut child = vec![false; root.nodes.len()];
@@ -156,8 +163,11 @@ fn mesh_instances(root: &json::Root, value: &Value) -> Result<Vec<(usize, Matrix
     };
     let mut seen = vec![false; root.nodes.len()];
     let mut out = Vec::new();
-    let mut stack: Vec<(usize, Matrix4<f64>)> =
-        roots.into_iter().rev().map(|n| (n, Matrix4::identity())).collect();
+    let mut stack: Vec<(usize, Matrix4<f64>)> = roots
+        .into_iter()
+        .rev()
+        .map(|n| (n, Matrix4::identity()))
+        .collect();
     while let Some((n, parent)) = stack.pop() {
         if std::mem::replace(&mut seen[n], true) {
             return Err(GltfError::doc(
@@ -254,7 +264,10 @@ fn read_primitive(
     if indices.len() % 3 != 0 {
         return Err(GltfError::doc(
             format!("{pp}/indices"),
-            format!("{} indices is not a whole number of triangles", indices.len()),
+            format!(
+                "{} indices is not a whole number of triangles",
+                indices.len()
+            ),
         ));
     }
     let check_count = |name: &str, count: usize| {

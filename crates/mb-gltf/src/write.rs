@@ -170,22 +170,20 @@ fn document(arrays: &VertexArrays, scalar_names: &[String]) -> (json::Root, Vec<
     let mut attributes = BTreeMap::new();
     let f32s = |v: &[[f32; 3]]| v.iter().flatten().flat_map(|x| x.to_le_bytes()).collect();
     let (lo, hi) = min_max(&arrays.positions);
-    let mut arrays_out: Vec<(Option<Semantic>, Array<'_>)> = vec![
-        (
-            Some(Semantic::Positions),
-            Array {
-                data: f32s(&arrays.positions),
-                count: n,
-                component: C::F32,
-                kind: T::Vec3,
-                normalized: false,
-                stride: None,
-                target: Target::ArrayBuffer,
-                min_max: Some((serde_json::json!(lo), serde_json::json!(hi))),
-                name: "POSITION",
-            },
-        ),
-    ];
+    let mut arrays_out: Vec<(Option<Semantic>, Array<'_>)> = vec![(
+        Some(Semantic::Positions),
+        Array {
+            data: f32s(&arrays.positions),
+            count: n,
+            component: C::F32,
+            kind: T::Vec3,
+            normalized: false,
+            stride: None,
+            target: Target::ArrayBuffer,
+            min_max: Some((serde_json::json!(lo), serde_json::json!(hi))),
+            name: "POSITION",
+        },
+    )];
     if let Some(normals) = &arrays.normals {
         arrays_out.push((
             Some(Semantic::Normals),
@@ -249,7 +247,11 @@ fn document(arrays: &VertexArrays, scalar_names: &[String]) -> (json::Root, Vec<
     arrays_out.push((
         None,
         Array {
-            data: arrays.indices.iter().flat_map(|x| x.to_le_bytes()).collect(),
+            data: arrays
+                .indices
+                .iter()
+                .flat_map(|x| x.to_le_bytes())
+                .collect(),
             count: arrays.indices.len(),
             component: C::U32,
             kind: T::Scalar,
@@ -377,7 +379,10 @@ mod tests {
         let e = check_glb_size(GLB_LIMIT + 1, 200_000_000, 100_000_000).unwrap_err();
         let text = e.to_string();
         assert!(text.contains("4294967296-byte GLB"), "{text}");
-        assert!(text.contains("binary PLY") && text.contains("smaller region"), "{text}");
+        assert!(
+            text.contains("binary PLY") && text.contains("smaller region"),
+            "{text}"
+        );
         // The bound counts every array: 200 M vertices with normals and colours pass 4 GiB.
         let mesh = TriangleMesh {
             face_normals: Some(Vec::new()),

@@ -83,7 +83,10 @@ fn indices_past_the_vertices_are_located_errors() {
     let (doc, mut bin) = foreign(3);
     bin[36..38].copy_from_slice(&7u16.to_le_bytes());
     let text = from_glb_bytes(&glb(&doc, &bin)).unwrap_err().to_string();
-    assert!(text.contains("/accessors/1") && text.contains("index 7"), "{text}");
+    assert!(
+        text.contains("/accessors/1") && text.contains("index 7"),
+        "{text}"
+    );
 }
 
 #[test]
@@ -97,15 +100,24 @@ fn container_damage_names_the_byte() {
     let mut long = good.clone();
     long[8..12].copy_from_slice(&u32::MAX.to_le_bytes());
     let text = from_glb_bytes(&long).unwrap_err().to_string();
-    assert!(text.contains("byte 8") && text.contains("4294967295"), "{text}");
+    assert!(
+        text.contains("byte 8") && text.contains("4294967295"),
+        "{text}"
+    );
     let mut chunk = good.clone();
     chunk[12..16].copy_from_slice(&(u32::MAX - 3).to_le_bytes());
     let text = from_glb_bytes(&chunk).unwrap_err().to_string();
-    assert!(text.contains("byte 12") && text.contains("passes the end"), "{text}");
+    assert!(
+        text.contains("byte 12") && text.contains("passes the end"),
+        "{text}"
+    );
     let mut version = good;
     version[4] = 1;
     let text = from_glb_bytes(&version).unwrap_err().to_string();
-    assert!(text.contains("byte 4") && text.contains("version 1"), "{text}");
+    assert!(
+        text.contains("byte 4") && text.contains("version 1"),
+        "{text}"
+    );
 }
 
 #[test]
@@ -122,11 +134,17 @@ fn bad_json_names_line_and_column_and_bad_values_their_pointer() {
     let (mut doc, bin) = foreign(3);
     doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = json!(5);
     let text = from_glb_bytes(&glb(&doc, &bin)).unwrap_err().to_string();
-    assert!(text.contains("/meshes/0/primitives/0/attributes/POSITION"), "{text}");
+    assert!(
+        text.contains("/meshes/0/primitives/0/attributes/POSITION"),
+        "{text}"
+    );
     let (mut doc, bin) = foreign(3);
     doc["meshes"][0]["primitives"][0]["mode"] = json!(1);
     let text = from_glb_bytes(&glb(&doc, &bin)).unwrap_err().to_string();
-    assert!(text.contains("mode") && text.contains("unsupported"), "{text}");
+    assert!(
+        text.contains("mode") && text.contains("unsupported"),
+        "{text}"
+    );
     let (mut doc, bin) = foreign(3);
     doc["buffers"][0]["uri"] = json!("elsewhere.bin");
     let text = from_glb_bytes(&glb(&doc, &bin)).unwrap_err().to_string();
@@ -138,7 +156,10 @@ fn non_finite_positions_and_cycles_are_refused() {
     let (doc, mut bin) = foreign(3);
     bin[0..4].copy_from_slice(&f32::NAN.to_le_bytes());
     let text = from_glb_bytes(&glb(&doc, &bin)).unwrap_err().to_string();
-    assert!(text.contains("/accessors/0") && text.contains("not finite"), "{text}");
+    assert!(
+        text.contains("/accessors/0") && text.contains("not finite"),
+        "{text}"
+    );
     let (mut doc, bin) = foreign(3);
     doc["nodes"][1]["children"] = json!([0]);
     let text = from_glb_bytes(&glb(&doc, &bin)).unwrap_err().to_string();

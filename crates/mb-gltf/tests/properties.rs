@@ -12,8 +12,14 @@ use proptest::prelude::*;
 /// A random valid mesh: up to 40 vertices in a box `scale` wide around `offset`, up to 60
 /// triangles with distinct corners, attributes present or not.
 fn mesh_strategy() -> impl Strategy<Value = TriangleMesh> {
-    (3usize..40, 1usize..60, any::<u8>(), 0.0..1e6f64, 0.01..100.0f64).prop_flat_map(
-        |(nv, nt, flags, offset, scale)| {
+    (
+        3usize..40,
+        1usize..60,
+        any::<u8>(),
+        0.0..1e6f64,
+        0.01..100.0f64,
+    )
+        .prop_flat_map(|(nv, nt, flags, offset, scale)| {
             (
                 proptest::collection::vec((0.0..1.0f64, 0.0..1.0f64, 0.0..1.0f64), nv),
                 proptest::collection::vec((0..nv, 0..nv, 0..nv), nt),
@@ -50,8 +56,7 @@ fn mesh_strategy() -> impl Strategy<Value = TriangleMesh> {
                     }
                     m
                 })
-        },
-    )
+        })
 }
 
 fn options(k: u8) -> GlbOptions {

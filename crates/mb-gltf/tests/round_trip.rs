@@ -194,7 +194,10 @@ fn colour_options_smooth_scalar_and_off() {
     assert_eq!(smooth.vertex_count(), 4);
     // Corners 1 and 2: (1 red + 3 blue) / 4; corner 0 red, corner 3 blue. Face means in
     // linear light (0.5, 0, 0.5) and (1/6, 0, 5/6), as sRGB bytes:
-    assert_eq!(smooth.face_colors.unwrap(), vec![[188, 0, 188], [113, 0, 235]]);
+    assert_eq!(
+        smooth.face_colors.unwrap(),
+        vec![[188, 0, 188], [113, 0, 235]]
+    );
     // Scalar: the colour map at 0 and 1 of the value range, exact per face.
     let scalar = read(VertexColors::Scalar(ScalarColors {
         name: "planarity".into(),
@@ -232,5 +235,8 @@ fn colour_options_smooth_scalar_and_off() {
         },
     )
     .unwrap_err();
-    assert!(e.to_string().contains("`height`") && e.to_string().contains("planarity"), "{e}");
+    assert!(
+        e.to_string().contains("`height`") && e.to_string().contains("planarity"),
+        "{e}"
+    );
 }

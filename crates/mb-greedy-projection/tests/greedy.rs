@@ -714,11 +714,21 @@ fn faces_take_the_mean_colour_of_their_corners() {
     cloud.color = Some(colors.clone());
     let m = mesher(3.0 * spacing).mesh(&input).unwrap().mesh;
     assert!(m.triangle_count() > 0);
-    let fc = m.face_colors.as_ref().expect("coloured input, coloured faces");
+    let fc = m
+        .face_colors
+        .as_ref()
+        .expect("coloured input, coloured faces");
     for (t, c) in m.triangles.iter().zip(fc) {
         for k in 0..3 {
-            let mean = t.iter().map(|&i| f64::from(colors[i as usize][k])).sum::<f64>() / 3.0;
-            assert!((f64::from(c[k]) - mean).abs() <= 0.5 + 1e-9, "{c:?} vs mean {mean}");
+            let mean = t
+                .iter()
+                .map(|&i| f64::from(colors[i as usize][k]))
+                .sum::<f64>()
+                / 3.0;
+            assert!(
+                (f64::from(c[k]) - mean).abs() <= 0.5 + 1e-9,
+                "{c:?} vs mean {mean}"
+            );
         }
     }
     assert!(m.validate().is_ok());

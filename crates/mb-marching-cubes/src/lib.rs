@@ -248,8 +248,7 @@ impl Mesher for MarchingCubes {
         out.timings.push("contour", t0.elapsed());
         if let Some(colors) = &engine.colors {
             let t0 = Instant::now();
-            out.mesh.face_colors =
-                color::nearest_point_colors(&out.mesh, &engine.points, colors)?;
+            out.mesh.face_colors = color::nearest_point_colors(&out.mesh, &engine.points, colors)?;
             out.timings.push("color", t0.elapsed());
         }
         let blocks = engine.fields.len();

@@ -536,7 +536,10 @@ fn faces_take_the_colour_of_the_nearest_point() {
     }
     let settings = MesherSettings::new(0.08);
     let m = mesh(settings.clone(), &e).unwrap().mesh;
-    let colors = m.face_colors.as_ref().expect("coloured input, coloured faces");
+    let colors = m
+        .face_colors
+        .as_ref()
+        .expect("coloured input, coloured faces");
     let points: Vec<[f64; 3]> = e
         .scans
         .iter()
@@ -552,7 +555,11 @@ fn faces_take_the_colour_of_the_nearest_point() {
         let g = (a.coords + b.coords + c.coords) / 3.0;
         let g = [g.x, g.y, g.z];
         let best = (0..points.len())
-            .min_by(|&i, &j| dist2(&points[i], &g).total_cmp(&dist2(&points[j], &g)).then(i.cmp(&j)))
+            .min_by(|&i, &j| {
+                dist2(&points[i], &g)
+                    .total_cmp(&dist2(&points[j], &g))
+                    .then(i.cmp(&j))
+            })
             .unwrap();
         assert_eq!(colors[t], all[best], "face {t}");
     }
@@ -564,8 +571,14 @@ fn faces_take_the_colour_of_the_nearest_point() {
         inc.insert(s).unwrap();
         inc.update().unwrap();
     }
-    assert!(inc.current_mesh() == m, "incremental colours differ from batch");
-    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    assert!(
+        inc.current_mesh() == m,
+        "incremental colours differ from batch"
+    );
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
     assert!(one.install(|| mesh(settings.clone(), &e).unwrap().mesh) == m);
     e.scans[1].cloud.color = None;
     assert!(mesh(settings, &e).unwrap().mesh.face_colors.is_none());

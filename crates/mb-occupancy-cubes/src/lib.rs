@@ -198,7 +198,7 @@ impl Bins {
     fn mean_color(&self, key: &Key) -> Option<Rgb> {
         let sum = self.colors.as_ref()?.get(key)?;
         let n = u64::from(*self.counts.get(key)?).max(1);
-        Some(sum.map(|s| ((s + n / 2) / n) as u8))
+        Some(sum.map(|s| ((s + n / 2) / n).min(255) as u8))
     }
 
     /// The mesh of the occupied voxels' exposed faces into `out` (phase `faces`, counter
@@ -249,7 +249,8 @@ impl Bins {
                 }
             }
             mesh.face_normals = Some(normals);
-            mesh.face_colors = (self.colors.is_some() && !mesh.triangles.is_empty()).then_some(colors);
+            mesh.face_colors =
+                (self.colors.is_some() && !mesh.triangles.is_empty()).then_some(colors);
             out.counters
                 .insert("occupied_voxels".into(), occupied.len() as f64);
             mesh

@@ -294,8 +294,7 @@ pub fn convert(input: &Path, output: &Path, write: &crate::mesh_file::MeshWriteA
     write.glb_options(Default::default())?;
     let t0 = Instant::now();
     let read = crate::mesh_file::read_mesh_file(input)?;
-    let bytes =
-        crate::mesh_file::write_mesh_file(output, &read.mesh, read.georef_offset, write)?;
+    let bytes = crate::mesh_file::write_mesh_file(output, &read.mesh, read.georef_offset, write)?;
     eprintln!(
         "{} -> {}: {} vertices, {} triangles, {} bytes in {:.3} s",
         input.display(),

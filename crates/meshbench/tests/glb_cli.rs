@@ -69,7 +69,10 @@ fn mesh_to_glb_then_convert_between_every_format() {
     ]));
     assert!(ok, "{err}");
     let from_glb = mb_gltf::read_glb(&glb).unwrap();
-    assert!(from_glb.face_colors.is_some(), "coloured points, coloured GLB");
+    assert!(
+        from_glb.face_colors.is_some(),
+        "coloured points, coloured GLB"
+    );
     // World coordinates in the GLB: the georeference offset is in the node's translation.
     let b = from_glb.bounds().unwrap();
     assert!(b.min.x > 499_990.0 && b.max.y < 4_000_010.0, "{b:?}");
@@ -106,7 +109,10 @@ fn mesh_to_glb_then_convert_between_every_format() {
     let obj = tmp.path().join("floor.obj");
     assert!(run(bin().arg("convert").arg(&ply).arg("-o").arg(&obj)).0);
     let (ok, err) = run(bin().arg("convert").arg(&obj).arg("-o").arg(&again));
-    assert!(!ok && err.contains("OBJ meshes are written, not read"), "{err}");
+    assert!(
+        !ok && err.contains("OBJ meshes are written, not read"),
+        "{err}"
+    );
     let stl = tmp.path().join("floor.stl");
     let (ok, err) = run(bin().arg("convert").arg(&ply).arg("-o").arg(&stl));
     assert!(!ok && err.contains(".ply, .obj or .glb"), "{err}");
@@ -124,12 +130,18 @@ fn mesh_to_glb_then_convert_between_every_format() {
         .arg("-o")
         .arg(&ascii_glb)
         .args(["--glb-color-by", "no_such_scalar"]));
-    assert!(!ok && err.contains("no face scalar `no_such_scalar`"), "{err}");
+    assert!(
+        !ok && err.contains("no face scalar `no_such_scalar`"),
+        "{err}"
+    );
     assert!(!stl.exists() && !ascii_glb.exists());
     // A damaged GLB is a located error.
     let bytes = std::fs::read(&glb).unwrap();
     let cut = tmp.path().join("cut.glb");
     std::fs::write(&cut, &bytes[..bytes.len() / 2]).unwrap();
     let (ok, err) = run(bin().arg("convert").arg(&cut).arg("-o").arg(&ply));
-    assert!(!ok && err.contains("cut.glb") && err.contains("byte 8"), "{err}");
+    assert!(
+        !ok && err.contains("cut.glb") && err.contains("byte 8"),
+        "{err}"
+    );
 }
