@@ -183,8 +183,9 @@ pub use error::VoxelMapError;
 pub use key::VoxelKey;
 pub use map::{Contribution, PointAttributes, VoxelMap};
 pub use mesh::{
-    polygons_to_mesh, FaceScalars, FillStrategy, MeshDelta, MeshParams, PlanarityClass,
-    PlaneSource, Polygon, VoxelPolygons, WindowMode, MAX_FILL_LEVELS,
+    polygons_to_mesh, Extent, FaceScalars, FillStrategy, MeshDelta, MeshParams, PlanarityClass,
+    PlaneSource, Polygon, VoxelPolygons, WindowMode, DEFAULT_EXTENT_FLOOR, DEFAULT_EXTENT_SIGMA,
+    MAX_FILL_LEVELS, MAX_POLYGON_VERTICES,
 };
 pub use mesher::{
     VoxelPlanesFactory, VoxelPlanesIncremental, VoxelPlanesMesher, VoxelPlanesStreaming,

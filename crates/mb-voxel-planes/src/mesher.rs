@@ -11,7 +11,7 @@ use nalgebra::Point3;
 
 use crate::error::VoxelMapError;
 use crate::map::{PointAttributes, VoxelMap};
-use crate::mesh::{FillStrategy, MeshParams, WindowMode, MAX_FILL_LEVELS};
+use crate::mesh::{Extent, FillStrategy, MeshParams, WindowMode, MAX_FILL_LEVELS};
 
 /// The registered name.
 pub const NAME: &str = "voxel-planes";
@@ -59,6 +59,24 @@ const PARAMS: &[ParamSpec] = &[
         default: "1",
         help: "size of a splat relative to the cut of the whole voxel (0..1]",
     },
+    ParamSpec {
+        name: "extent",
+        kind: ParamKind::Choice(Extent::NAMES),
+        default: "points",
+        help: "what bounds each polygon besides its cube: cube (the whole cross-section, the paper's method), points (clipped to the rectangle of the voxel's own points: extent_sigma standard deviations along each in-plane principal axis around their centroid)",
+    },
+    ParamSpec {
+        name: "extent_sigma",
+        kind: ParamKind::Float,
+        default: "1.732",
+        help: "with extent=points: half-extents of the rectangle in standard deviations of the points (1.732 = sqrt 3: uniformly spread points fill it exactly)",
+    },
+    ParamSpec {
+        name: "extent_floor",
+        kind: ParamKind::Float,
+        default: "0.25",
+        help: "with extent=points: least half-extent of the rectangle in voxel edges for a voxel of one point, divided by sqrt(n) for n points (0..1]",
+    },
 ];
 
 /// What the evaluation's ablation varies: every window mode (`single` is the plane fit without
@@ -75,6 +93,21 @@ const ABLATIONS: &[Ablation] = &[
         param: "fill",
         values: FillStrategy::NAMES,
         paper: Some("none"),
+    },
+    Ablation {
+        param: "extent",
+        values: Extent::NAMES,
+        paper: Some("cube"),
+    },
+    Ablation {
+        param: "extent_sigma",
+        values: &["1.732", "2", "2.5"],
+        paper: None,
+    },
+    Ablation {
+        param: "extent_floor",
+        values: &["0.125", "0.25", "0.5"],
+        paper: None,
     },
 ];
 
@@ -121,6 +154,21 @@ pub fn params_from_settings(settings: &MesherSettings) -> Result<(f64, MeshParam
             return Err(MeshError::invalid("splat_scale", v, "must lie in (0, 1]"));
         }
         p.splat_scale = v as f32;
+    }
+    if let Some(e) = settings.choice("extent", Extent::NAMES)? {
+        p.extent = Extent::parse(&e).unwrap_or(p.extent);
+    }
+    if let Some(v) = settings.f64("extent_sigma")? {
+        if !(v > 0.0 && v <= 10.0) {
+            return Err(MeshError::invalid("extent_sigma", v, "must lie in (0, 10]"));
+        }
+        p.extent_sigma = v;
+    }
+    if let Some(v) = settings.f64("extent_floor")? {
+        if !(v > 0.0 && v <= 1.0) {
+            return Err(MeshError::invalid("extent_floor", v, "must lie in (0, 1]"));
+        }
+        p.extent_floor = v;
     }
     Ok((s, p))
 }
@@ -214,6 +262,9 @@ impl Mesher for VoxelPlanesMesher {
             "fill": self.params.fill.as_str(),
             "fill_levels": self.params.fill_levels,
             "splat_scale": self.params.splat_scale,
+            "extent": self.params.extent.as_str(),
+            "extent_sigma": self.params.extent_sigma,
+            "extent_floor": self.params.extent_floor,
         })
     }
 

@@ -1,7 +1,7 @@
 //! The plane–cube cut: a plane through a voxel as a convex polygon of 3 to 6 vertices.
 
 use crate::mesh::cut_table::{CORNERS, CUT_TABLE, EDGES};
-use crate::mesh::polygon::MAX_POLYGON_VERTICES;
+use crate::mesh::polygon::{MAX_CUT_VERTICES, MAX_POLYGON_VERTICES};
 
 /// The offset `d = n·c` of the plane through `c` of normal `n` (voxel units).
 #[inline(always)]
@@ -150,7 +150,7 @@ pub(crate) fn cut_unit_cube_general(
         if k > 0 && close(out_get(&pts, k - 1), pts[i]) {
             continue;
         }
-        if k == MAX_POLYGON_VERTICES {
+        if k == MAX_CUT_VERTICES {
             break;
         }
         pts[k] = pts[i];

@@ -1,6 +1,6 @@
 //! The 256-case table of the plane–cube cut: cut edges by corner-sign configuration.
 
-use crate::mesh::polygon::MAX_POLYGON_VERTICES;
+use crate::mesh::polygon::MAX_CUT_VERTICES;
 
 /// The cube's corners: corner `i` is `(i&1, i>>1&1, i>>2&1)`.
 pub(crate) const CORNERS: [[f64; 3]; 8] = [
@@ -35,7 +35,7 @@ pub(crate) const EDGES: [(usize, usize, usize); 12] = [
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct CutCase {
     pub(crate) len: u8,
-    pub(crate) edges: [u8; MAX_POLYGON_VERTICES],
+    pub(crate) edges: [u8; MAX_CUT_VERTICES],
 }
 
 /// [`CutCase`] by corner-sign mask (bit `i` set when corner `i` is on the positive side).
@@ -49,7 +49,7 @@ pub(crate) static CUT_TABLE: std::sync::LazyLock<[CutCase; 256]> =
 pub(crate) fn cut_table() -> [CutCase; 256] {
     let mut table = [CutCase {
         len: 0,
-        edges: [0; MAX_POLYGON_VERTICES],
+        edges: [0; MAX_CUT_VERTICES],
     }; 256];
     let corner = |c: usize| [(c & 1) as f64, ((c >> 1) & 1) as f64, ((c >> 2) & 1) as f64];
     // Face f: axis f / 2 at side f % 2; an edge lies on it when both corners do.
@@ -77,7 +77,7 @@ pub(crate) fn cut_table() -> [CutCase; 256] {
         let cut: Vec<usize> = (0..12)
             .filter(|&e| pos(EDGES[e].0) != pos(EDGES[e].1))
             .collect();
-        if cut.len() < 3 || cut.len() > MAX_POLYGON_VERTICES {
+        if cut.len() < 3 || cut.len() > MAX_CUT_VERTICES {
             continue;
         }
         for f in 0..6 {

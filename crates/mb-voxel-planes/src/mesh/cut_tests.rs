@@ -7,7 +7,7 @@ use crate::mesh::cut::{
     close, cut_unit_cube_general, cut_unit_cube_plane, plane_basis, plane_offset,
 };
 use crate::mesh::cut_table::CUT_TABLE;
-use crate::mesh::polygon::MAX_POLYGON_VERTICES;
+use crate::mesh::polygon::{MAX_CUT_VERTICES, MAX_POLYGON_VERTICES};
 
 /// Cut the unit cube `[0,1]³` with the plane through `c` (voxel units) of unit normal `n`:
 /// intersections with the cube's 12 edges, ordered by angle around `n`. Returns the vertices
@@ -89,7 +89,7 @@ fn cut_unit_cube_clip(c: [f64; 3], n: [f64; 3]) -> ([[f64; 3]; MAX_POLYGON_VERTI
         m -= 1;
     }
     // More than 6 can only come from rounding near a corner: drop the shortest edges.
-    while m > MAX_POLYGON_VERTICES {
+    while m > MAX_CUT_VERTICES {
         let mut best = 0;
         let mut best_d = f64::INFINITY;
         for i in 0..m {

@@ -129,8 +129,8 @@ pub(crate) fn fill_record<'a, F: Fn(VoxelKey) -> Option<&'a Block>>(
         normal,
         shape.planarity,
         shape.class,
-        params.splat_scale,
         attrs,
+        params,
     )
     .filter(|r| r.kept_by(params))
 }
@@ -194,7 +194,7 @@ impl OwnShape {
                 f.normal = turned;
             }
         }
-        PlaneRecord::new(own, &f, attrs).filter(|r| r.kept_by(params))
+        PlaneRecord::new(own, &f, attrs, params).filter(|r| r.kept_by(params))
     }
 
     /// Mean squared distance of the points to the plane through their centroid with unit

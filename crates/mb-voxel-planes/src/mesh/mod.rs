@@ -6,6 +6,7 @@ pub(crate) mod block_rows;
 pub(crate) mod coarse;
 pub(crate) mod cut;
 pub(crate) mod cut_table;
+pub(crate) mod extent;
 pub(crate) mod fill;
 pub(crate) mod fit;
 pub(crate) mod neighbourhood;
@@ -25,6 +26,9 @@ mod cut_tests;
 mod triangulate_tests;
 
 pub use crate::incremental::delta::MeshDelta;
-pub use params::{FillStrategy, MeshParams, PlanarityClass, WindowMode, MAX_FILL_LEVELS};
+pub use params::{
+    Extent, FillStrategy, MeshParams, PlanarityClass, WindowMode, DEFAULT_EXTENT_FLOOR,
+    DEFAULT_EXTENT_SIGMA, MAX_FILL_LEVELS,
+};
 pub use polygon::{PlaneSource, Polygon, VoxelPolygons, MAX_POLYGON_VERTICES};
 pub use triangulate::{polygons_to_mesh, FaceScalars};

@@ -94,8 +94,47 @@ impl FillStrategy {
     }
 }
 
+/// What a voxel's polygon is bounded by besides its cube.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Extent {
+    /// The whole cross-section of the cube (the paper's method).
+    Cube,
+    /// The cube's cross-section clipped to the rectangle the voxel's own points occupy
+    /// ([`MeshParams::extent_sigma`] standard deviations along each in-plane principal axis
+    /// around their centroid, at least [`MeshParams::extent_floor`]` / √n`).
+    Points,
+}
+
+impl Extent {
+    /// The accepted names, in the order of the enum.
+    pub const NAMES: &'static [&'static str] = &["cube", "points"];
+
+    /// Parse a name from [`Extent::NAMES`].
+    pub fn parse(s: &str) -> Option<Self> {
+        match s {
+            "cube" => Some(Self::Cube),
+            "points" => Some(Self::Points),
+            _ => None,
+        }
+    }
+
+    /// The name.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Cube => "cube",
+            Self::Points => "points",
+        }
+    }
+}
+
 /// The coarsest level the fill consults: `2^3 s` (a block of 8x8x8 voxels).
 pub const MAX_FILL_LEVELS: u8 = 3;
+
+/// The default [`MeshParams::extent_sigma`]: `√3` to four digits (as the factory writes it).
+pub const DEFAULT_EXTENT_SIGMA: f64 = 1.732;
+
+/// The default [`MeshParams::extent_floor`].
+pub const DEFAULT_EXTENT_FLOOR: f64 = 0.25;
 
 /// Meshing parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -115,6 +154,14 @@ pub struct MeshParams {
     pub fill_levels: u8,
     /// Size of a splat relative to the cut of the whole voxel (`0 < splat_scale ≤ 1`).
     pub splat_scale: f32,
+    /// What bounds each polygon besides its cube.
+    pub extent: Extent,
+    /// With [`Extent::Points`]: the half-extents of the rectangle, in standard deviations of
+    /// the points along each in-plane principal axis (`√3`: uniformly spread points fill it).
+    pub extent_sigma: f64,
+    /// With [`Extent::Points`]: the least half-extent, in voxel edges, for a voxel of one
+    /// point (divided by `√n` for `n` points), so sparse and lone returns stay visible.
+    pub extent_floor: f64,
 }
 
 impl Default for MeshParams {
@@ -127,6 +174,9 @@ impl Default for MeshParams {
             fill: FillStrategy::LodSplat,
             fill_levels: MAX_FILL_LEVELS,
             splat_scale: 1.0,
+            extent: Extent::Points,
+            extent_sigma: DEFAULT_EXTENT_SIGMA,
+            extent_floor: DEFAULT_EXTENT_FLOOR,
         }
     }
 }

@@ -4,14 +4,16 @@ use nalgebra::{Point3, Vector3};
 
 use crate::key::VoxelKey;
 use crate::mesh::cut::{cut_unit_cube_plane, plane_offset};
+use crate::mesh::extent::{clip_to_rect, points_rect, Rect};
 use crate::mesh::fit::Fit;
-use crate::mesh::params::{MeshParams, PlanarityClass};
+use crate::mesh::params::{Extent, MeshParams, PlanarityClass};
 use crate::mesh::polygon::{PlaneSource, Polygon, NO_POLYGON};
 use crate::stats::{AttrSums, VoxelStats};
 
 /// Everything a voxel's polygon is made from: the plane `n·u = d` (voxel units, relative to
-/// the voxel's corner) and the values the polygon carries. The incremental cache keeps these
-/// 64 bytes per voxel instead of the 200-byte polygon; equal records give identical polygons.
+/// the voxel's corner), the rectangle of its points when the polygon is bounded by them
+/// ([`Extent::Points`]), and the values the polygon carries. The incremental cache keeps these
+/// records instead of the polygons; equal records give identical polygons.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct PlaneRecord {
     normal: [f64; 3],
@@ -22,6 +24,8 @@ pub(crate) struct PlaneRecord {
     source: PlaneSource,
     /// The polygon's size relative to the whole cut (1 but for splats).
     extent: f32,
+    /// The rectangle the cut is clipped to ([`Extent::Points`]).
+    rect: Option<Rect>,
     intensity: Option<f32>,
     temperature: Option<f32>,
 }
@@ -29,7 +33,12 @@ pub(crate) struct PlaneRecord {
 impl PlaneRecord {
     /// The record of a voxel with statistics `own`, window fit `fit` and attribute sums.
     #[inline]
-    pub(crate) fn new(own: &VoxelStats, fit: &Fit, attrs: Option<&AttrSums>) -> Option<Self> {
+    pub(crate) fn new(
+        own: &VoxelStats,
+        fit: &Fit,
+        attrs: Option<&AttrSums>,
+        params: &MeshParams,
+    ) -> Option<Self> {
         let c = own.mean()?;
         // A fill plane must cut the voxel even when its points lie on a corner or an edge.
         let c = match fit.source {
@@ -44,6 +53,7 @@ impl PlaneRecord {
             window_points: fit.window_points,
             source: fit.source,
             extent: 1.0,
+            rect: bounds(own, fit.normal, c, params),
             intensity: attrs.and_then(|a| a.mean_intensity()),
             temperature: attrs.and_then(|a| a.mean_temperature()),
         })
@@ -56,8 +66,8 @@ impl PlaneRecord {
         normal: [f64; 3],
         planarity: f32,
         class: PlanarityClass,
-        extent: f32,
         attrs: Option<&AttrSums>,
+        params: &MeshParams,
     ) -> Option<Self> {
         let c = strictly_inside(own.mean()?);
         Some(Self {
@@ -67,7 +77,8 @@ impl PlaneRecord {
             class,
             window_points: own.n,
             source: PlaneSource::Splat,
-            extent,
+            extent: params.splat_scale,
+            rect: bounds(own, normal, c, params),
             intensity: attrs.and_then(|a| a.mean_intensity()),
             temperature: attrs.and_then(|a| a.mean_temperature()),
         })
@@ -86,7 +97,10 @@ impl PlaneRecord {
     /// Write the polygon of voxel `key` into `out`; `false` when the plane misses the cube.
     #[inline]
     pub(crate) fn write_polygon(&self, out: &mut Polygon, key: VoxelKey, voxel_size: f64) -> bool {
-        let (mut v, len) = cut_unit_cube_plane(self.normal, self.d);
+        let (mut v, mut len) = cut_unit_cube_plane(self.normal, self.d);
+        if let Some(rect) = &self.rect {
+            len = clip_to_rect(&mut v, len, self.normal, rect);
+        }
         if len < 3 {
             return false;
         }
@@ -139,6 +153,15 @@ impl PlaneRecord {
     pub(crate) fn polygon(&self, key: VoxelKey, voxel_size: f64) -> Option<Polygon> {
         let mut p = NO_POLYGON;
         self.write_polygon(&mut p, key, voxel_size).then_some(p)
+    }
+}
+
+/// The rectangle of `own`'s points in the plane of normal `n` through `c`, when the params
+/// bound polygons by their points.
+fn bounds(own: &VoxelStats, n: [f64; 3], c: [f64; 3], params: &MeshParams) -> Option<Rect> {
+    match params.extent {
+        Extent::Cube => None,
+        Extent::Points => points_rect(own, n, c, params.extent_sigma, params.extent_floor),
     }
 }
 

@@ -5,8 +5,13 @@ use nalgebra::{Point3, Vector3};
 use crate::key::VoxelKey;
 use crate::mesh::params::PlanarityClass;
 
-/// Maximum polygon vertex count (a plane cuts a cube in at most a hexagon).
-pub const MAX_POLYGON_VERTICES: usize = 6;
+/// Maximum polygon vertex count: a plane cuts a cube in at most a hexagon, and clipping it to
+/// the rectangle of its points ([`crate::Extent::Points`]) adds at most one vertex per
+/// side of the rectangle.
+pub const MAX_POLYGON_VERTICES: usize = 10;
+
+/// Maximum vertex count of a plane's cut of the cube.
+pub(crate) const MAX_CUT_VERTICES: usize = 6;
 
 /// Where a voxel's plane came from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -33,7 +38,8 @@ impl PlaneSource {
     }
 }
 
-/// One voxel's surface: the plane cut of its cube, a convex polygon of 3 to 6 vertices
+/// One voxel's surface: the plane cut of its cube (clipped to its points' rectangle with
+/// [`crate::Extent::Points`]), a convex polygon of 3 to [`MAX_POLYGON_VERTICES`] vertices
 /// ordered counter-clockwise seen from the side `normal` points to.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Polygon {

@@ -23,7 +23,7 @@ impl VoxelMap {
         let unseen = self.unseen_centroid();
         let corner = key.to_array().map(f64::from);
         let record = match fit(&w, params, || away_from(unseen, corner, own.mean())) {
-            Some(f) => PlaneRecord::new(own, &f, attrs).filter(|r| r.kept_by(params)),
+            Some(f) => PlaneRecord::new(own, &f, attrs, params).filter(|r| r.kept_by(params)),
             None => {
                 let bk = key.block();
                 let mut blocks = BlockNeighbourhood::new(bk, |k| self.block(k));

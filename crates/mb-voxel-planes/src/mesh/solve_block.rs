@@ -121,7 +121,7 @@ pub(crate) fn solve_block(
         };
         let attrs = block.attrs.get(*i);
         let rec = match f {
-            Some(f) => PlaneRecord::new(own, f, attrs).filter(|r| r.kept_by(params)),
+            Some(f) => PlaneRecord::new(own, f, attrs, params).filter(|r| r.kept_by(params)),
             None => fill_record(
                 &mut nh,
                 bk,
