@@ -149,9 +149,10 @@ pub struct ParamSpec {
     pub help: &'static str,
 }
 
-/// A parameter the evaluation varies on its own (the others at their defaults) to show what
-/// it does: the ablation experiment measures one mesh per value, and the report lists them
-/// with the default and, when it differs, the published algorithm's choice marked.
+/// A parameter the evaluation varies on its own (the others at their defaults, or at the
+/// values of `with`) to show what it does: the ablation experiment measures one mesh per
+/// value, and the report lists them with the default and, when it differs, the published
+/// algorithm's choice marked.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Ablation {
     /// The parameter varied ([`ParamSpec::name`]).
@@ -160,6 +161,9 @@ pub struct Ablation {
     pub values: &'static [&'static str],
     /// The value the published algorithm uses, when the mesher's default is another one.
     pub paper: Option<&'static str>,
+    /// Other parameters set for every value (`(name, value)`; empty: all at their defaults),
+    /// so one parameter can be ablated at a second setting of another.
+    pub with: &'static [(&'static str, &'static str)],
 }
 
 /// Settings handed to [`MesherFactory::create`]: the run's voxel size (the common scale every

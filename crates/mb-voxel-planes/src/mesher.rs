@@ -63,7 +63,7 @@ const PARAMS: &[ParamSpec] = &[
         name: "extent",
         kind: ParamKind::Choice(Extent::NAMES),
         default: "points",
-        help: "what bounds each polygon besides its cube: cube (the whole cross-section, the paper's method), points (clipped to the rectangle of the voxel's own points: extent_sigma standard deviations along each in-plane principal axis around their centroid)",
+        help: "what bounds each polygon besides its cube: cube (the whole cross-section, the paper's method), fill (the fill's polygons bounded as with points, the own-window ones whole), points (every polygon clipped to the rectangle of the voxel's own points: extent_sigma standard deviations along each in-plane principal axis around their centroid)",
     },
     ParamSpec {
         name: "extent_sigma",
@@ -79,35 +79,45 @@ const PARAMS: &[ParamSpec] = &[
     },
 ];
 
-/// What the evaluation's ablation varies: every window mode (`single` is the plane fit without
-/// a window).
 /// The variants `meshbench eval` measures beside the default: the window (the paper slides
-/// the octant window) and the fill (the paper leaves voxels without a plane empty).
+/// the octant window), the fill (the paper leaves voxels without a plane empty) with bounded
+/// and with whole-cube polygons (the paper cuts the whole cube), and the extent's bound.
 const ABLATIONS: &[Ablation] = &[
     Ablation {
         param: "window",
         values: WindowMode::NAMES,
         paper: Some("octant"),
+        with: &[],
     },
     Ablation {
         param: "fill",
         values: FillStrategy::NAMES,
         paper: Some("none"),
+        with: &[],
+    },
+    Ablation {
+        param: "fill",
+        values: FillStrategy::NAMES,
+        paper: Some("none"),
+        with: &[("extent", "cube")],
     },
     Ablation {
         param: "extent",
         values: Extent::NAMES,
         paper: Some("cube"),
+        with: &[],
     },
     Ablation {
         param: "extent_sigma",
-        values: &["1.732", "2", "2.5"],
+        values: &["1.5", "1.732", "2", "2.5"],
         paper: None,
+        with: &[],
     },
     Ablation {
         param: "extent_floor",
         values: &["0.125", "0.25", "0.5"],
         paper: None,
+        with: &[],
     },
 ];
 

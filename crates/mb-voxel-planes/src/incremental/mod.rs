@@ -7,4 +7,5 @@ mod cache_update;
 mod current;
 pub(crate) mod delta;
 pub(crate) mod dilate;
+mod fill_reach;
 mod update;

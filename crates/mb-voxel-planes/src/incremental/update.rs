@@ -7,6 +7,7 @@ use crate::incremental::affected::affected;
 use crate::incremental::cache::{CachedBlock, MeshCache};
 use crate::incremental::cache_update::CacheUpdate;
 use crate::incremental::delta::MeshDelta;
+use crate::incremental::fill_reach::FillReach;
 use crate::key::{KeyMap, VoxelKey};
 use crate::map::VoxelMap;
 use crate::mesh::params::MeshParams;
@@ -58,6 +59,10 @@ impl VoxelMap {
         let mut blocks: Vec<(VoxelKey, Mask)> = masks.iter().map(|(k, m)| (*k, *m)).collect();
         blocks.sort_unstable_by(|a, b| a.0.cmp_xyz(&b.0));
         let dirty_blocks: Vec<VoxelKey> = blocks.iter().map(|(k, _)| *k).collect();
+        let reach = params
+            .fill
+            .uses_levels()
+            .then(|| FillReach::new(&blocks, params));
         let mut jobs: Vec<(VoxelKey, Mask, Mask, CachedBlock)> = affected(blocks, params.window)
             .into_iter()
             .map(|(bk, m)| {
@@ -65,8 +70,8 @@ impl VoxelMap {
                 (bk, m, [0; 8], cached)
             })
             .collect();
-        if params.fill.uses_levels() {
-            self.add_fill_jobs(&dirty_blocks, &mut jobs);
+        if let Some(reach) = &reach {
+            self.add_fill_jobs(&dirty_blocks, reach, &mut jobs);
         }
         let this = &*self;
         let masks = &masks;
@@ -141,11 +146,13 @@ impl VoxelMap {
     /// Add to `jobs` (sorted by block) the voxels whose polygon may change through the fill:
     /// every level-`L` window (`L ≤ 3`) of a voxel lies within the 27 blocks around the
     /// voxel's block, so a change in block `D` can alter, through the fill, the voxels of the
-    /// blocks around `D` that have a fill plane or no polygon. They are re-solved whatever
-    /// their own window (`force`).
+    /// blocks around `D` that have a fill plane or no polygon — those of them whose consulted
+    /// windows hold a changed voxel (`reach`). They are re-solved whatever their own window
+    /// (`force`).
     fn add_fill_jobs(
         &mut self,
         dirty_blocks: &[VoxelKey],
+        reach: &FillReach,
         jobs: &mut Vec<(VoxelKey, Mask, Mask, CachedBlock)>,
     ) {
         let mut around: KeyMap<()> =
@@ -162,14 +169,12 @@ impl VoxelMap {
                 continue;
             };
             let index = at.get(&bk).copied();
-            let candidates = match index {
-                Some(i) => jobs[i].3.fill_candidates(&block.occ),
-                None => self
-                    .cache
-                    .blocks
-                    .get(&bk)
-                    .map_or(block.occ, |c| c.fill_candidates(&block.occ)),
+            let cached = match index {
+                Some(i) => Some(&jobs[i].3),
+                None => self.cache.blocks.get(&bk),
             };
+            let all = cached.map_or(block.occ, |c| c.fill_candidates(&block.occ));
+            let candidates = reach.reached(bk, &all, cached);
             if candidates.iter().all(|w| *w == 0) {
                 continue;
             }

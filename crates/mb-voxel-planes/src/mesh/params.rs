@@ -99,20 +99,24 @@ impl FillStrategy {
 pub enum Extent {
     /// The whole cross-section of the cube (the paper's method).
     Cube,
-    /// The cube's cross-section clipped to the rectangle the voxel's own points occupy
-    /// ([`MeshParams::extent_sigma`] standard deviations along each in-plane principal axis
-    /// around their centroid, at least [`MeshParams::extent_floor`]` / √n`).
+    /// The fill's polygons (coarse-level planes, splats) bounded as with [`Extent::Points`],
+    /// the polygons of the voxels' own windows whole.
+    Fill,
+    /// Every polygon: the cube's cross-section clipped to the rectangle the voxel's own points
+    /// occupy ([`MeshParams::extent_sigma`] standard deviations along each in-plane principal
+    /// axis around their centroid, at least [`MeshParams::extent_floor`]` / √n`).
     Points,
 }
 
 impl Extent {
     /// The accepted names, in the order of the enum.
-    pub const NAMES: &'static [&'static str] = &["cube", "points"];
+    pub const NAMES: &'static [&'static str] = &["cube", "fill", "points"];
 
     /// Parse a name from [`Extent::NAMES`].
     pub fn parse(s: &str) -> Option<Self> {
         match s {
             "cube" => Some(Self::Cube),
+            "fill" => Some(Self::Fill),
             "points" => Some(Self::Points),
             _ => None,
         }
@@ -122,9 +126,11 @@ impl Extent {
     pub fn as_str(self) -> &'static str {
         match self {
             Self::Cube => "cube",
+            Self::Fill => "fill",
             Self::Points => "points",
         }
     }
+
 }
 
 /// The coarsest level the fill consults: `2^3 s` (a block of 8x8x8 voxels).

@@ -12,7 +12,7 @@ use crate::stats::{AttrSums, VoxelStats};
 
 /// Everything a voxel's polygon is made from: the plane `n·u = d` (voxel units, relative to
 /// the voxel's corner), the rectangle of its points when the polygon is bounded by them
-/// ([`Extent::Points`]), and the values the polygon carries. The incremental cache keeps these
+/// ([`crate::Extent`]), and the values the polygon carries. The incremental cache keeps these
 /// records instead of the polygons; equal records give identical polygons.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct PlaneRecord {
@@ -24,7 +24,7 @@ pub(crate) struct PlaneRecord {
     source: PlaneSource,
     /// The polygon's size relative to the whole cut (1 but for splats).
     extent: f32,
-    /// The rectangle the cut is clipped to ([`Extent::Points`]).
+    /// The rectangle the cut is clipped to ([`crate::Extent`]).
     rect: Option<Rect>,
     intensity: Option<f32>,
     temperature: Option<f32>,
@@ -53,7 +53,7 @@ impl PlaneRecord {
             window_points: fit.window_points,
             source: fit.source,
             extent: 1.0,
-            rect: bounds(own, fit.normal, c, params),
+            rect: bounds(own, fit.normal, c, fit.source, params),
             intensity: attrs.and_then(|a| a.mean_intensity()),
             temperature: attrs.and_then(|a| a.mean_temperature()),
         })
@@ -78,10 +78,15 @@ impl PlaneRecord {
             window_points: own.n,
             source: PlaneSource::Splat,
             extent: params.splat_scale,
-            rect: bounds(own, normal, c, params),
+            rect: bounds(own, normal, c, PlaneSource::Splat, params),
             intensity: attrs.and_then(|a| a.mean_intensity()),
             temperature: attrs.and_then(|a| a.mean_temperature()),
         })
+    }
+
+    /// Where the plane came from.
+    pub(crate) fn source(&self) -> PlaneSource {
+        self.source
     }
 
     /// Whether the plane is the fill's rather than the voxel's own window's.
@@ -157,12 +162,22 @@ impl PlaneRecord {
 }
 
 /// The rectangle of `own`'s points in the plane of normal `n` through `c`, when the params
-/// bound polygons by their points.
-fn bounds(own: &VoxelStats, n: [f64; 3], c: [f64; 3], params: &MeshParams) -> Option<Rect> {
-    match params.extent {
-        Extent::Cube => None,
-        Extent::Points => points_rect(own, n, c, params.extent_sigma, params.extent_floor),
-    }
+/// bound polygons from `source` by their points.
+fn bounds(
+    own: &VoxelStats,
+    n: [f64; 3],
+    c: [f64; 3],
+    source: PlaneSource,
+    params: &MeshParams,
+) -> Option<Rect> {
+    let bounded = match params.extent {
+        Extent::Cube => false,
+        Extent::Fill => source != PlaneSource::Window,
+        Extent::Points => true,
+    };
+    bounded
+        .then(|| points_rect(own, n, c, params.extent_sigma, params.extent_floor))
+        .flatten()
 }
 
 /// Scale a convex polygon by `f` about the mean of its vertices (which lies inside it).

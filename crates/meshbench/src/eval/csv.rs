@@ -146,6 +146,8 @@ pub struct Variant {
     pub param: &'static str,
     /// Its value in this row.
     pub value: &'static str,
+    /// The other parameters the ablation sets ([`mb_core::Ablation::with`]).
+    pub with: &'static [(&'static str, &'static str)],
 }
 
 /// The header the writer produces (kept in sync with [`Row`] by a test).

@@ -55,7 +55,8 @@ pub fn plots(ctx: &EvalContext, rows: &[Row]) -> Result<()> {
     std::fs::create_dir_all(&dir)?;
     method_bars(ctx, &dir, rows)?;
     curves(ctx, &dir, rows)?;
-    ablation_bars(ctx, &dir, rows)
+    ablation_bars(ctx, &dir, rows)?;
+    precision_vs_coverage(ctx, &dir, rows)
 }
 
 /// Time, error and compression per method at the reference voxel size.
@@ -267,7 +268,8 @@ fn ablation_bars(ctx: &EvalContext, dir: &Path, rows: &[Row]) -> Result<()> {
             &BarChartSpec {
                 title: title(&format!(
                     "{} {} modes at s = {s_ref} m",
-                    group.method, group.param
+                    group.method,
+                    group.title()
                 )),
                 y_label: "distance (mm)".into(),
                 log_y: false,
@@ -292,6 +294,49 @@ fn ablation_bars(ctx: &EvalContext, dir: &Path, rows: &[Row]) -> Result<()> {
             },
         )?;
     }
+    Ok(())
+}
+
+/// Each ablation variant as a point: the share of the points the mesh covers (within s)
+/// against the share of the mesh near the true surface (precision at τ), one series per
+/// ablation; only on sets with a ground truth.
+fn precision_vs_coverage(ctx: &EvalContext, dir: &Path, rows: &[Row]) -> Result<()> {
+    let mut series = Vec::new();
+    for group in ablation::groups(rows) {
+        let (points, labels): (Vec<(f64, f64)>, Vec<String>) = group
+            .rows
+            .iter()
+            .filter(|r| r.status == "ok")
+            .filter_map(|r| {
+                let label = r.variant.map(|v| group.label(v.value))?;
+                Some(((r.coverage?, r.gt_precision?), label))
+            })
+            .unzip();
+        if points.is_empty() {
+            continue;
+        }
+        series.push(Series {
+            line: false,
+            point_labels: labels,
+            ..Series::new(format!("{} {}", group.method, group.title()), points)
+        });
+    }
+    if series.is_empty() {
+        return Ok(());
+    }
+    plots::scatter(
+        &dir.join("ablation_precision_vs_coverage"),
+        &ChartSpec {
+            title: format!(
+                "{} — precision against coverage per variant at s = {} m",
+                ctx.name, ctx.reference_size
+            ),
+            x_label: "coverage: points within s of the mesh".into(),
+            y_label: "precision: mesh within τ of the truth".into(),
+            series,
+            ..ChartSpec::default()
+        },
+    )?;
     Ok(())
 }
 

@@ -23,6 +23,7 @@ pub fn plan(ctx: &EvalContext) -> Vec<SweepUnit> {
                     variant: Some(Variant {
                         param: a.param,
                         value,
+                        with: a.with,
                     }),
                 });
             }
@@ -31,24 +32,38 @@ pub fn plan(ctx: &EvalContext) -> Vec<SweepUnit> {
     plan
 }
 
-/// The rows of one declared ablation (one mesher, one parameter), in the order measured.
+/// The rows of one declared ablation (one mesher, one parameter, one setting of the others),
+/// in the order measured.
 pub struct AblationGroup<'a> {
     /// The mesher.
     pub method: &'a str,
     /// The parameter varied.
     pub param: &'static str,
+    /// The other parameters set ([`mb_core::Ablation::with`]).
+    pub with: &'static [(&'static str, &'static str)],
     /// Its rows (failed ones included).
     pub rows: Vec<&'a Row>,
-    /// The plot's file stem: `<param>_ablation`, prefixed by the method when two meshers vary
-    /// a parameter of the same name.
+    /// The plot's file stem: `<param>_ablation` (`<param>_<name>-<value>_ablation` with
+    /// `with`), prefixed by the method when two meshers vary a parameter of the same name.
     pub plot_name: String,
 }
 
 impl AblationGroup<'_> {
+    /// The parameter with the others' setting, e.g. `fill` or `fill (extent = cube)`.
+    pub fn title(&self) -> String {
+        let with: Vec<String> = self.with.iter().map(|(p, v)| format!("{p} = {v}")).collect();
+        match with.is_empty() {
+            true => self.param.to_string(),
+            false => format!("{} ({})", self.param, with.join(", ")),
+        }
+    }
+
     /// What `value` is to its mesher: `default`, `paper` (the published algorithm's choice,
     /// when the factory declares one) or nothing.
+    /// (`default` only where the other parameters are at theirs too).
     pub fn role(&self, value: &str) -> Option<&'static str> {
         value_role(registry::find(self.method)?, self.param, value)
+            .filter(|r| *r != "default" || self.with.is_empty())
     }
 
     /// `value` with its role, e.g. `octant (default)`.
@@ -83,23 +98,34 @@ pub fn groups(rows: &[Row]) -> Vec<AblationGroup<'_>> {
         };
         match groups
             .iter_mut()
-            .find(|g| g.method == r.method && g.param == v.param)
+            .find(|g| g.method == r.method && g.param == v.param && g.with == v.with)
         {
             Some(g) => g.rows.push(r),
             None => groups.push(AblationGroup {
                 method: &r.method,
                 param: v.param,
+                with: v.with,
                 rows: vec![r],
                 plot_name: String::new(),
             }),
         }
     }
-    let shared = |param: &str| groups.iter().filter(|g| g.param == param).count() > 1;
+    let stem = |g: &AblationGroup<'_>| {
+        let with: String = g.with.iter().map(|(p, v)| format!("_{p}-{v}")).collect();
+        format!("{}{with}", g.param)
+    };
+    let shared = |g: &AblationGroup<'_>| {
+        groups
+            .iter()
+            .filter(|o| o.method != g.method && stem(o) == stem(g))
+            .count()
+            > 0
+    };
     let names: Vec<String> = groups
         .iter()
-        .map(|g| match shared(g.param) {
-            true => format!("{}_{}_ablation", g.method, g.param),
-            false => format!("{}_ablation", g.param),
+        .map(|g| match shared(g) {
+            true => format!("{}_{}_ablation", g.method, stem(g)),
+            false => format!("{}_ablation", stem(g)),
         })
         .collect();
     for (g, name) in groups.iter_mut().zip(names) {
@@ -127,9 +153,15 @@ mod tests {
                     let settings = mb_core::MesherSettings::new(0.1).with(a.param, v);
                     assert!(f.create(&settings).is_ok(), "{} {}={v}", f.name(), a.param);
                 }
+                for (p, v) in a.with {
+                    assert!(f.params().iter().any(|q| q.name == *p), "{p}");
+                    let settings = mb_core::MesherSettings::new(0.1).with(p, v);
+                    assert!(f.create(&settings).is_ok(), "{} {p}={v}", f.name());
+                }
                 let group = AblationGroup {
                     method: f.name(),
                     param: a.param,
+                    with: a.with,
                     rows: Vec::new(),
                     plot_name: String::new(),
                 };
@@ -175,11 +207,13 @@ mod tests {
                     param: "window",
                     values: &["single", "anchored", "octant"],
                     paper: Some("octant"),
+                    with: &[],
                 },
                 mb_core::Ablation {
                     param: "fill",
                     values: &["none", "lod", "lod+splat"],
                     paper: Some("none"),
+                    with: &[],
                 },
             ]
         }
@@ -220,14 +254,28 @@ mod tests {
         let row = |method: &str, param: &'static str, value: &'static str| Row {
             experiment: Experiment::Ablation.name().into(),
             method: method.into(),
-            variant: Some(Variant { param, value }),
+            variant: Some(Variant {
+                param,
+                value,
+                with: &[],
+            }),
             ..Row::default()
+        };
+        let at_cube = |method: &str, value: &'static str| Row {
+            variant: Some(Variant {
+                param: "fill",
+                value,
+                with: &[("extent", "cube")],
+            }),
+            ..row(method, "fill", value)
         };
         let rows = vec![
             row("a", "window", "one"),
             row("a", "window", "two"),
             row("a", "fill", "none"),
+            at_cube("a", "none"),
             row("b", "fill", "none"),
+            at_cube("a", "lod"),
             Row::default(),
         ];
         let groups = groups(&rows);
@@ -240,8 +288,10 @@ mod tests {
             [
                 ("a", "window", 2, "window_ablation"),
                 ("a", "fill", 1, "a_fill_ablation"),
+                ("a", "fill", 2, "fill_extent-cube_ablation"),
                 ("b", "fill", 1, "b_fill_ablation"),
             ]
         );
+        assert_eq!(groups[2].title(), "fill (extent = cube)");
     }
 }

@@ -29,7 +29,10 @@ impl SweepUnit {
     pub fn describe(&self) -> String {
         let name = self.factory.name();
         match (self.experiment, &self.variant) {
-            (_, Some(v)) => format!("{name} {}={}", v.param, v.value),
+            (_, Some(v)) => {
+                let with: String = v.with.iter().map(|(p, x)| format!(" {p}={x}")).collect();
+                format!("{name} {}={}{with}", v.param, v.value)
+            }
             (Experiment::SingleThread, None) => format!("{name} one thread"),
             _ => format!("{name} s={} m", self.voxel_size),
         }
@@ -81,6 +84,9 @@ pub fn run(unit: &SweepUnit, ctx: &EvalContext, bench: &mut Bench) -> Result<Row
     row.variant = unit.variant;
     let mut settings = settings_for(ctx, f, s);
     if let Some(v) = unit.variant {
+        for (p, x) in v.with {
+            settings.values.insert((*p).into(), (*x).into());
+        }
         settings.values.insert(v.param.into(), v.value.into());
     }
     let pool = bench.pools.get(unit.threads)?;

@@ -91,13 +91,17 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
             ("error_vs_compression", "Error against compression"),
             ("time_vs_points", "Time against points (scaling)"),
             ("incremental_latency", "Incremental latency per scan"),
+            (
+                "ablation_precision_vs_coverage",
+                "Precision against coverage per ablation variant",
+            ),
         ]
         .into_iter()
         .map(|(name, caption)| (name.to_string(), caption.to_string()))
         .chain(
             ablation::groups(rows)
                 .into_iter()
-                .map(|g| (g.plot_name, format!("{} ablation", capitalised(g.param)))),
+                .map(|g| (g.plot_name.clone(), format!("{} ablation", capitalised(&g.title())))),
         ) {
             if plots_dir.join(format!("{name}.png")).exists() {
                 let _ = writeln!(

@@ -169,26 +169,30 @@ pub fn single_thread(md: &mut String, h: &str, ctx: &EvalContext, rows: &[Row]) 
     }
 }
 
-/// One table per declared ablation.
+/// One table per declared ablation: time, size, both directions of the error against the
+/// points and, on sets with a ground truth, both directions against the truth.
 pub fn ablations(md: &mut String, h: &str, ctx: &EvalContext, rows: &[Row]) {
     for group in ablation::groups(rows) {
         let _ = writeln!(
             md,
             "\n{h} {} {} ablation (s = {} m)\n",
             capitalised(group.method),
-            group.param,
+            group.title(),
             ctx.reference_size
         );
-        let _ = writeln!(
-            md,
-            "| {} | parameters | time (s) | triangles | p2s mean (mm) | reverse mean (mm) | coverage |",
+        let truth = group.rows.iter().any(|r| r.gt_precision.is_some());
+        let mut head = format!(
+            "| {} | parameters | time (s) | triangles | p2s mean (mm) | reverse mean (mm) | reverse p95 (mm) | coverage |",
             group.param
         );
-        let _ = writeln!(md, "|---|---|---|---|---|---|---|");
+        if truth {
+            head.push_str(" accuracy (mm) | precision | recall | F-score | protocol F-score |");
+        }
+        let cols = head.matches('|').count() - 1;
+        let _ = writeln!(md, "{head}\n|{}", "---|".repeat(cols));
         for r in &group.rows {
-            let _ = writeln!(
-                md,
-                "| {} | `{}` | {} | {} | {} | {} | {} |",
+            let mut line = format!(
+                "| {} | `{}` | {} | {} | {} | {} | {} | {} |",
                 r.variant.map_or_else(String::new, |v| group.label(v.value)),
                 r.params,
                 f(r.time_s, 3),
@@ -197,8 +201,20 @@ pub fn ablations(md: &mut String, h: &str, ctx: &EvalContext, rows: &[Row]) {
                     .unwrap_or_else(|| "–".into()),
                 mm(r.p2s_mean),
                 mm(r.s2p_mean),
+                mm(r.s2p_p95),
                 f(r.coverage, 3)
             );
+            if truth {
+                line.push_str(&format!(
+                    " {} | {} | {} | {} | {} |",
+                    mm(r.gt_accuracy_mean),
+                    f(r.gt_precision, 3),
+                    f(r.gt_recall, 3),
+                    f(r.gt_fscore, 3),
+                    f(r.proto_fscore, 3)
+                ));
+            }
+            let _ = writeln!(md, "{line}");
         }
     }
 }
