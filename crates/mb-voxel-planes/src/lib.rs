@@ -25,7 +25,7 @@
 //!   window of statistics ([`WindowMode`]: `single`, `anchored`, `octant`), fit the plane through
 //!   the voxel's own centroid with the smallest-eigenvalue normal of the window (closed-form
 //!   solver, [`sym3_min_eigen`], tested against nalgebra), orient it towards the sensors, cut the
-//!   voxel's cube into a convex 3–6-gon ([`Polygon`]) and fan-triangulate it. Minimum-points
+//!   voxel's cube into a convex 3–6-gon ([`Polygon`]; up to 10 vertices once bounded) and fan-triangulate it. Minimum-points
 //!   guard, planarity score and class ([`PlanarityClass`]), optional skipping of non-planar voxels.
 //! * **The fill** ([`FillStrategy`], module `mesh::fill`): a voxel whose own window has no plane
 //!   (too few points, points on a line as in a LiDAR ring, one or two returns) takes the plane
@@ -35,17 +35,24 @@
 //!   centroid facing the sensors that saw it. So every occupied voxel is represented by exactly
 //!   one polygon; `fill = none` is the paper's method (no polygon). Each face records its
 //!   planarity and where its plane came from ([`PlaneSource`], face scalar `plane_source`).
+//! * **Bounded polygons** ([`Extent`], module `mesh::extent`): the cut is clipped to the
+//!   rectangle the voxel's own points occupy — around their centroid, along the principal axes
+//!   of their in-plane covariance, half-extents `k·σ` (`k = √3`: points spread evenly over a
+//!   covered voxel fill its whole cross-section; a corner patch, a thin structure or a surface
+//!   edge gets a polygon of its own size), at least `f/√n` so a lone return stays visible. The
+//!   rectangle is a function of the statistics only, so it is exact under updates and merges.
 //! * **Incremental**: inserts and removals mark voxels dirty; [`VoxelMap::update`] re-solves
 //!   (a) the windows that contain a changed voxel, and (b) with a fill, the voxels with a fill
-//!   plane or no polygon in the 27 blocks around each changed voxel's block (every coarse
-//!   window a voxel's fill can read lies there), and returns a [`MeshDelta`]; the whole current
+//!   plane or no polygon one of whose consulted coarse windows — the levels up to the one that
+//!   gave their plane — holds a changed voxel, and returns a [`MeshDelta`]; the whole current
 //!   mesh is [`VoxelMap::current_mesh`]. Inserting or removing points without a sensor origin
 //!   moves the fallback orientation of every voxel no sensor saw, so the update after it
 //!   re-solves everything. After `update` the polygons are *byte for byte* those of `mesh()` of
 //!   the same map, and — the statistics being exact — of a batch build over the surviving points,
 //!   after any sequence of inserts and removals, on any thread count (tested).
 //! * **Harness entry**: [`VoxelPlanesFactory`] (`voxel-planes`; parameters `window`,
-//!   `min_points`, `planarity_min`, `skip_nonplanar`, `fill`, `fill_levels`, `splat_scale`; the
+//!   `min_points`, `planarity_min`, `skip_nonplanar`, `fill`, `fill_levels`, `splat_scale`,
+//!   `extent`, `extent_sigma`, `extent_floor`; the
 //!   voxel size is `MesherSettings::voxel_size`), whose incremental mesher wraps the map.
 //!
 //! ## How it differs from its neighbours
