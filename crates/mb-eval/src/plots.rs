@@ -487,6 +487,8 @@ fn de<E: std::fmt::Debug>(e: E) -> String {
     format!("{e:?}")
 }
 
+/// Paint a line or scatter chart of `spec` on `root` over the axes `x` and `y` (linear or
+/// logarithmic ranges built by the caller).
 fn draw_xy<DB, X, Y>(
     root: &DrawingArea<DB, Shift>,
     spec: &ChartSpec,
@@ -501,9 +503,12 @@ where
     X::CoordDescType: ValueFormatter<f64>,
     Y::CoordDescType: ValueFormatter<f64>,
 {
+    // Every size below is in pixels of an 800-pixel-high chart, scaled to the actual height,
+    // so a chart looks the same at any resolution.
     let scale = spec.height as f64 / 800.0;
     let px = |v: f64| (v * scale).round() as i32;
     root.fill(&WHITE).map_err(de)?;
+    // 1. The frame: title, axes, grid and tick labels.
     let mut chart = ChartBuilder::on(root)
         .caption(&spec.title, (FONT_FAMILY, px(30.0)))
         .margin(px(18.0))
@@ -523,10 +528,14 @@ where
         .bold_line_style(RGBColor(205, 205, 205))
         .draw()
         .map_err(de)?;
+    // A point that cannot be placed (NaN, or ≤ 0 on a log axis) is left out, not clamped.
     let usable = |v: f64, log: bool| v.is_finite() && (!log || v > 0.0);
     let mut any_named = false;
+    // 2. Each series: its line, its legend entry, its markers, its point labels. Markers
+    // cycle through five shapes (by series index) so series stay apart in black and white.
     for (i, s) in spec.series.iter().enumerate() {
         let color = series_color(i, s.color);
+        // Keep each point's index: point labels are looked up by it after filtering.
         let pts: Vec<(usize, (f64, f64))> = s
             .points
             .iter()
@@ -556,6 +565,9 @@ where
                 .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
                 .map_err(de)?
         };
+        // The legend sample repeats what the plot shows: a line segment when the series has a
+        // line, the series' marker shape when it has markers (or no line); the rest is drawn
+        // transparent so every sample has the same width.
         if !s.name.is_empty() {
             any_named = true;
             let (line_too, mk) = (draw_line, draw_markers);
@@ -634,6 +646,8 @@ where
                 .map_err(de)?;
         }
     }
+    // 3. The legend: `Auto` places it in the corner covering the fewest points, measured as
+    // fractions of the axes (on the log scale when the axis is logarithmic).
     let legend = if spec.legend == LegendPosition::Auto {
         let (xr, yr) = (chart.x_range(), chart.y_range());
         let fr: Vec<(f64, f64)> = spec
@@ -681,6 +695,8 @@ fn category_lines(spec: &BarChartSpec) -> usize {
         .max(1)
 }
 
+/// Paint a grouped bar chart of `spec` on `root`: one group per category, one bar per
+/// series in each group, over the value axis `y`; `y_floor` is where bars start on a log axis.
 fn draw_bars<DB, Y>(
     root: &DrawingArea<DB, Shift>,
     spec: &BarChartSpec,
@@ -696,6 +712,8 @@ where
     let px = |v: f64| (v * scale).round() as i32;
     let n = spec.categories.len().max(1);
     root.fill(&WHITE).map_err(de)?;
+    // 1. The frame. The x axis is continuous, 0..n, category `c` spanning [c, c + 1); the
+    // area under it grows by one line for every extra line of the longest category name.
     let mut chart = ChartBuilder::on(root)
         .caption(&spec.title, (FONT_FAMILY, px(30.0)))
         .margin(px(18.0))
@@ -717,6 +735,8 @@ where
         .bold_line_style(RGBColor(205, 205, 205))
         .draw()
         .map_err(de)?;
+    // 2. The bars: a group fills the middle 80 % of its category, split evenly between the
+    // series; each bar keeps 92 % of its slot, leaving a gap to its neighbour.
     let ns = spec.series.len().max(1) as f64;
     let group = 0.8;
     let bar_w = group / ns;
@@ -739,6 +759,7 @@ where
                 (x0, x0 + bar_w * 0.92, *v)
             })
             .collect();
+        // A log axis has no zero: bars rise from the axis' floor instead.
         let base = if spec.log_y { y_floor } else { 0.0 };
         let anno = chart
             .draw_series(
@@ -761,7 +782,9 @@ where
                 .map_err(de)?;
         }
     }
-    // Category names centred under each group, in pixel space below the plot.
+    // 3. Category names centred under each group, in pixel space below the plot (the chart's
+    // own x labels are off: they would label the continuous axis, not the groups). A name's
+    // lines go one under the other; pixel positions are relative to `root`'s origin.
     let cat_style = TextStyle::from((FONT_FAMILY, px(18.0)).into_font()).pos(
         plotters::style::text_anchor::Pos::new(
             plotters::style::text_anchor::HPos::Center,
@@ -784,6 +807,8 @@ where
             .map_err(de)?;
         }
     }
+    // 4. The legend, placed like `draw_xy`'s; a bar counts as points all the way from its top
+    // down to the axis, so the legend avoids the bars, not only their tops.
     let legend = if spec.legend == LegendPosition::Auto {
         let yr = chart.y_range();
         let fr: Vec<(f64, f64)> = spec
@@ -794,7 +819,6 @@ where
             .flat_map(|(ci, v)| {
                 let top = axis_fraction(*v, yr.start, yr.end, spec.log_y);
                 let x = (ci as f64 + 0.5) / n as f64;
-                // A bar covers everything below its top.
                 (0..=10).map(move |k| (x, top * k as f64 / 10.0))
             })
             .collect();

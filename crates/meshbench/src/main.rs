@@ -1,5 +1,6 @@
-//! `meshbench`: mesh point-cloud ensembles with voxel planes, marching cubes or greedy
-//! projection, and measure them side by side (speed, point-to-surface error, compression).
+//! `meshbench`: mesh point-cloud ensembles with voxel planes, marching cubes, greedy
+//! projection or occupancy cubes, and measure them side by side (speed, point-to-surface
+//! error, compression).
 //!
 //! Subcommands: `info`, `mesh`, `methods`, `datasets`, `eval`, `sim-compare`. Run
 //! `meshbench help <cmd>`.
@@ -20,7 +21,7 @@ static GLOBAL: alloc::CountingAlloc = alloc::CountingAlloc;
 #[command(
     name = "meshbench",
     version,
-    about = "Mesh point-cloud ensembles (voxel planes, marching cubes, greedy projection) and measure them",
+    about = "Mesh point-cloud ensembles (voxel planes, marching cubes, greedy projection, occupancy cubes) and measure them",
     long_about = None
 )]
 struct Cli {
