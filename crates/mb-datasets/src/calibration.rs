@@ -67,8 +67,10 @@ pub fn calibrations(registry: &Registry) -> Vec<(&Manifest, &Calibration)> {
         .collect()
 }
 
-/// The entry of `dataset` whose real cloud is `real` (a path, compared after resolving both),
-/// or whose profile is `profile` when given.
+/// The entry of `dataset` whose real cloud is `real`, or whose profile is `profile` when
+/// given. `real` matches an entry when both name the same file or folder once links, `.` and
+/// `..` are resolved (so a relative path, an absolute one and a symlink all match), or else
+/// when they hold the same bytes ([`same_content`]: a copy of the cloud elsewhere).
 pub fn find_calibration<'a>(
     registry: &'a Registry,
     dataset: &str,
@@ -76,13 +78,64 @@ pub fn find_calibration<'a>(
     profile: Option<&str>,
 ) -> Option<&'a Calibration> {
     let m = registry.get(dataset)?;
-    let root = workspace_root(registry);
-    let canon = |p: &Path| std::fs::canonicalize(p).unwrap_or_else(|_| p.to_path_buf());
-    let want = canon(real);
-    m.calibration.iter().find(|c| match profile {
-        Some(p) => c.profile == p,
-        None => canon(&real_path(c, &root)) == want,
+    if let Some(p) = profile {
+        return m.calibration.iter().find(|c| c.profile == p);
+    }
+    let root = absolute(&workspace_root(registry));
+    let want = absolute(real);
+    m.calibration
+        .iter()
+        .find(|c| absolute(&real_path(c, &root)) == want)
+        .or_else(|| {
+            m.calibration
+                .iter()
+                .find(|c| same_content(&real_path(c, &root), real))
+        })
+}
+
+/// `p` canonical when it exists, else made absolute against the current folder.
+fn absolute(p: &Path) -> PathBuf {
+    std::fs::canonicalize(p).unwrap_or_else(|_| {
+        std::env::current_dir().map_or_else(|_| p.to_path_buf(), |d| d.join(p))
     })
+}
+
+/// Whether `a` and `b` hold the same data: two files with equal SHA-256, or two folders whose
+/// files (not descending) have the same names and SHA-256s. Sizes are compared first, so a
+/// different cloud is told apart without reading it.
+pub fn same_content(a: &Path, b: &Path) -> bool {
+    let (Some(fa), Some(fb)) = (listing(a), listing(b)) else {
+        return false;
+    };
+    let shape = |l: &[(String, u64, PathBuf)]| -> Vec<(String, u64)> {
+        l.iter().map(|(n, s, _)| (n.clone(), *s)).collect()
+    };
+    if fa.is_empty() || shape(&fa) != shape(&fb) {
+        return false;
+    }
+    fa.iter().zip(&fb).all(|((_, _, pa), (_, _, pb))| {
+        matches!((crate::fetch::sha256_file(pa), crate::fetch::sha256_file(pb)), (Ok(x), Ok(y)) if x == y)
+    })
+}
+
+/// The files to compare for [`same_content`], sorted by name: a file alone (under an empty
+/// name), or a folder's regular files.
+fn listing(p: &Path) -> Option<Vec<(String, u64, PathBuf)>> {
+    let meta = std::fs::metadata(p).ok()?;
+    if meta.is_file() {
+        return Some(vec![(String::new(), meta.len(), p.to_path_buf())]);
+    }
+    let mut files = Vec::new();
+    for e in std::fs::read_dir(p).ok()?.flatten() {
+        let path = e.path();
+        if let Ok(m) = std::fs::metadata(&path) {
+            if m.is_file() {
+                files.push((e.file_name().to_string_lossy().into_owned(), m.len(), path));
+            }
+        }
+    }
+    files.sort();
+    Some(files)
 }
 
 /// Read the real cloud of `entry` (`real` and then `more_real`, as one ensemble).

@@ -1,8 +1,9 @@
 //! Download, verify, unpack and check a real dataset, atomically.
 //!
 //! Everything happens inside a work folder under `<cache>/.partial/`; the unpacked data are
-//! renamed to `<cache>/real/NAME/` only after the checksum matched (when one is recorded), the
-//! archive unpacked completely and `mb_io::read_input` read the scans. Any failure drops the work
+//! renamed to `<cache>/real/NAME/` only after the checksum matched (the manifest's, or the one
+//! trusted on first use, [`crate::trust`]), the archive unpacked completely with no entry
+//! escaping the work folder ([`crate::unpack`]) and `mb_io::read_input` read the scans. Any failure drops the work
 //! folder, so the final location never holds a half-unpacked set.
 
 use std::io::{Read, Write};
@@ -15,13 +16,29 @@ use crate::manifest::{ArchiveKind, Manifest};
 use crate::registry::{ensure_cache_dir, partial_dir, present_real_dir, real_dir, FETCH_MARKER};
 use crate::DatasetError;
 
+pub use crate::unpack::unpack;
+
 /// Fetch `manifest`'s real data into the cache (a no-op when already present) and return the
 /// folder holding the `scanNNN.3d` files. `progress(bytes_so_far, total_if_known)` is called
-/// while downloading.
+/// while downloading; warnings (a checksum trusted on first use) go to stderr.
 pub fn fetch(
     manifest: &Manifest,
     cache_dir: &Path,
     progress: &dyn Fn(u64, Option<u64>),
+) -> Result<PathBuf, DatasetError> {
+    fetch_with(manifest, cache_dir, progress, &|w| eprintln!("warning: {w}"))
+}
+
+/// [`fetch`], handing each warning to `warn` instead of printing it.
+///
+/// Without a checksum in the manifest, the download is checked against the digest recorded
+/// on first use ([`crate::trust`]); when none is recorded, the digest of this download is
+/// recorded once the archive has unpacked and read, and `warn` says it is trusted on first use.
+pub fn fetch_with(
+    manifest: &Manifest,
+    cache_dir: &Path,
+    progress: &dyn Fn(u64, Option<u64>),
+    warn: &dyn Fn(&str),
 ) -> Result<PathBuf, DatasetError> {
     let source = manifest
         .source
@@ -77,15 +94,20 @@ pub fn fetch(
             }
         });
     };
-    if let Some(expected) = manifest.sha256() {
-        if !expected.eq_ignore_ascii_case(&actual) {
-            return Err(DatasetError::ChecksumMismatch {
-                url,
-                expected: expected.to_ascii_lowercase(),
-                actual,
-            });
+    // A manifest checksum verifies; without one, the digest trusted on first use does.
+    let first_use = match manifest.sha256() {
+        Some(expected) => {
+            if !expected.eq_ignore_ascii_case(&actual) {
+                return Err(DatasetError::ChecksumMismatch {
+                    url,
+                    expected: expected.to_ascii_lowercase(),
+                    actual,
+                });
+            }
+            false
         }
-    }
+        None => !crate::trust::check(cache_dir, &manifest.name, &url, &actual)?,
+    };
     let data = work.path().join("data");
     unpack(&archive, kind, &data)?;
     let scans = scan_folder(&data)?;
@@ -111,6 +133,15 @@ pub fn fetch(
             source,
         },
     )?;
+    if first_use {
+        // Recorded only now that the archive unpacked and its scans read.
+        warn(&crate::trust::record(
+            cache_dir,
+            &manifest.name,
+            &url,
+            &actual,
+        )?);
+    }
     let fin = real_dir(cache_dir, &manifest.name);
     if let Some(parent) = fin.parent() {
         std::fs::create_dir_all(parent).map_err(|source| DatasetError::Io {
@@ -216,35 +247,6 @@ pub fn sha256_file(path: &Path) -> Result<String, DatasetError> {
         source,
     })?;
     Ok(hex(&h.finalize()))
-}
-
-/// Unpack `archive` into the (new) folder `dest`. Entries escaping `dest` (`..`, absolute
-/// paths) are skipped by the tar and zip crates.
-pub fn unpack(archive: &Path, kind: ArchiveKind, dest: &Path) -> Result<(), DatasetError> {
-    let bad = |message: String| DatasetError::Archive {
-        path: archive.to_path_buf(),
-        message,
-    };
-    std::fs::create_dir_all(dest).map_err(|source| DatasetError::Io {
-        path: dest.to_path_buf(),
-        source,
-    })?;
-    let file = std::fs::File::open(archive).map_err(|source| DatasetError::Io {
-        path: archive.to_path_buf(),
-        source,
-    })?;
-    let reader = std::io::BufReader::new(file);
-    match kind {
-        ArchiveKind::TarGz => tar::Archive::new(flate2::read::GzDecoder::new(reader))
-            .unpack(dest)
-            .map_err(|e| bad(e.to_string())),
-        ArchiveKind::Tar => tar::Archive::new(reader)
-            .unpack(dest)
-            .map_err(|e| bad(e.to_string())),
-        ArchiveKind::Zip => zip::ZipArchive::new(reader)
-            .and_then(|mut z| z.extract(dest))
-            .map_err(|e| bad(e.to_string())),
-    }
 }
 
 fn is_scan_file(p: &Path) -> bool {

@@ -8,9 +8,11 @@
 //!
 //! - [`Registry::load`] reads the manifests; [`Registry::list`] reports each set's
 //!   [`DatasetState`] (present, simulated, downloadable, simulate-on-demand) in the cache.
-//! - [`fetch`] downloads (ureq), verifies the checksum when recorded, unpacks `.tar.gz`, `.tar`
-//!   or `.zip` inside `<cache>/.partial/`, checks the scans read with `mb_io::read_input`, and
-//!   only then renames them to `<cache>/real/NAME/`: a failed download leaves nothing behind.
+//! - [`fetch`] downloads (ureq), verifies the checksum when the manifest records one (else
+//!   against the digest [`trust`]ed on first use, recording it the first time), unpacks
+//!   `.tar.gz`, `.tar` or `.zip` inside `<cache>/.partial/` refusing entries that escape it
+//!   ([`unpack`]), checks the scans read with `mb_io::read_input`, and only then renames them
+//!   to `<cache>/real/NAME/`: a failed download leaves nothing behind.
 //! - [`calibration`]: the `[[calibration]]` entries of the manifests — which real cloud of its
 //!   sensor class each look-alike is compared with, at which mb-sim profile and voxel size — and
 //!   the pair of ensembles to compare ([`calibration::load_pair`]).
@@ -56,10 +58,12 @@ pub mod fetch;
 pub mod manifest;
 pub mod registry;
 pub mod resolve;
+pub mod trust;
+pub mod unpack;
 
 use std::path::PathBuf;
 
-pub use fetch::fetch;
+pub use fetch::{fetch, fetch_with};
 pub use manifest::{ArchiveKind, Calibration, Manifest, ReadSettings, Simulation, Source};
 pub use registry::{
     default_cache_dir, default_manifest_dir, DatasetState, DatasetStatus, Registry,
@@ -145,6 +149,19 @@ pub enum DatasetError {
         expected: String,
         /// Digest of the download.
         actual: String,
+    },
+    /// The archive's SHA-256 differs from the one recorded when the first download of a
+    /// dataset without a manifest checksum was trusted on first use ([`trust`]).
+    #[error("checksum mismatch for {url}: expected sha256 {expected}, the digest trusted on first use (recorded in {}), got {actual}; nothing was kept. The upstream archive changed or was tampered with: check it, then delete {} to trust the new one (or record a sha256 in the manifest)", record.display(), record.display())]
+    TrustedChecksumMismatch {
+        /// Address.
+        url: String,
+        /// Digest recorded on first use.
+        expected: String,
+        /// Digest of the download.
+        actual: String,
+        /// The record file.
+        record: PathBuf,
     },
     /// The archive could not be unpacked.
     #[error("cannot unpack {}: {message}", path.display())]

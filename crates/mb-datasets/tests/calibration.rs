@@ -6,6 +6,8 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
+use std::path::Path;
+
 use mb_datasets::calibration as cal;
 use mb_datasets::Registry;
 use mb_eval::calibration::{compare, CalibrationStatistics, StatisticsOptions};
@@ -80,4 +82,58 @@ fn every_look_alike_is_within_the_target_of_its_real_cloud() {
         "recipes drifted:\n{}",
         failures.join("\n")
     );
+}
+
+/// `meshbench sim-compare thermogauss DIR` picks the 3DTK sample's profile however DIR names
+/// the sample: relative, absolute, through a symlink, or a copy of its files elsewhere; a
+/// folder with one file changed is not the sample.
+#[test]
+fn the_real_cloud_is_recognised_by_canonical_path_or_content() {
+    let registry = Registry::load(&mb_datasets::default_manifest_dir()).unwrap();
+    let relative = Path::new("../../../shared/data/3dtk-sample");
+    if !relative.join("scan000.3d").is_file() {
+        println!(
+            "NOTICE: skipping: {} is absent (run from {})",
+            relative.display(),
+            std::env::current_dir().unwrap().display()
+        );
+        return;
+    }
+    let profile = |p: &Path| {
+        cal::find_calibration(&registry, "thermogauss", p, None).map(|c| c.profile.clone())
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    let absolute = std::fs::canonicalize(relative).unwrap();
+    let link = tmp.path().join("sample-link");
+    std::os::unix::fs::symlink(&absolute, &link).unwrap();
+    let copy = tmp.path().join("copy");
+    std::fs::create_dir(&copy).unwrap();
+    for e in std::fs::read_dir(&absolute).unwrap() {
+        let e = e.unwrap();
+        if e.file_type().unwrap().is_file() {
+            std::fs::copy(e.path(), copy.join(e.file_name())).unwrap();
+        }
+    }
+    let spelled_through = absolute.join("../3dtk-sample/.");
+    for p in [
+        relative,
+        absolute.as_path(),
+        link.as_path(),
+        copy.as_path(),
+        spelled_through.as_path(),
+    ] {
+        assert_eq!(
+            profile(p).as_deref(),
+            Some("3dtk-sample"),
+            "{} not recognised",
+            p.display()
+        );
+    }
+    // One byte changed: a different cloud, compared as generated.
+    let pose = copy.join("scan000.pose");
+    let mut bytes = std::fs::read(&pose).unwrap();
+    bytes[0] = if bytes[0] == b'0' { b'1' } else { b'0' };
+    std::fs::write(&pose, bytes).unwrap();
+    assert_eq!(profile(&copy), None);
+    assert_eq!(profile(tmp.path()), None);
 }

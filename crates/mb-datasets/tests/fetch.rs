@@ -313,3 +313,69 @@ fn archive_without_scans_is_rejected() {
     assert!(matches!(e, DatasetError::ArchiveLayout { .. }), "{e}");
     assert_nothing_kept(cache.path());
 }
+
+/// A download without a manifest checksum is trusted on first use: its digest is recorded
+/// (with a warning), a later download of the same bytes passes silently, and one of other
+/// bytes is refused, keeping nothing.
+#[test]
+fn first_unverified_download_is_recorded_and_checked_afterwards() {
+    use mb_datasets::{fetch_with, trust};
+    let body = tar_gz();
+    let cache = tempfile::tempdir().unwrap();
+    let warnings = std::sync::Mutex::new(Vec::<String>::new());
+    let warn = |w: &str| warnings.lock().unwrap().push(w.to_string());
+    let record = trust::record_path(cache.path(), "testset");
+
+    // A failed first download records nothing.
+    let (base, server) = serve(body.clone(), Mode::DropMidBody, 3);
+    let m = manifest(format!("{base}/set.tar.gz"), None, ArchiveKind::TarGz);
+    fetch_with(&m, cache.path(), &|_, _| {}, &warn).unwrap_err();
+    drop(server);
+    assert!(!record.exists(), "a failed download must not be trusted");
+
+    let (base, server) = serve(body.clone(), Mode::Full, 1);
+    let m = manifest(format!("{base}/set.tar.gz"), None, ArchiveKind::TarGz);
+    fetch_with(&m, cache.path(), &|_, _| {}, &warn).unwrap();
+    server.join().unwrap();
+    let text = std::fs::read_to_string(&record).unwrap();
+    assert_eq!(text, format!("{}  {base}/set.tar.gz\n", sha(&body)));
+    {
+        let w = warnings.lock().unwrap();
+        assert_eq!(w.len(), 1, "{w:?}");
+        assert!(w[0].contains("trusting it on first use"), "{}", w[0]);
+        assert!(w[0].contains(&sha(&body)), "{}", w[0]);
+    }
+
+    // The same bytes again (the data removed from the cache): accepted, no warning.
+    std::fs::remove_dir_all(registry::real_dir(cache.path(), "testset")).unwrap();
+    let (base, server) = serve(body.clone(), Mode::Full, 1);
+    let m = manifest(format!("{base}/set.tar.gz"), None, ArchiveKind::TarGz);
+    fetch_with(&m, cache.path(), &|_, _| {}, &warn).unwrap();
+    server.join().unwrap();
+    assert_eq!(warnings.lock().unwrap().len(), 1);
+
+    // Other bytes: refused against the record, nothing kept, the record unchanged.
+    std::fs::remove_dir_all(registry::real_dir(cache.path(), "testset")).unwrap();
+    let other = zip_bytes();
+    let (base, server) = serve(other.clone(), Mode::Full, 1);
+    let m = manifest(format!("{base}/set.zip"), None, ArchiveKind::Zip);
+    let e = fetch_with(&m, cache.path(), &|_, _| {}, &warn).unwrap_err();
+    server.join().unwrap();
+    let msg = e.to_string();
+    assert!(
+        matches!(e, DatasetError::TrustedChecksumMismatch { .. }),
+        "{msg}"
+    );
+    assert!(
+        msg.contains(&sha(&body)) && msg.contains(&sha(&other)) && msg.contains("first use"),
+        "{msg}"
+    );
+    assert!(msg.contains(&record.display().to_string()), "{msg}");
+    assert_nothing_kept(cache.path());
+    assert_eq!(std::fs::read_to_string(&record).unwrap(), text);
+
+    // A damaged record is reported with its path and line.
+    std::fs::write(&record, "not-a-digest\n").unwrap();
+    let e = trust::check(cache.path(), "testset", "u", &sha(&body)).unwrap_err();
+    assert!(e.to_string().contains("line 1"), "{e}");
+}

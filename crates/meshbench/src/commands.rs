@@ -357,7 +357,8 @@ pub fn datasets_fetch(name: &str, cache: Option<PathBuf>) -> Result<()> {
         }
         bar.set_position(done);
     };
-    let path = mb_datasets::fetch(manifest, &cache, &progress)?;
+    let warn = |w: &str| bar.suspend(|| eprintln!("warning: {w}"));
+    let path = mb_datasets::fetch_with(manifest, &cache, &progress, &warn)?;
     bar.finish_and_clear();
     println!("{name}: ready in {}", path.display());
     Ok(())

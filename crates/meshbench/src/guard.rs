@@ -228,11 +228,25 @@ pub fn check_against(
         avail_source,
         quick: match what {
             "eval" => ", or a named dataset with --quick".into(),
-            // `mesh` checks the input only for the meshers that hold every point.
-            "mesh" => ", or --method voxel-planes / occupancy-cubes, which stream the points                        and need memory for the map only"
-                .into(),
+            // `mesh` checks the input only for the meshers that hold every point; the hint
+            // names the ones whose factory streams, so it stays true as meshers are added.
+            "mesh" => streaming_hint(),
             _ => String::new(),
         },
         env: LIMIT_ENV,
     }))
+}
+
+/// `, or --method a / b, which stream the points and need memory for the map only`, naming
+/// every registered mesher whose factory builds a streaming mesher (empty when none does).
+fn streaming_hint() -> String {
+    let names = crate::registry::streaming_names();
+    if names.is_empty() {
+        return String::new();
+    }
+    let verb = if names.len() == 1 { "streams" } else { "stream" };
+    format!(
+        ", or --method {}, which {verb} the points and need memory for the map only",
+        names.join(" / ")
+    )
 }

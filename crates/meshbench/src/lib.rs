@@ -10,6 +10,7 @@ pub mod commands;
 pub mod eval;
 pub mod guard;
 pub mod interrupt;
+pub mod out_lock;
 pub mod params;
 pub mod paths;
 pub mod peers;

@@ -1,8 +1,9 @@
 //! The one list of meshers that the command line and the harness know.
 //!
-//! Adding a mesher: write a crate with a type implementing [`mb_core::MesherFactory`], add it
-//! to the workspace dependencies, and add one line to [`FACTORIES`]. Nothing else changes: its
-//! parameters become command-line flags, and `meshbench eval` measures it like the others.
+//! Adding a mesher (the steps: ARCHITECTURE.md, *Adding a mesher*): a crate with a type
+//! implementing [`mb_core::MesherFactory`], a workspace dependency, and one line in
+//! [`FACTORIES`]. Nothing else changes: its parameters become command-line flags, and
+//! `meshbench eval` measures it like the others.
 
 use mb_core::MesherFactory;
 
@@ -17,6 +18,18 @@ pub static FACTORIES: &[&dyn MesherFactory] = &[
 /// Look a mesher up by name.
 pub fn find(name: &str) -> Option<&'static dyn MesherFactory> {
     FACTORIES.iter().copied().find(|f| f.name() == name)
+}
+
+/// Names of the registered meshers whose factory can mesh points chunk by chunk
+/// ([`MesherFactory::create_streaming`] returns a mesher for default settings), in registry
+/// order.
+pub fn streaming_names() -> Vec<&'static str> {
+    let settings = mb_core::MesherSettings::new(1.0);
+    FACTORIES
+        .iter()
+        .filter(|f| f.create_streaming(&settings).is_some())
+        .map(|f| f.name())
+        .collect()
 }
 
 /// Registered names, comma-separated (for error messages).

@@ -135,5 +135,10 @@ fn the_suite_measures_every_readable_cloud_at_its_cell() {
         "a peer ran although none is installed"
     );
     assert!(report.contains("claims on real clouds"), "{report}");
+    // The data folder is shown from the workspace, not as this machine's absolute path.
+    assert!(
+        report.contains("Every real cloud of `datasets/real/` from `../shared/data`, "),
+        "{report}"
+    );
     assert!(out.join("plots/error_per_cloud.png").is_file());
 }

@@ -12,11 +12,7 @@ use mb_core::synth::SplitMix64;
 use mb_core::{Ensemble, MeshError, MesherSettings, PointCloud, Scan};
 use meshbench::registry;
 
-// The harness guard module (crates/meshbench/src/guard.rs), compiled into this test until the
-// lead adds `pub mod guard;` to lib.rs and wires it into `eval::run` / `commands::mesh`.
-#[allow(dead_code)]
-#[path = "../src/guard.rs"]
-mod guard;
+use meshbench::guard;
 
 fn ensemble_of(points: Vec<Point3<f64>>) -> Ensemble {
     Ensemble::single(Scan::from_world_cloud(
@@ -284,4 +280,35 @@ fn eval_larger_than_memory_is_refused_end_to_end() {
         err.contains("refusing to eval") && err.contains(guard::LIMIT_ENV),
         "{err}"
     );
+}
+
+#[test]
+fn mesh_memory_refusal_names_the_streaming_meshers_from_their_factories() {
+    let e = guard::check_against(
+        2_000_000_000,
+        guard::MESH_BYTES_PER_POINT,
+        "mesh",
+        "the PLY header",
+        Some((1 << 30, "MemAvailable".into())),
+    )
+    .unwrap_err();
+    let m = e.to_string();
+    println!("{m}");
+    // The streaming meshers are the ones whose factory builds a `StreamingMesher`.
+    let streaming = registry::streaming_names();
+    assert_eq!(streaming, ["voxel-planes", "occupancy-cubes"]);
+    assert!(
+        m.contains(
+            ", or --method voxel-planes / occupancy-cubes, which stream the points and need \
+             memory for the map only, or set MESHBENCH_MEM_LIMIT_MB"
+        ),
+        "{m}"
+    );
+    assert!(!m.contains("  "), "a run of spaces in the message: {m:?}");
+    for f in registry::FACTORIES {
+        let streams = f
+            .create_streaming(&MesherSettings::new(0.1))
+            .is_some();
+        assert_eq!(m.contains(f.name()), streams, "{}: {m}", f.name());
+    }
 }

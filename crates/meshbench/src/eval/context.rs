@@ -7,6 +7,7 @@ use std::path::PathBuf;
 use anyhow::{bail, Context, Result};
 
 use super::args::EvalArgs;
+use crate::out_lock::OutputLock;
 use crate::peers::PeerSetup;
 use crate::{guard, paths, registry};
 
@@ -37,6 +38,9 @@ pub struct EvalContext {
     /// The folder under `meshes/` and `renders/` this dataset's files go to (the real-data
     /// suite gives each cloud one); `None`: straight in.
     pub subfolder: Option<String>,
+    /// The lock on the results folder, held as long as the context lives (`None`: the
+    /// caller holds it, as the real-data suite does for its one folder).
+    pub lock: Option<OutputLock>,
 }
 
 impl EvalContext {
@@ -63,8 +67,10 @@ impl EvalContext {
     }
 
     /// Resolve the target of `args` (a dataset name or a path) and settle the run's threads,
-    /// repeats, voxel sizes and methods; creates the results folder.
+    /// repeats, voxel sizes and methods; creates and locks the results folder (before
+    /// resolving when `--out` names it, so a second run on it is refused at once).
     pub fn prepare(args: EvalArgs, params: BTreeMap<String, String>) -> Result<Self> {
+        let early_lock = args.out.as_deref().map(OutputLock::acquire).transpose()?;
         let registry = mb_datasets::Registry::load(&paths::datasets_dir())?;
         let cache = paths::cache_dir(args.cache.clone());
         let target = std::path::Path::new(&args.target);
@@ -94,12 +100,18 @@ impl EvalContext {
             .out
             .clone()
             .unwrap_or_else(|| PathBuf::from("results").join(&data.provenance.dataset));
+        let lock = match early_lock {
+            Some(lock) => lock,
+            None => OutputLock::acquire(&out)?,
+        };
         let peers = if args.peers {
             PeerSetup::discover()
         } else {
             PeerSetup::default()
         };
-        Self::new(args, params, data, out, peers)
+        let mut ctx = Self::new(args, params, data, out, peers)?;
+        ctx.lock = Some(lock);
+        Ok(ctx)
     }
 
     /// The context of a run on resolved `data` writing into `out`, with `peers` beside our
@@ -160,6 +172,7 @@ impl EvalContext {
             params,
             peers,
             subfolder: None,
+            lock: None,
         })
     }
 

@@ -25,6 +25,7 @@ use super::renders::Renders;
 use super::row_log::RowLog;
 use super::runner;
 use crate::interrupt::{Interrupted, Stop};
+use crate::out_lock::OutputLock;
 use crate::paths;
 use crate::peers::PeerSetup;
 
@@ -37,12 +38,13 @@ pub fn run(args: EvalArgs, params: BTreeMap<String, String>) -> Result<()> {
     let t0 = Instant::now();
     let manifests = manifest::load_all(&paths::datasets_dir().join("real"))?;
     let data_root = paths::real_data_dir(args.real_data.clone());
+    let data_label = paths::display_from_workspace(&paths::real_data_choice(args.real_data.clone()));
     let out = args
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("results").join(TARGET));
-    std::fs::create_dir_all(&out)
-        .with_context(|| format!("cannot create the results folder {}", out.display()))?;
+    // One run per results folder: held until the suite returns (or the process ends).
+    let _lock = OutputLock::acquire(&out)?;
     let peers = if args.peers {
         PeerSetup::discover()
     } else {
@@ -55,7 +57,7 @@ pub fn run(args: EvalArgs, params: BTreeMap<String, String>) -> Result<()> {
     );
     let mut suite = SuiteRun {
         out: out.clone(),
-        data_root: data_root.clone(),
+        data_label,
         clouds: Vec::new(),
     };
     let mut log = RowLog::new(out.join("results.csv"));

@@ -18,8 +18,9 @@ pub struct CloudRun {
 pub struct SuiteRun {
     /// Results folder.
     pub out: PathBuf,
-    /// The data folder.
-    pub data_root: PathBuf,
+    /// The data folder as the report shows it: relative to the workspace
+    /// ([`crate::paths::display_from_workspace`]), never the machine's absolute folder.
+    pub data_label: String,
     /// The clouds, in manifest order.
     pub clouds: Vec<CloudRun>,
 }

@@ -48,7 +48,7 @@ pub fn write(suite: &SuiteRun, rows: &[Row], partial: bool) -> Result<()> {
     let _ = writeln!(
         md,
         "Every real cloud of `datasets/real/` from `{}`, each meshed at its own cell. Real clouds have no ground truth: the error is the point-to-surface distance both ways (input points to the mesh, and area-uniform mesh samples to the nearest input point) plus coverage (the share of points within s/2 of the mesh).\n",
-        suite.data_root.display()
+        suite.data_label
     );
     clouds_table(&mut md, suite);
     if let Some((first, _)) = measured.first() {
