@@ -61,9 +61,10 @@ const PARAMS: &[ParamSpec] = &[
     },
 ];
 
+/// What the evaluation's ablation varies: every window mode (`single` is the plane fit without
+/// a window).
 /// The variants `meshbench eval` measures beside the default: the window (the paper slides
-/// the octant window; `single` is the plane fit without a window) and the fill (the paper
-/// leaves voxels without a plane empty).
+/// the octant window) and the fill (the paper leaves voxels without a plane empty).
 const ABLATIONS: &[Ablation] = &[
     Ablation {
         param: "window",
