@@ -12,6 +12,9 @@
 //! - no entry may be written through a symbolic link an earlier entry created (a link to `/`
 //!   followed by `link/etc/x` is refused even though the link itself stayed inside), nor
 //!   replace one;
+//! - once every entry is out, each symbolic link must resolve, through the links beside it, to
+//!   a file or folder inside the destination (`s -> .` then `t -> s/..` passes the lexical
+//!   check but reaches the destination's parent);
 //! - devices, FIFOs and sparse files are refused.
 //!
 //! Every refusal is a [`DatasetError::Archive`] naming the archive, the entry and why. Files
@@ -44,12 +47,14 @@ pub fn unpack(archive: &Path, kind: ArchiveKind, dest: &Path) -> Result<(), Data
         archive,
         dest,
         index: 0,
+        links: Vec::new(),
     };
     match kind {
-        ArchiveKind::TarGz => out.tar(tar::Archive::new(flate2::read::GzDecoder::new(reader))),
-        ArchiveKind::Tar => out.tar(tar::Archive::new(reader)),
-        ArchiveKind::Zip => out.zip(reader),
+        ArchiveKind::TarGz => out.tar(tar::Archive::new(flate2::read::GzDecoder::new(reader)))?,
+        ArchiveKind::Tar => out.tar(tar::Archive::new(reader))?,
+        ArchiveKind::Zip => out.zip(reader)?,
     }
+    out.links_resolve_inside()
 }
 
 /// What an entry is, after its type has been read.
@@ -65,6 +70,8 @@ struct Unpacker<'a> {
     dest: &'a Path,
     /// Number of the entry being unpacked, from 1 (for the messages).
     index: usize,
+    /// The symbolic links written: entry number, entry name, path relative to `dest`.
+    links: Vec<(usize, String, PathBuf)>,
 }
 
 impl Unpacker<'_> {
@@ -76,9 +83,13 @@ impl Unpacker<'_> {
     }
 
     fn refuse(&self, name: &str, why: impl std::fmt::Display) -> DatasetError {
+        self.refuse_at(self.index, name, why)
+    }
+
+    fn refuse_at(&self, index: usize, name: &str, why: impl std::fmt::Display) -> DatasetError {
         DatasetError::Archive {
             path: self.archive.to_path_buf(),
-            message: format!("refusing entry {} `{name}`: {why}", self.index),
+            message: format!("refusing entry {index} `{name}`: {why}"),
         }
     }
 
@@ -138,7 +149,7 @@ impl Unpacker<'_> {
     }
 
     /// Check one entry and write it.
-    fn entry(&self, name: &str, kind: Kind, data: &mut dyn Read) -> Result<(), DatasetError> {
+    fn entry(&mut self, name: &str, kind: Kind, data: &mut dyn Read) -> Result<(), DatasetError> {
         let rel = relative(name).map_err(|why| self.refuse(name, why))?;
         if rel.as_os_str().is_empty() {
             // `./` or `/`-only names: the destination itself.
@@ -170,7 +181,9 @@ impl Unpacker<'_> {
                 inside(base, &target).map_err(|why| {
                     self.refuse(name, format!("symbolic link to `{target}` {why}"))
                 })?;
-                symlink(&target, &path).map_err(|e| self.refuse(name, e))
+                symlink(&target, &path).map_err(|e| self.refuse(name, e))?;
+                self.links.push((self.index, name.to_string(), rel));
+                Ok(())
             }
             Kind::HardLink(target) => {
                 // A hard link's target is a name in the archive, relative to its root.
@@ -188,6 +201,49 @@ impl Unpacker<'_> {
                 std::fs::hard_link(&source, &path).map_err(io)
             }
         }
+    }
+
+    /// The check after the last entry: every symbolic link resolves, following the links it
+    /// passes through as the OS does, to something inside `dest`. The lexical check of each
+    /// target when it was written cannot see a chain (`s -> .`, then `t -> s/..`), nor a link
+    /// whose target a later entry made a link; a link that resolves to nothing is refused
+    /// too, since where it would point depends on what appears later.
+    fn links_resolve_inside(&self) -> Result<(), DatasetError> {
+        if self.links.is_empty() {
+            return Ok(());
+        }
+        let root = std::fs::canonicalize(self.dest).map_err(|source| DatasetError::Io {
+            path: self.dest.to_path_buf(),
+            source,
+        })?;
+        for (index, name, rel) in &self.links {
+            let path = self.dest.join(rel);
+            let target = std::fs::read_link(&path)
+                .map(|t| t.display().to_string())
+                .unwrap_or_default();
+            match std::fs::canonicalize(&path) {
+                Ok(resolved) if resolved.starts_with(&root) => {}
+                Ok(resolved) => {
+                    return Err(self.refuse_at(
+                        *index,
+                        name,
+                        format!(
+                            "symbolic link to `{target}` resolves, through the links beside it, \
+                             to {} outside the destination",
+                            resolved.display()
+                        ),
+                    ))
+                }
+                Err(e) => {
+                    return Err(self.refuse_at(
+                        *index,
+                        name,
+                        format!("symbolic link to `{target}` resolves to nothing unpacked ({e})"),
+                    ))
+                }
+            }
+        }
+        Ok(())
     }
 
     /// Refuse when a folder on the way to `rel`, or `rel` itself, is a symbolic link (one an

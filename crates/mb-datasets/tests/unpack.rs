@@ -306,3 +306,51 @@ fn refusals_name_the_archive() {
     );
     assert!(e.contains("entry 1"), "{e}");
 }
+
+#[test]
+fn symlink_chains_reaching_outside_are_refused() {
+    // Each link passes the lexical check on its own; followed as the OS does, `t` reaches
+    // the destination's parent (`s` is the destination, `s/..` its parent).
+    let cases: [(&[Entry], &str); 3] = [
+        (
+            &[("s", T::Symlink, ".", b""), ("t", T::Symlink, "s/..", b"")],
+            "t",
+        ),
+        // The link it goes through comes later in the archive.
+        (
+            &[("q", T::Symlink, "sub/..", b""), ("sub", T::Symlink, ".", b"")],
+            "q",
+        ),
+        (
+            &[
+                ("d/", T::Directory, "", b""),
+                ("d/s", T::Symlink, "..", b""),
+                ("d/t", T::Symlink, "s/../../outside", b""),
+            ],
+            "d/t",
+        ),
+    ];
+    for (entries, refused) in cases {
+        let s = Scene::new();
+        let r = s.unpack(&tar_raw(entries), ArchiveKind::Tar);
+        assert_refused(r, refused, "outside the destination");
+        s.assert_outside_untouched();
+    }
+    let s = Scene::new();
+    let r = s.unpack(
+        &zip_raw(&[Z::Link("s", "."), Z::Link("t", "s/..")]),
+        ArchiveKind::Zip,
+    );
+    assert_refused(r, "t", "outside the destination");
+    s.assert_outside_untouched();
+}
+
+#[test]
+fn dangling_symlinks_are_refused() {
+    let s = Scene::new();
+    let r = s.unpack(
+        &tar_raw(&[("d", T::Symlink, "not-there", b"")]),
+        ArchiveKind::Tar,
+    );
+    assert_refused(r, "d", "resolves to nothing unpacked");
+}
