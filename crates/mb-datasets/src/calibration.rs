@@ -95,9 +95,8 @@ pub fn find_calibration<'a>(
 
 /// `p` canonical when it exists, else made absolute against the current folder.
 fn absolute(p: &Path) -> PathBuf {
-    std::fs::canonicalize(p).unwrap_or_else(|_| {
-        std::env::current_dir().map_or_else(|_| p.to_path_buf(), |d| d.join(p))
-    })
+    std::fs::canonicalize(p)
+        .unwrap_or_else(|_| std::env::current_dir().map_or_else(|_| p.to_path_buf(), |d| d.join(p)))
 }
 
 /// Whether `a` and `b` hold the same data: two files with equal SHA-256, or two folders whose

@@ -12,7 +12,7 @@ use std::time::Duration;
 
 use sha2::{Digest, Sha256};
 
-use crate::manifest::{ArchiveKind, Manifest};
+use crate::manifest::Manifest;
 use crate::registry::{ensure_cache_dir, partial_dir, present_real_dir, real_dir, FETCH_MARKER};
 use crate::DatasetError;
 
@@ -26,7 +26,9 @@ pub fn fetch(
     cache_dir: &Path,
     progress: &dyn Fn(u64, Option<u64>),
 ) -> Result<PathBuf, DatasetError> {
-    fetch_with(manifest, cache_dir, progress, &|w| eprintln!("warning: {w}"))
+    fetch_with(manifest, cache_dir, progress, &|w| {
+        eprintln!("warning: {w}")
+    })
 }
 
 /// [`fetch`], handing each warning to `warn` instead of printing it.

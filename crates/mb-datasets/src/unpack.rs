@@ -97,7 +97,8 @@ impl Unpacker<'_> {
         let entries = archive.entries().map_err(|e| self.damaged(e))?;
         for entry in entries {
             self.index += 1;
-            let mut entry = entry.map_err(|e| self.damaged(format!("entry {}: {e}", self.index)))?;
+            let mut entry =
+                entry.map_err(|e| self.damaged(format!("entry {}: {e}", self.index)))?;
             let name = String::from_utf8_lossy(&entry.path_bytes()).into_owned();
             let link = || {
                 entry

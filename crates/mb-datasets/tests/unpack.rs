@@ -17,7 +17,7 @@ use mb_datasets::DatasetError;
 type Entry<'a> = (&'a str, tar::EntryType, &'a str, &'a [u8]);
 
 /// A tar archive with the names and link targets written straight into the headers.
-fn tar_raw(entries: &[Entry]) -> Vec<u8> {
+fn tar_raw(entries: &[Entry<'_>]) -> Vec<u8> {
     let mut b = tar::Builder::new(Vec::new());
     for &(name, kind, link, data) in entries {
         let mut h = tar::Header::new_gnu();
@@ -43,7 +43,7 @@ enum Z<'a> {
     Link(&'a str, &'a str),
 }
 
-fn zip_raw(entries: &[Z]) -> Vec<u8> {
+fn zip_raw(entries: &[Z<'_>]) -> Vec<u8> {
     let mut w = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
     let opts = zip::write::SimpleFileOptions::default();
     for e in entries {
@@ -189,7 +189,10 @@ fn tar_file_written_through_an_earlier_symlink_is_refused() {
         ArchiveKind::Tar,
     );
     assert_refused(r, "alias", "through the symbolic link `alias`");
-    assert_eq!(std::fs::read_to_string(s.dest().join("a.txt")).unwrap(), "a");
+    assert_eq!(
+        std::fs::read_to_string(s.dest().join("a.txt")).unwrap(),
+        "a"
+    );
 }
 
 #[test]
@@ -197,20 +200,14 @@ fn tar_hard_links_outside_are_refused() {
     let s = Scene::new();
     let abs = s.outside().join("sentinel.txt").display().to_string();
     for target in ["../outside/sentinel.txt", abs.as_str()] {
-        let r = s.unpack(
-            &tar_raw(&[("hl", T::Link, target, b"")]),
-            ArchiveKind::Tar,
-        );
+        let r = s.unpack(&tar_raw(&[("hl", T::Link, target, b"")]), ArchiveKind::Tar);
         assert_refused(r, "hl", &format!("hard link to `{target}`"));
         s.assert_outside_untouched();
     }
     // A hard link through a symlink an earlier entry made: refused.
     let s = Scene::new();
     let r = s.unpack(
-        &tar_raw(&[
-            ("out", T::Symlink, ".", b""),
-            ("hl", T::Link, "out/x", b""),
-        ]),
+        &tar_raw(&[("out", T::Symlink, ".", b""), ("hl", T::Link, "out/x", b"")]),
         ArchiveKind::Tar,
     );
     assert_refused(r, "hl", "through the symbolic link `out`");
@@ -235,10 +232,14 @@ fn tar_gz_and_links_inside_unpack() {
     ]);
     let mut gz = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::fast());
     gz.write_all(&tar).unwrap();
-    s.unpack(&gz.finish().unwrap(), ArchiveKind::TarGz)
-        .unwrap();
+    s.unpack(&gz.finish().unwrap(), ArchiveKind::TarGz).unwrap();
     let d = s.dest();
-    for f in ["set/a.txt", "set/b.txt", "set/deeper/c.txt", "set/deeper/up"] {
+    for f in [
+        "set/a.txt",
+        "set/b.txt",
+        "set/deeper/c.txt",
+        "set/deeper/up",
+    ] {
         assert_eq!(std::fs::read_to_string(d.join(f)).unwrap(), "alpha", "{f}");
     }
     s.assert_outside_untouched();
@@ -294,14 +295,14 @@ fn zip_symlinks_outside_and_writes_through_symlinks_are_refused() {
 fn refusals_name_the_archive() {
     let s = Scene::new();
     let e = s
-        .unpack(
-            &tar_raw(&[("../x", T::Regular, "", b"")]),
-            ArchiveKind::Tar,
-        )
+        .unpack(&tar_raw(&[("../x", T::Regular, "", b"")]), ArchiveKind::Tar)
         .unwrap_err()
         .to_string();
     assert!(
-        e.starts_with(&format!("cannot unpack {}", s.tmp.path().join("work/archive").display())),
+        e.starts_with(&format!(
+            "cannot unpack {}",
+            s.tmp.path().join("work/archive").display()
+        )),
         "{e}"
     );
     assert!(e.contains("entry 1"), "{e}");
@@ -311,14 +312,17 @@ fn refusals_name_the_archive() {
 fn symlink_chains_reaching_outside_are_refused() {
     // Each link passes the lexical check on its own; followed as the OS does, `t` reaches
     // the destination's parent (`s` is the destination, `s/..` its parent).
-    let cases: [(&[Entry], &str); 3] = [
+    let cases: [(&[Entry<'_>], &str); 3] = [
         (
             &[("s", T::Symlink, ".", b""), ("t", T::Symlink, "s/..", b"")],
             "t",
         ),
         // The link it goes through comes later in the archive.
         (
-            &[("q", T::Symlink, "sub/..", b""), ("sub", T::Symlink, ".", b"")],
+            &[
+                ("q", T::Symlink, "sub/..", b""),
+                ("sub", T::Symlink, ".", b""),
+            ],
             "q",
         ),
         (

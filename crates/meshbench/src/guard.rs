@@ -244,7 +244,11 @@ fn streaming_hint() -> String {
     if names.is_empty() {
         return String::new();
     }
-    let verb = if names.len() == 1 { "streams" } else { "stream" };
+    let verb = if names.len() == 1 {
+        "streams"
+    } else {
+        "stream"
+    };
     format!(
         ", or --method {}, which {verb} the points and need memory for the map only",
         names.join(" / ")

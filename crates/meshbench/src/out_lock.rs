@@ -119,9 +119,7 @@ impl Owner {
         Self {
             pid: Some(std::process::id()),
             host: Some(this_host()),
-            started: Some(
-                chrono::Utc::now().to_rfc3339_opts(chrono::SecondsFormat::Secs, true),
-            ),
+            started: Some(chrono::Utc::now().to_rfc3339_opts(chrono::SecondsFormat::Secs, true)),
             command: Some(command.join(" ")),
         }
     }
@@ -243,7 +241,10 @@ mod tests {
             Owner::parse(&text).describe(),
             "pid 42 on host survey-7, started 2026-01-02T03:04:05Z: meshbench eval x forged 1"
         );
-        assert_eq!(Owner::parse("garbage\n").describe(), "its pid is not recorded yet");
+        assert_eq!(
+            Owner::parse("garbage\n").describe(),
+            "its pid is not recorded yet"
+        );
         assert_eq!(Owner::parse("pid 7\n").describe(), "pid 7");
     }
 }

@@ -71,15 +71,13 @@ pub fn display_from_workspace(path: &Path) -> String {
                 c => out.push(c),
             }
         }
-        out.iter().map(|c| c.as_os_str().to_owned()).collect::<Vec<_>>()
+        out.iter()
+            .map(|c| c.as_os_str().to_owned())
+            .collect::<Vec<_>>()
     };
     let target = absolute(path);
     let root = absolute(&workspace_root());
-    let common = target
-        .iter()
-        .zip(&root)
-        .take_while(|(a, b)| a == b)
-        .count();
+    let common = target.iter().zip(&root).take_while(|(a, b)| a == b).count();
     // Only the root (`/`) in common: a relative path would climb to it, say where it is.
     if common <= 1 {
         return target.iter().collect::<PathBuf>().display().to_string();

@@ -23,7 +23,11 @@ fn plane_ply(dir: &Path, n: usize) -> PathBuf {
     .into_bytes();
     for i in 0..n {
         for j in 0..n {
-            for c in [i as f32 * 0.02, j as f32 * 0.02, 0.01 * rng.uniform() as f32] {
+            for c in [
+                i as f32 * 0.02,
+                j as f32 * 0.02,
+                0.01 * rng.uniform() as f32,
+            ] {
                 b.extend_from_slice(&c.to_le_bytes());
             }
         }
@@ -78,7 +82,10 @@ fn a_second_run_on_the_same_folder_is_refused_at_once_naming_the_first() {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    assert!(wait_for_lock(&mut first, &lock), "the first run took no lock");
+    assert!(
+        wait_for_lock(&mut first, &lock),
+        "the first run took no lock"
+    );
     let t0 = Instant::now();
     let second = eval_cmd(&input, &out, &[]).output().unwrap();
     let took = t0.elapsed();
@@ -129,7 +136,10 @@ fn a_stale_lock_of_a_dead_process_is_taken_over_with_a_warning() {
     let dead = gone.id();
     std::fs::write(
         out.join(LOCK_FILE),
-        format!("pid {dead}\nhost {}\nstarted 2026-01-02T03:04:05Z\ncommand meshbench eval old\n", host()),
+        format!(
+            "pid {dead}\nhost {}\nstarted 2026-01-02T03:04:05Z\ncommand meshbench eval old\n",
+            host()
+        ),
     )
     .unwrap();
     let o = eval_cmd(
@@ -171,11 +181,18 @@ fn the_lock_is_exclusive_within_one_process_too_and_released_on_drop() {
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(lines[0], format!("pid {}", std::process::id()));
     assert_eq!(lines[1], format!("host {}", host()));
-    assert!(lines[2].starts_with("started 20") && lines[2].ends_with('Z'), "{text}");
+    assert!(
+        lines[2].starts_with("started 20") && lines[2].ends_with('Z'),
+        "{text}"
+    );
     assert!(lines[3].starts_with("command "), "{text}");
     let e = OutputLock::acquire(&dir).unwrap_err().to_string();
     assert!(
-        e.contains(&format!("(pid {} on host {}, started ", std::process::id(), host())),
+        e.contains(&format!(
+            "(pid {} on host {}, started ",
+            std::process::id(),
+            host()
+        )),
         "{e}"
     );
     drop(held);
@@ -209,7 +226,12 @@ fn the_lock_is_released_when_a_run_fails() {
         let o = eval_cmd(
             &input,
             &out,
-            &["--methods", "occupancy-cubes", "--skip", "scaling,incremental,renders"],
+            &[
+                "--methods",
+                "occupancy-cubes",
+                "--skip",
+                "scaling,incremental,renders",
+            ],
         )
         .output()
         .unwrap();

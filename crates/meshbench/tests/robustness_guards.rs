@@ -306,9 +306,7 @@ fn mesh_memory_refusal_names_the_streaming_meshers_from_their_factories() {
     );
     assert!(!m.contains("  "), "a run of spaces in the message: {m:?}");
     for f in registry::FACTORIES {
-        let streams = f
-            .create_streaming(&MesherSettings::new(0.1))
-            .is_some();
+        let streams = f.create_streaming(&MesherSettings::new(0.1)).is_some();
         assert_eq!(m.contains(f.name()), streams, "{}: {m}", f.name());
     }
 }

@@ -14,7 +14,7 @@ use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::time::Instant;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 
 use manifest::CloudManifest;
 use outcome::{CloudRun, SuiteRun};
@@ -38,7 +38,8 @@ pub fn run(args: EvalArgs, params: BTreeMap<String, String>) -> Result<()> {
     let t0 = Instant::now();
     let manifests = manifest::load_all(&paths::datasets_dir().join("real"))?;
     let data_root = paths::real_data_dir(args.real_data.clone());
-    let data_label = paths::display_from_workspace(&paths::real_data_choice(args.real_data.clone()));
+    let data_label =
+        paths::display_from_workspace(&paths::real_data_choice(args.real_data.clone()));
     let out = args
         .out
         .clone()
