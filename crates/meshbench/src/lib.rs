@@ -11,6 +11,7 @@ pub mod eval;
 pub mod guard;
 pub mod interrupt;
 pub mod mesh_file;
+pub mod out_lock;
 pub mod params;
 pub mod paths;
 pub mod peers;
