@@ -11,7 +11,7 @@
 use std::time::Instant;
 
 use mb_voxel_planes::scene::{building_scene, SweepScanner};
-use mb_voxel_planes::{MeshParams, VoxelMap};
+use mb_voxel_planes::{IncrementalMap, MeshParams};
 use nalgebra::Point3;
 
 fn main() {
@@ -23,7 +23,7 @@ fn main() {
     };
     let (reps, threads) = (arg(1, 5), arg(2, 1));
     let scene = building_scene();
-    let mut map = VoxelMap::new(0.1).unwrap();
+    let mut map = IncrementalMap::with_voxel_size(0.1).unwrap();
     for (i, (x, y)) in [(-12.0, -5.0), (0.0, 4.0), (12.0, -3.0)]
         .into_iter()
         .enumerate()
@@ -47,7 +47,7 @@ fn main() {
         .unwrap();
     eprintln!(
         "map {} points, sector {} points, {threads} thread(s)",
-        map.point_count(),
+        map.map().point_count(),
         sector.cloud.len()
     );
     pool.install(|| {

@@ -7,8 +7,8 @@
 //!
 //! | Python | Rust |
 //! | --- | --- |
-//! | `meshbench.mesh(points, method, voxel_size, **params)` | [`meshbench::registry`] factories; voxel planes through `VoxelMap` on the caller's buffer |
-//! | `meshbench.VoxelMap` | [`mb_voxel_planes::VoxelMap`] (insert, remove, update → delta, polygons, mesh, coarsen, save / load) |
+//! | `meshbench.mesh(points, method, voxel_size, **params)` | [`meshbench::registry`] factories; voxel planes through `VoxelPlanesBatch` on the caller's buffer |
+//! | `meshbench.VoxelMap` | [`mb_voxel_planes::IncrementalMap`] (insert, remove, update → delta, polygons, mesh, coarsen, save / load) |
 //! | `meshbench.read`, `read_mesh`, `Mesh.write` | [`mb_io::read_input`], [`mb_io::read_mesh_ply`], [`mb_io::write_mesh_with`] |
 //! | `meshbench.evaluate` | [`mb_eval::metrics`], the measurements of `meshbench eval` |
 //!

@@ -1,16 +1,15 @@
 //! `meshbench.mesh`: any registered mesher on a numpy cloud or a `Cloud` read from a file.
 //!
 //! Parameters are checked by the mesher's factory before any point is touched, as the command
-//! line does. Voxel planes reads the caller's float64 buffer in place (its map takes borrowed
-//! points) and runs the batch mesher's own code, so its result is the command line's to the
-//! byte; the other meshers take an owned [`Ensemble`] (one copy of the points, or none for a
+//! line does. Voxel planes reads the caller's float64 buffer in place through
+//! [`VoxelPlanesBatch`], the path the batch mesher itself runs, so its result is the command
+//! line's to the byte; the other meshers take an owned [`Ensemble`] (one copy of the points, or none for a
 //! `Cloud`) and run on a helper thread that Ctrl-C abandons.
 
 use std::sync::Arc;
-use std::time::Instant;
 
 use mb_core::{Ensemble, MeshError, MeshOutput, MesherSettings, PointCloud, Scan};
-use mb_voxel_planes::VoxelMap;
+use mb_voxel_planes::VoxelPlanesBatch;
 use nalgebra::Isometry3;
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
@@ -18,7 +17,7 @@ use pyo3::types::PyDict;
 
 use crate::arrays::{first_nonfinite, keep_finite, nonfinite_error, warn_dropped};
 use crate::cloud::Cloud;
-use crate::errors::{map_error, mesh_error};
+use crate::errors::mesh_error;
 use crate::interrupt::{detached, interruptible};
 use crate::mesh_arrays::{mesh_result_to_py, MeshResult};
 use crate::params;
@@ -27,36 +26,24 @@ use crate::scan_ref::{insert_finite, ScanArrays, ScanRef};
 /// The name voxel planes is registered under.
 const VOXEL_PLANES: &str = mb_voxel_planes::mesher::NAME;
 
-/// Voxel planes on borrowed scans: the batch mesher's steps (`VoxelPlanesMesher::mesh`) with
-/// the points read in place, the GIL released, and Ctrl-C checked between scans.
+/// Voxel planes on borrowed scans: [`VoxelPlanesBatch`] (the path of `VoxelPlanesMesher::mesh`)
+/// with the points read in place, the GIL released, and Ctrl-C checked between scans;
+/// non-finite points as [`insert_finite`] handles them.
 fn voxel_planes(
     py: Python<'_>,
     scans: &[ScanRef<'_>],
     settings: &MesherSettings,
     strict_nonfinite: bool,
 ) -> PyResult<MeshOutput> {
-    let (voxel_size, params) =
-        mb_voxel_planes::mesher::params_from_settings(settings).map_err(mesh_error)?;
-    let prefix = format!("{VOXEL_PLANES}: ");
-    let mut out = MeshOutput::default();
-    let t0 = Instant::now();
-    let mut map = VoxelMap::new(voxel_size)
-        .map_err(|e| map_error(e, &prefix))?
-        .without_change_tracking();
+    let mut batch = VoxelPlanesBatch::from_settings(settings).map_err(mesh_error)?;
     for scan in scans {
-        insert_finite(py, &mut map, scan, false, strict_nonfinite, &prefix)?;
+        insert_finite(py, scan, strict_nonfinite, nonfinite_at, |s| {
+            batch.insert(s.slices())
+        })?
+        .map_err(mesh_error)?;
         py.check_signals()?;
     }
-    let points = map.point_count();
-    if points == 0 {
-        return Err(mesh_error(MeshError::EmptyInput));
-    }
-    out.timings.push("accumulate", t0.elapsed());
-    let out_ref = &mut out;
-    detached(py, || {
-        mb_voxel_planes::mesher::mesh_map(&map, &params, points, out_ref)
-    })?;
-    Ok(out)
+    detached(py, || batch.finish())?.map_err(mesh_error)
 }
 
 /// A one-scan ensemble of the given points, non-finite points dropped (with a warning) or
@@ -165,4 +152,12 @@ pub fn mesh<'py>(
             georef_offset,
         },
     )
+}
+
+/// The index of the point the batch refused as non-finite.
+fn nonfinite_at(e: &MeshError) -> Option<usize> {
+    match e {
+        MeshError::NonFiniteInput { index, .. } => Some(*index),
+        _ => None,
+    }
 }

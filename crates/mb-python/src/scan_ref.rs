@@ -1,8 +1,8 @@
 //! One scan's points and attributes borrowed from numpy or a `Cloud`, and inserting it into a
-//! voxel map the way the command line's readers would hand it over.
+//! voxel map or the voxel-planes batch the way the command line's readers would hand it over.
 
 use mb_core::Scan;
-use mb_voxel_planes::{Contribution, PointAttributes, VoxelMap, VoxelMapError};
+use mb_voxel_planes::{PointAttributes, ScanSlices};
 use nalgebra::Point3;
 use pyo3::prelude::*;
 
@@ -10,7 +10,6 @@ use crate::arrays::{
     keep_finite, nonfinite_error, origin_arg, points_arg, scalars_arg, warn_dropped, Points,
     Scalars,
 };
-use crate::errors::map_error;
 use crate::interrupt::detached;
 
 /// One scan's points and attributes, borrowed.
@@ -36,6 +35,16 @@ impl<'a> ScanRef<'a> {
             origin: scan.sensor_origin_in_world,
             intensity: scan.cloud.intensity.as_deref(),
             temperature: scan.cloud.temperature.as_deref(),
+        }
+    }
+
+    /// The scan as the voxel-planes batch takes it.
+    pub fn slices(&self) -> ScanSlices<'a> {
+        ScanSlices {
+            name: self.name,
+            positions: self.points,
+            attributes: self.attributes(),
+            sensor_origin_in_world: self.origin,
         }
     }
 
@@ -90,40 +99,33 @@ impl<'py> ScanArrays<'py> {
     }
 }
 
-/// Insert one scan into `map` as the command line would see it: non-finite points dropped with
-/// a warning (or refused with `strict_nonfinite`). The map validates before changing, so the
-/// filtering copy is made only when the scan holds such a point. With `keep`, returns what the
-/// insert added ([`VoxelMap::insert_kept`]), so that it can be removed exactly later.
-pub fn insert_finite(
+/// Run `insert` on `scan` the way the command line's readers would hand the scan over: when it
+/// refuses a non-finite point (`nonfinite_at` reads the point's index from its error), the scan
+/// is refused with `strict_nonfinite`, else inserted again without such points (with a
+/// warning). The maps and the batch validate before changing anything, so the filtering copy
+/// is made only for a scan that holds such a point. The insert runs with the GIL released.
+pub fn insert_finite<T: Send, E: Send>(
     py: Python<'_>,
-    map: &mut VoxelMap,
     scan: &ScanRef<'_>,
-    keep: bool,
     strict_nonfinite: bool,
-    prefix: &str,
-) -> PyResult<Option<Contribution>> {
-    let insert = |map: &mut VoxelMap, points: &[Point3<f64>], attributes: PointAttributes<'_>| {
-        if keep {
-            map.insert_kept(points, scan.origin, attributes).map(Some)
-        } else {
-            map.insert(points, scan.origin, attributes).map(|()| None)
-        }
+    nonfinite_at: impl Fn(&E) -> Option<usize>,
+    mut insert: impl FnMut(&ScanRef<'_>) -> Result<T, E> + Send,
+) -> PyResult<Result<T, E>> {
+    let first = detached(py, || insert(scan))?;
+    let Some(index) = first.as_ref().err().and_then(&nonfinite_at) else {
+        return Ok(first);
     };
-    match detached(py, || insert(map, scan.points, scan.attributes()))? {
-        Ok(kept) => Ok(kept),
-        Err(VoxelMapError::NonFinitePoint { index }) => {
-            if strict_nonfinite {
-                return Err(nonfinite_error(scan.name, index));
-            }
-            let finite = keep_finite(scan.points, scan.intensity, scan.temperature);
-            warn_dropped(py, scan.name, finite.dropped)?;
-            let attributes = PointAttributes {
-                intensity: finite.intensity.as_deref(),
-                temperature: finite.temperature.as_deref(),
-            };
-            detached(py, || insert(map, &finite.points, attributes))?
-                .map_err(|e| map_error(e, prefix))
-        }
-        Err(e) => Err(map_error(e, prefix)),
+    if strict_nonfinite {
+        return Err(nonfinite_error(scan.name, index));
     }
+    let finite = keep_finite(scan.points, scan.intensity, scan.temperature);
+    warn_dropped(py, scan.name, finite.dropped)?;
+    let finite_scan = ScanRef {
+        name: scan.name,
+        points: &finite.points,
+        origin: scan.origin,
+        intensity: finite.intensity.as_deref(),
+        temperature: finite.temperature.as_deref(),
+    };
+    detached(py, || insert(&finite_scan))
 }

@@ -12,7 +12,7 @@ use std::path::PathBuf;
 
 use mb_core::{MeshOutput, MesherSettings};
 use mb_voxel_planes::mesher::params_from_settings;
-use mb_voxel_planes::{Contribution, MeshParams};
+use mb_voxel_planes::{Contribution, IncrementalMap, MeshParams, VoxelMapError};
 use pyo3::exceptions::PyKeyError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -29,7 +29,7 @@ use crate::scan_ref::{insert_finite, ScanArrays};
 /// around what changed.
 #[pyclass(module = "meshbench._native", name = "VoxelMap")]
 pub struct PyVoxelMap {
-    map: mb_voxel_planes::VoxelMap,
+    map: IncrementalMap,
     settings: MesherSettings,
     params: MeshParams,
     kept: BTreeMap<u64, Contribution>,
@@ -42,7 +42,7 @@ impl PyVoxelMap {
     fn with_map(map: mb_voxel_planes::VoxelMap, settings: MesherSettings) -> PyResult<Self> {
         let (_, params) = params_from_settings(&settings).map_err(mesh_error)?;
         Ok(Self {
-            map,
+            map: IncrementalMap::new(map),
             settings,
             params,
             kept: BTreeMap::new(),
@@ -85,7 +85,16 @@ impl PyVoxelMap {
     ) -> PyResult<u64> {
         let arrays = ScanArrays::from_py(points, sensor_origin, intensity, temperature)?;
         let scan = arrays.scan_ref()?;
-        let kept = insert_finite(py, &mut self.map, &scan, keep, strict_nonfinite, PREFIX)?;
+        let map = &mut self.map;
+        let kept = insert_finite(py, &scan, strict_nonfinite, nonfinite_at, |s| {
+            let (points, attributes) = (s.points, s.attributes());
+            if keep {
+                map.insert_kept(points, s.origin, attributes).map(Some)
+            } else {
+                map.insert(points, s.origin, attributes).map(|()| None)
+            }
+        })?
+        .map_err(|e| map_error(e, PREFIX))?;
         let id = self.next_scan;
         self.next_scan += 1;
         if let Some(kept) = kept {
@@ -118,7 +127,7 @@ impl PyVoxelMap {
         let map = &mut self.map;
         let params = &self.params;
         let delta = detached(py, || map.update(params))?;
-        MapDelta::new(py, delta, self.map.face_scalars(&self.params))
+        MapDelta::new(py, delta, self.map.map().face_scalars(&self.params))
     }
 
     /// The polygons as of the last `update`, sorted by voxel key.
@@ -131,7 +140,7 @@ impl PyVoxelMap {
     /// `meshbench.Mesh` equal to `meshbench.mesh` of every point inserted and not removed.
     fn mesh<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let mut out = MeshOutput::default();
-        let (map, params, timings) = (&self.map, &self.params, &mut out.timings);
+        let (map, params, timings) = (self.map.map(), &self.params, &mut out.timings);
         let (mesh, _, _) = detached(py, || map.triangle_mesh_timed(params, timings))?;
         out.mesh = mesh;
         mesh_result_to_py(
@@ -148,7 +157,7 @@ impl PyVoxelMap {
     /// A new map of voxels twice as large, merging 2×2×2 voxels (same meshing parameters; no
     /// scan of this map can be removed from it).
     fn coarsen(&self, py: Python<'_>) -> PyResult<PyVoxelMap> {
-        let map = &self.map;
+        let map = self.map.map();
         let coarse = detached(py, || map.coarsen())?;
         let mut settings = self.settings.clone();
         settings.voxel_size = coarse.voxel_size();
@@ -158,7 +167,7 @@ impl PyVoxelMap {
     /// Save the statistics to `path` (compact versioned binary, written atomically). Kept
     /// scans and meshing parameters are not saved.
     fn save(&self, py: Python<'_>, path: PathBuf) -> PyResult<()> {
-        let map = &self.map;
+        let map = self.map.map();
         detached(py, || map.save(&path))?.map_err(|e| map_error(e, PREFIX))
     }
 
@@ -179,25 +188,25 @@ impl PyVoxelMap {
 
     /// Number of occupied voxels.
     fn __len__(&self) -> usize {
-        self.map.len()
+        self.map.map().len()
     }
 
     /// Voxel edge length in metres.
     #[getter]
     fn voxel_size(&self) -> f64 {
-        self.map.voxel_size()
+        self.map.map().voxel_size()
     }
 
     /// Points in the map (inserted and not removed).
     #[getter]
     fn point_count(&self) -> u64 {
-        self.map.point_count()
+        self.map.map().point_count()
     }
 
     /// Bytes of the voxel statistics.
     #[getter]
     fn map_bytes(&self) -> usize {
-        self.map.map_bytes()
+        self.map.map().map_bytes()
     }
 
     /// Bytes of the incremental mesh cache (the plane record of every polygon).
@@ -233,9 +242,9 @@ impl PyVoxelMap {
     fn __repr__(&self) -> String {
         format!(
             "VoxelMap(voxel_size={}, {} voxels, {} points, {} kept scans)",
-            self.map.voxel_size(),
-            self.map.len(),
-            self.map.point_count(),
+            self.map.map().voxel_size(),
+            self.map.map().len(),
+            self.map.map().point_count(),
             self.kept.len()
         )
     }
@@ -245,9 +254,17 @@ impl PyVoxelMap {
     fn resolved_params(&self) -> serde_json::Value {
         use mb_core::Mesher;
         mb_voxel_planes::VoxelPlanesMesher {
-            voxel_size: self.map.voxel_size(),
+            voxel_size: self.map.map().voxel_size(),
             params: self.params,
         }
         .params()
+    }
+}
+
+/// The index of the point a map refused as non-finite.
+fn nonfinite_at(e: &VoxelMapError) -> Option<usize> {
+    match e {
+        VoxelMapError::NonFinitePoint { index } => Some(*index),
+        _ => None,
     }
 }

@@ -10,7 +10,7 @@ use std::time::{Duration, Instant};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use mb_core::{Ensemble, MesherFactory, MesherSettings, Scan};
 use mb_voxel_planes::scene::{building_scene, SweepScanner};
-use mb_voxel_planes::{MeshParams, VoxelMap, VoxelPlanesFactory};
+use mb_voxel_planes::{IncrementalMap, MeshParams, VoxelMap, VoxelPlanesFactory};
 use nalgebra::Point3;
 
 const S: f64 = 0.1;
@@ -68,7 +68,7 @@ fn mesh(c: &mut Criterion) {
 }
 
 fn incremental(c: &mut Criterion) {
-    let mut map = VoxelMap::new(S).expect("map");
+    let mut map = IncrementalMap::with_voxel_size(S).expect("map");
     for (i, o) in [(-12.0, -5.0), (0.0, 4.0), (12.0, -3.0)]
         .into_iter()
         .enumerate()
@@ -100,8 +100,8 @@ fn incremental(c: &mut Criterion) {
         let d = map.update(&params);
         eprintln!(
             "incremental/{name}: map holds {} points in {} voxels; sector scan {} points, {} windows re-solved",
-            map.point_count(),
-            map.len(),
+            map.map().point_count(),
+            map.map().len(),
             sector.cloud.len(),
             d.recomputed
         );

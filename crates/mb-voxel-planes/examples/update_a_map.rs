@@ -8,7 +8,7 @@ use std::collections::BTreeMap;
 use std::error::Error;
 
 use mb_voxel_planes::scene::{building_scene, SweepScanner};
-use mb_voxel_planes::{MeshParams, PointAttributes, VoxelMap};
+use mb_voxel_planes::{IncrementalMap, MeshParams, PointAttributes, VoxelMap};
 use nalgebra::{Point3, Vector3};
 
 fn main() -> Result<(), Box<dyn Error>> {
@@ -24,7 +24,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         .map(|(i, o)| SweepScanner::full(*o, 300_000, i as u64).scan_points(&hall))
         .collect();
     let params = MeshParams::default();
-    let mut map = VoxelMap::new(0.1)?;
+    let mut map = IncrementalMap::with_voxel_size(0.1)?;
     // The polygons the application shows, kept up to date from the deltas alone.
     let mut shown = BTreeMap::new();
 
@@ -78,7 +78,7 @@ fn main() -> Result<(), Box<dyn Error>> {
     let batch = fresh.mesh(&params).polygons;
     let kept: Vec<_> = shown.into_values().collect();
     assert_eq!(kept, batch);
-    assert_eq!(map.to_bytes(), fresh.to_bytes());
+    assert_eq!(map.map().to_bytes(), fresh.to_bytes());
     println!(
         "{} polygons; the updated map equals a fresh one byte for byte",
         kept.len()

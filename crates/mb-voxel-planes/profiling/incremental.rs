@@ -7,7 +7,7 @@ use common::cpu_s;
 use std::time::Instant;
 
 use mb_voxel_planes::scene::{building_scene, SweepScanner};
-use mb_voxel_planes::{MeshParams, VoxelMap};
+use mb_voxel_planes::{IncrementalMap, MeshParams};
 use nalgebra::Point3;
 
 /// 100k points of a sweep of `density` points: full columns over the matching azimuth span.
@@ -24,7 +24,7 @@ fn sector_scan(scene: &[mb_voxel_planes::scene::SceneBox], density: usize) -> mb
 
 fn main() {
     let scene = building_scene();
-    let mut map = VoxelMap::new(0.1).unwrap();
+    let mut map = IncrementalMap::with_voxel_size(0.1).unwrap();
     for (i, o) in [(-12.0, -5.0), (0.0, 4.0), (12.0, -3.0)]
         .into_iter()
         .enumerate()
@@ -44,8 +44,8 @@ fn main() {
     let sector = sector_scan(&scene, density);
     println!(
         "map: {} points, {} voxels; sector: {} points from a {density}-point sweep",
-        map.point_count(),
-        map.len(),
+        map.map().point_count(),
+        map.map().len(),
         sector.cloud.len()
     );
     let threads: usize = std::env::args()

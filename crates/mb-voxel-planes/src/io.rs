@@ -126,6 +126,7 @@ impl VoxelMap {
     pub fn from_bytes(b: &[u8], path: &Path) -> Result<Self, VoxelMapError> {
         let p = || path.to_path_buf();
         let corrupt = |reason: String| VoxelMapError::Corrupt { path: p(), reason };
+        // 1. Magic, then the shortest header any version has (so the version can be read).
         if b.len() < 8 || &b[..8] != MAGIC {
             return Err(VoxelMapError::NotAVoxelMap { path: p() });
         }
@@ -137,6 +138,8 @@ impl VoxelMap {
                 found: b.len() as u64,
             });
         }
+        // Little-endian readers at a byte offset; every offset they are given below lies
+        // inside `b`, which the length checks before each use guarantee.
         let u32_at = |o: usize| u32::from_le_bytes([b[o], b[o + 1], b[o + 2], b[o + 3]]);
         let u64_at = |o: usize| {
             let mut w = [0u8; 8];
@@ -144,6 +147,7 @@ impl VoxelMap {
             u64::from_le_bytes(w)
         };
         let f64_at = |o: usize| f64::from_bits(u64_at(o));
+        // 2. The version decides the header's length (40 bytes before version 3, 120 after).
         let version = u32_at(8);
         if !(1..=FORMAT_VERSION).contains(&version) {
             return Err(VoxelMapError::UnsupportedVersion {
@@ -161,6 +165,10 @@ impl VoxelMap {
                 found: b.len() as u64,
             });
         }
+        // 3. Header fields. The record length follows from the attribute flags, so the file
+        // length must be exactly header + count records + checksum: checked before anything
+        // is allocated (a damaged count cannot ask for a huge vector), and in u128 so that no
+        // count overflows the product.
         let flags = u32_at(12);
         if flags & !3 != 0 {
             return Err(corrupt(format!("unknown header flags {flags:#x}")));
@@ -179,6 +187,8 @@ impl VoxelMap {
                 found: b.len() as u64,
             });
         }
+        // 4. The checksum over everything before it, then the values the checksum cannot
+        // vouch for (a file sealed by a tool with a bad voxel size).
         let body = b.len() - 8;
         if checksum(&b[..body]) != u64_at(body) {
             return Err(corrupt("checksum mismatch".into()));
@@ -195,6 +205,8 @@ impl VoxelMap {
                 "voxel size {voxel_size:e} m is too large: voxel corners would overflow"
             )));
         }
+        // 5. Version 3's sums of the points inserted without a sensor origin (older files have
+        // none: such points were not tracked).
         let unseen = if version >= 3 {
             let i128_at = |o: usize| {
                 let mut w = [0u8; 16];
@@ -216,6 +228,9 @@ impl VoxelMap {
         } else {
             UnseenSums::default()
         };
+        // 6. The records: each key in range and strictly after the previous one (block-major
+        // order; version 1 wrote (x, y, z) order), a count the exact sums allow, finite sums.
+        // The counts must add up to the header's point count.
         let mut voxels = Vec::with_capacity(count as usize);
         let mut prev: Option<VoxelKey> = None;
         let mut total: u64 = 0;
@@ -284,6 +299,8 @@ impl VoxelMap {
                 "voxel counts sum to {total} but the header says {points} points"
             )));
         }
+        // 7. Build the blocks from the sorted records (the map re-meshes fully on its first
+        // update: nothing of a mesh is stored).
         VoxelMap::from_parts(voxel_size, points, hi, ht, unseen, voxels)
     }
 }

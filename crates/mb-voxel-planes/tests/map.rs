@@ -8,8 +8,8 @@ use mb_core::synth::SplitMix64;
 use mb_core::{Ensemble, MeshError, MesherFactory, MesherSettings, PointCloud, Scan};
 use mb_voxel_planes::scene::{building_scene, SweepScanner};
 use mb_voxel_planes::{
-    FillStrategy, MeshParams, Polygon, VoxelMap, VoxelMapError, VoxelPlanesFactory, VoxelPolygons,
-    WindowMode,
+    FillStrategy, IncrementalMap, MeshParams, Polygon, VoxelMap, VoxelMapError, VoxelPlanesFactory,
+    VoxelPolygons, WindowMode,
 };
 use nalgebra::Point3;
 use rustc_hash::FxHashMap;
@@ -77,7 +77,7 @@ fn incremental_equals_batch_under_random_insert_remove() {
                 fill: fills[(seed % 3) as usize],
                 ..MeshParams::default()
             };
-            let mut map = VoxelMap::new(S).unwrap();
+            let mut map = IncrementalMap::with_voxel_size(S).unwrap();
             let mut inside = vec![false; all.len()];
             // A replica fed only by deltas must track the map's polygons.
             let mut replica: FxHashMap<_, Polygon> = FxHashMap::default();
@@ -101,7 +101,11 @@ fn incremental_equals_batch_under_random_insert_remove() {
                     assert_eq!(cur.len(), replica.len());
                     assert!(cur.iter().all(|p| replica.get(&p.key) == Some(p)));
                     // The cache equals a batch mesh of the same map exactly.
-                    assert_eq!(cur, map.mesh(&params).polygons, "seed {seed} step {step}");
+                    assert_eq!(
+                        cur,
+                        map.map().mesh(&params).polygons,
+                        "seed {seed} step {step}"
+                    );
                     let survivors: Vec<&Scan> = all
                         .iter()
                         .zip(&inside)
@@ -122,7 +126,7 @@ fn incremental_equals_batch_under_random_insert_remove() {
 #[test]
 fn removing_everything_empties_the_map() {
     let all = scans(3, 20_000);
-    let mut map = VoxelMap::new(S).unwrap();
+    let mut map = IncrementalMap::with_voxel_size(S).unwrap();
     for s in &all {
         map.insert_scan(s).unwrap();
     }
@@ -132,8 +136,8 @@ fn removing_everything_empties_the_map() {
     for s in &all {
         map.remove_scan(s).unwrap();
     }
-    assert!(map.is_empty());
-    assert_eq!(map.point_count(), 0);
+    assert!(map.map().is_empty());
+    assert_eq!(map.map().point_count(), 0);
     let d = map.update(&params);
     assert_eq!(d.deleted.len(), first.changed.len());
     assert!(map.current_mesh().is_empty());
@@ -248,13 +252,13 @@ fn save_load_round_trip_and_damaged_files() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("hall.vxm");
     map.save(&path).unwrap();
-    let mut back = VoxelMap::load(&path).unwrap();
+    let back = VoxelMap::load(&path).unwrap();
     assert_eq!(back.voxels(), map.voxels());
     assert_eq!(back.point_count(), map.point_count());
     assert_eq!(back.has_attributes(), (true, true));
     let params = MeshParams::default();
     assert_eq!(back.mesh(&params), map.mesh(&params));
-    assert!(back.update(&params).full);
+    assert!(IncrementalMap::new(back.clone()).update(&params).full);
     assert_eq!(back.to_bytes(), std::fs::read(&path).unwrap());
     let bytes = std::fs::read(&path).unwrap();
     let bytes_per_voxel = (bytes.len() - 128) as f64 / map.len() as f64;

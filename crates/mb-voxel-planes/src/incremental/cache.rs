@@ -5,8 +5,8 @@ use crate::key::{KeyMap, VoxelKey};
 use crate::mesh::params::MeshParams;
 use crate::mesh::plane_record::PlaneRecord;
 
-/// The cache of incremental meshing, owned by the map: the plane records of the last
-/// [`crate::VoxelMap::update`] by block, and the parameters they were solved with.
+/// The cache of incremental meshing, owned by the [`crate::incremental::IncrementalMap`]:
+/// the plane records of its last update by block, and the parameters they were solved with.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct MeshCache {
     /// Plane records by block key (block units).

@@ -3,7 +3,7 @@
 use crate::key::VoxelKey;
 use crate::mesh::polygon::Polygon;
 
-/// The change produced by one [`crate::VoxelMap::update`].
+/// The change produced by one [`crate::incremental::IncrementalMap::update`].
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct MeshDelta {
     /// Voxels whose polygon is new or different, with the new polygon, sorted by key.

@@ -1,5 +1,6 @@
-//! Incremental meshing: the cache of plane records the map owns, which blocks a change
-//! affects, and the update that re-solves only their windows.
+//! Incremental meshing: the map kept meshed ([`IncrementalMap`]: a map and the cache of its
+//! plane records), which blocks a change affects, and the update that re-solves only their
+//! windows.
 
 pub(crate) mod affected;
 pub(crate) mod cache;
@@ -7,4 +8,8 @@ mod cache_update;
 mod current;
 pub(crate) mod delta;
 pub(crate) mod dilate;
+mod incremental_map;
 mod update;
+
+pub use delta::MeshDelta;
+pub use incremental_map::IncrementalMap;

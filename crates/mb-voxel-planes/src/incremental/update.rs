@@ -7,11 +7,11 @@ use crate::incremental::affected::affected;
 use crate::incremental::cache::{CachedBlock, MeshCache};
 use crate::incremental::cache_update::CacheUpdate;
 use crate::incremental::delta::MeshDelta;
+use crate::incremental::incremental_map::IncrementalMap;
 use crate::key::{KeyMap, VoxelKey};
-use crate::map::VoxelMap;
 use crate::mesh::params::MeshParams;
 use crate::mesh::plane_record::PlaneRecord;
-use crate::mesh::solve_block::{solve_block, SolveScratch, PHASES};
+use crate::mesh::solve_block::{solve_block, BlockJob, SolveMode, SolveScratch, PHASES};
 
 /// The run length that gives each thread one run of consecutive items (`with_min_len`), so a
 /// fold makes one output per thread and the join copies at most once.
@@ -28,24 +28,24 @@ pub(crate) fn concat<T>(mut a: Vec<T>, mut b: Vec<T>) -> Vec<T> {
     a
 }
 
-impl VoxelMap {
+impl IncrementalMap {
     /// Re-mesh what changed since the last update and return the delta. The first update (or
     /// one with different parameters, or after `load`/`coarsen`) re-meshes everything. After
-    /// it, [`VoxelMap::polygons`] equals `self.mesh(params).polygons` exactly.
+    /// it, [`IncrementalMap::polygons`] equals `self.map().mesh(params).polygons` exactly.
     ///
     /// Only the windows that may contain a changed voxel are re-solved: the changed voxels
     /// become per-block bit masks, dilated by the window's reach with word shifts, and each
     /// affected block is solved like the batch path does, against its cached plane records.
     pub fn update(&mut self, params: &MeshParams) -> MeshDelta {
-        let dirty = self.take_dirty();
+        let dirty = self.map.take_dirty();
         let same_params = self.cache.params.as_ref() == Some(params);
         match dirty {
-            Some(d) if same_params && d.len() * 4 <= self.len() => self.update_dirty(d, params),
+            Some(d) if same_params && d.len() * 4 <= self.map.len() => self.update_dirty(d, params),
             _ => self.update_full(params),
         }
     }
 
-    /// The incremental part of [`VoxelMap::update`]: re-solve the windows around `dirty`.
+    /// The incremental part of [`IncrementalMap::update`]: re-solve the windows around `dirty`.
     #[inline(never)]
     fn update_dirty(&mut self, dirty: Vec<VoxelKey>, params: &MeshParams) -> MeshDelta {
         let mut masks: KeyMap<Mask> =
@@ -68,7 +68,7 @@ impl VoxelMap {
         if params.fill.uses_levels() {
             self.add_fill_jobs(&dirty_blocks, &mut jobs);
         }
-        let this = &*self;
+        let this = &self.map;
         let masks = &masks;
         let empty = Block::default();
         // One run of consecutive blocks per thread appends its polygons to one delta (in block
@@ -100,18 +100,20 @@ impl VoxelMap {
                 |(mut delta, mut blocks, mut bufs), (bk, m, force, cached)| {
                     let block = this.block(bk).unwrap_or(&empty);
                     let mut up = CacheUpdate::new(bk, this.voxel_size(), cached, &mut delta);
-                    let solved = solve_block(
-                        this,
-                        bk,
-                        block,
-                        &m,
+                    let job = BlockJob {
+                        map: this,
                         params,
-                        Some((masks, &force)),
-                        None,
-                        &mut bufs,
-                        &mut [0.0; PHASES],
-                        |l, p| up.put(l, p),
-                    );
+                        key: bk,
+                        block,
+                        mask: &m,
+                    };
+                    let mode = SolveMode::Changed {
+                        changed: masks,
+                        force: &force,
+                    };
+                    let solved = solve_block(job, mode, &mut bufs, &mut [0.0; PHASES], |l, p| {
+                        up.put(l, p)
+                    });
                     blocks.push((bk, up.finish()));
                     delta.recomputed += solved;
                     (delta, blocks, bufs)
@@ -158,7 +160,7 @@ impl VoxelMap {
         let mut at: KeyMap<usize> = jobs.iter().enumerate().map(|(i, j)| (j.0, i)).collect();
         let mut extra = Vec::new();
         for bk in around.into_keys() {
-            let Some(block) = self.block(bk) else {
+            let Some(block) = self.map.block(bk) else {
                 continue;
             };
             let index = at.get(&bk).copied();
@@ -196,20 +198,21 @@ impl VoxelMap {
         }
     }
 
-    /// The full part of [`VoxelMap::update`]: solve every window (as [`VoxelMap::mesh`] does),
+    /// The full part of [`IncrementalMap::update`]: solve every window (as
+    /// [`crate::map::VoxelMap::mesh`] does),
     /// keep the plane records, and hand out the polygons whose record changed.
     fn update_full(&mut self, params: &MeshParams) -> MeshDelta {
-        let blocks = self.sorted_blocks();
-        let (runs, _) = self.solve_runs(
+        let blocks = self.map.sorted_blocks();
+        let (runs, _) = self.map.solve_runs(
             &blocks,
             params,
             Vec::with_capacity,
             |out: &mut Vec<(VoxelKey, PlaneRecord)>, k, r| out.push((k, *r)),
         );
         drop(blocks);
-        let s = self.voxel_size();
+        let s = self.map.voxel_size();
         let mut delta = MeshDelta {
-            recomputed: self.len(),
+            recomputed: self.map.len(),
             full: true,
             ..MeshDelta::default()
         };

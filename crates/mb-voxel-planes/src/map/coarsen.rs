@@ -3,7 +3,6 @@
 use rayon::prelude::*;
 
 use crate::block::{key_at, local_of, mask_iter, PendingVoxel};
-use crate::incremental::cache::MeshCache;
 use crate::key::shard_of_block;
 use crate::map::layout::SHARDS;
 use crate::map::shard::Shard;
@@ -25,7 +24,6 @@ impl VoxelMap {
             track_changes: self.track_changes,
             all_dirty: true,
             unseen: self.unseen.halved(),
-            cache: MeshCache::default(),
         };
         let with_attrs = self.has_intensity || self.has_temperature;
         let mut pending: Vec<Vec<PendingVoxel>> = vec![Vec::new(); SHARDS];

@@ -36,8 +36,9 @@ impl Contribution {
         self.partials
             .iter()
             .map(|p| {
-                p.entries.capacity() * std::mem::size_of::<(crate::VoxelKey, crate::VoxelStats)>()
-                    + p.attrs.capacity() * std::mem::size_of::<crate::AttrSums>()
+                p.entries.capacity()
+                    * std::mem::size_of::<(crate::key::VoxelKey, crate::stats::VoxelStats)>()
+                    + p.attrs.capacity() * std::mem::size_of::<crate::stats::AttrSums>()
                     + p.order.capacity() * 4
             })
             .sum::<usize>()

@@ -4,20 +4,20 @@ use nalgebra::Point3;
 use rayon::prelude::*;
 
 use crate::block::{key_at, local_of, mask_iter, Block};
-use crate::incremental::cache::MeshCache;
+use crate::error::VoxelMapError;
 use crate::key::{shard_of_block, KeyMap, VoxelKey};
 use crate::map::shard::Shard;
 use crate::map::unseen::UnseenSums;
 use crate::stats::{AttrSums, VoxelStats};
-use crate::VoxelMapError;
 
 use crate::map::layout::SHARDS;
 
 /// The sparse voxel map: per occupied voxel of edge `s`, the sufficient statistics of its
-/// points ([`VoxelStats`]), the attribute sums, and (for incremental meshing) the cached polygon.
+/// points ([`VoxelStats`]) and the attribute sums, with the list of voxels changed since it
+/// was last meshed.
 ///
-/// Points can be inserted and removed scan by scan at any time; [`VoxelMap::update`] re-meshes
-/// only what changed. All results are independent of the rayon thread count: points are
+/// Points can be inserted and removed scan by scan at any time; the incremental layer's
+/// `IncrementalMap` keeps a map meshed and re-meshes only what changed. All results are independent of the rayon thread count: points are
 /// accumulated in fixed chunks of 32,768 and merged into 32 fixed shards in chunk order.
 #[derive(Debug, Clone)]
 pub struct VoxelMap {
@@ -33,8 +33,6 @@ pub struct VoxelMap {
     pub(crate) all_dirty: bool,
     /// The points inserted without a sensor origin (orientation of the voxels they fill).
     pub(crate) unseen: UnseenSums,
-    /// The plane records of the last update (incremental meshing).
-    pub(crate) cache: MeshCache,
 }
 
 impl VoxelMap {
@@ -53,12 +51,11 @@ impl VoxelMap {
             track_changes: true,
             all_dirty: false,
             unseen: UnseenSums::default(),
-            cache: MeshCache::default(),
         })
     }
 
-    /// Turn change tracking off (batch use: nothing is recorded for [`VoxelMap::update`], which
-    /// then re-meshes everything). Saves 12 bytes per touched voxel and chunk.
+    /// Turn change tracking off (batch use: nothing is recorded for an incremental update,
+    /// which then re-meshes everything). Saves 12 bytes per touched voxel and chunk.
     pub fn without_change_tracking(mut self) -> Self {
         self.track_changes = false;
         self.all_dirty = true;
@@ -148,7 +145,7 @@ impl VoxelMap {
     }
 
     /// Bytes of heap memory held by the map (block tables with their control bytes and slack,
-    /// statistics and attribute arrays, pending change lists), excluding the polygon cache.
+    /// statistics and attribute arrays, pending change lists).
     pub fn map_bytes(&self) -> usize {
         fn table<V>(m: &KeyMap<V>) -> usize {
             let cap = m.capacity();
@@ -173,11 +170,6 @@ impl VoxelMap {
             .sum::<usize>()
             + std::mem::size_of::<Self>()
             + self.shards.capacity() * std::mem::size_of::<Shard>()
-    }
-
-    /// Bytes held by the cache of incremental meshing (a 64-byte plane record per polygon).
-    pub fn cache_bytes(&self) -> usize {
-        self.cache.heap_bytes()
     }
 
     /// Release slack capacity of the tables.

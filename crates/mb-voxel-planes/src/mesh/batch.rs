@@ -12,7 +12,7 @@ use crate::mesh::block_rows::BlockRows;
 use crate::mesh::params::MeshParams;
 use crate::mesh::plane_record::PlaneRecord;
 use crate::mesh::polygon::{Polygon, VoxelPolygons, NO_POLYGON};
-use crate::mesh::solve_block::{solve_block, SolveScratch, PHASES};
+use crate::mesh::solve_block::{solve_block, BlockJob, SolveMode, SolveScratch, PHASES};
 use crate::mesh::triangulate::{batch_run, join, FaceScalars, MeshArrays, MeshBuilder};
 
 /// Cut the polygon of record `r` (voxel `key`) straight into the end of `out`, if its plane
@@ -178,14 +178,16 @@ impl VoxelMap {
                 break;
             };
             let near = rows.around(i);
-            solve_block(
-                self,
-                *bk,
-                b,
-                &b.occ,
+            let job = BlockJob {
+                map: self,
                 params,
-                None,
-                Some(&near),
+                key: *bk,
+                block: b,
+                mask: &b.occ,
+            };
+            solve_block(
+                job,
+                SolveMode::Batch { near: &near },
                 &mut bufs,
                 times,
                 |l, r| {

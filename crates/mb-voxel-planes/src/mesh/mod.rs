@@ -24,7 +24,6 @@ mod cut_tests;
 #[cfg(test)]
 mod triangulate_tests;
 
-pub use crate::incremental::delta::MeshDelta;
 pub use params::{FillStrategy, MeshParams, PlanarityClass, WindowMode, MAX_FILL_LEVELS};
 pub use polygon::{PlaneSource, Polygon, VoxelPolygons, MAX_POLYGON_VERTICES};
 pub use triangulate::{polygons_to_mesh, FaceScalars};

@@ -30,37 +30,71 @@ pub(crate) struct SolveScratch {
     pub(crate) level_fits: LevelFits,
 }
 
-/// Solve the windows of the voxels of block `bk` selected by `mask` (local order): merge the
-/// window (neighbours found through the block masks), fit. Calls `emit(local, record)` for
+/// Which voxels of a block [`solve_block`] solves, and how it finds the neighbouring blocks:
+/// the batch pass and the incremental update.
+pub(crate) enum SolveMode<'a> {
+    /// The batch pass over the sorted blocks: every selected voxel is solved; the 27 blocks
+    /// around are known to the caller ([`BlockRows`](crate::mesh::block_rows::BlockRows)).
+    Batch {
+        /// The blocks around, indexed `(dx + 1) * 9 + (dy + 1) * 3 + (dz + 1)`.
+        near: &'a [Option<&'a Block>; 27],
+    },
+    /// The incremental update: a selected voxel is solved only if it or a voxel of its window
+    /// changed, or it is forced; the blocks around are looked up as needed.
+    Changed {
+        /// The change masks by block key (block units).
+        changed: &'a KeyMap<Mask>,
+        /// The voxels of this block to re-solve whatever their window.
+        force: &'a Mask,
+    },
+}
+
+/// What [`solve_block`] solves: the map and parameters, one block and the voxels of it.
+pub(crate) struct BlockJob<'a> {
+    /// The map the windows are read from.
+    pub(crate) map: &'a VoxelMap,
+    /// The meshing parameters.
+    pub(crate) params: &'a MeshParams,
+    /// The block's key (block units).
+    pub(crate) key: VoxelKey,
+    /// The block (empty when it lost every voxel).
+    pub(crate) block: &'a Block,
+    /// The voxels to solve (local order).
+    pub(crate) mask: &'a Mask,
+}
+
+/// Solve the windows of the voxels of `job.block` selected by `job.mask` (local order): merge
+/// the window (neighbours found through the block masks), fit. Calls `emit(local, record)` for
 /// every selected local index (`None` for an unoccupied one or one without a plane), which
 /// cuts the polygon where it is wanted, and adds the CPU time of the phases (window, fit,
 /// fill, emit) to `times`. A voxel whose window has no plane gets the fill's record
-/// ([`fill_record`]). With `changed` (change masks by block, and the voxels of this block to
-/// re-solve regardless), a selected voxel is skipped (no `emit`) unless it or a voxel of its
-/// window changed, or it is forced. The neighbouring blocks are
-/// `near` when the caller knows them ([`BlockRows`]), else looked up as needed. Returns the number
-/// of windows solved.
-#[allow(clippy::too_many_arguments)]
+/// ([`fill_record`]). In [`SolveMode::Changed`], a selected voxel is skipped (no `emit`)
+/// unless it or a voxel of its window changed, or it is forced. Returns the number of
+/// windows solved.
 pub(crate) fn solve_block(
-    map: &VoxelMap,
-    bk: VoxelKey,
-    block: &Block,
-    mask: &Mask,
-    params: &MeshParams,
-    changed: Option<(&KeyMap<Mask>, &Mask)>,
-    near: Option<&[Option<&Block>; 27]>,
+    job: BlockJob<'_>,
+    mode: SolveMode<'_>,
     bufs: &mut SolveScratch,
     times: &mut [f64; PHASES],
     mut emit: impl FnMut(u16, Option<&PlaneRecord>),
 ) -> usize {
+    let BlockJob {
+        map,
+        params,
+        key: bk,
+        block,
+        mask,
+    } = job;
     let t0 = Instant::now();
     let lookup = |k| map.block(k);
-    let mut nh = match near {
-        Some(near) => BlockNeighbourhood::known(bk, lookup, near),
-        None => BlockNeighbourhood::new(bk, lookup),
+    let (mut nh, force, mut dirty) = match mode {
+        SolveMode::Batch { near } => (BlockNeighbourhood::known(bk, lookup, near), None, None),
+        SolveMode::Changed { changed, force } => (
+            BlockNeighbourhood::new(bk, lookup),
+            Some(force),
+            Some(BlockNeighbourhood::new(bk, move |k| changed.get(&k))),
+        ),
     };
-    let force = changed.map(|(_, f)| f);
-    let mut dirty = changed.map(|(m, _)| BlockNeighbourhood::new(bk, move |k| m.get(&k)));
     bufs.at.clear();
     let mut used = 0;
     for l in mask_iter(mask) {

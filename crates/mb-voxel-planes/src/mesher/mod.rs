@@ -1,4 +1,8 @@
-//! The `Mesher` / `MesherFactory` / `IncrementalMesher` implementations.
+//! The `Mesher` / `MesherFactory` / `StreamingMesher` / `IncrementalMesher` implementations,
+//! all on the one batch path of [`VoxelPlanesBatch`] (scans borrowed as slices) or the
+//! [`IncrementalMap`].
+
+mod batch;
 
 use std::time::Instant;
 
@@ -9,9 +13,13 @@ use mb_core::{
 };
 use nalgebra::Point3;
 
+pub use batch::{ScanSlices, VoxelPlanesBatch};
+
 use crate::error::VoxelMapError;
+use crate::incremental::IncrementalMap;
 use crate::map::{PointAttributes, VoxelMap};
 use crate::mesh::{FillStrategy, MeshParams, WindowMode, MAX_FILL_LEVELS};
+use batch::insert_error;
 
 /// The registered name.
 pub const NAME: &str = "voxel-planes";
@@ -61,8 +69,6 @@ const PARAMS: &[ParamSpec] = &[
     },
 ];
 
-/// What the evaluation's ablation varies: every window mode (`single` is the plane fit without
-/// a window).
 /// The variants `meshbench eval` measures beside the default: the window (the paper slides
 /// the octant window) and the fill (the paper leaves voxels without a plane empty).
 const ABLATIONS: &[Ablation] = &[
@@ -151,17 +157,13 @@ impl MesherFactory for VoxelPlanesFactory {
         &self,
         settings: &MesherSettings,
     ) -> Option<Result<Box<dyn StreamingMesher>, MeshError>> {
-        Some(params_from_settings(settings).and_then(|(s, params)| {
-            let map = VoxelMap::new(s).map_err(map_err)?.without_change_tracking();
-            Ok(Box::new(VoxelPlanesStreaming {
-                map,
-                params,
+        Some(VoxelPlanesBatch::from_settings(settings).map(|batch| {
+            Box::new(VoxelPlanesStreaming {
+                batch,
                 scan: String::new(),
                 sensor_origin_in_world: None,
                 scan_points: 0,
-                points: 0,
-                accumulate: std::time::Duration::ZERO,
-            }) as Box<dyn StreamingMesher>)
+            }) as Box<dyn StreamingMesher>
         }))
     }
 
@@ -170,13 +172,15 @@ impl MesherFactory for VoxelPlanesFactory {
         settings: &MesherSettings,
     ) -> Option<Result<Box<dyn IncrementalMesher>, MeshError>> {
         Some(params_from_settings(settings).and_then(|(s, params)| {
-            let map = VoxelMap::new(s).map_err(map_err)?;
+            let map = IncrementalMap::new(VoxelMap::new(s).map_err(map_err)?);
             Ok(Box::new(VoxelPlanesIncremental { map, params }) as Box<dyn IncrementalMesher>)
         }))
     }
 }
 
-fn map_err(e: VoxelMapError) -> MeshError {
+/// A map's error as the mesher's: a bad voxel size is a bad parameter, anything else a
+/// failure of `voxel-planes`.
+pub(crate) fn map_err(e: VoxelMapError) -> MeshError {
     match e {
         VoxelMapError::InvalidVoxelSize(v) => MeshError::invalid(
             "voxel_size",
@@ -224,23 +228,11 @@ impl Mesher for VoxelPlanesMesher {
     /// of blocks that the threads meshed).
     fn mesh(&self, input: &Ensemble) -> Result<MeshOutput, MeshError> {
         check_input(input)?;
-        let mut out = MeshOutput::default();
-        let t0 = Instant::now();
-        let mut map = VoxelMap::new(self.voxel_size)
-            .map_err(map_err)?
-            .without_change_tracking();
+        let mut batch = VoxelPlanesBatch::new(self.voxel_size, self.params)?;
         for scan in &input.scans {
-            map.insert_scan(scan).map_err(|e| match e {
-                VoxelMapError::NonFinitePoint { index } => MeshError::NonFiniteInput {
-                    scan: scan.name.clone(),
-                    index,
-                },
-                e => map_err(e),
-            })?;
+            batch.insert(ScanSlices::of_scan(scan))?;
         }
-        out.timings.push("accumulate", t0.elapsed());
-        mesh_map(&map, &self.params, input.point_count() as u64, &mut out);
-        Ok(out)
+        batch.finish()
     }
 }
 
@@ -268,14 +260,11 @@ pub fn mesh_map(map: &VoxelMap, params: &MeshParams, points: u64, out: &mut Mesh
 /// [`VoxelPlanesMesher`] on the same scans.
 #[derive(Debug, Clone)]
 pub struct VoxelPlanesStreaming {
-    map: VoxelMap,
-    params: MeshParams,
+    batch: VoxelPlanesBatch,
     scan: String,
     sensor_origin_in_world: Option<Point3<f64>>,
-    /// Points pushed so far in the current scan (for error indices) and in all.
+    /// Points pushed so far in the current scan (for error indices).
     scan_points: usize,
-    points: u64,
-    accumulate: std::time::Duration,
 }
 
 impl StreamingMesher for VoxelPlanesStreaming {
@@ -286,68 +275,50 @@ impl StreamingMesher for VoxelPlanesStreaming {
     }
 
     fn push(&mut self, chunk: &PointCloud) -> Result<(), MeshError> {
-        let t0 = Instant::now();
-        self.map
-            .insert(
-                &chunk.positions,
-                self.sensor_origin_in_world,
-                PointAttributes::of_cloud(chunk),
-            )
-            .map_err(|e| match e {
-                VoxelMapError::NonFinitePoint { index } => MeshError::NonFiniteInput {
-                    scan: self.scan.clone(),
-                    index: self.scan_points + index,
-                },
-                e => map_err(e),
-            })?;
+        let part = ScanSlices {
+            name: &self.scan,
+            positions: &chunk.positions,
+            attributes: PointAttributes::of_cloud(chunk),
+            sensor_origin_in_world: self.sensor_origin_in_world,
+        };
+        self.batch.insert_from(part, self.scan_points)?;
         self.scan_points += chunk.positions.len();
-        self.points += chunk.positions.len() as u64;
-        self.accumulate += t0.elapsed();
         Ok(())
     }
 
     fn state_bytes(&self) -> usize {
-        self.map.map_bytes()
+        self.batch.map().map_bytes()
     }
 
     fn bytes_per_voxel(&self) -> f64 {
         // The block store's measured cost (statistics and a share of the block tables).
-        if self.map.is_empty() {
+        let map = self.batch.map();
+        if map.is_empty() {
             96.0
         } else {
-            self.map.map_bytes() as f64 / self.map.len() as f64
+            map.map_bytes() as f64 / map.len() as f64
         }
     }
 
     fn finish(self: Box<Self>) -> Result<MeshOutput, MeshError> {
-        if self.map.is_empty() {
-            return Err(MeshError::EmptyInput);
-        }
-        let mut out = MeshOutput::default();
-        out.timings.push("accumulate", self.accumulate);
-        mesh_map(&self.map, &self.params, self.points, &mut out);
-        Ok(out)
+        self.batch.finish()
     }
 }
 
-/// The incremental voxel-planes mesher: a [`VoxelMap`] plus parameters.
+/// The incremental voxel-planes mesher: an [`IncrementalMap`] plus parameters.
 #[derive(Debug, Clone)]
 pub struct VoxelPlanesIncremental {
-    /// The map (public so callers can remove scans, save, coarsen).
-    pub map: VoxelMap,
+    /// The map kept meshed (public so callers can remove scans, save, coarsen).
+    pub map: IncrementalMap,
     /// Meshing parameters.
     pub params: MeshParams,
 }
 
 impl IncrementalMesher for VoxelPlanesIncremental {
     fn insert(&mut self, scan: &Scan) -> Result<(), MeshError> {
-        self.map.insert_scan(scan).map_err(|e| match e {
-            VoxelMapError::NonFinitePoint { index } => MeshError::NonFiniteInput {
-                scan: scan.name.clone(),
-                index,
-            },
-            e => map_err(e),
-        })
+        self.map
+            .insert_scan(scan)
+            .map_err(|e| insert_error(&scan.name, 0, e))
     }
 
     fn update(&mut self) -> Result<UpdateStats, MeshError> {
