@@ -9,24 +9,20 @@
 //! not depend on point order, chunking, merges or thread count; voxels whose window has no
 //! plane take one from the coarser levels `2s`, `4s`, `8s` ([`FillStrategy`]).
 //!
-//! The layers, lowest first; a module imports only from its own layer or those below
-//! (`layers.txt`, checked by `tests/layers.rs`):
-//! 1. `key`, `stats`, `eigen`, `error`, `scene`: voxel keys, exact statistics, the closed-form
-//!    3×3 eigen-solver, errors, a simulated test scene;
-//! 2. `block`: 8×8×8 blocks of voxels (occupancy mask and packed statistics);
-//! 3. `map`, `io`: the sparse store [`VoxelMap`] (insert, remove, merge, coarsen) and its file
-//!    format;
-//! 4. `mesh`: parameters, plane records, the window, fit, fill, plane–cube cut, triangulation
-//!    and the batch pass ([`VoxelMap::mesh`]);
-//! 5. `incremental`: the map kept meshed ([`IncrementalMap`]: the map and the cache of its
-//!    plane records) and the update that re-solves only what changed ([`MeshDelta`]);
-//! 6. `mesher`: the harness's `Mesher` / `MesherFactory` implementations ([`VoxelPlanesFactory`])
-//!    and the batch path on borrowed scans ([`VoxelPlanesBatch`]).
+//! The modules form layers, lowest first; a module imports only from its own layer or those
+//! below (`layers.txt`, checked by `tests/layers.rs`):
+//! `stats` (exact sums) | `eigen` (closed-form 3×3 solver) | `scene` (a simulated hall);
+//! `key`; `error`; `block` (8×8×8 voxels: occupancy mask and packed statistics);
+//! `map` (the store [`VoxelMap`]: insert, remove, merge, coarsen); `io` (its file format) |
+//! `mesh` (window, fit, fill, plane–cube cut, triangulation, the batch [`VoxelMap::mesh`]);
+//! `incremental` ([`IncrementalMap`]: a map and the cache of its plane records, re-meshed where
+//! it changed); `mesher` (the harness's meshers, one batch path on borrowed scans:
+//! [`VoxelPlanesBatch`]).
 //!
-//! Throughput: `cargo bench -p mb-voxel-planes --bench voxel_planes -- 'ingest|mesh'` prints
-//! points ingested and voxels meshed per second on the simulated hall of [`scene`] at
-//! s = 0.1 m; the figures, the error measured on real clouds and their history are in
-//! `benches/README.md`.
+//! Throughput: on one core of the project's 2-core VM about 37 M points/s ingested and 3 M
+//! voxels/s meshed (the simulated hall of [`scene`], s = 0.1 m;
+//! `cargo bench -p mb-voxel-planes --bench voxel_planes -- 'ingest|mesh'`; figures and their
+//! history in `benches/README.md`).
 //!
 //! ## Example
 //! ```

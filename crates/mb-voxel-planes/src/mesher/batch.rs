@@ -8,7 +8,7 @@ use nalgebra::Point3;
 use crate::error::VoxelMapError;
 use crate::map::{PointAttributes, VoxelMap};
 use crate::mesh::MeshParams;
-use crate::mesher::{map_err, mesh_map, params_from_settings};
+use crate::mesher::factory::{map_err, params_from_settings};
 
 /// One scan borrowed as slices: world-frame positions, optional per-point attributes and the
 /// sensor origin that orients the normals.
@@ -147,4 +147,22 @@ pub(crate) fn insert_error(scan: &str, first: usize, e: VoxelMapError) -> MeshEr
         },
         e => map_err(e),
     }
+}
+
+/// Mesh a built map into `out`: the phases after `accumulate` and the counters
+/// (`occupied_voxels`, `polygons`, `planar_voxels`, `map_bytes`, `map_bytes_per_voxel`,
+/// `points`) that [`VoxelPlanesMesher`] reports, for callers that build the map themselves.
+pub fn mesh_map(map: &VoxelMap, params: &MeshParams, points: u64, out: &mut MeshOutput) {
+    let (mesh, polygons, planar) = map.triangle_mesh_timed(params, &mut out.timings);
+    out.mesh = mesh;
+    let c = &mut out.counters;
+    c.insert("occupied_voxels".into(), map.len() as f64);
+    c.insert("polygons".into(), polygons as f64);
+    c.insert("planar_voxels".into(), planar as f64);
+    c.insert("map_bytes".into(), map.map_bytes() as f64);
+    c.insert(
+        "map_bytes_per_voxel".into(),
+        map.map_bytes() as f64 / map.len().max(1) as f64,
+    );
+    c.insert("points".into(), points as f64);
 }
