@@ -60,7 +60,7 @@ impl VoxelMap {
         }
     }
 
-    /// Mesh the whole map (batch). Does not touch the incremental cache.
+    /// Mesh the whole map (batch).
     pub fn mesh(&self, params: &MeshParams) -> VoxelPolygons {
         self.mesh_timed(params, &mut PhaseTimings::default())
     }
