@@ -25,7 +25,6 @@ mod cut_tests;
 #[cfg(test)]
 mod triangulate_tests;
 
-pub use crate::incremental::delta::MeshDelta;
 pub use params::{
     Extent, FillStrategy, MeshParams, PlanarityClass, WindowMode, DEFAULT_EXTENT_FLOOR,
     DEFAULT_EXTENT_SIGMA, MAX_FILL_LEVELS,

@@ -1,20 +1,20 @@
-//! The `Mesher` / `MesherFactory` / `IncrementalMesher` implementations.
-
-use std::time::Instant;
+//! The factory: parameters, ablations, and the batch, streaming and incremental meshers it
+//! creates.
 
 use mb_core::{
-    check_input, Ablation, Ensemble, IncrementalMesher, MeshError, MeshOutput, Mesher,
-    MesherFactory, MesherSettings, ParamKind, ParamSpec, PointCloud, Scan, StreamingMesher,
-    TriangleMesh, UpdateStats,
+    Ablation, IncrementalMesher, MeshError, Mesher, MesherFactory, MesherSettings, ParamKind,
+    ParamSpec, StreamingMesher,
 };
-use nalgebra::Point3;
 
 use crate::error::VoxelMapError;
-use crate::map::{PointAttributes, VoxelMap};
+use crate::incremental::IncrementalMap;
+use crate::map::VoxelMap;
 use crate::mesh::{Extent, FillStrategy, MeshParams, WindowMode, MAX_FILL_LEVELS};
-
-/// The registered name.
-pub const NAME: &str = "voxel-planes";
+use crate::mesher::batch::VoxelPlanesBatch;
+use crate::mesher::batch_mesher::VoxelPlanesMesher;
+use crate::mesher::incremental::VoxelPlanesIncremental;
+use crate::mesher::streaming::VoxelPlanesStreaming;
+use crate::mesher::NAME;
 
 const PARAMS: &[ParamSpec] = &[
     ParamSpec {
@@ -209,18 +209,11 @@ impl MesherFactory for VoxelPlanesFactory {
         &self,
         settings: &MesherSettings,
     ) -> Option<Result<Box<dyn StreamingMesher>, MeshError>> {
-        Some(params_from_settings(settings).and_then(|(s, params)| {
-            let map = VoxelMap::new(s).map_err(map_err)?.without_change_tracking();
-            Ok(Box::new(VoxelPlanesStreaming {
-                map,
-                params,
-                scan: String::new(),
-                sensor_origin_in_world: None,
-                scan_points: 0,
-                points: 0,
-                accumulate: std::time::Duration::ZERO,
-            }) as Box<dyn StreamingMesher>)
-        }))
+        Some(
+            VoxelPlanesBatch::from_settings(settings).map(|batch| {
+                Box::new(VoxelPlanesStreaming::new(batch)) as Box<dyn StreamingMesher>
+            }),
+        )
     }
 
     fn create_incremental(
@@ -228,13 +221,15 @@ impl MesherFactory for VoxelPlanesFactory {
         settings: &MesherSettings,
     ) -> Option<Result<Box<dyn IncrementalMesher>, MeshError>> {
         Some(params_from_settings(settings).and_then(|(s, params)| {
-            let map = VoxelMap::new(s).map_err(map_err)?;
+            let map = IncrementalMap::new(VoxelMap::new(s).map_err(map_err)?);
             Ok(Box::new(VoxelPlanesIncremental { map, params }) as Box<dyn IncrementalMesher>)
         }))
     }
 }
 
-fn map_err(e: VoxelMapError) -> MeshError {
+/// A map's error as the mesher's: a bad voxel size is a bad parameter, anything else a
+/// failure of `voxel-planes`.
+pub(crate) fn map_err(e: VoxelMapError) -> MeshError {
     match e {
         VoxelMapError::InvalidVoxelSize(v) => MeshError::invalid(
             "voxel_size",
@@ -245,183 +240,5 @@ fn map_err(e: VoxelMapError) -> MeshError {
             mesher: NAME.into(),
             message: e.to_string(),
         },
-    }
-}
-
-/// The batch voxel-planes mesher.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct VoxelPlanesMesher {
-    /// Voxel edge in metres.
-    pub voxel_size: f64,
-    /// Meshing parameters.
-    pub params: MeshParams,
-}
-
-impl Mesher for VoxelPlanesMesher {
-    fn name(&self) -> &'static str {
-        NAME
-    }
-
-    fn params(&self) -> serde_json::Value {
-        serde_json::json!({
-            "voxel_size": self.voxel_size,
-            "window": self.params.window.as_str(),
-            "min_points": self.params.min_points,
-            "planarity_min": self.params.planarity_min,
-            "skip_nonplanar": self.params.skip_nonplanar,
-            "fill": self.params.fill.as_str(),
-            "fill_levels": self.params.fill_levels,
-            "splat_scale": self.params.splat_scale,
-            "extent": self.params.extent.as_str(),
-            "extent_sigma": self.params.extent_sigma,
-            "extent_floor": self.params.extent_floor,
-        })
-    }
-
-    /// Builds the map from every scan (each scan's `sensor_origin_in_world` orients its
-    /// normals; without one, normals point away from that scan's centroid, or +z where that is
-    /// ambiguous), then meshes it. Phases: `accumulate`, `window`, `fit`, `cut`, `triangulate`
-    /// (polygons are triangulated as they are cut, within `cut`; `triangulate` joins the runs
-    /// of blocks that the threads meshed).
-    fn mesh(&self, input: &Ensemble) -> Result<MeshOutput, MeshError> {
-        check_input(input)?;
-        let mut out = MeshOutput::default();
-        let t0 = Instant::now();
-        let mut map = VoxelMap::new(self.voxel_size)
-            .map_err(map_err)?
-            .without_change_tracking();
-        for scan in &input.scans {
-            map.insert_scan(scan).map_err(|e| match e {
-                VoxelMapError::NonFinitePoint { index } => MeshError::NonFiniteInput {
-                    scan: scan.name.clone(),
-                    index,
-                },
-                e => map_err(e),
-            })?;
-        }
-        out.timings.push("accumulate", t0.elapsed());
-        mesh_map(&map, &self.params, input.point_count() as u64, &mut out);
-        Ok(out)
-    }
-}
-
-/// Mesh a built map into `out`: the phases after `accumulate` and the counters
-/// (`occupied_voxels`, `polygons`, `planar_voxels`, `map_bytes`, `map_bytes_per_voxel`,
-/// `points`) that [`VoxelPlanesMesher`] reports, for callers that build the map themselves.
-pub fn mesh_map(map: &VoxelMap, params: &MeshParams, points: u64, out: &mut MeshOutput) {
-    let (mesh, polygons, planar) = map.triangle_mesh_timed(params, &mut out.timings);
-    out.mesh = mesh;
-    let c = &mut out.counters;
-    c.insert("occupied_voxels".into(), map.len() as f64);
-    c.insert("polygons".into(), polygons as f64);
-    c.insert("planar_voxels".into(), planar as f64);
-    c.insert("map_bytes".into(), map.map_bytes() as f64);
-    c.insert(
-        "map_bytes_per_voxel".into(),
-        map.map_bytes() as f64 / map.len().max(1) as f64,
-    );
-    c.insert("points".into(), points as f64);
-}
-
-/// The streaming voxel-planes mesher: chunks of points go straight into a [`VoxelMap`]
-/// (about 92 bytes per occupied voxel, whatever the number of points), meshed at the end.
-/// The statistics are exact sums, so chunks of any size give exactly the mesh of
-/// [`VoxelPlanesMesher`] on the same scans.
-#[derive(Debug, Clone)]
-pub struct VoxelPlanesStreaming {
-    map: VoxelMap,
-    params: MeshParams,
-    scan: String,
-    sensor_origin_in_world: Option<Point3<f64>>,
-    /// Points pushed so far in the current scan (for error indices) and in all.
-    scan_points: usize,
-    points: u64,
-    accumulate: std::time::Duration,
-}
-
-impl StreamingMesher for VoxelPlanesStreaming {
-    fn begin_scan(&mut self, name: &str, sensor_origin_in_world: Option<Point3<f64>>) {
-        self.scan = name.to_string();
-        self.sensor_origin_in_world = sensor_origin_in_world;
-        self.scan_points = 0;
-    }
-
-    fn push(&mut self, chunk: &PointCloud) -> Result<(), MeshError> {
-        let t0 = Instant::now();
-        self.map
-            .insert(
-                &chunk.positions,
-                self.sensor_origin_in_world,
-                PointAttributes::of_cloud(chunk),
-            )
-            .map_err(|e| match e {
-                VoxelMapError::NonFinitePoint { index } => MeshError::NonFiniteInput {
-                    scan: self.scan.clone(),
-                    index: self.scan_points + index,
-                },
-                e => map_err(e),
-            })?;
-        self.scan_points += chunk.positions.len();
-        self.points += chunk.positions.len() as u64;
-        self.accumulate += t0.elapsed();
-        Ok(())
-    }
-
-    fn state_bytes(&self) -> usize {
-        self.map.map_bytes()
-    }
-
-    fn bytes_per_voxel(&self) -> f64 {
-        // The block store's measured cost (statistics and a share of the block tables).
-        if self.map.is_empty() {
-            96.0
-        } else {
-            self.map.map_bytes() as f64 / self.map.len() as f64
-        }
-    }
-
-    fn finish(self: Box<Self>) -> Result<MeshOutput, MeshError> {
-        if self.map.is_empty() {
-            return Err(MeshError::EmptyInput);
-        }
-        let mut out = MeshOutput::default();
-        out.timings.push("accumulate", self.accumulate);
-        mesh_map(&self.map, &self.params, self.points, &mut out);
-        Ok(out)
-    }
-}
-
-/// The incremental voxel-planes mesher: a [`VoxelMap`] plus parameters.
-#[derive(Debug, Clone)]
-pub struct VoxelPlanesIncremental {
-    /// The map (public so callers can remove scans, save, coarsen).
-    pub map: VoxelMap,
-    /// Meshing parameters.
-    pub params: MeshParams,
-}
-
-impl IncrementalMesher for VoxelPlanesIncremental {
-    fn insert(&mut self, scan: &Scan) -> Result<(), MeshError> {
-        self.map.insert_scan(scan).map_err(|e| match e {
-            VoxelMapError::NonFinitePoint { index } => MeshError::NonFiniteInput {
-                scan: scan.name.clone(),
-                index,
-            },
-            e => map_err(e),
-        })
-    }
-
-    fn update(&mut self) -> Result<UpdateStats, MeshError> {
-        let t0 = Instant::now();
-        let d = self.map.update(&self.params);
-        Ok(UpdateStats {
-            recomputed: d.recomputed,
-            removed: d.deleted.len(),
-            elapsed: t0.elapsed(),
-        })
-    }
-
-    fn current_mesh(&self) -> TriangleMesh {
-        self.map.current_mesh()
     }
 }
