@@ -167,6 +167,7 @@
 //! ```
 
 mod block;
+pub mod compact;
 pub mod eigen;
 pub mod error;
 mod incremental;

@@ -214,10 +214,15 @@ pub fn mesh(job: MeshJob) -> Result<()> {
         .map(str::to_ascii_lowercase)
         .as_deref()
     {
-        Some("ply") if job.ascii => mb_io::MeshFormat::PlyAscii,
-        Some("ply") => mb_io::MeshFormat::PlyBinary,
-        Some("obj") => mb_io::MeshFormat::Obj,
-        _ => bail!("{}: output must end in .ply or .obj", job.output.display()),
+        Some("ply") if job.ascii => Some(mb_io::MeshFormat::PlyAscii),
+        Some("ply") => Some(mb_io::MeshFormat::PlyBinary),
+        Some("obj") => Some(mb_io::MeshFormat::Obj),
+        // The compact voxel-planes map (no mesh is written).
+        Some("vpz") => None,
+        _ => bail!(
+            "{}: output must end in .ply, .obj or .vpz (compact voxel-planes map)",
+            job.output.display()
+        ),
     };
     let settings = MesherSettings {
         voxel_size: job.voxel_size,
@@ -229,6 +234,9 @@ pub fn mesh(job: MeshJob) -> Result<()> {
     // completely or not at all.
     let stop = Stop::install()?;
     let pool = pool(job.threads)?;
+    let Some(format) = format else {
+        return pool.install(|| crate::compact_out::write_compact(&job, &settings, &stop));
+    };
     let t0 = Instant::now();
     let (out, georef_offset) = match factory.create_streaming(&settings) {
         // Streaming meshers never hold the points: the memory is the map's (guarded as it

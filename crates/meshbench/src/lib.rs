@@ -7,6 +7,7 @@
 pub mod alloc;
 pub mod claims;
 pub mod commands;
+pub mod compact_out;
 pub mod eval;
 pub mod guard;
 pub mod interrupt;

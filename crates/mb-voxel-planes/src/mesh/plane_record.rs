@@ -163,3 +163,52 @@ fn shrink(v: &mut [[f64; 3]], f: f64) {
 fn strictly_inside(c: [f64; 3]) -> [f64; 3] {
     c.map(|v| v.clamp(1e-6, 1.0 - 1e-6))
 }
+
+/// Read access and reconstruction for the compact file (module `crate::compact`), which
+/// stores a record quantised and cuts the decoded one with [`PlaneRecord::write_polygon`].
+impl PlaneRecord {
+    /// The unit normal and the offset `d` of the plane `n·u = d` (voxel units).
+    pub(crate) fn plane(&self) -> ([f64; 3], f64) {
+        (self.normal, self.d)
+    }
+
+    /// The values the polygon carries besides its plane.
+    pub(crate) fn labels(&self) -> RecordLabels {
+        RecordLabels {
+            planarity: self.planarity,
+            class: self.class,
+            window_points: self.window_points,
+            source: self.source,
+            extent: self.extent,
+            intensity: self.intensity,
+            temperature: self.temperature,
+        }
+    }
+
+    /// The record of plane `n·u = d` with the given labels.
+    pub(crate) fn from_plane(normal: [f64; 3], d: f64, labels: RecordLabels) -> Self {
+        Self {
+            normal,
+            d,
+            planarity: labels.planarity,
+            class: labels.class,
+            window_points: labels.window_points,
+            source: labels.source,
+            extent: labels.extent,
+            intensity: labels.intensity,
+            temperature: labels.temperature,
+        }
+    }
+}
+
+/// A [`PlaneRecord`]'s values besides its plane (see the record's fields).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct RecordLabels {
+    pub(crate) planarity: f32,
+    pub(crate) class: PlanarityClass,
+    pub(crate) window_points: u32,
+    pub(crate) source: PlaneSource,
+    pub(crate) extent: f32,
+    pub(crate) intensity: Option<f32>,
+    pub(crate) temperature: Option<f32>,
+}

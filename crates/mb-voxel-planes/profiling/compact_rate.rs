@@ -1,0 +1,172 @@
+//! The compact voxel-planes file measured: bytes per voxel, encode and decode time against the
+//! mesh time, the decoded mesh's point-to-surface error against the full-precision one's, and
+//! the entropy coders the payload could use; or the delta bytes per sweep of a simulated
+//! recipe fed sweep by sweep.
+//!
+//! `cargo run --release -p mb-voxel-planes --example compact_rate -- INPUT CELL [name=value ...]`
+//! (INPUT a cloud file, a 3DTK folder, or `sim:RECIPE` for a simulated recipe; names are
+//! `normal_bits`, `offset_bits`, `attribute_bits`, `zstd_level`, `attributes=false`, and
+//! `deltas=true` to feed the scans one by one and measure the deltas). Prints one JSON line.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use std::io::Write;
+use std::path::PathBuf;
+use std::time::Instant;
+
+use mb_core::Ensemble;
+use mb_eval::metrics::{point_to_surface, MeshDistance};
+use mb_voxel_planes::compact::{payload_columns, CompactMap, CompactParams};
+use mb_voxel_planes::{MeshParams, PointAttributes, VoxelMap};
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn time<T>(runs: usize, mut f: impl FnMut() -> T) -> (T, f64) {
+    let mut times = Vec::new();
+    let mut out = None;
+    for _ in 0..runs {
+        let t = Instant::now();
+        out = Some(f());
+        times.push(t.elapsed().as_secs_f64());
+    }
+    (out.unwrap(), median(times))
+}
+
+fn build(e: &Ensemble, s: f64, attributes: bool) -> VoxelMap {
+    let mut map = VoxelMap::new(s).unwrap().without_change_tracking();
+    for scan in &e.scans {
+        let mut scan = scan.clone();
+        if !attributes {
+            scan.cloud.intensity = None;
+            scan.cloud.temperature = None;
+        }
+        map.insert_scan(&scan).unwrap();
+    }
+    map
+}
+
+/// Bytes and seconds of each coder on the concatenated columns.
+fn coders(columns: &[Vec<u8>]) -> String {
+    let raw: Vec<u8> = columns.concat();
+    let mut out = Vec::new();
+    let mut put = |name: &str, f: &dyn Fn() -> usize| {
+        let (bytes, secs) = time(3, f);
+        out.push(format!("\"{name}\": [{bytes}, {secs:.4}]"));
+    };
+    put("raw", &|| raw.len());
+    for level in [1, 3, 9, 19] {
+        put(&format!("zstd-{level}"), &|| zstd::bulk::compress(&raw, level).unwrap().len());
+    }
+    put("zstd-9-per-column", &|| {
+        columns.iter().map(|c| zstd::bulk::compress(c, 9).unwrap().len()).sum()
+    });
+    for q in [5, 9, 11] {
+        put(&format!("brotli-{q}"), &|| {
+            let mut o = Vec::new();
+            let p = brotli::enc::BrotliEncoderParams { quality: q, lgwin: 22, ..Default::default() };
+            brotli::BrotliCompress(&mut &raw[..], &mut o, &p).unwrap();
+            o.len()
+        });
+    }
+    put("lz4_flex", &|| lz4_flex::compress(&raw).len());
+    put("deflate-9", &|| {
+        let mut e = flate2::write::DeflateEncoder::new(Vec::new(), flate2::Compression::best());
+        e.write_all(&raw).unwrap();
+        e.finish().unwrap().len()
+    });
+    format!("{{{}}}", out.join(", "))
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    assert!(args.len() >= 2, "usage: compact_rate INPUT CELL [name=value ...]");
+    let s: f64 = args[1].parse().expect("CELL in metres");
+    let mut params = CompactParams::default();
+    let (mut attributes, mut deltas) = (true, false);
+    for a in &args[2..] {
+        let (k, v) = a.split_once('=').expect("name=value");
+        match k {
+            "normal_bits" => params.normal_bits = v.parse().unwrap(),
+            "offset_bits" => params.offset_bits = v.parse().unwrap(),
+            "attribute_bits" => params.attribute_bits = v.parse().unwrap(),
+            "zstd_level" => params.zstd_level = v.parse().unwrap(),
+            "attributes" => attributes = v.parse().unwrap(),
+            "deltas" => deltas = v.parse().unwrap(),
+            _ => panic!("unknown parameter {k}"),
+        }
+    }
+    params.validate().unwrap();
+    let ensemble = match args[0].strip_prefix("sim:") {
+        Some(name) => mb_sim::recipes::recipe(name, false).expect("recipe").ensemble(1),
+        None => {
+            let o = mb_io::ReadOptions::default();
+            mb_io::read_input(&PathBuf::from(&args[0]), &o).expect("read").ensemble
+        }
+    };
+    let points: usize = ensemble.scans.iter().map(|s| s.cloud.len()).sum();
+    let mesh = MeshParams::default();
+    if deltas {
+        return measure_deltas(&ensemble, s, &mesh, &params, attributes);
+    }
+    let (map, build_s) = time(3, || build(&ensemble, s, attributes));
+    let (full, mesh_s) = time(3, || map.triangle_mesh_timed(&mesh, &mut Default::default()).0);
+    let (compact, quantise_s) = time(3, || CompactMap::from_map(&map, &mesh, &params));
+    let (bytes, encode_s) = time(3, || compact.to_bytes(params.zstd_level));
+    let (decoded, decode_s) = time(3, || CompactMap::from_bytes(&bytes).unwrap().to_triangle_mesh());
+    let all: Vec<_> = ensemble.scans.iter().flat_map(|s| s.cloud.positions.iter().copied()).collect();
+    let p2s = |m| point_to_surface(&all, &MeshDistance::new(m).unwrap(), 300_000, 7).mean / s;
+    let (p_full, p_dec) = (p2s(&full), p2s(&decoded));
+    let n = compact.voxels.len();
+    println!(
+        "{{\"input\": {:?}, \"cell\": {s}, \"points\": {points}, \"voxels\": {n}, \"points_per_voxel\": {:.2}, \"attributes\": {}, \"bytes\": {}, \"bytes_per_voxel\": {:.3}, \"raw_points_bytes\": {}, \"p2s_full\": {p_full:.5}, \"p2s_decoded\": {p_dec:.5}, \"p2s_ratio\": {:.4}, \"build_s\": {build_s:.4}, \"mesh_s\": {mesh_s:.4}, \"quantise_s\": {quantise_s:.4}, \"encode_s\": {encode_s:.4}, \"decode_s\": {decode_s:.4}, \"codec_share_of_mesh\": {:.3}, \"triangles\": [{}, {}], \"params\": \"{:?}\", \"coders\": {}}}",
+        args[0],
+        points as f64 / n.max(1) as f64,
+        compact.has_intensity || compact.has_temperature,
+        bytes.len(),
+        bytes.len() as f64 / n.max(1) as f64,
+        points * 12,
+        p_dec / p_full,
+        (quantise_s + encode_s + decode_s) / (build_s + mesh_s),
+        full.triangles.len(),
+        decoded.triangles.len(),
+        params,
+        coders(&payload_columns(&compact)),
+    );
+}
+
+/// Feed the scans one by one into an incremental map; per update the delta's bytes.
+fn measure_deltas(e: &Ensemble, s: f64, mesh: &MeshParams, params: &CompactParams, attributes: bool) {
+    let mut map = VoxelMap::new(s).unwrap();
+    let mut receiver: Option<CompactMap> = None;
+    let mut rows = Vec::new();
+    for scan in &e.scans {
+        let a = if attributes { PointAttributes::of_cloud(&scan.cloud) } else { PointAttributes::default() };
+        map.insert(&scan.cloud.positions, scan.sensor_origin_in_world, a).unwrap();
+        let delta = map.update(mesh);
+        let d = CompactMap::from_delta(&map, &delta, params);
+        let bytes = d.to_bytes(params.zstd_level);
+        let changed = d.voxels.len() + d.removed.len();
+        match receiver.as_mut() {
+            None => receiver = Some(CompactMap::from_map(&map, mesh, params)),
+            Some(r) => r.apply(&CompactMap::from_bytes(&bytes).unwrap()).unwrap(),
+        }
+        rows.push((bytes.len(), changed, scan.cloud.len()));
+    }
+    let last = CompactMap::from_map(&map, mesh, params);
+    let equal = receiver.is_some_and(|r| r.voxels == last.voxels);
+    let later = &rows[1..];
+    let bytes: usize = later.iter().map(|r| r.0).sum();
+    let changed: usize = later.iter().map(|r| r.1).sum();
+    println!(
+        "{{\"sweeps\": {}, \"cell\": {s}, \"delta_bytes_per_sweep\": {:.1}, \"changed_voxels_per_sweep\": {:.1}, \"bytes_per_changed_voxel\": {:.3}, \"points_per_sweep\": {:.0}, \"final_voxels\": {}, \"final_map_bytes\": {}, \"receiver_equals_final\": {equal}}}",
+        rows.len(),
+        bytes as f64 / later.len().max(1) as f64,
+        changed as f64 / later.len().max(1) as f64,
+        bytes as f64 / changed.max(1) as f64,
+        later.iter().map(|r| r.2).sum::<usize>() as f64 / later.len().max(1) as f64,
+        last.voxels.len(),
+        last.to_bytes(params.zstd_level).len(),
+    );
+}

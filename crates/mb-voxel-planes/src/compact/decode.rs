@@ -1,0 +1,352 @@
+//! Reading a compact file: header, checksum, payload, columns; every count checked against
+//! the bytes that hold it before anything is allocated.
+
+use std::io::Read;
+use std::path::Path;
+
+use crate::compact::bytes::Reader;
+use crate::compact::columns::{name, wrap_add, Predictor};
+use crate::compact::error::{CompactError, Place};
+use crate::compact::format::*;
+use crate::compact::keys::read_keys;
+use crate::compact::map::CompactMap;
+use crate::compact::voxel::{class_of, source_of, CompactQuant, CompactVoxel};
+use crate::mesh::polygon::PlaneSource;
+
+/// A column of codes of up to 16 bits read back from its low and high bytes.
+struct SplitReader<'a> {
+    lo: Reader<'a>,
+    hi: Option<Reader<'a>>,
+}
+
+impl SplitReader<'_> {
+    fn next(&mut self, field: [&'static str; 2]) -> Result<u32, CompactError> {
+        let lo = u32::from(self.lo.u8(field[0])?);
+        let hi = match self.hi.as_mut() {
+            Some(h) => u32::from(h.u8(field[1])?),
+            None => 0,
+        };
+        Ok(lo | hi << 8)
+    }
+}
+
+/// The payload's columns, read one after another.
+struct Sections<'a> {
+    r: Reader<'a>,
+}
+
+impl<'a> Sections<'a> {
+    fn next(&mut self, field: &'static str) -> Result<Reader<'a>, CompactError> {
+        let n = self.r.u32(field)? as usize;
+        self.r.section(n, field)
+    }
+
+    /// A column of exactly `n` bytes.
+    fn exact(&mut self, n: u64, field: &'static str) -> Result<Reader<'a>, CompactError> {
+        let place = self.r.place();
+        let s = self.next(field)?;
+        if s.remaining() as u64 != n {
+            return Err(CompactError::at(
+                place,
+                field,
+                format!("{} bytes where {n} are needed", s.remaining()),
+            ));
+        }
+        Ok(s)
+    }
+
+    /// A split column of `n` codes of `bits` bits.
+    fn split(
+        &mut self,
+        n: u64,
+        bits: u8,
+        field: [&'static str; 2],
+    ) -> Result<SplitReader<'a>, CompactError> {
+        let lo = self.exact(n, field[0])?;
+        let hi = if bits > 8 {
+            Some(self.exact(n, field[1])?)
+        } else {
+            None
+        };
+        Ok(SplitReader { lo, hi })
+    }
+}
+
+/// A header bit count in 4..=16.
+fn bits_field(r: &mut Reader<'_>, field: &'static str) -> Result<u8, CompactError> {
+    let place = r.place();
+    let b = r.u8(field)?;
+    if !(4..=16).contains(&b) {
+        return Err(CompactError::at(place, field, format!("{b} bits; 4 to 16 are valid")));
+    }
+    Ok(b)
+}
+
+/// A finite `f64` header field, positive when `positive`.
+fn finite_field(r: &mut Reader<'_>, field: &'static str, positive: bool) -> Result<f64, CompactError> {
+    let place = r.place();
+    let v = r.f64(field)?;
+    if !v.is_finite() || (positive && v <= 0.0) {
+        return Err(CompactError::at(place, field, format!("{v} is not a finite{} number", if positive { " positive" } else { "" })));
+    }
+    Ok(v)
+}
+
+impl CompactMap {
+    /// Read a compact file.
+    pub fn load(path: &Path) -> Result<Self, CompactError> {
+        let bytes = std::fs::read(path).map_err(|source| CompactError::Io {
+            action: "cannot read",
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Self::from_bytes(&bytes)
+    }
+
+    /// Parse the bytes of a compact file. Foreign, truncated, damaged or hostile bytes give a
+    /// [`CompactError`] naming the byte and the field.
+    pub fn from_bytes(bytes: &[u8]) -> Result<Self, CompactError> {
+        let mut r = Reader::file(bytes);
+        if r.take(MAGIC.len(), "magic")? != MAGIC {
+            return Err(CompactError::at(
+                Place::File(0),
+                "magic",
+                "not a compact voxel-planes file (a .vpz written by meshbench or mb-voxel-planes)",
+            ));
+        }
+        let version = r.u16("version")?;
+        if version != VERSION {
+            return Err(CompactError::UnsupportedVersion {
+                found: version,
+                supported: VERSION,
+            });
+        }
+        if bytes.len() < HEADER + CHECKSUM {
+            return Err(CompactError::at(
+                Place::File(bytes.len() as u64),
+                "header",
+                format!("the file has {} bytes; a header and checksum need {}", bytes.len(), HEADER + CHECKSUM),
+            ));
+        }
+        let body = bytes.len() - CHECKSUM;
+        let mut c = [0u8; CHECKSUM];
+        c.copy_from_slice(&bytes[body..]);
+        let (stored_crc, crc) = (u32::from_le_bytes(c), checksum(&bytes[..body]));
+        if stored_crc != crc {
+            return Err(CompactError::at(
+                Place::File(body as u64),
+                "checksum",
+                format!("CRC-32 {stored_crc:08x} stored, {crc:08x} computed"),
+            ));
+        }
+        let place = r.place();
+        let kind = match r.u8("kind")? {
+            0 => CompactKind::Map,
+            1 => CompactKind::Delta,
+            k => return Err(CompactError::at(place, "kind", format!("{k}: 0 (map) or 1 (delta)"))),
+        };
+        let place = r.place();
+        let coder = r.u8("coder")?;
+        if coder != CODER_STORED && coder != CODER_ZSTD {
+            return Err(CompactError::at(place, "coder", format!("{coder}: 0 (stored) or 1 (zstd)")));
+        }
+        let place = r.place();
+        let flags = r.u16("flags")?;
+        if flags & !FLAGS_KNOWN != 0 {
+            return Err(CompactError::at(place, "flags", format!("unknown flag bits {:#x}", flags & !FLAGS_KNOWN)));
+        }
+        let quant = CompactQuant {
+            normal_bits: bits_field(&mut r, "normal bits")?,
+            offset_bits: bits_field(&mut r, "offset bits")?,
+        };
+        let attribute_bits = bits_field(&mut r, "attribute bits")?;
+        r.take(3, "reserved")?;
+        let voxel_size = finite_field(&mut r, "voxel size", true)?;
+        let mut georef_offset = [0.0; 3];
+        for v in &mut georef_offset {
+            *v = finite_field(&mut r, "georeference offset", false)?;
+        }
+        let voxels_place = r.place();
+        let n = r.u64("voxel count")?;
+        let removed_place = r.place();
+        let n_removed = r.u64("removed count")?;
+        let mut grids = [(0.0, 1.0); 2];
+        for (g, names) in grids.iter_mut().zip([
+            ["intensity minimum", "intensity step"],
+            ["temperature minimum", "temperature step"],
+        ]) {
+            *g = (finite_field(&mut r, names[0], false)?, finite_field(&mut r, names[1], true)?);
+        }
+        let raw_place = r.place();
+        let raw_len = r.u64("payload length")?;
+        let stored_place = r.place();
+        let stored_len = r.u64("stored payload length")?;
+        let left = (body - HEADER) as u64;
+        if stored_len != left {
+            return Err(CompactError::at(
+                stored_place,
+                "stored payload length",
+                format!("{stored_len} bytes announced, {left} in the file (truncated or extended copy)"),
+            ));
+        }
+        let stored = &bytes[HEADER..body];
+        let payload = match coder {
+            CODER_STORED => {
+                if raw_len != stored_len {
+                    return Err(CompactError::at(raw_place, "payload length", "differs from the stored length of a stored payload"));
+                }
+                std::borrow::Cow::Borrowed(stored)
+            }
+            _ => {
+                // Decompress at most the announced length plus one byte (to detect more): the
+                // buffer grows with the data, never with what the header claims.
+                let mut out = Vec::new();
+                zstd::stream::read::Decoder::new(stored)
+                    .and_then(|d| d.take(raw_len.saturating_add(1)).read_to_end(&mut out))
+                    .map_err(|e| CompactError::at(Place::File(HEADER as u64), "payload", format!("zstd: {e}")))?;
+                if out.len() as u64 != raw_len {
+                    return Err(CompactError::at(raw_place, "payload length", format!("{raw_len} bytes announced, {}{} decompressed", out.len(), if out.len() as u64 > raw_len { " or more" } else { "" })));
+                }
+                std::borrow::Cow::Owned(out)
+            }
+        };
+        // Every voxel takes at least two bytes of the payload (normal codes and offset code
+        // are at least a byte each; a removed key at least a mask bit): check the counts
+        // against the payload before anything is sized by them.
+        if n > raw_len / 2 {
+            return Err(CompactError::at(voxels_place, "voxel count", format!("{n} voxels cannot fit a payload of {raw_len} bytes")));
+        }
+        if kind == CompactKind::Map && n_removed != 0 {
+            return Err(CompactError::at(removed_place, "removed count", "a map file removes no keys"));
+        }
+        if n_removed > raw_len.saturating_mul(8) {
+            return Err(CompactError::at(removed_place, "removed count", format!("{n_removed} keys cannot fit a payload of {raw_len} bytes")));
+        }
+        let mut map = CompactMap {
+            kind,
+            voxel_size,
+            georef_offset,
+            quant,
+            attribute_bits,
+            has_intensity: flags & FLAG_INTENSITY != 0,
+            has_temperature: flags & FLAG_TEMPERATURE != 0,
+            has_source: flags & FLAG_SOURCE != 0,
+            has_planarity: flags & FLAG_PLANARITY != 0,
+            voxels: Vec::new(),
+            removed: Vec::new(),
+        };
+        map.read_columns(&payload, n, n_removed, grids)?;
+        Ok(map)
+    }
+
+    /// Read the columns of the payload into `self.voxels` and `self.removed`.
+    fn read_columns(
+        &mut self,
+        payload: &[u8],
+        n: u64,
+        n_removed: u64,
+        grids: [(f64, f64); 2],
+    ) -> Result<(), CompactError> {
+        let mut s = Sections { r: Reader::payload(payload) };
+        if self.kind == CompactKind::Delta {
+            let mut b = s.next(name::REMOVED_BLOCKS)?;
+            let mut m = s.next(name::REMOVED_MASKS)?;
+            self.removed = read_keys(&mut b, &mut m, n_removed, (name::REMOVED_BLOCKS, name::REMOVED_MASKS))?;
+        }
+        let mut b = s.next(name::BLOCKS)?;
+        let mut m = s.next(name::MASKS)?;
+        let keys = read_keys(&mut b, &mut m, n, (name::BLOCKS, name::MASKS))?;
+        let q = self.quant;
+        let mut nu = s.split(n, q.normal_bits, name::NORMAL_U)?;
+        let mut nv = s.split(n, q.normal_bits, name::NORMAL_V)?;
+        let mut off = s.split(n, q.offset_bits, name::OFFSET)?;
+        let mut labels = s.exact(n, name::LABELS)?;
+        let mut extents = s.next(name::EXTENTS)?;
+        let mut planarity = if self.has_planarity { Some(s.exact(n, name::PLANARITY)?) } else { None };
+        let mut attrs = [self.has_intensity, self.has_temperature].map(|_| None);
+        for (i, (on, names)) in [
+            (self.has_intensity, (name::INTENSITY_PRESENT, name::INTENSITY)),
+            (self.has_temperature, (name::TEMPERATURE_PRESENT, name::TEMPERATURE)),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            if on {
+                let present = s.exact(n.div_ceil(8), names.0)?;
+                let bits = present.rest();
+                if n % 8 != 0 && bits.last().is_some_and(|b| b >> (n % 8) != 0) {
+                    return Err(CompactError::at(present.place(), names.0, "bits set past the last voxel"));
+                }
+                let ones: u64 = bits.iter().map(|b| u64::from(b.count_ones())).sum();
+                let codes = s.split(ones, self.attribute_bits, names.1)?;
+                attrs[i] = Some((bits, codes));
+            }
+        }
+        s.r.finish("payload")?;
+        let nb = q.normal_bits;
+        let half = 1i32 << (q.offset_bits - 1);
+        let max_off = (half - 2).max(0);
+        let mut pred = Predictor::default();
+        let mut prev_attr = [0u32; 2];
+        let mut voxels = Vec::with_capacity(keys.len());
+        for (i, key) in keys.into_iter().enumerate() {
+            let pn = pred.normal();
+            let normal = [
+                wrap_add(nu.next(name::NORMAL_U)?, u32::from(pn[0]), nb) as u16,
+                wrap_add(nv.next(name::NORMAL_V)?, u32::from(pn[1]), nb) as u16,
+            ];
+            let po = pred.offset(key, normal, q);
+            let place = off.lo.place();
+            let offset = wrap_add(off.next(name::OFFSET)?, (po + half) as u32, q.offset_bits) as i32 - half;
+            if offset.abs() > max_off {
+                return Err(CompactError::at(place, name::OFFSET[0], format!("offset code {offset} puts the plane on or beyond a corner (|code| ≤ {max_off})")));
+            }
+            let place = labels.place();
+            let l = labels.u8(name::LABELS)?;
+            let (class, source) = match (class_of(l >> 3), source_of(l & 7)) {
+                (Some(c), Some(s)) => (c, s),
+                _ => return Err(CompactError::at(place, name::LABELS, format!("{l:#04x} is no class and plane source"))),
+            };
+            let extent = if source == PlaneSource::Splat {
+                let place = extents.place();
+                match extents.u8(name::EXTENTS)? {
+                    0 => return Err(CompactError::at(place, name::EXTENTS, "a splat of extent 0")),
+                    e => e,
+                }
+            } else {
+                255
+            };
+            let planarity = match planarity.as_mut() {
+                Some(p) => Some(p.u8(name::PLANARITY)?),
+                None => None,
+            };
+            let mut values = [None; 2];
+            for (a, slot) in attrs.iter_mut().enumerate() {
+                if let Some((present, codes)) = slot {
+                    if (present[i / 8] >> (i % 8)) & 1 == 1 {
+                        let names = [name::INTENSITY, name::TEMPERATURE][a];
+                        let c = wrap_add(codes.next(names)?, prev_attr[a], self.attribute_bits);
+                        prev_attr[a] = c;
+                        values[a] = Some((grids[a].0 + f64::from(c) * grids[a].1) as f32);
+                    }
+                }
+            }
+            let v = CompactVoxel {
+                key,
+                normal,
+                offset,
+                class,
+                source,
+                extent,
+                planarity,
+                intensity: values[0],
+                temperature: values[1],
+            };
+            pred.advance(&v, q);
+            voxels.push(v);
+        }
+        extents.finish(name::EXTENTS)?;
+        self.voxels = voxels;
+        Ok(())
+    }
+}

@@ -1,0 +1,150 @@
+//! The compact file against the full-precision mesh, under deltas, and against hostile bytes.
+#![allow(clippy::unwrap_used)]
+
+use nalgebra::Point3;
+
+use crate::compact::{checksum, CompactError, CompactKind, CompactMap, CompactParams};
+use crate::map::{PointAttributes, VoxelMap};
+use crate::mesh::params::MeshParams;
+use crate::scene::{building_scene, SweepScanner};
+
+/// Sweeps of the simulated hall from a few places, with an intensity per point.
+fn sweeps(n: usize) -> Vec<(Vec<Point3<f64>>, Point3<f64>, Vec<f32>)> {
+    let scene = building_scene();
+    (0..n)
+        .map(|i| {
+            let o = Point3::new(2.0 + 1.5 * i as f64, 3.0 + 0.7 * i as f64, 1.6);
+            let pts = SweepScanner::full(o, 60_000, 7 + i as u64).scan_points(&scene);
+            let intensity = pts.iter().map(|p| (p.z * 13.0).sin() as f32 * 40.0 + 60.0).collect();
+            (pts, o, intensity)
+        })
+        .collect()
+}
+
+fn map_of(scans: &[(Vec<Point3<f64>>, Point3<f64>, Vec<f32>)], attrs: bool) -> VoxelMap {
+    let mut map = VoxelMap::new(0.1).unwrap();
+    for (p, o, i) in scans {
+        let a = PointAttributes {
+            intensity: attrs.then_some(&i[..]),
+            temperature: None,
+        };
+        map.insert(p, Some(*o), a).unwrap();
+    }
+    map
+}
+
+#[test]
+fn decoded_mesh_is_the_full_one_up_to_quantisation() {
+    let map = map_of(&sweeps(2), true);
+    let mesh = MeshParams::default();
+    let full = map.mesh(&mesh);
+    for params in [CompactParams::default(), CompactParams { normal_bits: 8, offset_bits: 8, planarity: true, zstd_level: 0, ..CompactParams::default() }] {
+        let c = CompactMap::from_map(&map, &mesh, &params);
+        let bytes = c.to_bytes(params.zstd_level);
+        let back = CompactMap::from_bytes(&bytes).unwrap();
+        assert_eq!(back, c);
+        assert_eq!(back.to_bytes(params.zstd_level), bytes, "re-encoding changes the file");
+        let dec = back.polygons();
+        assert_eq!(dec.polygons.len(), full.polygons.len(), "a polygon for every voxel");
+        assert!(dec.has_intensity && dec.has_source);
+        // The tilt of an octahedral code of b bits is below 2.6/(2^b − 1) rad; vertices move by
+        // the tilt across the cube plus the offset step.
+        let tilt = 2.6 / f64::from((1u32 << params.normal_bits) - 1);
+        for (a, b) in dec.polygons.iter().zip(&full.polygons) {
+            assert_eq!((a.key, a.class, a.source), (b.key, b.class, b.source));
+            assert!(a.normal.dot(&b.normal) > tilt.cos(), "{:?}", a.key);
+            let (ia, ib) = (a.intensity.unwrap(), b.intensity.unwrap());
+            assert!((ia - ib).abs() <= 0.5 * 80.0 / 4095.0 + 1e-3, "{ia} {ib}");
+            if params.planarity {
+                assert!((a.planarity - b.planarity).abs() <= 0.5 / 255.0 + 1e-6);
+            }
+        }
+        let m = back.to_triangle_mesh();
+        m.validate().unwrap();
+        assert!((m.area() - full.to_triangle_mesh().area()).abs() < 0.01 * m.area());
+        let per_voxel = bytes.len() as f64 / c.voxels.len() as f64;
+        assert!(per_voxel < 6.0, "{per_voxel} bytes a voxel");
+    }
+}
+
+#[test]
+fn deltas_applied_to_the_base_give_the_final_map() {
+    let scans = sweeps(4);
+    let params = CompactParams::default();
+    let mesh = MeshParams::default();
+    let mut map = VoxelMap::new(0.1).unwrap();
+    map.insert(&scans[0].0, Some(scans[0].1), PointAttributes::default()).unwrap();
+    map.update(&mesh);
+    let base_bytes = CompactMap::from_map(&map, &mesh, &params).to_bytes(3);
+    let mut receiver = CompactMap::from_bytes(&base_bytes).unwrap();
+    // Insert three sweeps and remove the first: every kind of change.
+    for step in 1..5 {
+        if step < 4 {
+            map.insert(&scans[step].0, Some(scans[step].1), PointAttributes::default()).unwrap();
+        } else {
+            map.remove(&scans[0].0, Some(scans[0].1), PointAttributes::default()).unwrap();
+        }
+        let delta = map.update(&mesh);
+        let d = CompactMap::from_delta(&map, &delta, &params);
+        assert_eq!(d.kind, CompactKind::Delta);
+        let bytes = d.to_bytes(3);
+        let back = CompactMap::from_bytes(&bytes).unwrap();
+        assert_eq!(back, d);
+        if step == 4 {
+            assert!(!back.removed.is_empty(), "removing a sweep removes polygons");
+        }
+        receiver.apply(&back).unwrap();
+    }
+    let last = CompactMap::from_map(&map, &mesh, &params);
+    assert_eq!(receiver.voxels, last.voxels);
+    assert!(receiver.apply(&last).is_err(), "a map is not a delta");
+}
+
+#[test]
+fn hostile_bytes_give_located_errors() {
+    let map = map_of(&sweeps(1), true);
+    let c = CompactMap::from_map(&map, &MeshParams::default(), &CompactParams::default());
+    for level in [0, 3] {
+        let bytes = c.to_bytes(level);
+        // Every truncation fails cleanly.
+        for cut in (0..bytes.len()).step_by(97).chain([bytes.len() - 1]) {
+            assert!(CompactMap::from_bytes(&bytes[..cut]).is_err());
+        }
+        // Flipped bytes, resealed so the checks behind the checksum are reached: an error or a
+        // map whose mesh is valid, never a panic.
+        let mut rng = mb_core::synth::SplitMix64::new(5);
+        for _ in 0..300 {
+            let mut b = bytes.clone();
+            let body = b.len() - 4;
+            let i = (rng.next_u64() % body as u64) as usize;
+            b[i] ^= 1 << (rng.next_u64() % 8);
+            let crc = checksum(&b[..body]);
+            b[body..].copy_from_slice(&crc.to_le_bytes());
+            if let Ok(m) = CompactMap::from_bytes(&b) {
+                m.to_triangle_mesh().validate().unwrap();
+            }
+        }
+    }
+    let mut b = c.to_bytes(0);
+    let body = b.len() - 4;
+    let e = CompactMap::from_bytes(&b[..b.len() - 1]).unwrap_err().to_string();
+    assert!(e.contains("checksum"), "{e}");
+    // A voxel count far beyond the payload is refused before any allocation.
+    b[52..60].copy_from_slice(&u64::MAX.to_le_bytes());
+    let crc = checksum(&b[..body]);
+    b[body..].copy_from_slice(&crc.to_le_bytes());
+    let e = CompactMap::from_bytes(&b).unwrap_err();
+    assert!(matches!(e, CompactError::Malformed { field: "voxel count", .. }), "{e}");
+    assert!(e.to_string().contains("byte 52"), "{e}");
+    let e = CompactMap::from_bytes(b"MBVOXMAP whatever").unwrap_err().to_string();
+    assert!(e.contains("magic") && e.contains("byte 0"), "{e}");
+}
+
+#[test]
+fn empty_map_round_trips() {
+    let map = VoxelMap::new(0.5).unwrap();
+    let c = CompactMap::from_map(&map, &MeshParams::default(), &CompactParams::default());
+    let back = CompactMap::from_bytes(&c.to_bytes(9)).unwrap();
+    assert_eq!(back, c);
+    assert!(back.polygons().polygons.is_empty());
+}
