@@ -57,15 +57,24 @@ fn coders(columns: &[Vec<u8>]) -> String {
     };
     put("raw", &|| raw.len());
     for level in [1, 3, 9, 19] {
-        put(&format!("zstd-{level}"), &|| zstd::bulk::compress(&raw, level).unwrap().len());
+        put(&format!("zstd-{level}"), &|| {
+            zstd::bulk::compress(&raw, level).unwrap().len()
+        });
     }
     put("zstd-9-per-column", &|| {
-        columns.iter().map(|c| zstd::bulk::compress(c, 9).unwrap().len()).sum()
+        columns
+            .iter()
+            .map(|c| zstd::bulk::compress(c, 9).unwrap().len())
+            .sum()
     });
     for q in [5, 9, 11] {
         put(&format!("brotli-{q}"), &|| {
             let mut o = Vec::new();
-            let p = brotli::enc::BrotliEncoderParams { quality: q, lgwin: 22, ..Default::default() };
+            let p = brotli::enc::BrotliEncoderParams {
+                quality: q,
+                lgwin: 22,
+                ..Default::default()
+            };
             brotli::BrotliCompress(&mut &raw[..], &mut o, &p).unwrap();
             o.len()
         });
@@ -81,7 +90,10 @@ fn coders(columns: &[Vec<u8>]) -> String {
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    assert!(args.len() >= 2, "usage: compact_rate INPUT CELL [name=value ...]");
+    assert!(
+        args.len() >= 2,
+        "usage: compact_rate INPUT CELL [name=value ...]"
+    );
     let s: f64 = args[1].parse().expect("CELL in metres");
     let mut params = CompactParams::default();
     let (mut attributes, mut deltas) = (true, false);
@@ -99,10 +111,14 @@ fn main() {
     }
     params.validate().unwrap();
     let ensemble = match args[0].strip_prefix("sim:") {
-        Some(name) => mb_sim::recipes::recipe(name, false).expect("recipe").ensemble(1),
+        Some(name) => mb_sim::recipes::recipe(name, false)
+            .expect("recipe")
+            .ensemble(1),
         None => {
             let o = mb_io::ReadOptions::default();
-            mb_io::read_input(&PathBuf::from(&args[0]), &o).expect("read").ensemble
+            mb_io::read_input(&PathBuf::from(&args[0]), &o)
+                .expect("read")
+                .ensemble
         }
     };
     let points: usize = ensemble.scans.iter().map(|s| s.cloud.len()).sum();
@@ -111,11 +127,19 @@ fn main() {
         return measure_deltas(&ensemble, s, &mesh, &params, attributes);
     }
     let (map, build_s) = time(3, || build(&ensemble, s, attributes));
-    let (full, mesh_s) = time(3, || map.triangle_mesh_timed(&mesh, &mut Default::default()).0);
+    let (full, mesh_s) = time(3, || {
+        map.triangle_mesh_timed(&mesh, &mut Default::default()).0
+    });
     let (compact, quantise_s) = time(3, || CompactMap::from_map(&map, &mesh, &params));
     let (bytes, encode_s) = time(3, || compact.to_bytes(params.zstd_level));
-    let (decoded, decode_s) = time(3, || CompactMap::from_bytes(&bytes).unwrap().to_triangle_mesh());
-    let all: Vec<_> = ensemble.scans.iter().flat_map(|s| s.cloud.positions.iter().copied()).collect();
+    let (decoded, decode_s) = time(3, || {
+        CompactMap::from_bytes(&bytes).unwrap().to_triangle_mesh()
+    });
+    let all: Vec<_> = ensemble
+        .scans
+        .iter()
+        .flat_map(|s| s.cloud.positions.iter().copied())
+        .collect();
     let p2s = |m| point_to_surface(&all, &MeshDistance::new(m).unwrap(), 300_000, 7).mean / s;
     let (p_full, p_dec) = (p2s(&full), p2s(&decoded));
     let n = compact.voxels.len();
@@ -137,13 +161,24 @@ fn main() {
 }
 
 /// Feed the scans one by one into an incremental map; per update the delta's bytes.
-fn measure_deltas(e: &Ensemble, s: f64, mesh: &MeshParams, params: &CompactParams, attributes: bool) {
+fn measure_deltas(
+    e: &Ensemble,
+    s: f64,
+    mesh: &MeshParams,
+    params: &CompactParams,
+    attributes: bool,
+) {
     let mut map = VoxelMap::new(s).unwrap();
     let mut receiver: Option<CompactMap> = None;
     let mut rows = Vec::new();
     for scan in &e.scans {
-        let a = if attributes { PointAttributes::of_cloud(&scan.cloud) } else { PointAttributes::default() };
-        map.insert(&scan.cloud.positions, scan.sensor_origin_in_world, a).unwrap();
+        let a = if attributes {
+            PointAttributes::of_cloud(&scan.cloud)
+        } else {
+            PointAttributes::default()
+        };
+        map.insert(&scan.cloud.positions, scan.sensor_origin_in_world, a)
+            .unwrap();
         let delta = map.update(mesh);
         let d = CompactMap::from_delta(&map, &delta, params);
         let bytes = d.to_bytes(params.zstd_level);

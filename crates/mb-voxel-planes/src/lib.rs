@@ -44,6 +44,10 @@
 //!   re-solves everything. After `update` the polygons are *byte for byte* those of `mesh()` of
 //!   the same map, and — the statistics being exact — of a batch build over the surviving points,
 //!   after any sequence of inserts and removals, on any thread count (tested).
+//! * **The compact file** (module [`compact`], `.vpz`): what a receiver needs to draw the map —
+//!   octree-coded keys, per voxel an octahedral normal and an offset code, class and source —
+//!   through zstd, a few bytes a voxel; decoded with the mesher's own cut; incremental updates
+//!   stream as deltas in the same coding.
 //! * **Harness entry**: [`VoxelPlanesFactory`] (`voxel-planes`; parameters `window`,
 //!   `min_points`, `planarity_min`, `skip_nonplanar`, `fill`, `fill_levels`, `splat_scale`; the
 //!   voxel size is `MesherSettings::voxel_size`), whose incremental mesher wraps the map.

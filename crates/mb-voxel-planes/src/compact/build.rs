@@ -27,7 +27,14 @@ impl CompactMap {
         });
         let records: Vec<(VoxelKey, PlaneRecord)> = parts.into_iter().flatten().collect();
         let (hi, ht) = map.has_attributes();
-        quantised(CompactKind::Map, records, Vec::new(), s, (hi, ht, mesh.fill.uses_levels()), params)
+        quantised(
+            CompactKind::Map,
+            records,
+            Vec::new(),
+            s,
+            (hi, ht, mesh.fill.uses_levels()),
+            params,
+        )
     }
 
     /// The delta of the update that returned `delta` (call right after [`VoxelMap::update`]):
@@ -74,8 +81,14 @@ fn quantised(
     };
     let bits = params.attribute_bits;
     let grids = [
-        attribute_grid(records.iter().filter_map(|(_, r)| r.labels().intensity), bits),
-        attribute_grid(records.iter().filter_map(|(_, r)| r.labels().temperature), bits),
+        attribute_grid(
+            records.iter().filter_map(|(_, r)| r.labels().intensity),
+            bits,
+        ),
+        attribute_grid(
+            records.iter().filter_map(|(_, r)| r.labels().temperature),
+            bits,
+        ),
     ];
     let attr = |a: usize, v: f32| {
         let g = grids[a];
@@ -95,7 +108,12 @@ fn quantised(
     // A voxel whose quantised plane gives no polygon is sent as removed (receivers drop it).
     if kind == CompactKind::Delta && voxels.len() < records.len() {
         let kept: std::collections::HashSet<VoxelKey> = voxels.iter().map(|v| v.key).collect();
-        removed.extend(records.iter().map(|(k, _)| *k).filter(|k| !kept.contains(k)));
+        removed.extend(
+            records
+                .iter()
+                .map(|(k, _)| *k)
+                .filter(|k| !kept.contains(k)),
+        );
         removed.sort_unstable();
         removed.dedup();
     }

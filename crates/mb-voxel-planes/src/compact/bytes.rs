@@ -168,7 +168,18 @@ mod tests {
     #[test]
     fn varints_round_trip_and_reject_overlong() {
         let mut b = Vec::new();
-        let vals = [0i64, 1, -1, 63, -64, 64, 1 << 20, -(1 << 30), i32::MAX as i64, i32::MIN as i64];
+        let vals = [
+            0i64,
+            1,
+            -1,
+            63,
+            -64,
+            64,
+            1 << 20,
+            -(1 << 30),
+            i32::MAX as i64,
+            i32::MIN as i64,
+        ];
         for v in vals {
             put_zigzag(&mut b, v);
         }
@@ -181,7 +192,10 @@ mod tests {
         r.finish("v").unwrap();
         let bad = [0xffu8; 11];
         let e = Reader::payload(&bad).varint("key").unwrap_err().to_string();
-        assert!(e.contains("byte 0 of the decompressed payload") && e.contains("`key`"), "{e}");
+        assert!(
+            e.contains("byte 0 of the decompressed payload") && e.contains("`key`"),
+            "{e}"
+        );
         let e = Reader::file(&[1, 2]).u32("count").unwrap_err().to_string();
         assert!(e.contains("byte 0") && e.contains("needs 4 bytes"), "{e}");
     }

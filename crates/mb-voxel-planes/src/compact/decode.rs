@@ -77,17 +77,32 @@ fn bits_field(r: &mut Reader<'_>, field: &'static str) -> Result<u8, CompactErro
     let place = r.place();
     let b = r.u8(field)?;
     if !(4..=16).contains(&b) {
-        return Err(CompactError::at(place, field, format!("{b} bits; 4 to 16 are valid")));
+        return Err(CompactError::at(
+            place,
+            field,
+            format!("{b} bits; 4 to 16 are valid"),
+        ));
     }
     Ok(b)
 }
 
 /// A finite `f64` header field, positive when `positive`.
-fn finite_field(r: &mut Reader<'_>, field: &'static str, positive: bool) -> Result<f64, CompactError> {
+fn finite_field(
+    r: &mut Reader<'_>,
+    field: &'static str,
+    positive: bool,
+) -> Result<f64, CompactError> {
     let place = r.place();
     let v = r.f64(field)?;
     if !v.is_finite() || (positive && v <= 0.0) {
-        return Err(CompactError::at(place, field, format!("{v} is not a finite{} number", if positive { " positive" } else { "" })));
+        return Err(CompactError::at(
+            place,
+            field,
+            format!(
+                "{v} is not a finite{} number",
+                if positive { " positive" } else { "" }
+            ),
+        ));
     }
     Ok(v)
 }
@@ -125,7 +140,11 @@ impl CompactMap {
             return Err(CompactError::at(
                 Place::File(bytes.len() as u64),
                 "header",
-                format!("the file has {} bytes; a header and checksum need {}", bytes.len(), HEADER + CHECKSUM),
+                format!(
+                    "the file has {} bytes; a header and checksum need {}",
+                    bytes.len(),
+                    HEADER + CHECKSUM
+                ),
             ));
         }
         let body = bytes.len() - CHECKSUM;
@@ -143,17 +162,31 @@ impl CompactMap {
         let kind = match r.u8("kind")? {
             0 => CompactKind::Map,
             1 => CompactKind::Delta,
-            k => return Err(CompactError::at(place, "kind", format!("{k}: 0 (map) or 1 (delta)"))),
+            k => {
+                return Err(CompactError::at(
+                    place,
+                    "kind",
+                    format!("{k}: 0 (map) or 1 (delta)"),
+                ))
+            }
         };
         let place = r.place();
         let coder = r.u8("coder")?;
         if coder != CODER_STORED && coder != CODER_ZSTD {
-            return Err(CompactError::at(place, "coder", format!("{coder}: 0 (stored) or 1 (zstd)")));
+            return Err(CompactError::at(
+                place,
+                "coder",
+                format!("{coder}: 0 (stored) or 1 (zstd)"),
+            ));
         }
         let place = r.place();
         let flags = r.u16("flags")?;
         if flags & !FLAGS_KNOWN != 0 {
-            return Err(CompactError::at(place, "flags", format!("unknown flag bits {:#x}", flags & !FLAGS_KNOWN)));
+            return Err(CompactError::at(
+                place,
+                "flags",
+                format!("unknown flag bits {:#x}", flags & !FLAGS_KNOWN),
+            ));
         }
         let quant = CompactQuant {
             normal_bits: bits_field(&mut r, "normal bits")?,
@@ -175,7 +208,10 @@ impl CompactMap {
             ["intensity minimum", "intensity step"],
             ["temperature minimum", "temperature step"],
         ]) {
-            *g = (finite_field(&mut r, names[0], false)?, finite_field(&mut r, names[1], true)?);
+            *g = (
+                finite_field(&mut r, names[0], false)?,
+                finite_field(&mut r, names[1], true)?,
+            );
         }
         let raw_place = r.place();
         let raw_len = r.u64("payload length")?;
@@ -186,14 +222,20 @@ impl CompactMap {
             return Err(CompactError::at(
                 stored_place,
                 "stored payload length",
-                format!("{stored_len} bytes announced, {left} in the file (truncated or extended copy)"),
+                format!(
+                    "{stored_len} bytes announced, {left} in the file (truncated or extended copy)"
+                ),
             ));
         }
         let stored = &bytes[HEADER..body];
         let payload = match coder {
             CODER_STORED => {
                 if raw_len != stored_len {
-                    return Err(CompactError::at(raw_place, "payload length", "differs from the stored length of a stored payload"));
+                    return Err(CompactError::at(
+                        raw_place,
+                        "payload length",
+                        "differs from the stored length of a stored payload",
+                    ));
                 }
                 std::borrow::Cow::Borrowed(stored)
             }
@@ -203,9 +245,27 @@ impl CompactMap {
                 let mut out = Vec::new();
                 zstd::stream::read::Decoder::new(stored)
                     .and_then(|d| d.take(raw_len.saturating_add(1)).read_to_end(&mut out))
-                    .map_err(|e| CompactError::at(Place::File(HEADER as u64), "payload", format!("zstd: {e}")))?;
+                    .map_err(|e| {
+                        CompactError::at(
+                            Place::File(HEADER as u64),
+                            "payload",
+                            format!("zstd: {e}"),
+                        )
+                    })?;
                 if out.len() as u64 != raw_len {
-                    return Err(CompactError::at(raw_place, "payload length", format!("{raw_len} bytes announced, {}{} decompressed", out.len(), if out.len() as u64 > raw_len { " or more" } else { "" })));
+                    return Err(CompactError::at(
+                        raw_place,
+                        "payload length",
+                        format!(
+                            "{raw_len} bytes announced, {}{} decompressed",
+                            out.len(),
+                            if out.len() as u64 > raw_len {
+                                " or more"
+                            } else {
+                                ""
+                            }
+                        ),
+                    ));
                 }
                 std::borrow::Cow::Owned(out)
             }
@@ -214,13 +274,25 @@ impl CompactMap {
         // are at least a byte each; a removed key at least a mask bit): check the counts
         // against the payload before anything is sized by them.
         if n > raw_len / 2 {
-            return Err(CompactError::at(voxels_place, "voxel count", format!("{n} voxels cannot fit a payload of {raw_len} bytes")));
+            return Err(CompactError::at(
+                voxels_place,
+                "voxel count",
+                format!("{n} voxels cannot fit a payload of {raw_len} bytes"),
+            ));
         }
         if kind == CompactKind::Map && n_removed != 0 {
-            return Err(CompactError::at(removed_place, "removed count", "a map file removes no keys"));
+            return Err(CompactError::at(
+                removed_place,
+                "removed count",
+                "a map file removes no keys",
+            ));
         }
         if n_removed > raw_len.saturating_mul(8) {
-            return Err(CompactError::at(removed_place, "removed count", format!("{n_removed} keys cannot fit a payload of {raw_len} bytes")));
+            return Err(CompactError::at(
+                removed_place,
+                "removed count",
+                format!("{n_removed} keys cannot fit a payload of {raw_len} bytes"),
+            ));
         }
         let mut map = CompactMap {
             kind,
@@ -247,11 +319,18 @@ impl CompactMap {
         n_removed: u64,
         grids: [(f64, f64); 2],
     ) -> Result<(), CompactError> {
-        let mut s = Sections { r: Reader::payload(payload) };
+        let mut s = Sections {
+            r: Reader::payload(payload),
+        };
         if self.kind == CompactKind::Delta {
             let mut b = s.next(name::REMOVED_BLOCKS)?;
             let mut m = s.next(name::REMOVED_MASKS)?;
-            self.removed = read_keys(&mut b, &mut m, n_removed, (name::REMOVED_BLOCKS, name::REMOVED_MASKS))?;
+            self.removed = read_keys(
+                &mut b,
+                &mut m,
+                n_removed,
+                (name::REMOVED_BLOCKS, name::REMOVED_MASKS),
+            )?;
         }
         let mut b = s.next(name::BLOCKS)?;
         let mut m = s.next(name::MASKS)?;
@@ -262,11 +341,21 @@ impl CompactMap {
         let mut off = s.split(n, q.offset_bits, name::OFFSET)?;
         let mut labels = s.exact(n, name::LABELS)?;
         let mut extents = s.next(name::EXTENTS)?;
-        let mut planarity = if self.has_planarity { Some(s.exact(n, name::PLANARITY)?) } else { None };
+        let mut planarity = if self.has_planarity {
+            Some(s.exact(n, name::PLANARITY)?)
+        } else {
+            None
+        };
         let mut attrs = [self.has_intensity, self.has_temperature].map(|_| None);
         for (i, (on, names)) in [
-            (self.has_intensity, (name::INTENSITY_PRESENT, name::INTENSITY)),
-            (self.has_temperature, (name::TEMPERATURE_PRESENT, name::TEMPERATURE)),
+            (
+                self.has_intensity,
+                (name::INTENSITY_PRESENT, name::INTENSITY),
+            ),
+            (
+                self.has_temperature,
+                (name::TEMPERATURE_PRESENT, name::TEMPERATURE),
+            ),
         ]
         .into_iter()
         .enumerate()
@@ -275,7 +364,11 @@ impl CompactMap {
                 let present = s.exact(n.div_ceil(8), names.0)?;
                 let bits = present.rest();
                 if n % 8 != 0 && bits.last().is_some_and(|b| b >> (n % 8) != 0) {
-                    return Err(CompactError::at(present.place(), names.0, "bits set past the last voxel"));
+                    return Err(CompactError::at(
+                        present.place(),
+                        names.0,
+                        "bits set past the last voxel",
+                    ));
                 }
                 let ones: u64 = bits.iter().map(|b| u64::from(b.count_ones())).sum();
                 let codes = s.split(ones, self.attribute_bits, names.1)?;
@@ -297,7 +390,8 @@ impl CompactMap {
             ];
             let po = pred.offset(key, normal, q);
             let place = off.lo.place();
-            let offset = wrap_add(off.next(name::OFFSET)?, (po + half) as u32, q.offset_bits) as i32 - half;
+            let offset =
+                wrap_add(off.next(name::OFFSET)?, (po + half) as u32, q.offset_bits) as i32 - half;
             if offset.abs() > max_off {
                 return Err(CompactError::at(place, name::OFFSET[0], format!("offset code {offset} puts the plane on or beyond a corner (|code| ≤ {max_off})")));
             }
@@ -305,12 +399,24 @@ impl CompactMap {
             let l = labels.u8(name::LABELS)?;
             let (class, source) = match (class_of(l >> 3), source_of(l & 7)) {
                 (Some(c), Some(s)) => (c, s),
-                _ => return Err(CompactError::at(place, name::LABELS, format!("{l:#04x} is no class and plane source"))),
+                _ => {
+                    return Err(CompactError::at(
+                        place,
+                        name::LABELS,
+                        format!("{l:#04x} is no class and plane source"),
+                    ))
+                }
             };
             let extent = if source == PlaneSource::Splat {
                 let place = extents.place();
                 match extents.u8(name::EXTENTS)? {
-                    0 => return Err(CompactError::at(place, name::EXTENTS, "a splat of extent 0")),
+                    0 => {
+                        return Err(CompactError::at(
+                            place,
+                            name::EXTENTS,
+                            "a splat of extent 0",
+                        ))
+                    }
                     e => e,
                 }
             } else {

@@ -35,7 +35,9 @@ impl Split {
 
     fn sections(self) -> impl Iterator<Item = Vec<u8>> {
         let bits = self.bits;
-        [Some(self.lo), (bits > 8).then_some(self.hi)].into_iter().flatten()
+        [Some(self.lo), (bits > 8).then_some(self.hi)]
+            .into_iter()
+            .flatten()
     }
 }
 
@@ -78,7 +80,10 @@ fn attribute_sections(
             prev = c;
         }
     }
-    (grid, std::iter::once(present).chain(codes.sections()).collect())
+    (
+        grid,
+        std::iter::once(present).chain(codes.sections()).collect(),
+    )
 }
 
 impl CompactMap {
@@ -181,10 +186,22 @@ impl CompactMap {
         let half = 1i32 << (q.offset_bits - 1);
         for v in &self.voxels {
             let pn = pred.normal();
-            nu.push(wrap_sub(u32::from(v.normal[0]), u32::from(pn[0]), q.normal_bits));
-            nv.push(wrap_sub(u32::from(v.normal[1]), u32::from(pn[1]), q.normal_bits));
+            nu.push(wrap_sub(
+                u32::from(v.normal[0]),
+                u32::from(pn[0]),
+                q.normal_bits,
+            ));
+            nv.push(wrap_sub(
+                u32::from(v.normal[1]),
+                u32::from(pn[1]),
+                q.normal_bits,
+            ));
             let po = pred.offset(v.key, v.normal, q);
-            off.push(wrap_sub((v.offset + half) as u32, (po + half) as u32, q.offset_bits));
+            off.push(wrap_sub(
+                (v.offset + half) as u32,
+                (po + half) as u32,
+                q.offset_bits,
+            ));
             labels.push(class_code(v.class) << 3 | source_code(v.source));
             if v.source == PlaneSource::Splat {
                 extents.push(v.extent);
@@ -204,8 +221,11 @@ impl CompactMap {
         }
         let mut grids = [(0.0, 1.0); 2];
         if self.has_intensity {
-            let (g, s) =
-                attribute_sections(self.voxels.iter().map(|v| v.intensity), self.attribute_bits, n);
+            let (g, s) = attribute_sections(
+                self.voxels.iter().map(|v| v.intensity),
+                self.attribute_bits,
+                n,
+            );
             grids[0] = g;
             out.extend(s);
         }

@@ -95,7 +95,10 @@ pub(crate) fn read_keys(
             return Err(CompactError::at(
                 place,
                 field.0,
-                format!("block {b:?} does not follow {:?} in (x, y, z) order", prev.unwrap_or_default()),
+                format!(
+                    "block {b:?} does not follow {:?} in (x, y, z) order",
+                    prev.unwrap_or_default()
+                ),
             ));
         }
         prev = Some(b);
@@ -127,7 +130,11 @@ fn read_block_masks(r: &mut Reader<'_>, field: &'static str) -> Result<Mask, Com
     let nonzero = |r: &mut Reader<'_>| {
         let place = r.place();
         match r.u8(field)? {
-            0 => Err(CompactError::at(place, field, "an occupied node with no occupied child")),
+            0 => Err(CompactError::at(
+                place,
+                field,
+                "an occupied node with no occupied child",
+            )),
             m => Ok(m),
         }
     };
@@ -138,7 +145,8 @@ fn read_block_masks(r: &mut Reader<'_>, field: &'static str) -> Result<Mask, Com
             let m2 = nonzero(r)?;
             for c2 in bits(m2) {
                 let coord = |bit: u8| {
-                    u16::from((c0 >> bit) & 1) * 4 + u16::from((c1 >> bit) & 1) * 2
+                    u16::from((c0 >> bit) & 1) * 4
+                        + u16::from((c1 >> bit) & 1) * 2
                         + u16::from((c2 >> bit) & 1)
                 };
                 let l = (coord(2) << 6) | (coord(1) << 3) | coord(0);
@@ -177,15 +185,26 @@ mod tests {
         .unwrap();
         assert_eq!(back, keys);
         // A wrong count is located.
-        let e = read_keys(&mut Reader::payload(&b), &mut Reader::payload(&m), 3, ("blocks", "masks"))
-            .unwrap_err()
-            .to_string();
+        let e = read_keys(
+            &mut Reader::payload(&b),
+            &mut Reader::payload(&m),
+            3,
+            ("blocks", "masks"),
+        )
+        .unwrap_err()
+        .to_string();
         assert!(e.contains("`blocks`") && e.contains("more voxels"), "{e}");
         // An empty child mask is located.
         let mut bad = m.clone();
         if let Some(p) = bad.iter().position(|&x| x != 0).map(|p| p + 1) {
             bad[p] = 0;
         }
-        assert!(read_keys(&mut Reader::payload(&b), &mut Reader::payload(&bad), keys.len() as u64, ("blocks", "masks")).is_err());
+        assert!(read_keys(
+            &mut Reader::payload(&b),
+            &mut Reader::payload(&bad),
+            keys.len() as u64,
+            ("blocks", "masks")
+        )
+        .is_err());
     }
 }
