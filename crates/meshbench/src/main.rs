@@ -43,7 +43,8 @@ enum Command {
         /// tiles, a shell glob); voxel planes and occupancy cubes stream them scan by scan
         #[arg(required = true, num_args = 1..)]
         inputs: Vec<PathBuf>,
-        /// Output mesh: .ply (binary unless --ascii) or .obj
+        /// Output: .ply (binary unless --ascii), .obj, or .vpz (the compact voxel-planes map,
+        /// `--method voxel-planes` only)
         #[arg(short, long)]
         output: PathBuf,
         /// Meshing method (see `meshbench methods`)

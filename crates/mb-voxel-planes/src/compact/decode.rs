@@ -26,7 +26,7 @@ impl SplitReader<'_> {
             Some(h) => u32::from(h.u8(field[1])?),
             None => 0,
         };
-        Ok(lo | hi << 8)
+        Ok(lo | (hi << 8))
     }
 }
 
@@ -346,7 +346,7 @@ impl CompactMap {
         } else {
             None
         };
-        let mut attrs = [self.has_intensity, self.has_temperature].map(|_| None);
+        let mut attrs: [Option<(&[u8], SplitReader<'_>)>; 2] = [None, None];
         for (i, (on, names)) in [
             (
                 self.has_intensity,

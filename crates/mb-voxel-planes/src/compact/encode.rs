@@ -202,7 +202,7 @@ impl CompactMap {
                 (po + half) as u32,
                 q.offset_bits,
             ));
-            labels.push(class_code(v.class) << 3 | source_code(v.source));
+            labels.push((class_code(v.class) << 3) | source_code(v.source));
             if v.source == PlaneSource::Splat {
                 extents.push(v.extent);
             }
