@@ -363,7 +363,7 @@ impl CompactMap {
             if on {
                 let present = s.exact(n.div_ceil(8), names.0)?;
                 let bits = present.rest();
-                if n % 8 != 0 && bits.last().is_some_and(|b| b >> (n % 8) != 0) {
+                if !n.is_multiple_of(8) && bits.last().is_some_and(|b| b >> (n % 8) != 0) {
                     return Err(CompactError::at(
                         present.place(),
                         names.0,

@@ -8,8 +8,11 @@ use crate::map::{PointAttributes, VoxelMap};
 use crate::mesh::params::MeshParams;
 use crate::scene::{building_scene, SweepScanner};
 
+/// A sweep: points, sensor origin, intensity per point.
+type Sweep = (Vec<Point3<f64>>, Point3<f64>, Vec<f32>);
+
 /// Sweeps of the simulated hall from a few places, with an intensity per point.
-fn sweeps(n: usize) -> Vec<(Vec<Point3<f64>>, Point3<f64>, Vec<f32>)> {
+fn sweeps(n: usize) -> Vec<Sweep> {
     let scene = building_scene();
     (0..n)
         .map(|i| {
@@ -24,7 +27,7 @@ fn sweeps(n: usize) -> Vec<(Vec<Point3<f64>>, Point3<f64>, Vec<f32>)> {
         .collect()
 }
 
-fn map_of(scans: &[(Vec<Point3<f64>>, Point3<f64>, Vec<f32>)], attrs: bool) -> VoxelMap {
+fn map_of(scans: &[Sweep], attrs: bool) -> VoxelMap {
     let mut map = VoxelMap::new(0.1).unwrap();
     for (p, o, i) in scans {
         let a = PointAttributes {
