@@ -17,7 +17,7 @@
 //! `mesh` (window, fit, fill, plane–cube cut bounded by the voxel's points, triangulation,
 //! the batch [`VoxelMap::mesh`]);
 //! `incremental` ([`IncrementalMap`]: a map and the cache of its plane records, re-meshed where
-//! it changed); `mesher` (the harness's meshers, one batch path on borrowed scans:
+//! it changed); `compact` (the `.vpz` file: quantised planes and deltas) | `mesher` (the harness's meshers, one batch path on borrowed scans:
 //! [`VoxelPlanesBatch`]).
 //!
 //! Throughput: on one core of the project's 2-core VM about 37 M points/s ingested and 3 M
@@ -57,6 +57,7 @@
 //! ```
 
 mod block;
+pub mod compact;
 pub mod eigen;
 pub mod error;
 pub mod incremental;

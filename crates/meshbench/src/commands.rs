@@ -193,9 +193,13 @@ pub fn mesh(job: MeshJob) -> Result<()> {
             registry::names()
         );
     };
-    // The format and its options are checked before anything is read or meshed.
-    crate::mesh_file::MeshFile::of(&job.output)?;
-    job.write.glb_options(Default::default())?;
+    // The format and its options are checked before anything is read or meshed; a `.vpz`
+    // output is the compact voxel-planes map rather than a mesh.
+    let compact_map = crate::compact_out::is_compact_map(&job.output);
+    if !compact_map {
+        crate::mesh_file::MeshFile::of(&job.output)?;
+        job.write.glb_options(Default::default())?;
+    }
     let settings = MesherSettings {
         voxel_size: job.voxel_size,
         values: job.params.clone(),
@@ -206,6 +210,9 @@ pub fn mesh(job: MeshJob) -> Result<()> {
     // completely or not at all.
     let stop = Stop::install()?;
     let pool = pool(job.threads)?;
+    if compact_map {
+        return pool.install(|| crate::compact_out::write_compact(&job, &settings, &stop));
+    }
     let t0 = Instant::now();
     let (out, georef_offset) = match factory.create_streaming(&settings) {
         // Streaming meshers never hold the points: the memory is the map's (guarded as it
