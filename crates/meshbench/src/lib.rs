@@ -16,6 +16,7 @@ pub mod peers;
 pub mod pools;
 pub mod registry;
 pub mod stream_mesh;
+pub mod view;
 
 use clap::{Args, ValueEnum};
 

@@ -1,10 +1,10 @@
 //! `meshbench`: mesh point-cloud ensembles with voxel planes, marching cubes or greedy
 //! projection, and measure them side by side (speed, point-to-surface error, compression).
 //!
-//! Subcommands: `info`, `mesh`, `methods`, `datasets`, `eval`, `sim-compare`. Run
+//! Subcommands: `info`, `mesh`, `methods`, `datasets`, `eval`, `view`, `sim-compare`. Run
 //! `meshbench help <cmd>`.
 
-use meshbench::{alloc, commands, eval, interrupt, params, ReadArgs};
+use meshbench::{alloc, commands, eval, interrupt, params, view, ReadArgs};
 
 mod sim_compare;
 
@@ -73,6 +73,9 @@ enum Command {
     },
     /// Run the evaluation on a named dataset or a path; writes results/<name>/
     Eval(eval::EvalArgs),
+    /// Show meshes (PLY, OBJ, GLB) and voxel-planes maps in the report's 3D viewer: writes
+    /// one HTML file that opens from the file system, and prints its path
+    View(view::ViewArgs),
     /// Compare a simulated cloud with a real one: the statistics that decide how meshers
     /// behave, their total-variation distances, CSV and overlaid plots
     SimCompare(sim_compare::SimCompareArgs),
@@ -142,6 +145,7 @@ fn main() -> ExitCode {
             Some(DatasetAction::Fetch { name }) => commands::datasets_fetch(&name, cache),
         },
         Command::Eval(args) => eval::run(args, given),
+        Command::View(args) => view::run(&args),
         Command::SimCompare(args) => sim_compare::run(args),
     };
     match result {

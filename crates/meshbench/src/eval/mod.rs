@@ -22,6 +22,7 @@ mod runner;
 mod scoring;
 mod suite;
 mod timing;
+mod views;
 
 use std::collections::BTreeMap;
 use std::time::Instant;

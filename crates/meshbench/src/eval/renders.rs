@@ -25,6 +25,8 @@ pub struct RenderMesh {
 pub struct Renders {
     /// `(caption, relative path)` pairs.
     pub images: Vec<(String, String)>,
+    /// The interactive 3D views of `report.html` (a page fragment, see `views.rs`).
+    pub scene: Option<String>,
 }
 
 /// Render each kept mesh and the input points from one camera, and the side-by-side pictures.

@@ -44,7 +44,9 @@ pub fn run_plan(
         return Ok(Renders::default());
     }
     check()?;
-    renders::renders(ctx, &bench.scorer.points, &bench.kept)
+    let mut out = renders::renders(ctx, &bench.scorer.points, &bench.kept)?;
+    out.scene = super::views::scene_html(ctx, &bench, log.rows())?;
+    Ok(out)
 }
 
 /// One line for the log.

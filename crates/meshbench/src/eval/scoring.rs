@@ -60,6 +60,11 @@ impl Scorer {
         })
     }
 
+    /// The seeded sample the point-to-surface error is measured over.
+    pub fn error_sample(&self) -> &[Point3<f64>] {
+        &self.error_sample
+    }
+
     /// Fill the count, compression, error and (simulated data) ground-truth columns of `row`
     /// for `mesh` made at voxel size `s`.
     pub fn score(

@@ -6,6 +6,7 @@ use anyhow::Result;
 
 pub mod claims;
 pub mod format;
+pub mod html;
 pub mod peers;
 pub mod sections;
 
@@ -111,9 +112,19 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
         md,
         "\nEvery number above is a row of [results.csv](results.csv); meshes are in `meshes/`."
     );
-    let bytes = md.into_bytes();
     mb_io::atomic_write(&ctx.out.join("report.md"), |w| {
-        std::io::Write::write_all(w, &bytes)
+        std::io::Write::write_all(w, md.as_bytes())
     })?;
+    let scenes: Vec<(String, String)> = renders
+        .scene
+        .iter()
+        .map(|s| (ctx.name.clone(), s.clone()))
+        .collect();
+    html::write(
+        &ctx.out,
+        &format!("meshbench evaluation: {}", ctx.name),
+        &md,
+        &scenes,
+    )?;
     Ok(())
 }

@@ -108,10 +108,19 @@ pub fn write(suite: &SuiteRun, rows: &[Row], partial: bool) -> Result<()> {
         md,
         "\nEvery number above is a row of [results.csv](results.csv) (the `dataset` column names the cloud); meshes are in `meshes/<cloud>/`, pictures in `renders/<cloud>/`."
     );
-    let bytes = md.into_bytes();
     mb_io::atomic_write(&suite.out.join("report.md"), |w| {
-        std::io::Write::write_all(w, &bytes)
+        std::io::Write::write_all(w, md.as_bytes())
     })?;
+    let scenes: Vec<(String, String)> = per_cloud
+        .iter()
+        .filter_map(|(ctx, r, _)| r.scene.as_ref().map(|s| (ctx.name.clone(), s.clone())))
+        .collect();
+    crate::eval::report::html::write(
+        &suite.out,
+        "meshbench evaluation: real clouds",
+        &md,
+        &scenes,
+    )?;
     Ok(())
 }
 
@@ -182,6 +191,7 @@ fn cloud_section(md: &mut String, ctx: &EvalContext, renders: &Renders, rows: &[
         .partition(|(_, path)| path.contains("side_by_side"));
     let shown = Renders {
         images: side.into_iter().cloned().collect(),
+        scene: None,
     };
     sections::pictures(md, "###", &shown);
     if !each.is_empty() {

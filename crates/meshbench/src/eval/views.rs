@@ -1,0 +1,242 @@
+//! The interactive 3D views of `report.html`: every kept mesh of the reference size (and each
+//! peer's, read back from its PLY), the ground truth on simulated sets and the input points as
+//! an overlay, as one scene of the viewer. Each face carries its error: the mean distance of
+//! the p2s sample points whose nearest face it is. Large meshes are shown as a light preview,
+//! with a page of the full mesh (capped) beside the report, within a size budget.
+
+use std::path::Path;
+
+use anyhow::{Context, Result};
+use mb_core::TriangleMesh;
+use mb_eval::metrics::MeshDistance;
+use mb_report_html::{preview, Scene, ViewMesh, ViewPoints};
+use nalgebra::Point3;
+use rayon::prelude::*;
+
+use super::context::EvalContext;
+use super::csv::Row;
+use super::experiments::Bench;
+
+/// Triangles of all previews of one dataset's scene together (one eval) ...
+const SCENE_TRIANGLES: usize = 400_000;
+/// ... and of one cloud's scene in the real-data suite (several scenes on one page).
+const SUITE_SCENE_TRIANGLES: usize = 100_000;
+/// Triangles of a full-mesh page at most (a larger mesh is previewed there too, said so).
+const FULL_PAGE_TRIANGLES: usize = 1_000_000;
+/// Bytes of full-mesh pages in a results folder at most (report.html and its pages stay
+/// within 25 MB on the committed results).
+const FULL_PAGES_BYTES: u64 = 12_000_000;
+/// Input points in the overlay at most.
+const OVERLAY_POINTS: usize = 100_000;
+
+/// The scene of this run as a page fragment, and the full-mesh pages written on the way.
+pub fn scene_html(ctx: &EvalContext, bench: &Bench, rows: &[Row]) -> Result<Option<String>> {
+    let mut meshes: Vec<(String, TriangleMesh)> = bench
+        .kept
+        .iter()
+        .map(|k| (k.method.clone(), k.mesh.clone()))
+        .collect();
+    for r in rows {
+        if r.experiment == "main"
+            && r.implementation != "meshbench"
+            && r.status != "failed"
+            && ctx.is_reference(r.voxel_size)
+            && !r.mesh_path.is_empty()
+        {
+            let path = ctx.out.join(&r.mesh_path);
+            match mb_io::read_mesh_ply(&path) {
+                Ok(m) => meshes.push((format!("{} ({})", r.method, r.implementation), m)),
+                Err(e) => eprintln!(
+                    "note: report.html: peer mesh {} not shown: {e}",
+                    path.display()
+                ),
+            }
+        }
+    }
+    if let Some(gt) = &ctx.data.ground_truth {
+        meshes.push(("ground truth".into(), gt.scene.ground_truth_mesh()));
+    }
+    if meshes.is_empty() {
+        return Ok(None);
+    }
+    let budget = if ctx.subfolder.is_some() {
+        SUITE_SCENE_TRIANGLES
+    } else {
+        SCENE_TRIANGLES
+    };
+    let per_mesh = budget / meshes.len();
+    let sample = bench.scorer.error_sample();
+    let mut views = Vec::new();
+    for (name, mesh) in meshes {
+        let errors = if name == "ground truth" {
+            None
+        } else {
+            Some(face_errors(&mesh, sample)?)
+        };
+        let shown = preview(&mesh, per_mesh);
+        let mut view = ViewMesh {
+            name: name.clone(),
+            full_triangles: mesh.triangle_count(),
+            error: errors
+                .as_ref()
+                .map(|e| shown.source_faces.iter().map(|&f| e[f as usize]).collect()),
+            ..ViewMesh::default()
+        };
+        if shown.mesh.triangle_count() < mesh.triangle_count() {
+            view.note = Some(preview_note(&shown, mesh.triangle_count()));
+            view.full_link = full_page(ctx, &name, &mesh, errors.as_deref())?;
+            if view.full_link.is_none() {
+                view.note = view.note.map(|n| {
+                    format!("{n}; the full mesh is the PLY in meshes/ (no full page: the report's size budget is spent)")
+                });
+            }
+        }
+        view.mesh = shown.mesh;
+        views.push(view);
+    }
+    let scene = Scene {
+        title: format!("{} at {} m", ctx.name, ctx.reference_size),
+        meshes: views,
+        points: Some(overlay(ctx, &bench.scorer.points)),
+    };
+    Ok(Some(scene.to_html()?))
+}
+
+/// How a preview was made, for the line under its view.
+fn preview_note(p: &mb_report_html::Preview, full: usize) -> String {
+    let how = match (p.cell, p.strided) {
+        (Some(c), false) => format!("vertex clustering in {c:.3} m cells"),
+        (Some(c), true) => format!("vertex clustering in {c:.3} m cells, then every k-th face"),
+        _ => "every k-th face".to_string(),
+    };
+    format!(
+        "preview: {} of {} triangles ({how});",
+        p.mesh.triangle_count(),
+        full
+    )
+}
+
+/// Per face of `mesh`: the mean distance of the `sample` points whose nearest face it is (the
+/// same distances as the CSV's p2s columns), NaN for a face no point is nearest to.
+pub fn face_errors(mesh: &TriangleMesh, sample: &[Point3<f64>]) -> Result<Vec<f32>> {
+    let mut sums = vec![(0.0f64, 0u32); mesh.triangle_count()];
+    if mesh.is_empty() {
+        return Ok(Vec::new());
+    }
+    let md = MeshDistance::new(mesh)?;
+    let hits: Vec<(usize, f64)> = sample
+        .par_iter()
+        .with_min_len(1024)
+        .filter_map(|p| md.closest(p).map(|c| (c.triangle, c.distance)))
+        .collect();
+    for (t, d) in hits {
+        if let Some(s) = sums.get_mut(t) {
+            s.0 += d;
+            s.1 += 1;
+        }
+    }
+    Ok(sums
+        .iter()
+        .map(|&(s, n)| {
+            if n == 0 {
+                f32::NAN
+            } else {
+                (s / f64::from(n)) as f32
+            }
+        })
+        .collect())
+}
+
+/// The input points, every k-th so that at most [`OVERLAY_POINTS`] remain, with their scalars
+/// and colours.
+fn overlay(ctx: &EvalContext, points: &[Point3<f64>]) -> ViewPoints {
+    let step = points.len().div_ceil(OVERLAY_POINTS).max(1);
+    let cloud = ctx.data.ensemble.merged_cloud();
+    let pick = |v: &Vec<f32>| -> Option<Vec<f32>> {
+        (v.len() == points.len()).then(|| v.iter().step_by(step).copied().collect())
+    };
+    let mut scalars = Vec::new();
+    for (name, values) in [
+        ("temperature", &cloud.temperature),
+        ("intensity", &cloud.intensity),
+    ] {
+        if let Some(v) = values.as_ref().and_then(pick) {
+            scalars.push((name.to_string(), v));
+        }
+    }
+    ViewPoints {
+        positions: points.iter().step_by(step).copied().collect(),
+        scalars,
+        colors: cloud
+            .color
+            .as_ref()
+            .filter(|c| c.len() == points.len())
+            .map(|c| c.iter().step_by(step).copied().collect()),
+    }
+}
+
+/// Write the page of one full mesh (capped at [`FULL_PAGE_TRIANGLES`]) into `views/`, unless
+/// the folder's pages already fill [`FULL_PAGES_BYTES`]; returns the link from the report.
+fn full_page(
+    ctx: &EvalContext,
+    name: &str,
+    mesh: &TriangleMesh,
+    errors: Option<&[f32]>,
+) -> Result<Option<(String, String)>> {
+    let views = ctx.out.join("views");
+    let used = folder_bytes(&views);
+    let shown = preview(mesh, FULL_PAGE_TRIANGLES);
+    let file = format!("{}.html", name.replace([' ', '/', '(', ')'], "_"));
+    let rel = ctx.file("views", &file);
+    let mut view = ViewMesh {
+        name: name.to_string(),
+        full_triangles: mesh.triangle_count(),
+        error: errors.map(|e| shown.source_faces.iter().map(|&f| e[f as usize]).collect()),
+        ..ViewMesh::default()
+    };
+    if shown.mesh.triangle_count() < mesh.triangle_count() {
+        view.note = Some(format!(
+            "{} the full mesh is the PLY in meshes/",
+            preview_note(&shown, mesh.triangle_count())
+        ));
+    }
+    view.mesh = shown.mesh;
+    let scene = Scene {
+        title: format!("{name}: {} at {} m", ctx.name, ctx.reference_size),
+        meshes: vec![view],
+        points: None,
+    };
+    let fragment = scene.to_html()?;
+    // an estimate of the page before writing it: the fragment and the viewer script
+    let estimate = (fragment.len() + mb_report_html::VIEWER_JS.len()) as u64;
+    if used + estimate > FULL_PAGES_BYTES {
+        return Ok(None);
+    }
+    let path = ctx.out.join(&rel);
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    }
+    let depth = rel.matches('/').count();
+    let back = "../".repeat(depth);
+    let body = format!(
+        "<h1>{}</h1>\n<p><a href=\"{back}report.html\">back to the report</a></p>\n{fragment}",
+        mb_report_html::escape(&scene.title)
+    );
+    mb_report_html::write_page(&path, &scene.title, &body)?;
+    Ok(Some((rel, "full mesh".to_string())))
+}
+
+/// Bytes of the files under `dir` (0 when it does not exist).
+fn folder_bytes(dir: &Path) -> u64 {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return 0;
+    };
+    entries
+        .flatten()
+        .map(|e| match e.file_type() {
+            Ok(t) if t.is_dir() => folder_bytes(&e.path()),
+            Ok(_) => e.metadata().map(|m| m.len()).unwrap_or(0),
+            Err(_) => 0,
+        })
+        .sum()
+}
