@@ -1,4 +1,25 @@
-/* meshbench viewer, built from viewer/ by `npm run build`; three.js (c) 2010-2024 three.js authors, MIT licence: see viewer/node_modules/three/LICENSE */
+/* meshbench viewer, built from viewer/ by `npm run build`. It bundles three.js:
+The MIT License
+
+Copyright © 2010-2024 three.js authors
+
+Permission is hereby granted, free of charge, to any person obtaining a copy
+of this software and associated documentation files (the "Software"), to deal
+in the Software without restriction, including without limitation the rights
+to use, copy, modify, merge, publish, distribute, sublicense, and/or sell
+copies of the Software, and to permit persons to whom the Software is
+furnished to do so, subject to the following conditions:
+
+The above copyright notice and this permission notice shall be included in
+all copies or substantial portions of the Software.
+
+THE SOFTWARE IS PROVIDED "AS IS", WITHOUT WARRANTY OF ANY KIND, EXPRESS OR
+IMPLIED, INCLUDING BUT NOT LIMITED TO THE WARRANTIES OF MERCHANTABILITY,
+FITNESS FOR A PARTICULAR PURPOSE AND NONINFRINGEMENT. IN NO EVENT SHALL THE
+AUTHORS OR COPYRIGHT HOLDERS BE LIABLE FOR ANY CLAIM, DAMAGES OR OTHER
+LIABILITY, WHETHER IN AN ACTION OF CONTRACT, TORT OR OTHERWISE, ARISING FROM,
+OUT OF OR IN CONNECTION WITH THE SOFTWARE OR THE USE OR OTHER DEALINGS IN
+THE SOFTWARE. */
 (()=>{function tr(i){let t=i.replace(/,/g,"").match(/-?\d+(\.\d+)?([eE][-+]?\d+)?/);return t?parseFloat(t[0]):NaN}function pa(i){for(let t of i.querySelectorAll("table")){let e=t.tHead,n=t.tBodies[0];if(!e||!n)continue;let s=e.rows[0]?e.rows[0].cells:[];for(let r=0;r<s.length;r++){let o=s[r];o.classList.add("mb-sortable"),o.title="sort by this column",o.addEventListener("click",()=>{let a=o.dataset.sort!=="asc";for(let h of s)delete h.dataset.sort;o.dataset.sort=a?"asc":"desc";let l=Array.from(n.rows),c=l.every(h=>h.cells[r]&&(h.cells[r].textContent.trim()===""||h.cells[r].textContent.trim()==="\u2013"||!Number.isNaN(tr(h.cells[r].textContent))));l.sort((h,u)=>{let d=h.cells[r]?h.cells[r].textContent.trim():"",m=u.cells[r]?u.cells[r].textContent.trim():"",_;if(c){let v=tr(d),p=tr(m);if(Number.isNaN(v)&&Number.isNaN(p))_=0;else{if(Number.isNaN(v))return 1;if(Number.isNaN(p))return-1;_=v-p}}else _=d.localeCompare(m);return a?_:-_});for(let h of l)n.appendChild(h)})}}}/**
  * @license
  * Copyright 2010-2024 Three.js Authors
