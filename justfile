@@ -33,6 +33,10 @@ fetch name:
 test:
     cargo test --workspace --locked
 
+# The real-browser tests of report.html and `meshbench view` (chromium + npm; skip with a notice without them)
+browser-test:
+    bash scripts/browser-tests.sh
+
 # Criterion benchmarks (all crates, or e.g. `just bench -p mb-voxel-planes`)
 bench *args:
     cargo bench {{args}}

@@ -287,31 +287,11 @@ impl Scene {
             [d.x as f32, d.y as f32, d.z as f32]
         };
         let mut blob = Blob::default();
-        let mut meshes = Vec::new();
-        for m in &self.meshes {
-            let positions = blob.f32s(m.mesh.vertices.iter().flat_map(rel));
-            let indices = blob.u32s(m.mesh.triangles.iter().flatten().copied());
-            let mut attrs = BTreeMap::new();
-            if let Some(c) = &m.mesh.face_colors {
-                attrs.insert("color".to_string(), blob.rgb(c));
-            }
-            for s in &m.mesh.face_scalars {
-                attrs.insert(s.name.clone(), blob.f32s(s.values.iter().copied()));
-            }
-            if let Some(e) = &m.error {
-                attrs.insert(ERROR.to_string(), blob.f32s(e.iter().copied()));
-            }
-            meshes.push(MeshMeta {
-                name: m.name.clone(),
-                positions: [positions, m.mesh.vertices.len()],
-                indices: [indices, m.mesh.triangles.len()],
-                attrs,
-                full_triangles: m.full_triangles.max(m.mesh.triangle_count()),
-                note: m.note.clone(),
-                full_href: m.full_link.as_ref().map(|l| l.0.clone()),
-                full_label: m.full_link.as_ref().map(|l| l.1.clone()),
-            });
-        }
+        let meshes = self
+            .meshes
+            .iter()
+            .map(|m| encode_mesh(&mut blob, m, &rel))
+            .collect();
         let points = self.points.as_ref().map(|p| {
             let positions = blob.f32s(p.positions.iter().flat_map(rel));
             let mut attrs = BTreeMap::new();
@@ -403,6 +383,34 @@ impl Scene {
             });
         }
         modes
+    }
+}
+
+/// The bytes of one mesh appended to `blob` (`rel` maps a vertex to its f32 position), and
+/// where they lie. The one place a mesh's binary form is made: the seam where a glTF binary
+/// (`mb-gltf`) can take over, with the viewer's `decode.js` reading it.
+fn encode_mesh(blob: &mut Blob, m: &ViewMesh, rel: &dyn Fn(&Point3<f64>) -> [f32; 3]) -> MeshMeta {
+    let positions = blob.f32s(m.mesh.vertices.iter().flat_map(rel));
+    let indices = blob.u32s(m.mesh.triangles.iter().flatten().copied());
+    let mut attrs = BTreeMap::new();
+    if let Some(c) = &m.mesh.face_colors {
+        attrs.insert("color".to_string(), blob.rgb(c));
+    }
+    for s in &m.mesh.face_scalars {
+        attrs.insert(s.name.clone(), blob.f32s(s.values.iter().copied()));
+    }
+    if let Some(e) = &m.error {
+        attrs.insert(ERROR.to_string(), blob.f32s(e.iter().copied()));
+    }
+    MeshMeta {
+        name: m.name.clone(),
+        positions: [positions, m.mesh.vertices.len()],
+        indices: [indices, m.mesh.triangles.len()],
+        attrs,
+        full_triangles: m.full_triangles.max(m.mesh.triangle_count()),
+        note: m.note.clone(),
+        full_href: m.full_link.as_ref().map(|l| l.0.clone()),
+        full_label: m.full_link.as_ref().map(|l| l.1.clone()),
     }
 }
 
