@@ -49,7 +49,7 @@ export class SceneView {
     this.stage = el('div', { class: 'mb-stage' });
     this.legend = el('div', { class: 'mb-legend' });
     this.root.append(this.toolbar, this.stage, this.legend);
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     this.renderer.setClearColor(0xf4f4f4, 1);
     this.canvas = this.renderer.domElement;

@@ -18,9 +18,9 @@ use super::csv::Row;
 use super::experiments::Bench;
 
 /// Triangles of all previews of one dataset's scene together (one eval) ...
-const SCENE_TRIANGLES: usize = 400_000;
+const SCENE_TRIANGLES: usize = 150_000;
 /// ... and of one cloud's scene in the real-data suite (several scenes on one page).
-const SUITE_SCENE_TRIANGLES: usize = 100_000;
+const SUITE_SCENE_TRIANGLES: usize = 50_000;
 /// Triangles of a full-mesh page at most (a larger mesh is previewed there too, said so).
 const FULL_PAGE_TRIANGLES: usize = 1_000_000;
 /// Bytes of full-mesh pages in a results folder at most (report.html and its pages stay
@@ -110,7 +110,7 @@ fn preview_note(p: &mb_report_html::Preview, full: usize) -> String {
         _ => "every k-th face".to_string(),
     };
     format!(
-        "preview: {} of {} triangles ({how});",
+        "preview: {} of {} triangles ({how})",
         p.mesh.triangle_count(),
         full
     )
@@ -196,7 +196,7 @@ fn full_page(
     };
     if shown.mesh.triangle_count() < mesh.triangle_count() {
         view.note = Some(format!(
-            "{} the full mesh is the PLY in meshes/",
+            "{}; the full mesh is the PLY in meshes/",
             preview_note(&shown, mesh.triangle_count())
         ));
     }
