@@ -150,8 +150,6 @@ test('report.html of an eval run', { skip: why || false, timeout: 900_000 }, asy
     const orbit = await page.evaluate(() => window.__meshbench.benchOrbit(3));
     metrics.report_orbit_fps = Math.round(orbit.fps * 10) / 10;
     metrics.report_views = total;
-    assert.ok(orbit.fps > 20, `orbit at ${orbit.fps.toFixed(1)} frames per second`);
-    assert.ok(state.first <= 3000, `first 3D view after ${state.first.toFixed(0)} ms`);
     // a sortable table: a click on a header orders its rows
     const sorted = await page.evaluate(() => {
       const th = document.querySelector('table thead th');
@@ -197,4 +195,13 @@ test('meshbench view of PLY and OBJ files', { skip: why || false, timeout: 300_0
   } finally {
     await context.close();
   }
+});
+
+// The issue's targets on the preview level, measured by the report test above: the first 3D
+// view drawn within 3 s of navigation, orbiting above 20 frames per second (a pixel read per
+// frame, so a frame counts once the rasteriser finished it).
+test('report.html performance targets', { skip: why || false }, () => {
+  assert.ok(metrics.report_first_view_ms !== undefined, 'the report test did not measure');
+  assert.ok(metrics.report_first_view_ms <= 3000, `first 3D view after ${metrics.report_first_view_ms} ms`);
+  assert.ok(metrics.report_orbit_fps > 20, `orbit at ${metrics.report_orbit_fps} frames per second`);
 });

@@ -40,7 +40,7 @@ pub fn preview(mesh: &TriangleMesh, max_triangles: usize) -> Preview {
     // A surface of area A cut by cells of side h keeps about 2 A / h² triangles.
     let area = mesh.area().max(f64::MIN_POSITIVE);
     let mut cell = (2.0 * area / max_triangles as f64).sqrt();
-    let mut best: Option<(Vec<[u32; 3]>, Vec<Point3<f64>>, Vec<u32>)> = None;
+    let mut best: Option<Clustered> = None;
     for _ in 0..8 {
         let (tris, verts, src) = cluster(mesh, &bounds.min, cell);
         let k = tris.len();
@@ -129,14 +129,13 @@ fn strided(mesh: &TriangleMesh, max: usize, cell: Option<f64>, source: Vec<u32>)
     }
 }
 
+/// The kept triangles (cluster ids), the clusters' positions, each kept triangle's source face.
+type Clustered = (Vec<[u32; 3]>, Vec<Point3<f64>>, Vec<u32>);
+
 /// One round of clustering with cells of side `cell` from corner `min`: the triangles that
 /// keep three distinct clusters, once each, with the clusters' mean positions and each kept
 /// triangle's source face.
-fn cluster(
-    mesh: &TriangleMesh,
-    min: &Point3<f64>,
-    cell: f64,
-) -> (Vec<[u32; 3]>, Vec<Point3<f64>>, Vec<u32>) {
+fn cluster(mesh: &TriangleMesh, min: &Point3<f64>, cell: f64) -> Clustered {
     let mut ids: FxHashMap<[i64; 3], u32> = FxHashMap::default();
     let mut sums: Vec<(Vector3<f64>, u32)> = Vec::new();
     let mut of_vertex = Vec::with_capacity(mesh.vertices.len());

@@ -110,9 +110,19 @@ struct PointsMeta {
     attrs: BTreeMap<String, usize>,
 }
 
+/// name, label, colour map, unit, categorical, note
+type ScalarMode = (
+    &'static str,
+    &'static str,
+    &'static str,
+    Option<&'static str>,
+    bool,
+    Option<&'static str>,
+);
+
 /// The scalar colour modes the viewer knows, in menu order: name, label, colour map, unit,
 /// categorical, note.
-const SCALARS: &[(&str, &str, &str, Option<&str>, bool, Option<&str>)] = &[
+const SCALARS: &[ScalarMode] = &[
     ("temperature", "temperature", "inferno", Some("°C"), false, None),
     ("intensity", "intensity", "grey", None, false, None),
     ("planarity", "planarity", "viridis", None, false, Some("voxel planes: how planar each voxel's points are (0 to 1)")),
@@ -126,7 +136,7 @@ struct Blob(Vec<u8>);
 
 impl Blob {
     fn start(&mut self) -> usize {
-        while self.0.len() % 4 != 0 {
+        while !self.0.len().is_multiple_of(4) {
             self.0.push(0);
         }
         self.0.len()
