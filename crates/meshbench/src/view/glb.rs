@@ -336,7 +336,7 @@ pub fn minimal(mesh: &TriangleMesh) -> Vec<u8> {
         ]
     });
     let mut j = json.to_string().into_bytes();
-    while j.len() % 4 != 0 {
+    while !j.len().is_multiple_of(4) {
         j.push(b' ');
     }
     while bin.len() % 4 != 0 {
