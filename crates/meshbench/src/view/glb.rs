@@ -339,7 +339,7 @@ pub fn minimal(mesh: &TriangleMesh) -> Vec<u8> {
     while !j.len().is_multiple_of(4) {
         j.push(b' ');
     }
-    while bin.len() % 4 != 0 {
+    while !bin.len().is_multiple_of(4) {
         bin.push(0);
     }
     let total = 12 + 8 + j.len() + 8 + bin.len();
