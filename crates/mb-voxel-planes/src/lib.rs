@@ -44,6 +44,11 @@
 //!   re-solves everything. After `update` the polygons are *byte for byte* those of `mesh()` of
 //!   the same map, and — the statistics being exact — of a batch build over the surviving points,
 //!   after any sequence of inserts and removals, on any thread count (tested).
+//! * **Partitioned maps** (module [`partition`]): the key space cut into [`Tiling`]s of whole
+//!   blocks; [`VoxelMap::restrict`] keeps a tile plus the halo meshing it reads (one block, or
+//!   none for the single window without the fill: [`halo_blocks`]; the table per parameter is
+//!   in the module doc), and [`VoxelMap::mesh_tile`] gives exactly the whole mesh's polygons
+//!   in the tile, so tiles meshed apart join seamlessly.
 //! * **Harness entry**: [`VoxelPlanesFactory`] (`voxel-planes`; parameters `window`,
 //!   `min_points`, `planarity_min`, `skip_nonplanar`, `fill`, `fill_levels`, `splat_scale`; the
 //!   voxel size is `MesherSettings::voxel_size`), whose incremental mesher wraps the map.
@@ -175,6 +180,7 @@ pub mod key;
 pub mod map;
 pub mod mesh;
 pub mod mesher;
+pub mod partition;
 pub mod scene;
 pub mod stats;
 
@@ -189,4 +195,5 @@ pub use mesh::{
 pub use mesher::{
     VoxelPlanesFactory, VoxelPlanesIncremental, VoxelPlanesMesher, VoxelPlanesStreaming,
 };
+pub use partition::{halo_blocks, TileId, TileSummary, Tiling};
 pub use stats::{AttrSums, VoxelStats};

@@ -1,11 +1,12 @@
 //! `meshbench`: mesh point-cloud ensembles with voxel planes, marching cubes or greedy
 //! projection, and measure them side by side (speed, point-to-surface error, compression).
 //!
-//! Subcommands: `info`, `mesh`, `methods`, `datasets`, `eval`, `sim-compare`. Run
+//! Subcommands: `info`, `mesh`, `map`, `methods`, `datasets`, `eval`, `sim-compare`. Run
 //! `meshbench help <cmd>`.
 
 use meshbench::{alloc, commands, eval, interrupt, params, ReadArgs};
 
+mod map_cmd;
 mod sim_compare;
 
 use std::path::PathBuf;
@@ -61,6 +62,12 @@ enum Command {
         #[command(flatten)]
         read: ReadArgs,
     },
+    /// Voxel-planes maps built, merged and meshed apart (whole or by tile), for schedulers
+    /// without Python
+    Map {
+        #[command(subcommand)]
+        action: map_cmd::MapAction,
+    },
     /// List the registered meshers and their parameters
     Methods,
     /// List the named datasets, or fetch one
@@ -94,6 +101,9 @@ pub fn command() -> clap::Command {
     Cli::command()
         .mut_subcommand("mesh", params::with_param_args)
         .mut_subcommand("eval", params::with_param_args)
+        .mut_subcommand("map", |m| {
+            m.mut_subcommand("mesh", params::with_param_args)
+        })
 }
 
 fn main() -> ExitCode {
@@ -110,6 +120,11 @@ fn main() -> ExitCode {
         Err(e) => e.exit(),
     };
     let sub = matches.subcommand().map(|(_, m)| m);
+    // `map mesh` carries its parameter flags one level down.
+    let sub = match matches.subcommand() {
+        Some(("map", m)) => m.subcommand().map(|(_, m)| m),
+        _ => sub,
+    };
     let given = sub.map(params::given_values).unwrap_or_default();
     let result = match cli.command {
         Command::Info { input, read } => commands::info(&input, &read),
@@ -131,6 +146,7 @@ fn main() -> ExitCode {
             read,
             params: given,
         }),
+        Command::Map { action } => map_cmd::run(action, given),
         Command::Methods => {
             commands::methods();
             Ok(())

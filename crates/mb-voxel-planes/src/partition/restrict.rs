@@ -1,0 +1,63 @@
+//! A map restricted to one tile and its halo.
+
+use crate::error::VoxelMapError;
+use crate::key::VoxelKey;
+use crate::map::VoxelMap;
+use crate::partition::tiling::{TileId, Tiling};
+use crate::stats::{AttrSums, VoxelStats};
+
+/// One voxel as [`VoxelMap::from_parts`] takes it.
+pub(crate) type Part = (VoxelKey, VoxelStats, Option<AttrSums>);
+
+impl VoxelMap {
+    /// The voxels of this map in `tile` and within `halo` blocks of it, with the map's global
+    /// sums (the points inserted without a sensor origin, the attribute flags) kept whole, so
+    /// that [`VoxelMap::mesh_tile`] of the result equals that of `self` when `halo` is at
+    /// least [`crate::partition::halo_blocks`] of the parameters. Its point count is the
+    /// points of the tile's own voxels (so the counts of all tiles add up to the map's).
+    ///
+    /// # Errors
+    /// Only what rebuilding a map of this map's voxel size can give (nothing for a valid map).
+    pub fn restrict(
+        &self,
+        tiling: Tiling,
+        tile: TileId,
+        halo: u32,
+    ) -> Result<VoxelMap, VoxelMapError> {
+        let (hi, ht) = self.has_attributes();
+        let with_attrs = hi || ht;
+        let mut parts: Vec<Part> = Vec::new();
+        let mut points = 0u64;
+        for (bk, b) in self.sorted_blocks() {
+            if !tiling.in_halo(bk, tile, halo) {
+                continue;
+            }
+            let own = tiling.tile_of_block(bk) == tile;
+            for ((l, st), j) in crate::block::mask_iter(&b.occ).zip(&b.stats).zip(0..) {
+                if own {
+                    points += u64::from(st.n);
+                }
+                let attrs = with_attrs.then(|| b.attrs.get(j).copied().unwrap_or_default());
+                parts.push((crate::block::key_at(bk, l), *st, attrs));
+            }
+        }
+        self.rebuilt(points, true, parts)
+    }
+
+    /// A map of this one's voxel size and attribute flags holding `parts`, `points` points and,
+    /// with `global`, this map's unseen sums (else none).
+    pub(crate) fn rebuilt(
+        &self,
+        points: u64,
+        global: bool,
+        parts: Vec<Part>,
+    ) -> Result<VoxelMap, VoxelMapError> {
+        let (hi, ht) = self.has_attributes();
+        let unseen = if global {
+            self.unseen
+        } else {
+            Default::default()
+        };
+        Self::from_parts(self.voxel_size, points, hi, ht, unseen, parts)
+    }
+}

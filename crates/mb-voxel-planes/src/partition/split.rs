@@ -1,0 +1,47 @@
+//! Cutting a partial map into per-tile pieces for a distributed build.
+
+use std::collections::BTreeMap;
+
+use crate::error::VoxelMapError;
+use crate::map::VoxelMap;
+use crate::partition::restrict::Part;
+use crate::partition::tiling::{TileId, Tiling};
+
+impl VoxelMap {
+    /// This map cut into tiles: for every tile that holds a voxel of the map or has one within
+    /// `halo` blocks, the piece of those voxels (each voxel goes to its own tile and to every
+    /// tile whose halo holds it), sorted by tile. The pieces carry the attribute flags but not
+    /// the unseen sums (each would count them again): merge [`VoxelMap::global_part`] of every
+    /// part into each tile's owner. A piece's point count is the points of its own tile's
+    /// voxels, so the pieces' counts add up to the map's.
+    ///
+    /// # Errors
+    /// As [`VoxelMap::restrict`].
+    pub fn split_tiles(
+        &self,
+        tiling: Tiling,
+        halo: u32,
+    ) -> Result<Vec<(TileId, VoxelMap)>, VoxelMapError> {
+        let (hi, ht) = self.has_attributes();
+        let with_attrs = hi || ht;
+        let mut pieces: BTreeMap<TileId, (u64, Vec<Part>)> = BTreeMap::new();
+        for (bk, b) in self.sorted_blocks() {
+            let own = tiling.tile_of_block(bk);
+            let block_points: u64 = b.stats.iter().map(|s| u64::from(s.n)).sum();
+            for tile in tiling.tiles_near_block(bk, halo) {
+                let (points, parts) = pieces.entry(tile).or_default();
+                if tile == own {
+                    *points += block_points;
+                }
+                for ((l, st), j) in crate::block::mask_iter(&b.occ).zip(&b.stats).zip(0..) {
+                    let attrs = with_attrs.then(|| b.attrs.get(j).copied().unwrap_or_default());
+                    parts.push((crate::block::key_at(bk, l), *st, attrs));
+                }
+            }
+        }
+        pieces
+            .into_iter()
+            .map(|(tile, (points, parts))| Ok((tile, self.rebuilt(points, false, parts)?)))
+            .collect()
+    }
+}
