@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The Python package's CI: a fresh venv, maturin + pytest + numpy + dask[distributed] (the
-# `meshbench[dask]` extra, for the distributed tests) from PyPI, the package built
+# `meshbench[distributed]` extra, for the distributed tests) from PyPI, the package built
 # and installed from this folder, the command-line binary the tests compare against, pytest.
 # Needs python3 (>= 3.9, with venv) and the Rust toolchain. Reuses the workspace's target/
 # (CARGO_TARGET_DIR): the first run compiles the workspace in release once, later runs only

@@ -96,6 +96,11 @@ fn check_tiles(map: &VoxelMap, params: &MeshParams, tile_blocks: u32, what: &str
     }
     union.sort_by_key(|p| p.key);
     assert_eq!(records(&union), records(&whole), "{what}: union");
+    println!(
+        "{what}: {} tiles of {tile_blocks} blocks, {} polygons in the union = the whole mesh's",
+        tiles.len(),
+        union.len()
+    );
     tiles.len()
 }
 
