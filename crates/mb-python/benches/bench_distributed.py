@@ -10,8 +10,8 @@ their hall). Then, at s = 0.1 m and tiles of 16 blocks (12.8 m):
 * `single`: the command line, one process, `meshbench mesh FILES -s 0.1` (file to one mesh),
   and its peak resident memory (`/usr/bin/time`-style, from `wait4`);
 * `dask N`: `mesh_tiles` on a `LocalCluster(n_workers=N, threads_per_worker=1,
-  processes=True)` (file to one mesh per tile plus the index), each worker's peak resident
-  memory (`ru_maxrss`) and the map bytes of the tiles it owned.
+  processes=True)` (file to one mesh per tile plus the index) and each worker's peak resident
+  memory (`ru_maxrss`).
 
 Prints one line per case: seconds end to end, M points/s, peak RSS. Simulated data; on a
 shared machine the seconds drift, read the ratios within one run.
