@@ -174,7 +174,12 @@ impl ChunkReader {
                 name.into_pyobject(py)?.into_any(),
                 index.into_pyobject(py)?.into_any(),
                 origin_py.into_pyobject(py)?.into_any(),
-                chunk.cloud.intensity.map(|v| column(py, v)).into_pyobject(py)?.into_any(),
+                chunk
+                    .cloud
+                    .intensity
+                    .map(|v| column(py, v))
+                    .into_pyobject(py)?
+                    .into_any(),
                 chunk
                     .cloud
                     .temperature

@@ -52,10 +52,10 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 mod arrays;
+mod chunks;
 mod cloud;
 mod errors;
 mod evaluate;
-mod chunks;
 mod interrupt;
 mod map_tiles;
 mod mesh_arrays;

@@ -36,8 +36,7 @@ pub fn to_bytes<'py>(py: Python<'py>, map: &VoxelMap) -> PyResult<Bound<'py, PyB
 
 /// Parse map bytes (`what` names their source in errors).
 pub fn from_bytes(py: Python<'_>, bytes: &[u8], what: &str) -> PyResult<VoxelMap> {
-    detached(py, || VoxelMap::from_bytes(bytes, Path::new(what)))?
-        .map_err(|e| map_error(e, PREFIX))
+    detached(py, || VoxelMap::from_bytes(bytes, Path::new(what)))?.map_err(|e| map_error(e, PREFIX))
 }
 
 /// `__reduce__`: rebuild through `meshbench._native._voxel_map_from_state(bytes, params)` with
@@ -113,10 +112,7 @@ pub fn split<'py>(
     let pieces = detached(py, || map.split_tiles(t, h))?.map_err(|e| map_error(e, PREFIX))?;
     let out = PyDict::new(py);
     for (tile, piece) in pieces {
-        out.set_item(
-            (tile.i, tile.j, tile.k),
-            Py::new(py, like(m, piece)?)?,
-        )?;
+        out.set_item((tile.i, tile.j, tile.k), Py::new(py, like(m, piece)?)?)?;
     }
     Ok(out)
 }
@@ -172,4 +168,3 @@ pub fn tiles<'py>(
         })
         .collect()
 }
-

@@ -101,9 +101,7 @@ pub fn command() -> clap::Command {
     Cli::command()
         .mut_subcommand("mesh", params::with_param_args)
         .mut_subcommand("eval", params::with_param_args)
-        .mut_subcommand("map", |m| {
-            m.mut_subcommand("mesh", params::with_param_args)
-        })
+        .mut_subcommand("map", |m| m.mut_subcommand("mesh", params::with_param_args))
 }
 
 fn main() -> ExitCode {

@@ -69,9 +69,25 @@ fn parts_built_apart_merge_and_mesh_like_mesh_of_all_inputs() {
     let d = tmp.path();
     let [a, b] = two_files(d);
     let s = "0.1";
-    run_ok(bin().args(["mesh", "-s", s, "-o"]).arg(d.join("whole.ply")).arg(&a).arg(&b));
-    run_ok(bin().args(["map", "build", "-s", s, "-o"]).arg(d.join("a.map")).arg(&a));
-    run_ok(bin().args(["map", "build", "-s", s, "-o"]).arg(d.join("b.map")).arg(&b));
+    run_ok(
+        bin()
+            .args(["mesh", "-s", s, "-o"])
+            .arg(d.join("whole.ply"))
+            .arg(&a)
+            .arg(&b),
+    );
+    run_ok(
+        bin()
+            .args(["map", "build", "-s", s, "-o"])
+            .arg(d.join("a.map"))
+            .arg(&a),
+    );
+    run_ok(
+        bin()
+            .args(["map", "build", "-s", s, "-o"])
+            .arg(d.join("b.map"))
+            .arg(&b),
+    );
     run_ok(
         bin()
             .args(["map", "merge", "-o"])
@@ -121,7 +137,15 @@ fn parts_built_apart_merge_and_mesh_like_mesh_of_all_inputs() {
         let out = d.join(format!("tile_{}.ply", ijk.join("_")));
         run_ok(
             bin()
-                .args(["map", "mesh", "--tile-blocks", "2", "--tile", &ijk.join(","), "-o"])
+                .args([
+                    "map",
+                    "mesh",
+                    "--tile-blocks",
+                    "2",
+                    "--tile",
+                    &ijk.join(","),
+                    "-o",
+                ])
                 .arg(&out)
                 .arg(d.join("all.map")),
         );
@@ -148,8 +172,18 @@ fn map_errors_name_the_file() {
     assert!(err.contains("bad.map"), "{err}");
     assert!(!d.join("x.ply").exists());
     let [a, _] = two_files(d);
-    run_ok(bin().args(["map", "build", "-s", "0.1", "-o"]).arg(d.join("a.map")).arg(&a));
-    run_ok(bin().args(["map", "build", "-s", "0.2", "-o"]).arg(d.join("c.map")).arg(&a));
+    run_ok(
+        bin()
+            .args(["map", "build", "-s", "0.1", "-o"])
+            .arg(d.join("a.map"))
+            .arg(&a),
+    );
+    run_ok(
+        bin()
+            .args(["map", "build", "-s", "0.2", "-o"])
+            .arg(d.join("c.map"))
+            .arg(&a),
+    );
     let out = bin()
         .args(["map", "merge", "-o"])
         .arg(d.join("m.map"))

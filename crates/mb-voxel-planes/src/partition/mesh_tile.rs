@@ -33,9 +33,7 @@ impl VoxelMap {
             Cow::Borrowed(self)
         };
         let mut polygons = map.mesh(params);
-        polygons
-            .polygons
-            .retain(|p| tiling.tile_of(p.key) == tile);
+        polygons.polygons.retain(|p| tiling.tile_of(p.key) == tile);
         Ok(polygons)
     }
 }

@@ -40,11 +40,9 @@ pub struct Tiling {
 impl Tiling {
     /// Tiles of `tile_blocks` blocks per edge; `None` unless `1 ≤ tile_blocks ≤ 2^20`.
     pub fn new(tile_blocks: u32) -> Option<Self> {
-        (1..=1 << 20)
-            .contains(&tile_blocks)
-            .then_some(Self {
-                tile_blocks: tile_blocks as i32,
-            })
+        (1..=1 << 20).contains(&tile_blocks).then_some(Self {
+            tile_blocks: tile_blocks as i32,
+        })
     }
 
     /// Blocks per tile edge.
@@ -140,7 +138,10 @@ mod tests {
         let t = Tiling::new(3).unwrap();
         assert!(Tiling::new(0).is_none());
         assert_eq!(t.tile_of(VoxelKey::new(-1, 0, 23)), TileId::new(-1, 0, 0));
-        assert_eq!(t.tile_of(VoxelKey::new(-24, 24, -25)), TileId::new(-1, 1, -2));
+        assert_eq!(
+            t.tile_of(VoxelKey::new(-24, 24, -25)),
+            TileId::new(-1, 1, -2)
+        );
         for bx in -8..8 {
             for halo in 0..3 {
                 let b = VoxelKey::new(bx, 2, -3);

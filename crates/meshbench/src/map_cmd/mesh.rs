@@ -51,7 +51,10 @@ pub fn run(a: MeshArgs) -> Result<()> {
     let (_, params) = params_from_settings(&settings)?;
     let pool = pool(a.threads)?;
     let mesh = match a.tile {
-        None => pool.install(|| map.triangle_mesh_timed(&params, &mut PhaseTimings::default()).0),
+        None => pool.install(|| {
+            map.triangle_mesh_timed(&params, &mut PhaseTimings::default())
+                .0
+        }),
         Some(([i, j, k], tile_blocks)) => {
             let Some(tiling) = Tiling::new(tile_blocks) else {
                 bail!("--tile-blocks must lie in 1..=1048576, not {tile_blocks}");

@@ -91,10 +91,7 @@ pub enum MapAction {
 }
 
 /// Run a `map` action; `params` are the mesher parameter flags given (for `map mesh`).
-pub fn run(
-    action: MapAction,
-    params: std::collections::BTreeMap<String, String>,
-) -> Result<()> {
+pub fn run(action: MapAction, params: std::collections::BTreeMap<String, String>) -> Result<()> {
     match action {
         MapAction::Build {
             inputs,
@@ -150,7 +147,9 @@ fn parse_tile(s: &str) -> Result<[i32; 3], String> {
         .collect::<Result<_, _>>()?;
     match v.as_slice() {
         [i, j, k] => Ok([*i, *j, *k]),
-        _ => Err(format!("expected a tile index I,J,K of three integers, found '{s}'")),
+        _ => Err(format!(
+            "expected a tile index I,J,K of three integers, found '{s}'"
+        )),
     }
 }
 
