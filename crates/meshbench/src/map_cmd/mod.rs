@@ -60,8 +60,14 @@ pub enum MapAction {
         /// Output mesh: .ply (binary unless --ascii) or .obj
         #[arg(short, long)]
         output: PathBuf,
-        /// Mesh only this tile (its index I,J,K; see `map tiles`)
-        #[arg(long, value_name = "I,J,K", value_parser = parse_tile, requires = "tile_blocks")]
+        /// Mesh only this tile (its index I,J,K; see `map tiles`; negative indices allowed)
+        #[arg(
+            long,
+            value_name = "I,J,K",
+            value_parser = parse_tile,
+            requires = "tile_blocks",
+            allow_hyphen_values = true
+        )]
         tile: Option<[i32; 3]>,
         /// Tile edge in blocks of 8 voxels
         #[arg(long)]
