@@ -2,6 +2,7 @@
 //! polygon (key and vertices, every field), at several tile sizes and parameter sets, on a
 //! seeded synthetic scene and on the 3DTK sample; and the distributed path (split into
 //! pieces, merged at the owners with the global parts) gives the same.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
 
 mod common;
 
@@ -104,9 +105,12 @@ fn check_tiles(map: &VoxelMap, params: &MeshParams, tile_blocks: u32, what: &str
     tiles.len()
 }
 
+/// One part of a scene: its points, their sensor origin, their intensities.
+type Part = (Vec<Point3<f64>>, Option<Point3<f64>>, Vec<f32>);
+
 /// A seeded hall scanned from two positions, plus points without a sensor origin (they
 /// orient the voxels no sensor saw: a global sum) and an intensity on one scan.
-fn synthetic_parts() -> Vec<(Vec<Point3<f64>>, Option<Point3<f64>>, Vec<f32>)> {
+fn synthetic_parts() -> Vec<Part> {
     let scene = building_scene();
     let mut out = Vec::new();
     for (i, o) in [Point3::new(-8.0, 0.0, 1.5), Point3::new(9.0, 3.0, 1.7)]
@@ -126,7 +130,7 @@ fn synthetic_parts() -> Vec<(Vec<Point3<f64>>, Option<Point3<f64>>, Vec<f32>)> {
     out
 }
 
-fn build(parts: &[(Vec<Point3<f64>>, Option<Point3<f64>>, Vec<f32>)], s: f64) -> VoxelMap {
+fn build(parts: &[Part], s: f64) -> VoxelMap {
     let mut map = VoxelMap::new(s).unwrap();
     for (p, o, i) in parts {
         let attrs = PointAttributes {
