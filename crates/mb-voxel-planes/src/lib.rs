@@ -17,8 +17,9 @@
 //! `mesh` (window, fit, fill, plane–cube cut bounded by the voxel's points, triangulation,
 //! the batch [`VoxelMap::mesh`]);
 //! `incremental` ([`IncrementalMap`]: a map and the cache of its plane records, re-meshed where
-//! it changed); `compact` (the `.vpz` file: quantised planes and deltas) | `mesher` (the harness's meshers, one batch path on borrowed scans:
-//! [`VoxelPlanesBatch`]).
+//! it changed); `partition` (tiles of blocks and the halo meshing a tile reads:
+//! [`partition::halo_blocks`]); `compact` (the `.vpz` file: quantised planes and deltas) |
+//! `mesher` (the harness's meshers, one batch path on borrowed scans: [`VoxelPlanesBatch`]).
 //!
 //! Throughput: on one core of the project's 2-core VM about 37 M points/s ingested and 3 M
 //! voxels/s meshed (the simulated hall of [`scene`], s = 0.1 m;
@@ -66,6 +67,7 @@ pub mod key;
 pub mod map;
 pub mod mesh;
 pub mod mesher;
+pub mod partition;
 pub mod scene;
 pub mod stats;
 
@@ -83,4 +85,5 @@ pub use mesher::{
     ScanSlices, VoxelPlanesBatch, VoxelPlanesFactory, VoxelPlanesIncremental, VoxelPlanesMesher,
     VoxelPlanesStreaming,
 };
+pub use partition::{halo_blocks, TileId, TileSummary, Tiling};
 pub use stats::{AttrSums, VoxelStats};

@@ -2,12 +2,13 @@
 //! projection or occupancy cubes, and measure them side by side (speed, point-to-surface
 //! error, compression).
 //!
-//! Subcommands: `info`, `mesh`, `convert`, `methods`, `datasets`, `eval`, `view`,
+//! Subcommands: `info`, `mesh`, `convert`, `map`, `methods`, `datasets`, `eval`, `view`,
 //! `sim-compare`. Run `meshbench help <cmd>`.
 
 use meshbench::mesh_file::MeshWriteArgs;
 use meshbench::{alloc, commands, eval, interrupt, params, view, ReadArgs};
 
+mod map_cmd;
 mod sim_compare;
 
 use std::path::PathBuf;
@@ -73,6 +74,12 @@ enum Command {
         #[command(flatten)]
         write: MeshWriteArgs,
     },
+    /// Voxel-planes maps built, merged and meshed apart (whole or by tile), for schedulers
+    /// without Python
+    Map {
+        #[command(subcommand)]
+        action: map_cmd::MapAction,
+    },
     /// List the registered meshers and their parameters
     Methods,
     /// List the named datasets, or fetch one
@@ -109,6 +116,7 @@ pub fn command() -> clap::Command {
     Cli::command()
         .mut_subcommand("mesh", params::with_param_args)
         .mut_subcommand("eval", params::with_param_args)
+        .mut_subcommand("map", |m| m.mut_subcommand("mesh", params::with_param_args))
 }
 
 fn main() -> ExitCode {
@@ -125,6 +133,11 @@ fn main() -> ExitCode {
         Err(e) => e.exit(),
     };
     let sub = matches.subcommand().map(|(_, m)| m);
+    // `map mesh` carries its parameter flags one level down.
+    let sub = match matches.subcommand() {
+        Some(("map", m)) => m.subcommand().map(|(_, m)| m),
+        _ => sub,
+    };
     let given = sub.map(params::given_values).unwrap_or_default();
     let result = match cli.command {
         Command::Info { input, read } => commands::info(&input, &read),
@@ -151,6 +164,7 @@ fn main() -> ExitCode {
             output,
             write,
         } => commands::convert(&input, &output, &write),
+        Command::Map { action } => map_cmd::run(action, given),
         Command::Methods => {
             commands::methods();
             Ok(())
