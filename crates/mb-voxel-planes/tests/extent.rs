@@ -71,7 +71,11 @@ fn check_bounded(map: &VoxelMap, polys: &[Polygon], p: &MeshParams) -> Result<()
             if round {
                 let r = std::f64::consts::SQRT_2 * axes[0].1;
                 if off.norm() > r + 1e-5 {
-                    return Err(format!("{:?}: vertex {:.4} from the centre, radius {r:.4}", poly.key, off.norm()));
+                    return Err(format!(
+                        "{:?}: vertex {:.4} from the centre, radius {r:.4}",
+                        poly.key,
+                        off.norm()
+                    ));
                 }
                 continue;
             }
@@ -181,7 +185,11 @@ fn a_lone_return_gets_a_polygon_of_the_floor_size() {
     let p = params(Extent::Points, FillStrategy::LodSplat);
     let a = area(&[Point3::new(0.55, 0.55, 0.55)], &p);
     let side = 2.0 * p.extent_floor * S;
-    assert!((a - side * side).abs() < 1e-12, "{a} against {}", side * side);
+    assert!(
+        (a - side * side).abs() < 1e-12,
+        "{a} against {}",
+        side * side
+    );
     let none = area(
         &[Point3::new(0.55, 0.55, 0.55)],
         &params(Extent::Points, FillStrategy::None),
@@ -200,7 +208,11 @@ fn scans(count: usize, points: usize) -> Vec<(Vec<Point3<f64>>, Point3<f64>)> {
                     let (x, y) = (rng.range(-3.0, 3.0) + origin.x, rng.range(-3.0, 3.0));
                     match j % 10 {
                         0 => Point3::new(x, y, rng.range(0.0, 2.0)),
-                        1 => Point3::new(origin.x + 1.0, 0.5 + rng.range(0.0, 0.05), rng.range(0.0, 2.0)),
+                        1 => Point3::new(
+                            origin.x + 1.0,
+                            0.5 + rng.range(0.0, 0.05),
+                            rng.range(0.0, 2.0),
+                        ),
                         _ => Point3::new(x, y, 0.1 * (x * 1.3).sin() + rng.range(-0.01, 0.01)),
                     }
                 })
@@ -231,10 +243,16 @@ fn incremental_updates_equal_the_batch_mesh_with_bounded_polygons() {
         let mut batch = VoxelMap::new(S).unwrap();
         for (i, (pts, o)) in scans.iter().enumerate() {
             if i != 1 {
-                batch.insert(pts, Some(*o), PointAttributes::default()).unwrap();
+                batch
+                    .insert(pts, Some(*o), PointAttributes::default())
+                    .unwrap();
             }
         }
-        assert_eq!(inc.polygons().polygons, batch.mesh(&p).polygons, "fill {fill:?}");
+        assert_eq!(
+            inc.polygons().polygons,
+            batch.mesh(&p).polygons,
+            "fill {fill:?}"
+        );
     }
 }
 
@@ -243,7 +261,8 @@ fn bounded_polygons_do_not_depend_on_the_thread_count() {
     let scans = scans(3, 20_000);
     let mut map = VoxelMap::new(S).unwrap();
     for (pts, o) in &scans {
-        map.insert(pts, Some(*o), PointAttributes::default()).unwrap();
+        map.insert(pts, Some(*o), PointAttributes::default())
+            .unwrap();
     }
     let p = params(Extent::Points, FillStrategy::LodSplat);
     let mesh_on = |t: usize| {

@@ -124,15 +124,8 @@ pub(crate) fn fill_record<'a, F: Fn(VoxelKey) -> Option<&'a Block>>(
         Some(l) => contain_line(towards, l).unwrap_or_else(|| any_normal_of(l)),
         None => unit(towards)?,
     };
-    PlaneRecord::splat(
-        own,
-        normal,
-        shape.planarity,
-        shape.class,
-        attrs,
-        params,
-    )
-    .filter(|r| r.kept_by(params))
+    PlaneRecord::splat(own, normal, shape.planarity, shape.class, attrs, params)
+        .filter(|r| r.kept_by(params))
 }
 
 /// What the fill needs of a voxel's own points: their covariance, the direction of their line

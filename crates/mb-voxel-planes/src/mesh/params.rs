@@ -130,7 +130,6 @@ impl Extent {
             Self::Points => "points",
         }
     }
-
 }
 
 /// The coarsest level the fill consults: `2^3 s` (a block of 8x8x8 voxels).

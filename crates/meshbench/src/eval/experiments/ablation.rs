@@ -51,7 +51,11 @@ pub struct AblationGroup<'a> {
 impl AblationGroup<'_> {
     /// The parameter with the others' setting, e.g. `fill` or `fill (extent = cube)`.
     pub fn title(&self) -> String {
-        let with: Vec<String> = self.with.iter().map(|(p, v)| format!("{p} = {v}")).collect();
+        let with: Vec<String> = self
+            .with
+            .iter()
+            .map(|(p, v)| format!("{p} = {v}"))
+            .collect();
         match with.is_empty() {
             true => self.param.to_string(),
             false => format!("{} ({})", self.param, with.join(", ")),

@@ -98,11 +98,12 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
         ]
         .into_iter()
         .map(|(name, caption)| (name.to_string(), caption.to_string()))
-        .chain(
-            ablation::groups(rows)
-                .into_iter()
-                .map(|g| (g.plot_name.clone(), format!("{} ablation", capitalised(&g.title())))),
-        ) {
+        .chain(ablation::groups(rows).into_iter().map(|g| {
+            (
+                g.plot_name.clone(),
+                format!("{} ablation", capitalised(&g.title())),
+            )
+        })) {
             if plots_dir.join(format!("{name}.png")).exists() {
                 let _ = writeln!(
                     md,
