@@ -74,7 +74,7 @@ const PARAMS: &[ParamSpec] = &[
     ParamSpec {
         name: "extent_floor",
         kind: ParamKind::Float,
-        default: "0.25",
+        default: "0.125",
         help: "with extent=points: least half-extent of the rectangle in voxel edges for a voxel of one point, divided by sqrt(n) for n points (0..1]",
     },
 ];
@@ -115,7 +115,7 @@ const ABLATIONS: &[Ablation] = &[
     },
     Ablation {
         param: "extent_floor",
-        values: &["0.125", "0.25", "0.5"],
+        values: &["0.0625", "0.125", "0.25", "0.5"],
         paper: None,
         with: &[],
     },

@@ -139,7 +139,7 @@ pub const MAX_FILL_LEVELS: u8 = 3;
 pub const DEFAULT_EXTENT_SIGMA: f64 = 1.732;
 
 /// The default [`MeshParams::extent_floor`].
-pub const DEFAULT_EXTENT_FLOOR: f64 = 0.25;
+pub const DEFAULT_EXTENT_FLOOR: f64 = 0.125;
 
 /// Meshing parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
