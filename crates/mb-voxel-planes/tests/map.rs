@@ -324,7 +324,10 @@ fn factory_params_and_mesher_output() {
             "skip_nonplanar",
             "fill",
             "fill_levels",
-            "splat_scale"
+            "splat_scale",
+            "extent",
+            "extent_sigma",
+            "extent_floor"
         ]
     );
     let e = f
