@@ -7,7 +7,7 @@ pub mod common;
 use common::{frame, mean_point_to_mesh_brute, mean_point_to_surface};
 use mb_core::synth::{self, SplitMix64};
 use mb_voxel_planes::{
-    FillStrategy, MeshParams, PlaneSource, PointAttributes, VoxelKey, VoxelMap, WindowMode,
+    Extent, FillStrategy, MeshParams, PlaneSource, PointAttributes, VoxelKey, VoxelMap, WindowMode,
 };
 use nalgebra::{Point3, Unit, Vector3};
 
@@ -20,6 +20,14 @@ struct PlaneCase {
     v: Vector3<f64>,
     half: f64,
     map: VoxelMap,
+}
+
+/// The whole cube's cut (the paper's polygons), which these tests check against the geometry.
+fn cube_cut() -> MeshParams {
+    MeshParams {
+        extent: Extent::Cube,
+        ..MeshParams::default()
+    }
 }
 
 fn plane_case(seed: u64) -> PlaneCase {
@@ -64,6 +72,7 @@ fn noiseless_plane_vertices_on_plane_and_inside_voxel() {
         for window in [WindowMode::Single, WindowMode::Anchored, WindowMode::Octant] {
             let params = MeshParams {
                 window,
+                extent: Extent::Cube,
                 ..MeshParams::default()
             };
             let polys = c.map.mesh(&params).polygons;
@@ -149,7 +158,7 @@ fn square(h: f64) -> Vec<([f64; 2], f64)> {
 fn noiseless_plane_polygons_tile_without_gap_or_overlap() {
     for seed in 10..14 {
         let c = plane_case(seed);
-        let polys = c.map.mesh(&MeshParams::default()).polygons;
+        let polys = c.map.mesh(&cube_cut()).polygons;
         let to2 = |q: &Point3<f64>| [c.u.dot(&(q - c.center)), c.v.dot(&(q - c.center))];
         let h = c.half - 3.0 * S;
         let sq = square(h);
@@ -415,7 +424,7 @@ fn axis_aligned_plane_on_a_voxel_boundary() {
         PointAttributes::default(),
     )
     .unwrap();
-    let polys = map.mesh(&MeshParams::default()).polygons;
+    let polys = map.mesh(&cube_cut()).polygons;
     assert_eq!(polys.len(), 4);
     let area: f64 = polys.iter().map(|p| p.area()).sum();
     assert!((area - 4.0 * S * S).abs() < 1e-15, "{area}");
