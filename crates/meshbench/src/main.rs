@@ -64,9 +64,10 @@ enum Command {
         #[command(flatten)]
         read: ReadArgs,
     },
-    /// Convert a mesh between formats by extension: PLY or GLB in; PLY, OBJ or GLB out
+    /// Convert a mesh between formats by extension: PLY, GLB or a compact voxel-planes map
+    /// (.vpz) in; PLY, OBJ or GLB out
     Convert {
-        /// The mesh to read (.ply or .glb)
+        /// The mesh to read (.ply, .glb or .vpz)
         input: PathBuf,
         /// The mesh to write (.ply, .obj or .glb)
         #[arg(short, long)]

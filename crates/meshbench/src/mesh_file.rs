@@ -164,6 +164,18 @@ pub struct ReadMesh {
 /// come back in world coordinates and are shifted to a local origin (recorded as the offset)
 /// when they are large, as the point readers do.
 pub fn read_mesh_file(path: &Path) -> Result<ReadMesh> {
+    if crate::compact_out::is_compact_map(path) {
+        // The compact voxel-planes map, decoded with the mesher's own cut.
+        let bytes =
+            std::fs::read(path).with_context(|| format!("cannot read {}", path.display()))?;
+        let map = mb_voxel_planes::compact::CompactMap::from_bytes(&bytes)
+            .with_context(|| path.display().to_string())?;
+        let [x, y, z] = map.georef_offset;
+        return Ok(ReadMesh {
+            mesh: map.to_triangle_mesh(),
+            georef_offset: Vector3::new(x, y, z),
+        });
+    }
     match MeshFile::of(path)? {
         MeshFile::Ply => Ok(ReadMesh {
             mesh: mb_io::read_mesh_ply(path)?,

@@ -145,3 +145,38 @@ fn mesh_to_glb_then_convert_between_every_format() {
         "{err}"
     );
 }
+
+#[test]
+fn a_compact_map_converts_to_a_mesh_with_a_polygon_per_voxel() {
+    let dir = tempfile::tempdir().unwrap();
+    let cloud = coloured_cloud(dir.path());
+    let vpz = dir.path().join("map.vpz");
+    let (ok, err) = run(bin()
+        .args(["mesh", cloud.to_str().unwrap(), "-o", vpz.to_str().unwrap()])
+        .args(["-s", "0.2", "--extent", "cube"]));
+    assert!(ok, "{err}");
+    let whole = dir.path().join("whole.ply");
+    let (ok, err) = run(bin()
+        .args(["mesh", cloud.to_str().unwrap(), "-o", whole.to_str().unwrap()])
+        .args(["-s", "0.2", "--extent", "cube"]));
+    assert!(ok, "{err}");
+    let decoded = dir.path().join("decoded.ply");
+    let (ok, err) = run(bin().args([
+        "convert",
+        vpz.to_str().unwrap(),
+        "-o",
+        decoded.to_str().unwrap(),
+    ]));
+    assert!(ok, "{err}");
+    let a = mb_io::read_mesh_ply(&whole).unwrap();
+    let b = mb_io::read_mesh_ply(&decoded).unwrap();
+    assert!(a.triangle_count() > 0);
+    // Quantised planes cut the same cubes: the same polygons, so (nearly always) the same
+    // number of triangles; every voxel keeps its polygon.
+    let (ta, tb) = (a.triangle_count() as f64, b.triangle_count() as f64);
+    assert!((ta - tb).abs() <= 0.02 * ta, "{ta} vs {tb} triangles");
+    // The georeference offset travels in the file.
+    let head = std::fs::read(&decoded).unwrap();
+    let head = String::from_utf8_lossy(&head[..head.len().min(2000)]).into_owned();
+    assert!(head.contains("georef_offset"), "{head}");
+}
