@@ -300,7 +300,7 @@ fn mesh_memory_refusal_names_the_streaming_meshers_from_their_factories() {
     assert!(
         m.contains(
             ", or --method voxel-planes / occupancy-cubes, which stream the points and need \
-             memory for the map only, or set MESHBENCH_MEM_LIMIT_MB"
+             memory for the map only), or set MESHBENCH_MEM_LIMIT_MB"
         ),
         "{m}"
     );
