@@ -168,9 +168,9 @@ pub(crate) fn build(mesh: &TriangleMesh, plan: &Plan<'_>, origin: &Point3<f64>) 
             let lin = c.map(|x| srgb_to_linear(f64::from(x) / 255.0));
             for &i in t {
                 let s = &mut smooth_c[i as usize];
-                for k in 0..3 {
-                    s.0[k] += w * lin[k];
-                    s.2[k] += lin[k];
+                for (k, l) in lin.iter().enumerate() {
+                    s.0[k] += w * l;
+                    s.2[k] += l;
                 }
                 s.1 += w;
                 s.3 += 1.0;

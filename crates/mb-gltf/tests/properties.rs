@@ -62,7 +62,7 @@ fn mesh_strategy() -> impl Strategy<Value = TriangleMesh> {
 fn options(k: u8) -> GlbOptions {
     GlbOptions {
         normals: [Normals::Faces, Normals::Smooth, Normals::Off][k as usize % 3],
-        colors: if k / 3 % 2 == 0 {
+        colors: if (k / 3).is_multiple_of(2) {
             VertexColors::Faces
         } else {
             VertexColors::Off
