@@ -53,7 +53,10 @@
 //! }
 //! assert_eq!(polys, map.map().mesh(&params).polygons); // incremental == batch
 //! let mesh = map.current_mesh();
-//! assert!(mesh.validate().is_ok() && (mesh.area() - 1.0198).abs() < 0.03);
+//! // Each polygon is bounded by its points (±√3σ in the plane): ten points 1 cm apart per
+//! // voxel edge span 0.095 of the 0.1 m cube, so the mesh is about 0.95² of the plane's
+//! // 1.02 m² over the whole cubes.
+//! assert!(mesh.validate().is_ok() && (mesh.area() - 0.904).abs() < 0.01);
 //! # Ok::<(), mb_voxel_planes::VoxelMapError>(())
 //! ```
 

@@ -169,7 +169,10 @@ mod tests {
                     rows: Vec::new(),
                     plot_name: String::new(),
                 };
-                assert_eq!(group.role(spec.default), Some("default"));
+                // A group measured with other parameters fixed (`with`) does not hold the
+                // default configuration, so none of its rows is marked default.
+                let expected = a.with.is_empty().then_some("default");
+                assert_eq!(group.role(spec.default), expected, "{} {}", f.name(), a.param);
                 if let Some(paper) = a.paper {
                     assert!(a.values.contains(&paper) && paper != spec.default);
                     assert_eq!(group.label(paper), format!("{paper} (paper)"));
