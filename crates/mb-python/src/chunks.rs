@@ -165,10 +165,7 @@ impl ChunkReader {
                 .scan
                 .as_ref()
                 .map_or((String::new(), chunk.scan), |s| (s.name.clone(), s.index));
-            let origin_py = match origin {
-                Some(o) => Some(column(py, vec![o.x, o.y, o.z])),
-                None => None,
-            };
+            let origin_py = origin.map(|o| column(py, vec![o.x, o.y, o.z]));
             let items: Vec<Bound<'py, PyAny>> = vec![
                 rows3::<_, f64>(py, positions)?.into_any(),
                 name.into_pyobject(py)?.into_any(),

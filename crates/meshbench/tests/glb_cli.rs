@@ -157,7 +157,12 @@ fn a_compact_map_converts_to_a_mesh_with_a_polygon_per_voxel() {
     assert!(ok, "{err}");
     let whole = dir.path().join("whole.ply");
     let (ok, err) = run(bin()
-        .args(["mesh", cloud.to_str().unwrap(), "-o", whole.to_str().unwrap()])
+        .args([
+            "mesh",
+            cloud.to_str().unwrap(),
+            "-o",
+            whole.to_str().unwrap(),
+        ])
         .args(["-s", "0.2", "--extent", "cube"]));
     assert!(ok, "{err}");
     let decoded = dir.path().join("decoded.ply");

@@ -172,7 +172,13 @@ mod tests {
                 // A group measured with other parameters fixed (`with`) does not hold the
                 // default configuration, so none of its rows is marked default.
                 let expected = a.with.is_empty().then_some("default");
-                assert_eq!(group.role(spec.default), expected, "{} {}", f.name(), a.param);
+                assert_eq!(
+                    group.role(spec.default),
+                    expected,
+                    "{} {}",
+                    f.name(),
+                    a.param
+                );
                 if let Some(paper) = a.paper {
                     assert!(a.values.contains(&paper) && paper != spec.default);
                     assert_eq!(group.label(paper), format!("{paper} (paper)"));
