@@ -111,7 +111,8 @@ def test_polygon_arrays_are_one_consistent_read_only_layout():
         assert polys.keys.shape == (n, 3) and polys.normals.shape == (n, 3)
         assert offsets.shape == (n + 1,) and offsets[0] == 0 and offsets[-1] == len(vertices)
         counts = np.diff(offsets)
-        assert counts.min() >= 3 and counts.max() <= 6
+        # Convex 3–6-gons cut from the cube, up to 10 vertices once bounded by the points.
+        assert counts.min() >= 3 and counts.max() <= 10
         np.testing.assert_allclose(np.linalg.norm(polys.normals, axis=1), 1.0, atol=1e-9)
         # Each polygon's vertices lie in its voxel (a little slack for the cut's rounding).
         lower = np.repeat(polys.keys * 0.1, counts, axis=0)
