@@ -1,7 +1,8 @@
 //! `meshbench.Polygons` and `meshbench.MapDelta`: a voxel map's polygons and the change one
 //! update makes to them, as numpy arrays.
 //!
-//! One polygon per voxel, a convex polygon of 3–10 vertices (the plane's cut of the cube, clipped to the rectangle of the voxel's points); polygons are ordered by voxel key in the map's
+//! One polygon per voxel, a convex polygon of 3–10 vertices (the plane's cut of the cube,
+//! clipped to the rectangle of the voxel's points); polygons are ordered by voxel key in the map's
 //! order (block-major: by 8×8×8 block, then `(x, y, z)` inside it) and stored ragged: polygon
 //! `i` has the vertices `vertices[offsets[i]:offsets[i+1]]`, counter-clockwise seen from the
 //! side its normal points to. The arrays are built on first access and cached, read-only; the
