@@ -51,8 +51,8 @@ pub struct ReadArgs {
     pub sensor_origin: Option<[f64; 3]>,
 }
 
-/// Parse `X,Y,Z` (three finite numbers).
-fn parse_point(s: &str) -> Result<[f64; 3], String> {
+/// Parse `X,Y,Z` (three finite numbers), as the command line's point options take them.
+pub fn parse_point(s: &str) -> Result<[f64; 3], String> {
     let v: Vec<f64> = s
         .split(',')
         .map(|t| t.trim().parse::<f64>().map_err(|e| format!("'{t}': {e}")))

@@ -36,7 +36,7 @@ pub enum MapAction {
         voxel_size: f64,
         /// The local origin subtracted from every point (default: the first point's, floored,
         /// when a coordinate exceeds 100 km, as `mesh` decides it; give the same to every part)
-        #[arg(long, value_name = "X,Y,Z", value_parser = parse_point)]
+        #[arg(long, value_name = "X,Y,Z", value_parser = meshbench::parse_point)]
         local_origin: Option<[f64; 3]>,
         /// Worker threads (default: all cores)
         #[arg(long)]
@@ -74,7 +74,7 @@ pub enum MapAction {
         tile_blocks: Option<u32>,
         /// Offset to record in the mesh (a PLY `georef_offset` comment): the local origin
         /// `map build` printed
-        #[arg(long, value_name = "X,Y,Z", value_parser = parse_point)]
+        #[arg(long, value_name = "X,Y,Z", value_parser = meshbench::parse_point)]
         georef_offset: Option<[f64; 3]>,
         /// Write ASCII PLY instead of binary
         #[arg(long)]
@@ -130,18 +130,6 @@ pub fn run(action: MapAction, params: std::collections::BTreeMap<String, String>
             tile_blocks,
             output,
         } => tiles::run(&map, tile_blocks, output.as_deref()),
-    }
-}
-
-/// Parse `X,Y,Z` (three finite numbers).
-fn parse_point(s: &str) -> Result<[f64; 3], String> {
-    let v: Vec<f64> = s
-        .split(',')
-        .map(|t| t.trim().parse::<f64>().map_err(|e| format!("'{t}': {e}")))
-        .collect::<Result<_, _>>()?;
-    match v.as_slice() {
-        [x, y, z] if v.iter().all(|c| c.is_finite()) => Ok([*x, *y, *z]),
-        _ => Err(format!("expected three finite numbers X,Y,Z, found '{s}'")),
     }
 }
 
