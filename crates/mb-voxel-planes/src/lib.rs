@@ -82,7 +82,7 @@ pub use map::{Contribution, PointAttributes, VoxelMap};
 pub use mesh::{
     polygons_to_mesh, Extent, FaceScalars, FillStrategy, MeshParams, PlanarityClass, PlaneSource,
     Polygon, VoxelPolygons, WindowMode, DEFAULT_EXTENT_FLOOR, DEFAULT_EXTENT_SIGMA,
-    MAX_FILL_LEVELS, MAX_POLYGON_VERTICES,
+    DEFAULT_FILL_EXTENT_SIGMA, MAX_FILL_LEVELS, MAX_POLYGON_VERTICES,
 };
 pub use mesher::{
     ScanSlices, VoxelPlanesBatch, VoxelPlanesFactory, VoxelPlanesIncremental, VoxelPlanesMesher,

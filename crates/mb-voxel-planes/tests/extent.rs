@@ -8,8 +8,8 @@ mod common;
 
 use mb_core::synth::SplitMix64;
 use mb_voxel_planes::{
-    Extent, FillStrategy, IncrementalMap, MeshParams, PointAttributes, Polygon, VoxelKey, VoxelMap,
-    VoxelStats, WindowMode,
+    Extent, FillStrategy, IncrementalMap, MeshParams, PlaneSource, PointAttributes, Polygon,
+    VoxelKey, VoxelMap, VoxelStats, WindowMode,
 };
 use nalgebra::{Matrix3, Point3, Vector3};
 use proptest::prelude::*;
@@ -50,7 +50,8 @@ fn box_of(st: &VoxelStats, n: &Vector3<f64>, k: f64, floor: f64) -> [(Vector3<f6
 }
 
 /// Every polygon lies in its cube and, along each in-plane principal axis of its voxel's own
-/// points, within the half-extent of the rectangle around their centroid.
+/// points, within the half-extent of the rectangle around their centroid (`extent_sigma`
+/// standard deviations for a polygon of its own window, `fill_extent_sigma` for the fill's).
 fn check_bounded(map: &VoxelMap, polys: &[Polygon], p: &MeshParams) -> Result<(), String> {
     let stats: FxHashMap<VoxelKey, VoxelStats> = map.voxels().into_iter().collect();
     for poly in polys {
@@ -58,7 +59,11 @@ fn check_bounded(map: &VoxelMap, polys: &[Polygon], p: &MeshParams) -> Result<()
         let corner = poly.key.corner_in_world(S);
         let mean = st.mean().unwrap();
         let centre = Vector3::from(mean.map(|m| m.clamp(1e-6, 1.0 - 1e-6)));
-        let axes = box_of(st, &poly.normal, p.extent_sigma, p.extent_floor);
+        let k = match poly.source {
+            PlaneSource::Window => p.extent_sigma,
+            _ => p.fill_extent_sigma,
+        };
+        let axes = box_of(st, &poly.normal, k, p.extent_floor);
         // Where the two spreads are (nearly) equal the principal axes are not defined: the
         // rectangle is then a square in some orientation, inside the circle of radius √2·h.
         let round = (axes[0].1 - axes[1].1).abs() <= 1e-3 * axes[0].1;
@@ -104,7 +109,8 @@ proptest! {
         n in 1usize..300,
         spread in 0.05f64..2.0,
         k in 1.0f64..3.0,
-        floor in 0.05f64..1.0,
+        fill_k in 0.1f64..3.0,
+        floor in 0.005f64..1.0,
     ) {
         let mut rng = SplitMix64::new(seed);
         let pts: Vec<Point3<f64>> = (0..n)
@@ -114,7 +120,7 @@ proptest! {
         let map = map_of(&pts, sensor);
         for fill in [FillStrategy::None, FillStrategy::LodSplat] {
             for window in [WindowMode::Single, WindowMode::Octant] {
-                let p = MeshParams { window, extent_sigma: k, extent_floor: floor, ..params(Extent::Points, fill) };
+                let p = MeshParams { window, extent_sigma: k, fill_extent_sigma: fill_k, extent_floor: floor, ..params(Extent::Points, fill) };
                 let polys = map.mesh(&p);
                 let keys: Vec<VoxelKey> = polys.polygons.iter().map(|q| q.key).collect();
                 prop_assert!(keys.windows(2).all(|w| w[0] < w[1]), "one per voxel, sorted");

@@ -331,7 +331,8 @@ fn factory_params_and_mesher_output() {
             "splat_scale",
             "extent",
             "extent_sigma",
-            "extent_floor"
+            "extent_floor",
+            "fill_extent_sigma"
         ]
     );
     let e = f

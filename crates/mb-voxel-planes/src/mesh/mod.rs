@@ -27,7 +27,7 @@ mod triangulate_tests;
 
 pub use params::{
     Extent, FillStrategy, MeshParams, PlanarityClass, WindowMode, DEFAULT_EXTENT_FLOOR,
-    DEFAULT_EXTENT_SIGMA, MAX_FILL_LEVELS,
+    DEFAULT_EXTENT_SIGMA, DEFAULT_FILL_EXTENT_SIGMA, MAX_FILL_LEVELS,
 };
 pub use polygon::{PlaneSource, Polygon, VoxelPolygons, MAX_POLYGON_VERTICES};
 pub use triangulate::{polygons_to_mesh, FaceScalars};

@@ -139,7 +139,10 @@ pub const MAX_FILL_LEVELS: u8 = 3;
 pub const DEFAULT_EXTENT_SIGMA: f64 = 1.732;
 
 /// The default [`MeshParams::extent_floor`].
-pub const DEFAULT_EXTENT_FLOOR: f64 = 0.125;
+pub const DEFAULT_EXTENT_FLOOR: f64 = 0.015625;
+
+/// The default [`MeshParams::fill_extent_sigma`].
+pub const DEFAULT_FILL_EXTENT_SIGMA: f64 = 1.0;
 
 /// Meshing parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -167,6 +170,10 @@ pub struct MeshParams {
     /// With [`Extent::Points`]: the least half-extent, in voxel edges, for a voxel of one
     /// point (divided by `√n` for `n` points), so sparse and lone returns stay visible.
     pub extent_floor: f64,
+    /// With [`Extent::Points`] or [`Extent::Fill`]: [`MeshParams::extent_sigma`] for the
+    /// fill's polygons (coarse-level planes and splats), whose plane was not fitted to the
+    /// voxel's own points and so holds only near them.
+    pub fill_extent_sigma: f64,
 }
 
 impl Default for MeshParams {
@@ -182,6 +189,7 @@ impl Default for MeshParams {
             extent: Extent::Points,
             extent_sigma: DEFAULT_EXTENT_SIGMA,
             extent_floor: DEFAULT_EXTENT_FLOOR,
+            fill_extent_sigma: DEFAULT_FILL_EXTENT_SIGMA,
         }
     }
 }

@@ -170,13 +170,19 @@ fn bounds(
     source: PlaneSource,
     params: &MeshParams,
 ) -> Option<Rect> {
+    let fill = source != PlaneSource::Window;
     let bounded = match params.extent {
         Extent::Cube => false,
-        Extent::Fill => source != PlaneSource::Window,
+        Extent::Fill => fill,
         Extent::Points => true,
     };
+    let k = if fill {
+        params.fill_extent_sigma
+    } else {
+        params.extent_sigma
+    };
     bounded
-        .then(|| points_rect(own, n, c, params.extent_sigma, params.extent_floor))
+        .then(|| points_rect(own, n, c, k, params.extent_floor))
         .flatten()
 }
 

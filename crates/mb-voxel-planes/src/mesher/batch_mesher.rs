@@ -33,6 +33,7 @@ impl Mesher for VoxelPlanesMesher {
             "extent": self.params.extent.as_str(),
             "extent_sigma": self.params.extent_sigma,
             "extent_floor": self.params.extent_floor,
+            "fill_extent_sigma": self.params.fill_extent_sigma,
         })
     }
 

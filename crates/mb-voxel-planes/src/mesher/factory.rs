@@ -74,8 +74,14 @@ const PARAMS: &[ParamSpec] = &[
     ParamSpec {
         name: "extent_floor",
         kind: ParamKind::Float,
-        default: "0.125",
-        help: "with extent=points: least half-extent of the rectangle in voxel edges for a voxel of one point, divided by sqrt(n) for n points (0..1]",
+        default: "0.015625",
+        help: "with extent=points or fill: least half-extent of the rectangle in voxel edges for a voxel of one point, divided by sqrt(n) for n points (0..1]",
+    },
+    ParamSpec {
+        name: "fill_extent_sigma",
+        kind: ParamKind::Float,
+        default: "1",
+        help: "with extent=points or fill: extent_sigma for the fill's polygons (coarse-level planes and splats, not fitted to the voxel's own points)",
     },
 ];
 
@@ -114,8 +120,14 @@ const ABLATIONS: &[Ablation] = &[
         with: &[],
     },
     Ablation {
+        param: "fill_extent_sigma",
+        values: &["0.25", "0.5", "1", "1.732"],
+        paper: None,
+        with: &[],
+    },
+    Ablation {
         param: "extent_floor",
-        values: &["0.0625", "0.125", "0.25", "0.5"],
+        values: &["0.0078125", "0.015625", "0.03125", "0.0625", "0.125"],
         paper: None,
         with: &[],
     },
@@ -173,6 +185,16 @@ pub fn params_from_settings(settings: &MesherSettings) -> Result<(f64, MeshParam
             return Err(MeshError::invalid("extent_sigma", v, "must lie in (0, 10]"));
         }
         p.extent_sigma = v;
+    }
+    if let Some(v) = settings.f64("fill_extent_sigma")? {
+        if !(v > 0.0 && v <= 10.0) {
+            return Err(MeshError::invalid(
+                "fill_extent_sigma",
+                v,
+                "must lie in (0, 10]",
+            ));
+        }
+        p.fill_extent_sigma = v;
     }
     if let Some(v) = settings.f64("extent_floor")? {
         if !(v > 0.0 && v <= 1.0) {
