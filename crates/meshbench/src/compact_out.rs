@@ -41,11 +41,6 @@ pub fn write_compact(job: &MeshJob, settings: &MesherSettings, stop: &Stop) -> R
     }
     let t_map = t0.elapsed();
     stop.check()?;
-    if params.extent != mb_voxel_planes::Extent::Cube {
-        eprintln!(
-            "note: the .vpz file does not store the points' rectangles yet: its decoded polygons span each voxel's whole cut (as with --extent cube)"
-        );
-    }
     let compact_params = CompactParams::default();
     let mut compact = CompactMap::from_map(&map, &params, &compact_params);
     let o = ensemble.georef_offset;

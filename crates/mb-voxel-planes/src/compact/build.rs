@@ -81,6 +81,7 @@ fn quantised(
     let quant = CompactQuant {
         normal_bits: params.normal_bits,
         offset_bits: params.offset_bits,
+        rect_bits: params.rect_bits,
     };
     let bits = params.attribute_bits;
     let grids = [

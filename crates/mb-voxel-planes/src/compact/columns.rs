@@ -20,12 +20,21 @@ pub(crate) mod name {
     pub(crate) const OFFSET: [&str; 2] = ["offset (low bytes)", "offset (high bytes)"];
     pub(crate) const LABELS: &str = "class and plane source";
     pub(crate) const EXTENTS: &str = "splat extents";
+    pub(crate) const RECT: [&str; 5] = [
+        "rectangle centre u",
+        "rectangle centre v",
+        "rectangle angle",
+        "rectangle major half-extent",
+        "rectangle minor half-extent",
+    ];
     pub(crate) const PLANARITY: &str = "planarity";
     pub(crate) const INTENSITY_PRESENT: &str = "intensity presence bits";
     pub(crate) const INTENSITY: [&str; 2] = ["intensity (low bytes)", "intensity (high bytes)"];
     pub(crate) const TEMPERATURE_PRESENT: &str = "temperature presence bits";
     pub(crate) const TEMPERATURE: [&str; 2] =
         ["temperature (low bytes)", "temperature (high bytes)"];
+    pub(crate) const COLOUR_PRESENT: &str = "colour presence bits";
+    pub(crate) const COLOUR: [&str; 3] = ["red", "green", "blue"];
 }
 
 /// `a − b` modulo `2^bits`.

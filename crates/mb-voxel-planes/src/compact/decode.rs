@@ -10,6 +10,7 @@ use crate::compact::error::{CompactError, Place};
 use crate::compact::format::*;
 use crate::compact::keys::read_keys;
 use crate::compact::map::CompactMap;
+use crate::compact::rect::RectCode;
 use crate::compact::voxel::{class_of, source_of, CompactQuant, CompactVoxel};
 use crate::mesh::polygon::PlaneSource;
 
@@ -130,7 +131,9 @@ impl CompactMap {
             ));
         }
         let version = r.u16("version")?;
-        if version != VERSION {
+        // Version 1 (before the bounded polygons' rectangles) is read as it was written:
+        // whole cuts, no rectangle columns.
+        if version != VERSION && version != 1 {
             return Err(CompactError::UnsupportedVersion {
                 found: version,
                 supported: VERSION,
@@ -188,12 +191,26 @@ impl CompactMap {
                 format!("unknown flag bits {:#x}", flags & !FLAGS_KNOWN),
             ));
         }
-        let quant = CompactQuant {
+        let mut quant = CompactQuant {
             normal_bits: bits_field(&mut r, "normal bits")?,
             offset_bits: bits_field(&mut r, "offset bits")?,
+            rect_bits: 8,
         };
         let attribute_bits = bits_field(&mut r, "attribute bits")?;
-        r.take(3, "reserved")?;
+        let place = r.place();
+        let rect_bits = match r.u8("rectangle bits")? {
+            _ if version == 1 => 8,
+            b => b,
+        };
+        if !(4..=8).contains(&rect_bits) {
+            return Err(CompactError::at(
+                place,
+                "rectangle bits",
+                format!("{rect_bits} bits; 4 to 8 are valid"),
+            ));
+        }
+        quant.rect_bits = rect_bits;
+        r.take(2, "reserved")?;
         let voxel_size = finite_field(&mut r, "voxel size", true)?;
         let mut georef_offset = [0.0; 3];
         for v in &mut georef_offset {
@@ -307,7 +324,7 @@ impl CompactMap {
             voxels: Vec::new(),
             removed: Vec::new(),
         };
-        map.read_columns(&payload, n, n_removed, grids)?;
+        map.read_columns(&payload, n, n_removed, grids, version)?;
         Ok(map)
     }
 
@@ -318,6 +335,7 @@ impl CompactMap {
         n: u64,
         n_removed: u64,
         grids: [(f64, f64); 2],
+        version: u16,
     ) -> Result<(), CompactError> {
         let mut s = Sections {
             r: Reader::payload(payload),
@@ -340,7 +358,29 @@ impl CompactMap {
         let mut nv = s.split(n, q.normal_bits, name::NORMAL_V)?;
         let mut off = s.split(n, q.offset_bits, name::OFFSET)?;
         let mut labels = s.exact(n, name::LABELS)?;
+        if version == 1 {
+            if let Some(i) = labels.rest().iter().position(|l| l & LABEL_RECT != 0) {
+                return Err(CompactError::at(
+                    Place::Payload(labels.place().offset() + i as u64),
+                    name::LABELS,
+                    "a rectangle in a version 1 file",
+                ));
+            }
+        }
+        let n_rects = labels
+            .rest()
+            .iter()
+            .filter(|l| **l & LABEL_RECT != 0)
+            .count() as u64;
         let mut extents = s.next(name::EXTENTS)?;
+        let mut rects = Vec::with_capacity(5);
+        if version > 1 {
+            for field in name::RECT {
+                rects.push(s.exact(n_rects, field)?);
+            }
+        }
+        let rect_max = q.rect_code_max();
+        let mut prev_rect = [0u8; 5];
         let mut planarity = if self.has_planarity {
             Some(s.exact(n, name::PLANARITY)?)
         } else {
@@ -397,7 +437,7 @@ impl CompactMap {
             }
             let place = labels.place();
             let l = labels.u8(name::LABELS)?;
-            let (class, source) = match (class_of(l >> 3), source_of(l & 7)) {
+            let (class, source) = match (class_of((l & !LABEL_RECT) >> 3), source_of(l & 7)) {
                 (Some(c), Some(s)) => (c, s),
                 _ => {
                     return Err(CompactError::at(
@@ -422,6 +462,29 @@ impl CompactMap {
             } else {
                 255
             };
+            let rect = if l & LABEL_RECT != 0 {
+                let mut codes = [0u8; 5];
+                for (k, col) in rects.iter_mut().enumerate() {
+                    let place = col.place();
+                    let c = col.u8(name::RECT[k])?.wrapping_add(prev_rect[k]);
+                    if c > rect_max[k] || (k >= 3 && c == 0) {
+                        return Err(CompactError::at(
+                            place,
+                            name::RECT[k],
+                            format!("code {c} out of range for {} bits", q.rect_bits),
+                        ));
+                    }
+                    codes[k] = c;
+                }
+                prev_rect = codes;
+                Some(RectCode {
+                    centre: [codes[0], codes[1]],
+                    angle: codes[2],
+                    half: [codes[3], codes[4]],
+                })
+            } else {
+                None
+            };
             let planarity = match planarity.as_mut() {
                 Some(p) => Some(p.u8(name::PLANARITY)?),
                 None => None,
@@ -444,6 +507,7 @@ impl CompactMap {
                 class,
                 source,
                 extent,
+                rect,
                 planarity,
                 intensity: values[0],
                 temperature: values[1],

@@ -7,8 +7,14 @@ use crate::compact::error::CompactError;
 use crate::compact::format::*;
 use crate::compact::keys::put_keys;
 use crate::compact::map::CompactMap;
+use crate::compact::rect::RectCode;
 use crate::compact::voxel::{class_code, source_code};
 use crate::mesh::polygon::PlaneSource;
+
+/// The five codes of a rectangle in column order.
+pub(crate) fn rect_codes(r: RectCode) -> [u8; 5] {
+    [r.centre[0], r.centre[1], r.angle, r.half[0], r.half[1]]
+}
 
 /// Codes of up to 16 bits split into a low-byte and a high-byte column.
 struct Split {
@@ -127,7 +133,7 @@ impl CompactMap {
             self.quant.normal_bits,
             self.quant.offset_bits,
             self.attribute_bits,
-            0,
+            self.quant.rect_bits,
             0,
             0,
         ]);
@@ -181,6 +187,8 @@ impl CompactMap {
         let mut off = Split::new(q.offset_bits, n);
         let mut labels = Vec::with_capacity(n);
         let mut extents = Vec::new();
+        let mut rects: [Vec<u8>; 5] = Default::default();
+        let mut prev_rect = [0u8; 5];
         let mut planarity = Vec::new();
         let mut pred = Predictor::default();
         let half = 1i32 << (q.offset_bits - 1);
@@ -202,9 +210,19 @@ impl CompactMap {
                 (po + half) as u32,
                 q.offset_bits,
             ));
-            labels.push((class_code(v.class) << 3) | source_code(v.source));
+            let rect_bit = if v.rect.is_some() { LABEL_RECT } else { 0 };
+            labels.push((class_code(v.class) << 3) | source_code(v.source) | rect_bit);
             if v.source == PlaneSource::Splat {
                 extents.push(v.extent);
+            }
+            if let Some(r) = v.rect {
+                // The rectangle's codes as differences from the previous rectangle's
+                // (neighbouring voxels of a surface have alike rectangles).
+                let codes = rect_codes(r);
+                for (c, (col, p)) in codes.iter().zip(rects.iter_mut().zip(prev_rect)) {
+                    col.push(c.wrapping_sub(p));
+                }
+                prev_rect = codes;
             }
             if self.has_planarity {
                 planarity.push(v.planarity.unwrap_or(0));
@@ -216,6 +234,7 @@ impl CompactMap {
         out.extend(off.sections());
         out.push(labels);
         out.push(extents);
+        out.extend(rects);
         if self.has_planarity {
             out.push(planarity);
         }

@@ -11,6 +11,15 @@ pub enum Place {
     Payload(u64),
 }
 
+impl Place {
+    /// The byte offset (in the file or in the payload).
+    pub fn offset(&self) -> u64 {
+        match self {
+            Self::File(o) | Self::Payload(o) => *o,
+        }
+    }
+}
+
 impl std::fmt::Display for Place {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
@@ -34,7 +43,7 @@ pub enum CompactError {
         reason: String,
     },
     /// The file was written by a newer (or unknown) format version.
-    #[error("compact voxel-planes format version {found} is not supported; this build reads version {supported}: upgrade mb-voxel-planes")]
+    #[error("compact voxel-planes data at byte 8, field `version`: format version {found} is not supported; this build reads versions 1 to {supported}: upgrade mb-voxel-planes")]
     UnsupportedVersion {
         /// Version in the file.
         found: u16,

@@ -4,7 +4,7 @@
 /// EOF, LF, so text-mode transfers and truncation to 7 bits are detected).
 pub const MAGIC: &[u8; 8] = b"\x89VPZ\r\n\x1a\n";
 /// The format version this build writes and reads.
-pub const VERSION: u16 = 1;
+pub const VERSION: u16 = 2;
 /// Header bytes before the payload.
 pub(crate) const HEADER: usize = 116;
 /// Checksum bytes after the payload (CRC-32 of everything before them).
@@ -18,8 +18,14 @@ pub(crate) const FLAG_TEMPERATURE: u16 = 2;
 pub(crate) const FLAG_PLANARITY: u16 = 4;
 /// Header flag: the map was meshed with a fill (the mesh carries `plane_source`).
 pub(crate) const FLAG_SOURCE: u16 = 8;
+/// Header flag: the voxels carry a mean colour.
+pub(crate) const FLAG_COLOUR: u16 = 16;
 /// Every flag this version knows.
-pub(crate) const FLAGS_KNOWN: u16 = 15;
+pub(crate) const FLAGS_KNOWN: u16 = 31;
+
+/// The bit of the class-and-source byte that marks a voxel whose polygon is clipped to a
+/// stored rectangle.
+pub(crate) const LABEL_RECT: u8 = 0x20;
 
 /// Payload coder: stored as it is.
 pub(crate) const CODER_STORED: u8 = 0;

@@ -65,6 +65,7 @@ mod keys;
 mod map;
 mod octahedral;
 mod params;
+mod rect;
 mod voxel;
 
 #[cfg(test)]
@@ -74,6 +75,7 @@ pub use error::{CompactError, Place};
 pub use format::{checksum, CompactKind, MAGIC, VERSION};
 pub use map::CompactMap;
 pub use params::CompactParams;
+pub use rect::RectCode;
 pub use voxel::{CompactQuant, CompactVoxel};
 
 /// The mesh of a compact file's bytes (a map file; for a delta, the mesh of its changed

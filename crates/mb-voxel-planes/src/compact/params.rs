@@ -10,6 +10,9 @@ pub struct CompactParams {
     /// Bits of the plane's offset from the voxel centre along the normal (4–16), relative to
     /// the largest offset at which the plane still cuts the cube.
     pub offset_bits: u8,
+    /// Bits of each code of a bounded polygon's rectangle (4–8): its centre's two in-plane
+    /// offsets, its axis angle and its two half-extents.
+    pub rect_bits: u8,
     /// Bits of the intensity and temperature codes (4–16), over the range of the values.
     pub attribute_bits: u8,
     /// Whether the planarity score is stored (8 bits); without it a decoded face's
@@ -24,6 +27,7 @@ impl Default for CompactParams {
         Self {
             normal_bits: 10,
             offset_bits: 10,
+            rect_bits: 8,
             attribute_bits: 12,
             planarity: false,
             zstd_level: 9,
@@ -42,6 +46,9 @@ impl CompactParams {
             if !(4..=16).contains(&b) {
                 return Err(format!("{name} = {b}: give 4 to 16 bits"));
             }
+        }
+        if !(4..=8).contains(&self.rect_bits) {
+            return Err(format!("rect_bits = {}: give 4 to 8 bits", self.rect_bits));
         }
         if !(0..=22).contains(&self.zstd_level) {
             return Err(format!(

@@ -43,18 +43,27 @@ fn map_of(scans: &[Sweep], attrs: bool) -> VoxelMap {
 #[test]
 fn decoded_mesh_is_the_full_one_up_to_quantisation() {
     let map = map_of(&sweeps(2), true);
-    let mesh = whole_cut();
-    let full = map.mesh(&mesh);
-    for params in [
-        CompactParams::default(),
-        CompactParams {
-            normal_bits: 8,
-            offset_bits: 8,
-            planarity: true,
-            zstd_level: 0,
-            ..CompactParams::default()
-        },
+    for (mesh, params) in [
+        (MeshParams::default(), CompactParams::default()),
+        (
+            whole_cut(),
+            CompactParams {
+                normal_bits: 8,
+                offset_bits: 8,
+                planarity: true,
+                zstd_level: 0,
+                ..CompactParams::default()
+            },
+        ),
+        (
+            MeshParams::default(),
+            CompactParams {
+                rect_bits: 5,
+                ..CompactParams::default()
+            },
+        ),
     ] {
+        let full = map.mesh(&mesh);
         let c = CompactMap::from_map(&map, &mesh, &params);
         let bytes = c.to_bytes(params.zstd_level);
         let back = CompactMap::from_bytes(&bytes).unwrap();
@@ -85,7 +94,8 @@ fn decoded_mesh_is_the_full_one_up_to_quantisation() {
         }
         let m = back.to_triangle_mesh();
         m.validate().unwrap();
-        assert!((m.area() - full.to_triangle_mesh().area()).abs() < 0.01 * m.area());
+        let (a, b) = (m.area(), full.to_triangle_mesh().area());
+        assert!((a - b).abs() < 0.01 * b, "area {a} decoded, {b} full");
         let per_voxel = bytes.len() as f64 / c.voxels.len() as f64;
         let cols: Vec<String> = crate::compact::payload_columns(&c)
             .iter()
@@ -96,8 +106,11 @@ fn decoded_mesh_is_the_full_one_up_to_quantisation() {
                 )
             })
             .collect();
+        let rects = c.voxels.iter().filter(|v| v.rect.is_some()).count();
         eprintln!(
-            "{per_voxel:.3} bytes a voxel, {} voxels, columns {cols:?}",
+            "extent {}, rect bits {}: {per_voxel:.3} bytes a voxel, {} voxels ({rects} with a rectangle), columns {cols:?}",
+            mesh.extent.as_str(),
+            params.rect_bits,
             c.voxels.len()
         );
         assert!(per_voxel < 12.0, "{per_voxel} bytes a voxel");
@@ -108,7 +121,7 @@ fn decoded_mesh_is_the_full_one_up_to_quantisation() {
 fn deltas_applied_to_the_base_give_the_final_map() {
     let scans = sweeps(4);
     let params = CompactParams::default();
-    let mesh = whole_cut();
+    let mesh = MeshParams::default();
     let mut map = IncrementalMap::with_voxel_size(0.1).unwrap();
     map.insert(&scans[0].0, Some(scans[0].1), PointAttributes::default())
         .unwrap();
@@ -150,7 +163,8 @@ fn deltas_applied_to_the_base_give_the_final_map() {
 #[test]
 fn hostile_bytes_give_located_errors() {
     let map = map_of(&sweeps(1), true);
-    let c = CompactMap::from_map(&map, &whole_cut(), &CompactParams::default());
+    let c = CompactMap::from_map(&map, &MeshParams::default(), &CompactParams::default());
+    assert!(c.voxels.iter().any(|v| v.rect.is_some()));
     for level in [0, 3] {
         let bytes = c.to_bytes(level);
         // Every truncation fails cleanly.
@@ -212,8 +226,7 @@ fn empty_map_round_trips() {
     assert!(back.polygons().polygons.is_empty());
 }
 
-/// The mesh parameters the compact file reproduces today: whole-cube cuts (the points'
-/// rectangles are not stored yet).
+/// Whole-cube cuts (no rectangles).
 fn whole_cut() -> MeshParams {
     MeshParams {
         extent: crate::mesh::params::Extent::Cube,

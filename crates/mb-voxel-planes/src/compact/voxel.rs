@@ -1,8 +1,10 @@
 //! One voxel of a compact file: its plane quantised, and its labels.
 
 use crate::compact::octahedral;
+use crate::compact::rect::RectCode;
 use crate::key::VoxelKey;
 use crate::mesh::cut::cut_unit_cube_plane;
+use crate::mesh::extent::Rect;
 use crate::mesh::params::PlanarityClass;
 use crate::mesh::plane_record::{PlaneRecord, RecordLabels};
 use crate::mesh::polygon::{PlaneSource, NO_POLYGON};
@@ -24,6 +26,9 @@ pub struct CompactVoxel {
     pub source: PlaneSource,
     /// A splat's size relative to the whole cut, in 255ths (255 for every other source).
     pub extent: u8,
+    /// The rectangle the polygon is clipped to, when it is bounded by its points and the
+    /// rectangle cuts something off the cut ([`crate::Extent`]).
+    pub rect: Option<RectCode>,
     /// Planarity in 255ths, when stored.
     pub planarity: Option<u8>,
     /// Mean intensity (quantised), if the voxel's points carried one.
@@ -39,6 +44,8 @@ pub struct CompactQuant {
     pub normal_bits: u8,
     /// Bits of the offset code.
     pub offset_bits: u8,
+    /// Bits of each code of a polygon's rectangle (4–8).
+    pub rect_bits: u8,
 }
 
 impl CompactQuant {
@@ -137,6 +144,13 @@ impl CompactVoxel {
         }
         let t = nq[0] * (p[0] - 0.5) + nq[1] * (p[1] - 0.5) + nq[2] * (p[2] - 0.5);
         let mut off = q.offset_code(nq, t);
+        // A rectangle that contains the whole cut (to within a code step of its half-extents,
+        // below what its quantisation moves its sides) clips nothing: the polygon is the cut,
+        // and no rectangle is stored.
+        let rect = r
+            .rect()
+            .filter(|rect| !contains(rect, n, &cut[..len], q.rect_half_step()))
+            .copied();
         let mut v = Self {
             key,
             normal: code,
@@ -148,16 +162,24 @@ impl CompactVoxel {
             } else {
                 255
             },
+            rect: None,
             planarity: planarity.then(|| (labels.planarity.clamp(0.0, 1.0) * 255.0).round() as u8),
             intensity: labels.intensity.map(|x| attr(0, x)),
             temperature: labels.temperature.map(|x| attr(1, x)),
         };
         // A plane quantised onto a corner may miss the cube: step towards the centre until
-        // the decoded plane gives a polygon, so every encoded voxel decodes to one.
+        // the decoded plane gives a polygon, so every encoded voxel decodes to one. A
+        // quantised rectangle that leaves no polygon (a sliver of a cut) is dropped first.
         let mut poly = NO_POLYGON;
         loop {
             v.offset = off;
+            let (nd, dd) = q.plane(code, off);
+            v.rect = rect.map(|rect| q.rect_code(&rect, nd, dd));
             if v.record(q).write_polygon(&mut poly, key, voxel_size) {
+                return Some(v);
+            }
+            v.rect = None;
+            if rect.is_some() && v.record(q).write_polygon(&mut poly, key, voxel_size) {
                 return Some(v);
             }
             if off == 0 {
@@ -173,6 +195,7 @@ impl CompactVoxel {
         PlaneRecord::from_plane(
             n,
             d,
+            self.rect.map(|c| q.rect(c, n, d)),
             RecordLabels {
                 planarity: self.planarity.map_or(f32::NAN, |p| f32::from(p) / 255.0),
                 class: self.class,
@@ -188,4 +211,19 @@ impl CompactVoxel {
             },
         )
     }
+}
+
+/// Whether every vertex of `cut` (in the plane of unit normal `n`) lies inside `rect` grown
+/// by `tol` on every side.
+fn contains(rect: &Rect, n: [f64; 3], cut: &[[f64; 3]], tol: f64) -> bool {
+    let minor = [
+        n[1] * rect.major[2] - n[2] * rect.major[1],
+        n[2] * rect.major[0] - n[0] * rect.major[2],
+        n[0] * rect.major[1] - n[1] * rect.major[0],
+    ];
+    cut.iter().all(|p| {
+        let r = [0, 1, 2].map(|i| p[i] - rect.centre[i]);
+        let along = |e: [f64; 3]| (r[0] * e[0] + r[1] * e[1] + r[2] * e[2]).abs();
+        along(rect.major) <= rect.half[0] + tol && along(minor) <= rect.half[1] + tol
+    })
 }

@@ -223,13 +223,22 @@ impl PlaneRecord {
         }
     }
 
-    /// The record of plane `n·u = d` with the given labels. The compact file does not store
-    /// the points' rectangle yet, so the decoded polygon spans the voxel's whole cut.
-    pub(crate) fn from_plane(normal: [f64; 3], d: f64, labels: RecordLabels) -> Self {
+    /// The rectangle the cut is clipped to, if any.
+    pub(crate) fn rect(&self) -> Option<&Rect> {
+        self.rect.as_ref()
+    }
+
+    /// The record of plane `n·u = d` clipped to `rect`, with the given labels.
+    pub(crate) fn from_plane(
+        normal: [f64; 3],
+        d: f64,
+        rect: Option<Rect>,
+        labels: RecordLabels,
+    ) -> Self {
         Self {
             normal,
             d,
-            rect: None,
+            rect,
             planarity: labels.planarity,
             class: labels.class,
             window_points: labels.window_points,
