@@ -53,6 +53,7 @@ impl<'a> ScanRef<'a> {
         PointAttributes {
             intensity: self.intensity,
             temperature: self.temperature,
+            colour: None,
         }
     }
 }

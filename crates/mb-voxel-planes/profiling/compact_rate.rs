@@ -5,8 +5,10 @@
 //!
 //! `cargo run --release -p mb-voxel-planes --example compact_rate -- INPUT CELL [name=value ...]`
 //! (INPUT a cloud file, a 3DTK folder, or `sim:RECIPE` for a simulated recipe; names are
-//! `normal_bits`, `offset_bits`, `attribute_bits`, `zstd_level`, `attributes=false`, and
-//! `deltas=true` to feed the scans one by one and measure the deltas). Prints one JSON line.
+//! `normal_bits`, `offset_bits`, `rect_bits`, `attribute_bits`, `zstd_level`,
+//! `attributes=none|colour|all` (what of the points' values the map keeps; default all),
+//! `columns=x,y,z,...` for raw records, and `deltas=true` to feed the scans one by one and
+//! measure the deltas). Prints one JSON line.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use std::io::Write;
@@ -34,15 +36,31 @@ fn time<T>(runs: usize, mut f: impl FnMut() -> T) -> (T, f64) {
     (out.unwrap(), median(times))
 }
 
-fn build(e: &Ensemble, s: f64, attributes: bool) -> VoxelMap {
+/// The points' values a measured map keeps.
+#[derive(Clone, Copy, PartialEq, Debug)]
+enum Kept {
+    None,
+    Colour,
+    All,
+}
+
+/// `scan` with only the values `kept` asks for.
+fn kept(scan: &mb_core::Scan, kept: Kept) -> mb_core::Scan {
+    let mut scan = scan.clone();
+    if kept != Kept::All {
+        scan.cloud.intensity = None;
+        scan.cloud.temperature = None;
+    }
+    if kept == Kept::None {
+        scan.cloud.color = None;
+    }
+    scan
+}
+
+fn build(e: &Ensemble, s: f64, attributes: Kept) -> VoxelMap {
     let mut map = VoxelMap::new(s).unwrap().without_change_tracking();
     for scan in &e.scans {
-        let mut scan = scan.clone();
-        if !attributes {
-            scan.cloud.intensity = None;
-            scan.cloud.temperature = None;
-        }
-        map.insert_scan(&scan).unwrap();
+        map.insert_scan(&kept(scan, attributes)).unwrap();
     }
     map
 }
@@ -96,7 +114,8 @@ fn main() {
     );
     let s: f64 = args[1].parse().expect("CELL in metres");
     let mut params = CompactParams::default();
-    let (mut attributes, mut deltas) = (true, false);
+    let (mut attributes, mut deltas) = (Kept::All, false);
+    let mut read = mb_io::ReadOptions::default();
     for a in &args[2..] {
         let (k, v) = a.split_once('=').expect("name=value");
         match k {
@@ -104,7 +123,16 @@ fn main() {
             "offset_bits" => params.offset_bits = v.parse().unwrap(),
             "attribute_bits" => params.attribute_bits = v.parse().unwrap(),
             "zstd_level" => params.zstd_level = v.parse().unwrap(),
-            "attributes" => attributes = v.parse().unwrap(),
+            "rect_bits" => params.rect_bits = v.parse().unwrap(),
+            "attributes" => {
+                attributes = match v {
+                    "none" => Kept::None,
+                    "colour" => Kept::Colour,
+                    "all" => Kept::All,
+                    _ => panic!("attributes=none|colour|all"),
+                }
+            }
+            "columns" => read.columns = Some(v.into()),
             "deltas" => deltas = v.parse().unwrap(),
             _ => panic!("unknown parameter {k}"),
         }
@@ -115,8 +143,7 @@ fn main() {
             .expect("recipe")
             .ensemble(1),
         None => {
-            let o = mb_io::ReadOptions::default();
-            mb_io::read_input(&PathBuf::from(&args[0]), &o)
+            mb_io::read_input(&PathBuf::from(&args[0]), &read)
                 .expect("read")
                 .ensemble
         }
@@ -144,10 +171,11 @@ fn main() {
     let (p_full, p_dec) = (p2s(&full), p2s(&decoded));
     let n = compact.voxels.len();
     println!(
-        "{{\"input\": {:?}, \"cell\": {s}, \"points\": {points}, \"voxels\": {n}, \"points_per_voxel\": {:.2}, \"attributes\": {}, \"bytes\": {}, \"bytes_per_voxel\": {:.3}, \"raw_points_bytes\": {}, \"p2s_full\": {p_full:.5}, \"p2s_decoded\": {p_dec:.5}, \"p2s_ratio\": {:.4}, \"build_s\": {build_s:.4}, \"mesh_s\": {mesh_s:.4}, \"quantise_s\": {quantise_s:.4}, \"encode_s\": {encode_s:.4}, \"decode_s\": {decode_s:.4}, \"codec_share_of_mesh\": {:.3}, \"triangles\": [{}, {}], \"params\": \"{:?}\", \"coders\": {}}}",
+        "{{\"input\": {:?}, \"cell\": {s}, \"points\": {points}, \"voxels\": {n}, \"points_per_voxel\": {:.2}, \"attributes\": \"{:?}\", \"rects\": {}, \"bytes\": {}, \"bytes_per_voxel\": {:.3}, \"raw_points_bytes\": {}, \"p2s_full\": {p_full:.5}, \"p2s_decoded\": {p_dec:.5}, \"p2s_ratio\": {:.4}, \"build_s\": {build_s:.4}, \"mesh_s\": {mesh_s:.4}, \"quantise_s\": {quantise_s:.4}, \"encode_s\": {encode_s:.4}, \"decode_s\": {decode_s:.4}, \"codec_share_of_mesh\": {:.3}, \"triangles\": [{}, {}], \"params\": \"{:?}\", \"coders\": {}}}",
         args[0],
         points as f64 / n.max(1) as f64,
-        compact.has_intensity || compact.has_temperature,
+        attributes,
+        compact.voxels.iter().filter(|v| v.rect.is_some()).count(),
         bytes.len(),
         bytes.len() as f64 / n.max(1) as f64,
         points * 12,
@@ -166,19 +194,19 @@ fn measure_deltas(
     s: f64,
     mesh: &MeshParams,
     params: &CompactParams,
-    attributes: bool,
+    attributes: Kept,
 ) {
     let mut map = IncrementalMap::with_voxel_size(s).unwrap();
     let mut receiver: Option<CompactMap> = None;
     let mut rows = Vec::new();
     for scan in &e.scans {
-        let a = if attributes {
-            PointAttributes::of_cloud(&scan.cloud)
-        } else {
-            PointAttributes::default()
-        };
-        map.insert(&scan.cloud.positions, scan.sensor_origin_in_world, a)
-            .unwrap();
+        let scan = kept(scan, attributes);
+        map.insert(
+            &scan.cloud.positions,
+            scan.sensor_origin_in_world,
+            PointAttributes::of_cloud(&scan.cloud),
+        )
+        .unwrap();
         let delta = map.update(mesh);
         let d = CompactMap::from_delta(&map, &delta, params);
         let bytes = d.to_bytes(params.zstd_level);

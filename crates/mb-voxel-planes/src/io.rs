@@ -1,15 +1,17 @@
 //! Compact binary map files.
 //!
-//! Layout (little-endian), version 3: a 120-byte header — magic `MBVOXMAP`, format version
-//! (u32), flags (u32: bit 0 intensity, bit 1 temperature), voxel size (f64), voxel count (u64),
+//! Layout (little-endian), version 4: a 120-byte header — magic `MBVOXMAP`, format version
+//! (u32), flags (u32: bit 0 intensity, bit 1 temperature, bit 2 colour), voxel size (f64), voxel count (u64),
 //! point count (u64), then the sums of the points inserted without a sensor origin (count u64,
 //! Σ key 3×i128, Σ in-voxel offset 3×f64) — then one record per voxel sorted by key
 //! (block-major, [`VoxelKey`]'s order) — key (3×i32), count (u32), sensor sum (3×i32), Σu
-//! (3×f64), Σuuᵀ (6×f64): 100 bytes; plus 24 bytes of attribute sums (2×f64, 2×u32) when a
-//! flag is set — and a trailing 64-bit checksum of everything before it. The count is checked
-//! against the file length before anything is allocated.
+//! (3×f64), Σuuᵀ (6×f64): 100 bytes; plus 24 bytes of scalar attribute sums (2×f64, 2×u32)
+//! when the intensity or temperature flag is set, plus 28 bytes of colour sums (Σ red, green,
+//! blue as 3×u64, count u32) when the colour flag is set — and a trailing 64-bit checksum of
+//! everything before it. The count is checked against the file length before anything is
+//! allocated.
 //!
-//! Versions 1 and 2 are read too: a 40-byte header (no unseen sums) and the sensor sum as
+//! Version 3 is version 4 without colour. Versions 1 and 2 are read too: a 40-byte header (no unseen sums) and the sensor sum as
 //! 3×f32 unit-direction sums, which are rescaled to [`SENSOR_WEIGHT`] and rounded; version 1
 //! records are sorted by `(x, y, z)` instead of block-major. Their moments were not rounded to
 //! [`crate::stats::COORDINATE_STEP`], so removals from a loaded old map are exact only to
@@ -26,13 +28,14 @@ use crate::stats::{AttrSums, VoxelStats, MAX_VOXEL_POINTS, SENSOR_WEIGHT};
 /// First eight bytes of every map file.
 pub const MAGIC: &[u8; 8] = b"MBVOXMAP";
 /// The format version this build writes. It also reads versions 1 and 2 (see the module doc).
-pub const FORMAT_VERSION: u32 = 3;
+pub const FORMAT_VERSION: u32 = 4;
 /// Header bytes of versions 1 and 2.
 const HEADER_V2: usize = 40;
 /// Header bytes of version 3: the version-2 header and the unseen sums.
 const HEADER: usize = HEADER_V2 + 8 + 48 + 24;
 const RECORD: usize = 100;
 const ATTR_RECORD: usize = 24;
+const COLOUR_RECORD: usize = 28;
 
 /// The 64-bit checksum a map file ends with, over every byte before it (exposed so tools that
 /// edit or fuzz map files can re-seal them).
@@ -54,13 +57,14 @@ impl VoxelMap {
     /// Serialise to bytes (the file format above).
     pub fn to_bytes(&self) -> Vec<u8> {
         let (hi, ht) = self.has_attributes();
+        let hc = self.has_colour();
         let with_attrs = hi || ht;
         let voxels = self.voxels();
-        let rec = RECORD + if with_attrs { ATTR_RECORD } else { 0 };
+        let rec = record_len(hi || ht, hc);
         let mut b = Vec::with_capacity(HEADER + voxels.len() * rec + 8);
         b.extend_from_slice(MAGIC);
         b.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-        b.extend_from_slice(&(u32::from(hi) | (u32::from(ht) << 1)).to_le_bytes());
+        b.extend_from_slice(&(u32::from(hi) | (u32::from(ht) << 1) | (u32::from(hc) << 2)).to_le_bytes());
         b.extend_from_slice(&self.voxel_size().to_le_bytes());
         b.extend_from_slice(&(voxels.len() as u64).to_le_bytes());
         b.extend_from_slice(&self.point_count().to_le_bytes());
@@ -83,12 +87,18 @@ impl VoxelMap {
             for v in s.s1.iter().chain(&s.s2) {
                 b.extend_from_slice(&v.to_le_bytes());
             }
+            let a = self.attributes(*k).copied().unwrap_or_default();
             if with_attrs {
-                let a = self.attributes(*k).copied().unwrap_or_default();
                 b.extend_from_slice(&a.intensity.to_le_bytes());
                 b.extend_from_slice(&a.temperature.to_le_bytes());
                 b.extend_from_slice(&a.n_intensity.to_le_bytes());
                 b.extend_from_slice(&a.n_temperature.to_le_bytes());
+            }
+            if hc {
+                for c in a.rgb {
+                    b.extend_from_slice(&c.to_le_bytes());
+                }
+                b.extend_from_slice(&a.n_rgb.to_le_bytes());
             }
         }
         let c = checksum(&b);
@@ -170,11 +180,14 @@ impl VoxelMap {
         // is allocated (a damaged count cannot ask for a huge vector), and in u128 so that no
         // count overflows the product.
         let flags = u32_at(12);
-        if flags & !3 != 0 {
-            return Err(corrupt(format!("unknown header flags {flags:#x}")));
+        let known = if version >= 4 { 7 } else { 3 };
+        if flags & !known != 0 {
+            return Err(corrupt(format!(
+                "unknown header flags {flags:#x} for version {version}"
+            )));
         }
-        let (hi, ht) = (flags & 1 != 0, flags & 2 != 0);
-        let rec = RECORD + if hi || ht { ATTR_RECORD } else { 0 };
+        let (hi, ht, hc) = (flags & 1 != 0, flags & 2 != 0, flags & 4 != 0);
+        let rec = record_len(hi || ht, hc);
         let voxel_size = f64_at(16);
         let count = u64_at(24);
         let points = u64_at(32);
@@ -276,17 +289,29 @@ impl VoxelMap {
             }
             total += n as u64;
             let attrs = if rec > RECORD {
-                let a = o + RECORD;
-                let s = AttrSums {
-                    intensity: f64_at(a),
-                    temperature: f64_at(a + 8),
-                    n_intensity: u32_at(a + 16),
-                    n_temperature: u32_at(a + 20),
-                };
+                let mut s = AttrSums::default();
+                let mut a = o + RECORD;
+                if hi || ht {
+                    s.intensity = f64_at(a);
+                    s.temperature = f64_at(a + 8);
+                    s.n_intensity = u32_at(a + 16);
+                    s.n_temperature = u32_at(a + 20);
+                    a += ATTR_RECORD;
+                }
                 if !(s.intensity.is_finite() && s.temperature.is_finite()) {
                     return Err(corrupt(format!(
                         "voxel {i} holds a non-finite attribute sum"
                     )));
+                }
+                if hc {
+                    s.rgb = [0, 1, 2].map(|j| u64_at(a + 8 * j));
+                    s.n_rgb = u32_at(a + 24);
+                    if s.n_rgb > n || s.rgb.iter().any(|c| *c > 255 * u64::from(s.n_rgb)) {
+                        return Err(corrupt(format!(
+                            "voxel {i} has colour sums {:?} of {} points (of {n}): more than 255 a point",
+                            s.rgb, s.n_rgb
+                        )));
+                    }
                 }
                 Some(s)
             } else {
@@ -301,8 +326,14 @@ impl VoxelMap {
         }
         // 7. Build the blocks from the sorted records (the map re-meshes fully on its first
         // update: nothing of a mesh is stored).
-        VoxelMap::from_parts(voxel_size, points, hi, ht, unseen, voxels)
+        VoxelMap::from_parts(voxel_size, points, hi, ht, hc, unseen, voxels)
     }
+}
+
+/// Bytes of one voxel's record: the moments, then the scalar attribute and the colour sums
+/// when the map keeps them.
+fn record_len(scalars: bool, colour: bool) -> usize {
+    RECORD + if scalars { ATTR_RECORD } else { 0 } + if colour { COLOUR_RECORD } else { 0 }
 }
 
 #[cfg(test)]
@@ -363,5 +394,49 @@ mod tests {
         v1[l..].copy_from_slice(&c.to_le_bytes());
         let e = VoxelMap::from_bytes(&v1, Path::new("old.vmap")).unwrap_err();
         assert!(e.to_string().contains("increasing key order"), "{e}");
+    }
+
+    #[test]
+    fn reads_version_3_files_and_refuses_colour_in_them() {
+        let pts: Vec<Point3<f64>> = (0..2000)
+            .map(|i| Point3::new((i % 50) as f64 * 0.02, (i / 50) as f64 * 0.02, 0.1))
+            .collect();
+        let colour: Vec<[u8; 3]> = (0..2000).map(|i| [i as u8, 7, 200]).collect();
+        let mut plain = VoxelMap::new(0.25).unwrap();
+        plain
+            .insert(&pts, None, crate::PointAttributes::default())
+            .unwrap();
+        let reseal = |mut b: Vec<u8>, version: u32| {
+            b[8..12].copy_from_slice(&version.to_le_bytes());
+            let l = b.len() - 8;
+            let c = checksum(&b[..l]);
+            b[l..].copy_from_slice(&c.to_le_bytes());
+            b
+        };
+        // Version 3 is version 4 without colour.
+        let v3 = reseal(plain.to_bytes(), 3);
+        let back = VoxelMap::from_bytes(&v3, Path::new("v3.vxm")).unwrap();
+        assert_eq!(back.voxels(), plain.voxels());
+        let mut coloured = VoxelMap::new(0.25).unwrap();
+        let a = crate::PointAttributes {
+            colour: Some(&colour),
+            ..crate::PointAttributes::default()
+        };
+        coloured.insert(&pts, None, a).unwrap();
+        let b = coloured.to_bytes();
+        assert_eq!(b.len(), plain.to_bytes().len() + coloured.len() * COLOUR_RECORD);
+        let back = VoxelMap::from_bytes(&b, Path::new("c.vxm")).unwrap();
+        assert!(back.has_colour());
+        for (k, _) in coloured.voxels() {
+            assert_eq!(back.attributes(k), coloured.attributes(k));
+        }
+        let e = VoxelMap::from_bytes(&reseal(b.clone(), 3), Path::new("c.vxm")).unwrap_err();
+        assert!(e.to_string().contains("unknown header flags"), "{e}");
+        // A colour sum above 255 a point is refused.
+        let mut bad = b;
+        let o = HEADER + RECORD;
+        bad[o..o + 8].copy_from_slice(&u64::MAX.to_le_bytes());
+        let e = VoxelMap::from_bytes(&reseal(bad, 4), Path::new("c.vxm")).unwrap_err();
+        assert!(e.to_string().contains("colour sums"), "{e}");
     }
 }

@@ -56,7 +56,9 @@ pub struct VoxelStats {
     pub s2: [f64; 6],
 }
 
-/// Per-voxel sums of the scalar attributes (kept only when some scan carried them).
+/// Per-voxel sums of the scalar attributes and the colour (kept only when some scan carried
+/// them). The colour sums are integers, so they are exact under any order of insertions,
+/// removals, merges and coarsening.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct AttrSums {
     /// Σ intensity / reflectance.
@@ -67,6 +69,10 @@ pub struct AttrSums {
     pub n_intensity: u32,
     /// Points that carried a temperature.
     pub n_temperature: u32,
+    /// Σ red, green, blue (8-bit channels as the points carried them).
+    pub rgb: [u64; 3],
+    /// Points that carried a colour.
+    pub n_rgb: u32,
 }
 
 impl AttrSums {
@@ -76,11 +82,16 @@ impl AttrSums {
         self.temperature += o.temperature;
         self.n_intensity += o.n_intensity;
         self.n_temperature += o.n_temperature;
+        for (a, b) in self.rgb.iter_mut().zip(o.rgb) {
+            *a += b;
+        }
+        self.n_rgb += o.n_rgb;
     }
 
-    /// Add one point's attributes, rounded to [`ATTRIBUTE_STEP`] (so the sums are exact).
+    /// Add one point's attributes, the scalars rounded to [`ATTRIBUTE_STEP`] (so the sums are
+    /// exact).
     #[inline]
-    pub fn add(&mut self, intensity: Option<f32>, temperature: Option<f32>) {
+    pub fn add(&mut self, intensity: Option<f32>, temperature: Option<f32>, colour: Option<[u8; 3]>) {
         if let Some(v) = intensity {
             self.intensity += quantize_attribute(f64::from(v));
             self.n_intensity += 1;
@@ -88,6 +99,12 @@ impl AttrSums {
         if let Some(v) = temperature {
             self.temperature += quantize_attribute(f64::from(v));
             self.n_temperature += 1;
+        }
+        if let Some(c) = colour {
+            for (a, b) in self.rgb.iter_mut().zip(c) {
+                *a += u64::from(b);
+            }
+            self.n_rgb += 1;
         }
     }
 
@@ -103,6 +120,20 @@ impl AttrSums {
         if self.n_temperature == 0 {
             self.temperature = 0.0;
         }
+        for (a, b) in self.rgb.iter_mut().zip(o.rgb) {
+            *a = a.saturating_sub(b);
+        }
+        self.n_rgb = self.n_rgb.saturating_sub(o.n_rgb);
+        if self.n_rgb == 0 {
+            self.rgb = [0; 3];
+        }
+    }
+
+    /// Mean colour (each channel rounded to the nearest integer, halves up), if any point
+    /// carried one.
+    pub fn mean_colour(&self) -> Option<[u8; 3]> {
+        let n = u64::from(self.n_rgb);
+        (n > 0).then(|| self.rgb.map(|c| ((2 * c + n) / (2 * n)).min(255) as u8))
     }
 
     /// Mean intensity, if any point carried one.

@@ -37,6 +37,19 @@ fn scans(count: usize, points: usize) -> Vec<Scan> {
                     Some((0..n).map(|j| 20.0 + (j % 17) as f32 * 0.1).collect());
                 scan.cloud.intensity = Some((0..n).map(|j| (j % 251) as f32).collect());
             }
+            if i % 3 != 1 {
+                // Colour from the position, with noise, so sums and rounding are exercised.
+                let c = scan
+                    .cloud
+                    .positions
+                    .iter()
+                    .map(|p| {
+                        let f = |v: f64, k: f64| ((v * k).sin() * 100.0 + 128.0) as u8;
+                        [f(p.x, 1.3), f(p.y, 0.7), f(p.z, 2.1).wrapping_add((rng.next_u64() % 7) as u8)]
+                    })
+                    .collect();
+                scan.cloud.color = Some(c);
+            }
             scan
         })
         .collect()
@@ -217,6 +230,8 @@ fn coarsen_equals_direct_build_at_twice_the_size() {
         assert!(u.normalize().dot(&v.normalize()) > 0.99, "{ka:?}");
         let (xa, xb) = (coarse.attributes(*ka), direct.attributes(*kb));
         assert_eq!(xa.map(|x| x.n_temperature), xb.map(|x| x.n_temperature));
+        // Colour sums are integers: coarsening keeps them exactly.
+        assert_eq!(xa.map(|x| (x.rgb, x.n_rgb)), xb.map(|x| (x.rgb, x.n_rgb)));
     }
     // The meshes are equally good: the rounding of coordinates (s/65536 against 2s/65536)
     // moves centroids across the middle of a voxel (another octant window) and turns planes
@@ -256,6 +271,10 @@ fn save_load_round_trip_and_damaged_files() {
     assert_eq!(back.voxels(), map.voxels());
     assert_eq!(back.point_count(), map.point_count());
     assert_eq!(back.has_attributes(), (true, true));
+    assert!(back.has_colour());
+    for (k, _) in map.voxels() {
+        assert_eq!(back.attributes(k), map.attributes(k));
+    }
     let params = MeshParams::default();
     assert_eq!(back.mesh(&params), map.mesh(&params));
     assert!(IncrementalMap::new(back.clone()).update(&params).full);
@@ -437,6 +456,7 @@ fn out_of_range_and_bad_attributes_are_rejected() {
             mb_voxel_planes::PointAttributes {
                 intensity: Some(&[1.0, 2.0]),
                 temperature: None,
+                colour: None,
             },
         )
         .unwrap_err();

@@ -136,6 +136,7 @@ fn build(parts: &[Part], s: f64) -> VoxelMap {
         let attrs = PointAttributes {
             intensity: Some(i),
             temperature: None,
+            colour: None,
         };
         map.insert(p, *o, attrs).unwrap();
     }

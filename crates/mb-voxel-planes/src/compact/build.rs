@@ -33,7 +33,7 @@ impl CompactMap {
             records,
             Vec::new(),
             s,
-            (hi, ht, mesh.fill.uses_levels()),
+            (hi, ht, map.has_colour(), mesh.fill.uses_levels()),
             params,
         )
     }
@@ -55,7 +55,7 @@ impl CompactMap {
             records,
             delta.deleted.clone(),
             map.voxel_size(),
-            (hi, ht, source),
+            (hi, ht, map.has_colour(), source),
             params,
         )
     }
@@ -69,13 +69,13 @@ impl IncrementalMap {
 }
 
 /// The compact map of `records` (sorted by key): each with a full-precision polygon is
-/// quantised; `flags` are (intensity, temperature, plane source).
+/// quantised; `flags` are (intensity, temperature, colour, plane source).
 fn quantised(
     kind: CompactKind,
     records: Vec<(VoxelKey, PlaneRecord)>,
     mut removed: Vec<VoxelKey>,
     voxel_size: f64,
-    flags: (bool, bool, bool),
+    flags: (bool, bool, bool, bool),
     params: &CompactParams,
 ) -> CompactMap {
     let quant = CompactQuant {
@@ -129,7 +129,8 @@ fn quantised(
         attribute_bits: bits,
         has_intensity: flags.0,
         has_temperature: flags.1,
-        has_source: flags.2,
+        has_colour: flags.2,
+        has_source: flags.3,
         has_planarity: params.planarity,
         voxels,
         removed,

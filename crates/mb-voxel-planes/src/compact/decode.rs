@@ -108,6 +108,24 @@ fn finite_field(
     Ok(v)
 }
 
+/// A column of `n` presence bits (no bit set past the last voxel).
+fn presence<'a>(
+    s: &mut Sections<'a>,
+    n: u64,
+    field: &'static str,
+) -> Result<&'a [u8], CompactError> {
+    let present = s.exact(n.div_ceil(8), field)?;
+    let bits = present.rest();
+    if !n.is_multiple_of(8) && bits.last().is_some_and(|b| b >> (n % 8) != 0) {
+        return Err(CompactError::at(
+            present.place(),
+            field,
+            "bits set past the last voxel",
+        ));
+    }
+    Ok(bits)
+}
+
 impl CompactMap {
     /// Read a compact file.
     pub fn load(path: &Path) -> Result<Self, CompactError> {
@@ -184,11 +202,12 @@ impl CompactMap {
         }
         let place = r.place();
         let flags = r.u16("flags")?;
-        if flags & !FLAGS_KNOWN != 0 {
+        let known = if version == 1 { FLAGS_KNOWN & !FLAG_COLOUR } else { FLAGS_KNOWN };
+        if flags & !known != 0 {
             return Err(CompactError::at(
                 place,
                 "flags",
-                format!("unknown flag bits {:#x}", flags & !FLAGS_KNOWN),
+                format!("unknown flag bits {:#x} for version {version}", flags & !known),
             ));
         }
         let mut quant = CompactQuant {
@@ -319,6 +338,7 @@ impl CompactMap {
             attribute_bits,
             has_intensity: flags & FLAG_INTENSITY != 0,
             has_temperature: flags & FLAG_TEMPERATURE != 0,
+            has_colour: flags & FLAG_COLOUR != 0,
             has_source: flags & FLAG_SOURCE != 0,
             has_planarity: flags & FLAG_PLANARITY != 0,
             voxels: Vec::new(),
@@ -401,20 +421,24 @@ impl CompactMap {
         .enumerate()
         {
             if on {
-                let present = s.exact(n.div_ceil(8), names.0)?;
-                let bits = present.rest();
-                if !n.is_multiple_of(8) && bits.last().is_some_and(|b| b >> (n % 8) != 0) {
-                    return Err(CompactError::at(
-                        present.place(),
-                        names.0,
-                        "bits set past the last voxel",
-                    ));
-                }
+                let bits = presence(&mut s, n, names.0)?;
                 let ones: u64 = bits.iter().map(|b| u64::from(b.count_ones())).sum();
                 let codes = s.split(ones, self.attribute_bits, names.1)?;
                 attrs[i] = Some((bits, codes));
             }
         }
+        let mut colour = if self.has_colour {
+            let present = presence(&mut s, n, name::COLOUR_PRESENT)?;
+            let ones: u64 = present.iter().map(|b| u64::from(b.count_ones())).sum();
+            let mut channels = Vec::with_capacity(3);
+            for field in name::COLOUR {
+                channels.push(s.exact(ones, field)?);
+            }
+            Some((present, channels))
+        } else {
+            None
+        };
+        let mut prev_colour = [0u8; 3];
         s.r.finish("payload")?;
         let nb = q.normal_bits;
         let half = 1i32 << (q.offset_bits - 1);
@@ -500,6 +524,17 @@ impl CompactMap {
                     }
                 }
             }
+            let colour = match colour.as_mut() {
+                Some((present, channels)) if (present[i / 8] >> (i % 8)) & 1 == 1 => {
+                    let mut c = [0u8; 3];
+                    for (k, col) in channels.iter_mut().enumerate() {
+                        c[k] = col.u8(name::COLOUR[k])?.wrapping_add(prev_colour[k]);
+                    }
+                    prev_colour = c;
+                    Some(c)
+                }
+                _ => None,
+            };
             let v = CompactVoxel {
                 key,
                 normal,
@@ -511,6 +546,7 @@ impl CompactMap {
                 planarity,
                 intensity: values[0],
                 temperature: values[1],
+                colour,
             };
             pred.advance(&v, q);
             voxels.push(v);

@@ -92,6 +92,24 @@ fn attribute_sections(
     )
 }
 
+/// The colour columns: presence bits, then per channel the present values as differences
+/// from the previous present one (mod 256).
+fn colour_sections(values: impl Iterator<Item = Option<[u8; 3]>>, n: usize) -> Vec<Vec<u8>> {
+    let mut present = vec![0u8; n.div_ceil(8)];
+    let mut channels: [Vec<u8>; 3] = Default::default();
+    let mut prev = [0u8; 3];
+    for (i, c) in values.enumerate() {
+        if let Some(c) = c {
+            present[i / 8] |= 1 << (i % 8);
+            for (col, (v, p)) in channels.iter_mut().zip(c.iter().zip(prev)) {
+                col.push(v.wrapping_sub(p));
+            }
+            prev = c;
+        }
+    }
+    std::iter::once(present).chain(channels).collect()
+}
+
 impl CompactMap {
     /// The file's bytes, the payload coded by zstd at `zstd_level` (0: stored).
     pub fn to_bytes(&self, zstd_level: i32) -> Vec<u8> {
@@ -115,6 +133,7 @@ impl CompactMap {
             (self.has_temperature, FLAG_TEMPERATURE),
             (self.has_planarity, FLAG_PLANARITY),
             (self.has_source, FLAG_SOURCE),
+            (self.has_colour, FLAG_COLOUR),
         ] {
             if on {
                 flags |= f;
@@ -256,6 +275,9 @@ impl CompactMap {
             );
             grids[1] = g;
             out.extend(s);
+        }
+        if self.has_colour {
+            out.extend(colour_sections(self.voxels.iter().map(|v| v.colour), n));
         }
         (out, grids)
     }

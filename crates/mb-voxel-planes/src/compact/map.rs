@@ -29,6 +29,8 @@ pub struct CompactMap {
     pub has_intensity: bool,
     /// Whether the voxels carry temperature.
     pub has_temperature: bool,
+    /// Whether the voxels carry colour (the mesh gets face colours).
+    pub has_colour: bool,
     /// Whether the map was meshed with a fill (the mesh gets a `plane_source` face scalar).
     pub has_source: bool,
     /// Whether the voxels carry their planarity.
@@ -111,6 +113,7 @@ impl CompactMap {
         self.voxels = out;
         self.has_intensity |= delta.has_intensity;
         self.has_temperature |= delta.has_temperature;
+        self.has_colour |= delta.has_colour;
         self.has_source |= delta.has_source;
         Ok(())
     }

@@ -1,15 +1,17 @@
 //! The compact voxel-planes file (`.vpz`): what a receiver needs to draw the map, and nothing
 //! more — per voxel with a polygon its key and its plane quantised, the polygon's class, plane
-//! source and (for a splat) extent, optionally planarity, intensity and temperature. Decoding
+//! source, (for a splat) extent and (for a polygon bounded by its points, [`crate::Extent`])
+//! rectangle, optionally planarity, intensity, temperature and colour. Decoding
 //! cuts the decoded planes with the mesher's own cut ([`crate::mesh::plane_record`]), so the
 //! decoded mesh is the full-precision one up to the quantisation of the planes. An update of
 //! the incremental map encodes as a delta in the same coding ([`CompactMap::from_delta`],
 //! [`CompactMap::apply`]).
 //!
-//! ## Layout (version 1, little-endian)
+//! ## Layout (version 2, little-endian)
 //! A 116-byte header — magic [`MAGIC`], version (u16), kind (u8: 0 map, 1 delta), coder (u8:
-//! 0 stored, 1 zstd), flags (u16: 1 intensity, 2 temperature, 4 planarity, 8 plane source),
-//! normal bits, offset bits, attribute bits (u8 each), 3 reserved bytes, voxel size (f64),
+//! 0 stored, 1 zstd), flags (u16: 1 intensity, 2 temperature, 4 planarity, 8 plane source,
+//! 16 colour), normal bits, offset bits, attribute bits, rectangle bits (u8 each), 2 reserved
+//! bytes, voxel size (f64),
 //! georeference offset (3×f64, added to every decoded vertex's frame by the caller), voxel
 //! count, removed-key count (u64), intensity and temperature grids (minimum and step,
 //! f64), payload length and stored payload length (u64) — then the stored payload, then the
@@ -18,8 +20,12 @@
 //! and three levels of octree child masks); the normal as octahedral codes (module
 //! `octahedral`) and the offset from the voxel centre along the normal, both as differences
 //! from a prediction by the previous voxel (module `columns`), in low- and high-byte columns
-//! when wider than 8 bits; class and source (a byte); splat extents; then the optional
-//! planarity and attribute columns.
+//! when wider than 8 bits; class, source and a rectangle bit (a byte); splat extents; the
+//! rectangles (module `rect`: five columns of codes, each the difference from the previous
+//! rectangle's; a rectangle that contains the whole cut is not stored); then the optional
+//! planarity, attribute and colour columns (presence bits, then red, green and blue as
+//! differences from the previous voxel's). Version 1 (no rectangles, no colour) is read too.
+//! A file's version is the format's; [`VERSION`] is what this build writes.
 //!
 //! Counts are checked against the bytes that hold them before anything is allocated, the
 //! payload is decompressed into a buffer that grows with the data (never to a length a header

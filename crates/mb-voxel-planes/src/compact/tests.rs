@@ -34,6 +34,7 @@ fn map_of(scans: &[Sweep], attrs: bool) -> VoxelMap {
         let a = PointAttributes {
             intensity: attrs.then_some(&i[..]),
             temperature: None,
+            colour: None,
         };
         map.insert(p, Some(*o), a).unwrap();
     }
@@ -52,6 +53,13 @@ fn decoded_mesh_is_the_full_one_up_to_quantisation() {
                 offset_bits: 8,
                 planarity: true,
                 zstd_level: 0,
+                ..CompactParams::default()
+            },
+        ),
+        (
+            MeshParams::default(),
+            CompactParams {
+                rect_bits: 6,
                 ..CompactParams::default()
             },
         ),
@@ -92,10 +100,6 @@ fn decoded_mesh_is_the_full_one_up_to_quantisation() {
                 assert!((a.planarity - b.planarity).abs() <= 0.5 / 255.0 + 1e-6);
             }
         }
-        let m = back.to_triangle_mesh();
-        m.validate().unwrap();
-        let (a, b) = (m.area(), full.to_triangle_mesh().area());
-        assert!((a - b).abs() < 0.01 * b, "area {a} decoded, {b} full");
         let per_voxel = bytes.len() as f64 / c.voxels.len() as f64;
         let cols: Vec<String> = crate::compact::payload_columns(&c)
             .iter()
@@ -113,6 +117,13 @@ fn decoded_mesh_is_the_full_one_up_to_quantisation() {
             params.rect_bits,
             c.voxels.len()
         );
+        let m = back.to_triangle_mesh();
+        m.validate().unwrap();
+        let (a, b) = (m.area(), full.to_triangle_mesh().area());
+        eprintln!("  area decoded / full {:.4}", a / b);
+        // Within 1 % with the default rectangle codes; coarser ones round half-extents by more.
+        let tol = if params.rect_bits >= 8 { 0.01 } else { 0.03 };
+        assert!((a - b).abs() < tol * b, "area {a} decoded, {b} full");
         assert!(per_voxel < 12.0, "{per_voxel} bytes a voxel");
     }
 }

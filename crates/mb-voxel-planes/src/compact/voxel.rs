@@ -35,6 +35,8 @@ pub struct CompactVoxel {
     pub intensity: Option<f32>,
     /// Mean temperature (quantised), if the voxel's points carried one.
     pub temperature: Option<f32>,
+    /// Mean colour (8 bits a channel), if the voxel's points carried one.
+    pub colour: Option<[u8; 3]>,
 }
 
 /// The quantisation of a file's planes.
@@ -144,12 +146,12 @@ impl CompactVoxel {
         }
         let t = nq[0] * (p[0] - 0.5) + nq[1] * (p[1] - 0.5) + nq[2] * (p[2] - 0.5);
         let mut off = q.offset_code(nq, t);
-        // A rectangle that contains the whole cut (to within a code step of its half-extents,
-        // below what its quantisation moves its sides) clips nothing: the polygon is the cut,
+        // A rectangle that contains the whole cut (to within half a code step of its
+        // half-extents, what its quantisation moves its sides) clips nothing: the polygon is the cut,
         // and no rectangle is stored.
         let rect = r
             .rect()
-            .filter(|rect| !contains(rect, n, &cut[..len], q.rect_half_step()))
+            .filter(|rect| !contains(rect, n, &cut[..len], 0.5 * q.rect_half_step()))
             .copied();
         let mut v = Self {
             key,
@@ -166,21 +168,34 @@ impl CompactVoxel {
             planarity: planarity.then(|| (labels.planarity.clamp(0.0, 1.0) * 255.0).round() as u8),
             intensity: labels.intensity.map(|x| attr(0, x)),
             temperature: labels.temperature.map(|x| attr(1, x)),
+            colour: labels.colour,
         };
         // A plane quantised onto a corner may miss the cube: step towards the centre until
         // the decoded plane gives a polygon, so every encoded voxel decodes to one. A
-        // quantised rectangle that leaves no polygon (a sliver of a cut) is dropped first.
+        // quantised rectangle that leaves no polygon (a small one by an edge of the cut,
+        // moved off it by the rounding) grows a code step at a time until it reaches the cut.
         let mut poly = NO_POLYGON;
+        let top = q.rect_code_max()[3];
         loop {
             v.offset = off;
             let (nd, dd) = q.plane(code, off);
-            v.rect = rect.map(|rect| q.rect_code(&rect, nd, dd));
+            let first = rect.map(|rect| q.rect_code(&rect, nd, dd));
+            v.rect = first;
             if v.record(q).write_polygon(&mut poly, key, voxel_size) {
                 return Some(v);
             }
-            v.rect = None;
-            if rect.is_some() && v.record(q).write_polygon(&mut poly, key, voxel_size) {
-                return Some(v);
+            if let Some(mut r) = first {
+                while r.half.iter().any(|h| *h < top) {
+                    r.half = r.half.map(|h| h.saturating_add(1).min(top));
+                    v.rect = Some(r);
+                    if v.record(q).write_polygon(&mut poly, key, voxel_size) {
+                        return Some(v);
+                    }
+                }
+                v.rect = None;
+                if v.record(q).write_polygon(&mut poly, key, voxel_size) {
+                    return Some(v);
+                }
             }
             if off == 0 {
                 return None;
@@ -208,6 +223,7 @@ impl CompactVoxel {
                 },
                 intensity: self.intensity,
                 temperature: self.temperature,
+                colour: self.colour,
             },
         )
     }

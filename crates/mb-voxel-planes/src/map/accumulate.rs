@@ -44,15 +44,16 @@ impl VoxelMap {
         attributes: PointAttributes<'_>,
     ) -> Result<(), VoxelMapError> {
         for (name, a) in [
-            ("intensity", attributes.intensity),
-            ("temperature", attributes.temperature),
+            ("intensity", attributes.intensity.map(<[f32]>::len)),
+            ("temperature", attributes.temperature.map(<[f32]>::len)),
+            ("colour", attributes.colour.map(<[mb_core::Rgb]>::len)),
         ] {
             if let Some(a) = a {
-                if a.len() != n {
+                if a != n {
                     return Err(VoxelMapError::AttributeLength {
                         attribute: name,
                         expected: n,
-                        found: a.len(),
+                        found: a,
                     });
                 }
             }
@@ -98,7 +99,7 @@ impl VoxelMap {
                 .enumerate()
                 .map(|(ci, c)| {
                     let a = attrs.slice(ci * CHUNK..ci * CHUNK + c.len());
-                    accumulate_chunk(c, inv, limit, towards, a.intensity, a.temperature)
+                    accumulate_chunk(c, inv, limit, towards, a)
                 })
                 .collect()
         };
@@ -135,10 +136,14 @@ pub(crate) fn accumulate_chunk(
     inv: f64,
     limit: f64,
     towards: Option<[f64; 3]>,
-    intensity: Option<&[f32]>,
-    temperature: Option<&[f32]>,
+    attributes: PointAttributes<'_>,
 ) -> ChunkPartial {
-    let with_attrs = intensity.is_some() || temperature.is_some();
+    let with_attrs = attributes.any();
+    let PointAttributes {
+        intensity,
+        temperature,
+        colour,
+    } = attributes;
     let mut index: KeyMap<u32> =
         KeyMap::with_capacity_and_hasher(points.len() / 4 + 16, Default::default());
     let mut entries: Vec<(VoxelKey, VoxelStats)> = Vec::with_capacity(points.len() / 4 + 16);
@@ -181,7 +186,11 @@ pub(crate) fn accumulate_chunk(
             .1
             .add_local_point([vx - k.x as f64, vy - k.y as f64, vz - k.z as f64]);
         if with_attrs {
-            attrs[cur].add(intensity.map(|v| v[i]), temperature.map(|v| v[i]));
+            attrs[cur].add(
+                intensity.map(|v| v[i]),
+                temperature.map(|v| v[i]),
+                colour.map(|v| v[i]),
+            );
         }
     }
     // The unit direction from the voxel's centre towards the sensor, rounded to integers and

@@ -20,12 +20,13 @@ impl VoxelMap {
             shards: vec![Shard::default(); SHARDS],
             has_intensity: self.has_intensity,
             has_temperature: self.has_temperature,
+            has_colour: self.has_colour,
             points: self.points,
             track_changes: self.track_changes,
             all_dirty: true,
             unseen: self.unseen.halved(),
         };
-        let with_attrs = self.has_intensity || self.has_temperature;
+        let with_attrs = self.keeps_attrs();
         let mut pending: Vec<Vec<PendingVoxel>> = vec![Vec::new(); SHARDS];
         let mut moved: Vec<Vec<(VoxelStats, AttrSums)>> = vec![Vec::new(); SHARDS];
         for (bk, b) in self.sorted_blocks() {

@@ -18,6 +18,8 @@ pub struct Contribution {
     /// Whether they carried intensity / temperature.
     pub(crate) with_intensity: bool,
     pub(crate) with_temperature: bool,
+    /// Whether they carried colour.
+    pub(crate) with_colour: bool,
 }
 
 impl Contribution {

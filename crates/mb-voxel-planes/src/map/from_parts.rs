@@ -15,6 +15,7 @@ impl VoxelMap {
         points: u64,
         has_intensity: bool,
         has_temperature: bool,
+        has_colour: bool,
         unseen: UnseenSums,
         voxels: Vec<(VoxelKey, VoxelStats, Option<AttrSums>)>,
     ) -> Result<Self, VoxelMapError> {
@@ -22,9 +23,10 @@ impl VoxelMap {
         m.points = points;
         m.has_intensity = has_intensity;
         m.has_temperature = has_temperature;
+        m.has_colour = has_colour;
         m.unseen = unseen;
         m.all_dirty = true;
-        let with_attrs = has_intensity || has_temperature;
+        let with_attrs = m.keeps_attrs();
         let mut pending: Vec<Vec<PendingVoxel>> = vec![Vec::new(); SHARDS];
         for (i, (k, _, _)) in voxels.iter().enumerate() {
             let block = k.block();

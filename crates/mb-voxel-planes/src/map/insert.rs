@@ -87,6 +87,7 @@ impl VoxelMap {
             with_sensor: sensor_origin_in_world.is_some(),
             with_intensity: attributes.intensity.is_some(),
             with_temperature: attributes.temperature.is_some(),
+            with_colour: attributes.colour.is_some(),
         })
     }
 
@@ -97,13 +98,14 @@ impl VoxelMap {
         let partials = &contribution.partials;
         self.has_intensity |= contribution.with_intensity;
         self.has_temperature |= contribution.with_temperature;
+        self.has_colour |= contribution.with_colour;
         if !contribution.with_sensor && contribution.points > 0 {
             self.unseen.add_partials(partials, 1);
             // The fallback orientation of every voxel no sensor saw follows these sums.
             self.all_dirty = true;
         }
         let track = self.track_changes;
-        let with_attrs = self.has_intensity || self.has_temperature;
+        let with_attrs = self.keeps_attrs();
         let overflow: Vec<Option<VoxelKey>> = self
             .shards
             .par_iter_mut()

@@ -46,6 +46,7 @@ pub(crate) struct BlockGrouped {
     pub points: Vec<Point3<f64>>,
     pub intensity: Option<Vec<f32>>,
     pub temperature: Option<Vec<f32>>,
+    pub colour: Option<Vec<mb_core::Rgb>>,
 }
 
 impl BlockGrouped {
@@ -84,6 +85,7 @@ impl BlockGrouped {
             points: permute(points, &buckets, &start),
             intensity: attributes.intensity.map(|v| permute(v, &buckets, &start)),
             temperature: attributes.temperature.map(|v| permute(v, &buckets, &start)),
+            colour: attributes.colour.map(|v| permute(v, &buckets, &start)),
         })
     }
 
@@ -91,6 +93,7 @@ impl BlockGrouped {
         PointAttributes {
             intensity: self.intensity.as_deref(),
             temperature: self.temperature.as_deref(),
+            colour: self.colour.as_deref(),
         }
     }
 }
@@ -143,6 +146,7 @@ mod tests {
         let attributes = PointAttributes {
             intensity: Some(&intensity),
             temperature: None,
+            colour: None,
         };
         // A point out of range (or not finite) is refused, not grouped.
         let mut bad = pts.clone();

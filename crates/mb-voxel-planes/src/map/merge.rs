@@ -23,12 +23,13 @@ impl VoxelMap {
             });
         }
         let (with_intensity, with_temperature) = other.has_attributes();
+        let with_attrs = other.keeps_attrs();
         let mut entries = Vec::with_capacity(other.len());
         let mut attrs = Vec::new();
         for (bk, b) in other.sorted_blocks() {
             for ((l, st), j) in crate::block::mask_iter(&b.occ).zip(&b.stats).zip(0..) {
                 entries.push((crate::block::key_at(bk, l), *st));
-                if with_intensity || with_temperature {
+                if with_attrs {
                     attrs.push(b.attrs.get(j).copied().unwrap_or_default());
                 }
             }
@@ -40,6 +41,7 @@ impl VoxelMap {
             with_sensor: true,
             with_intensity,
             with_temperature,
+            with_colour: other.has_colour,
         };
         if other.unseen.count > 0 {
             self.unseen.merge(&other.unseen);

@@ -26,6 +26,7 @@ pub struct VoxelMap {
     pub(crate) shards: Vec<Shard>,
     pub(crate) has_intensity: bool,
     pub(crate) has_temperature: bool,
+    pub(crate) has_colour: bool,
     pub(crate) points: u64,
     pub(crate) track_changes: bool,
     /// Set when the dirty lists are incomplete (load, coarsen, tracking off): the next update
@@ -47,6 +48,7 @@ impl VoxelMap {
             shards: vec![Shard::default(); SHARDS],
             has_intensity: false,
             has_temperature: false,
+            has_colour: false,
             points: 0,
             track_changes: true,
             all_dirty: false,
@@ -88,6 +90,17 @@ impl VoxelMap {
     /// Whether some inserted scan carried intensity / temperature.
     pub fn has_attributes(&self) -> (bool, bool) {
         (self.has_intensity, self.has_temperature)
+    }
+
+    /// Whether some inserted scan carried colour.
+    pub fn has_colour(&self) -> bool {
+        self.has_colour
+    }
+
+    /// Whether the voxels keep attribute sums ([`AttrSums`]): some scan carried intensity,
+    /// temperature or colour.
+    pub(crate) fn keeps_attrs(&self) -> bool {
+        self.has_intensity || self.has_temperature || self.has_colour
     }
 
     /// The centroid, in voxel units, of the points inserted without a sensor origin: normals of

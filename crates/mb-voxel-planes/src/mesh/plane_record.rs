@@ -28,6 +28,7 @@ pub(crate) struct PlaneRecord {
     rect: Option<Rect>,
     intensity: Option<f32>,
     temperature: Option<f32>,
+    colour: Option<[u8; 3]>,
 }
 
 impl PlaneRecord {
@@ -56,6 +57,7 @@ impl PlaneRecord {
             rect: bounds(own, fit.normal, c, fit.source, params),
             intensity: attrs.and_then(|a| a.mean_intensity()),
             temperature: attrs.and_then(|a| a.mean_temperature()),
+            colour: attrs.and_then(|a| a.mean_colour()),
         })
     }
 
@@ -81,6 +83,7 @@ impl PlaneRecord {
             rect: bounds(own, normal, c, PlaneSource::Splat, params),
             intensity: attrs.and_then(|a| a.mean_intensity()),
             temperature: attrs.and_then(|a| a.mean_temperature()),
+            colour: attrs.and_then(|a| a.mean_colour()),
         })
     }
 
@@ -151,6 +154,7 @@ impl PlaneRecord {
         out.source = self.source;
         out.intensity = self.intensity;
         out.temperature = self.temperature;
+        out.colour = self.colour;
         true
     }
 
@@ -220,6 +224,7 @@ impl PlaneRecord {
             extent: self.extent,
             intensity: self.intensity,
             temperature: self.temperature,
+            colour: self.colour,
         }
     }
 
@@ -246,6 +251,7 @@ impl PlaneRecord {
             extent: labels.extent,
             intensity: labels.intensity,
             temperature: labels.temperature,
+            colour: labels.colour,
         }
     }
 }
@@ -260,4 +266,5 @@ pub(crate) struct RecordLabels {
     pub(crate) extent: f32,
     pub(crate) intensity: Option<f32>,
     pub(crate) temperature: Option<f32>,
+    pub(crate) colour: Option<[u8; 3]>,
 }

@@ -62,6 +62,8 @@ pub struct Polygon {
     pub intensity: Option<f32>,
     /// Mean temperature of the voxel's own points, if they carried one.
     pub temperature: Option<f32>,
+    /// Mean colour of the voxel's own points, if they carried one.
+    pub colour: Option<[u8; 3]>,
 }
 
 impl Polygon {
@@ -122,4 +124,5 @@ pub(crate) const NO_POLYGON: Polygon = Polygon {
     source: PlaneSource::Window,
     intensity: None,
     temperature: None,
+    colour: None,
 };

@@ -31,11 +31,15 @@ impl VoxelPolygons {
     }
 
     /// Fan-triangulate into an indexed mesh (vertices not shared between voxels), with face
-    /// normals and the face scalars of [`VoxelPolygons::face_scalars`].
+    /// normals, the face scalars of [`VoxelPolygons::face_scalars`] and, when some polygon
+    /// carries a colour, face colours.
     pub fn to_triangle_mesh(&self) -> TriangleMesh {
         polygons_to_mesh(&self.polygons, self.face_scalars())
     }
 }
+
+/// The face colour of a polygon without one in a mesh whose other polygons have one: mid grey.
+pub const NO_COLOUR: mb_core::Rgb = [128, 128, 128];
 
 /// Fan-triangulate polygons into one mesh (vertices not shared between polygons), in runs of
 /// consecutive polygons (one on one thread, eight per thread otherwise) triangulated in
@@ -71,7 +75,8 @@ pub(crate) fn fan(base: u32, len: usize) -> impl Iterator<Item = [u32; 3]> {
 }
 
 /// The arrays of a fan-triangulated mesh: vertices, triangles, a normal and a planarity per
-/// face, and `intensity` / `temperature` / `plane_source` per face when asked for.
+/// face, `intensity` / `temperature` / `plane_source` per face when asked for, and a colour
+/// per face once some polygon carried one.
 pub(crate) struct MeshArrays {
     vertices: Vec<Point3<f64>>,
     triangles: Vec<[u32; 3]>,
@@ -80,6 +85,7 @@ pub(crate) struct MeshArrays {
     intensity: Option<Vec<f32>>,
     temperature: Option<Vec<f32>>,
     source: Option<Vec<f32>>,
+    colours: Option<Vec<mb_core::Rgb>>,
 }
 
 impl MeshArrays {
@@ -117,6 +123,20 @@ impl MeshArrays {
         let source = scalars
             .source
             .then(|| take(|p| p.source.take().unwrap_or_default()));
+        // Colours are kept when any part has them; a part without gets NO_COLOUR per face.
+        let colours = parts.iter().any(|p| p.colours.is_some()).then(|| {
+            par_concat(
+                parts
+                    .iter_mut()
+                    .map(|p| {
+                        let n = p.triangles.len();
+                        p.colours.take().unwrap_or_else(|| vec![NO_COLOUR; n])
+                    })
+                    .collect(),
+                NO_COLOUR,
+                same,
+            )
+        });
         MeshArrays {
             vertices: par_concat(
                 parts
@@ -146,6 +166,7 @@ impl MeshArrays {
             intensity,
             temperature,
             source,
+            colours,
         }
     }
 
@@ -156,6 +177,7 @@ impl MeshArrays {
             vertices: self.vertices,
             triangles: self.triangles,
             face_normals: Some(self.normals),
+            face_colors: self.colours,
             ..TriangleMesh::default()
         };
         let scalars = [
@@ -202,6 +224,7 @@ impl MeshBuilder {
                 intensity: scalars.intensity.then(|| Vec::with_capacity(nt)),
                 temperature: scalars.temperature.then(|| Vec::with_capacity(nt)),
                 source: scalars.source.then(|| Vec::with_capacity(nt)),
+                colours: None,
             },
             polygons: 0,
             planar: 0,
@@ -215,6 +238,10 @@ impl MeshBuilder {
         let base = o.vertices.len() as u32;
         o.vertices.extend_from_slice(p.vertices());
         let nf = p.normal.cast::<f32>();
+        if p.colour.is_some() && o.colours.is_none() {
+            // The first coloured polygon: the faces before it get NO_COLOUR.
+            o.colours = Some(vec![NO_COLOUR; o.triangles.len()]);
+        }
         for tri in fan(base, p.len as usize) {
             o.triangles.push(tri);
             o.normals.push(nf);
@@ -227,6 +254,9 @@ impl MeshBuilder {
             }
             if let Some(v) = o.source.as_mut() {
                 v.push(p.source.as_scalar());
+            }
+            if let Some(v) = o.colours.as_mut() {
+                v.push(p.colour.unwrap_or(NO_COLOUR));
             }
         }
         self.polygons += 1;

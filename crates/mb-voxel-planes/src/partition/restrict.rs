@@ -24,8 +24,7 @@ impl VoxelMap {
         tile: TileId,
         halo: u32,
     ) -> Result<VoxelMap, VoxelMapError> {
-        let (hi, ht) = self.has_attributes();
-        let with_attrs = hi || ht;
+        let with_attrs = self.keeps_attrs();
         let mut parts: Vec<Part> = Vec::new();
         let mut points = 0u64;
         for (bk, b) in self.sorted_blocks() {
@@ -58,6 +57,14 @@ impl VoxelMap {
         } else {
             Default::default()
         };
-        Self::from_parts(self.voxel_size, points, hi, ht, unseen, parts)
+        Self::from_parts(
+            self.voxel_size,
+            points,
+            hi,
+            ht,
+            self.has_colour,
+            unseen,
+            parts,
+        )
     }
 }

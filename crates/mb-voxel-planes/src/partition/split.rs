@@ -22,8 +22,7 @@ impl VoxelMap {
         tiling: Tiling,
         halo: u32,
     ) -> Result<Vec<(TileId, VoxelMap)>, VoxelMapError> {
-        let (hi, ht) = self.has_attributes();
-        let with_attrs = hi || ht;
+        let with_attrs = self.keeps_attrs();
         let mut pieces: BTreeMap<TileId, (u64, Vec<Part>)> = BTreeMap::new();
         for (bk, b) in self.sorted_blocks() {
             let own = tiling.tile_of_block(bk);
