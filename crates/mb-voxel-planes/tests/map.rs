@@ -281,7 +281,8 @@ fn save_load_round_trip_and_damaged_files() {
     assert_eq!(back.to_bytes(), std::fs::read(&path).unwrap());
     let bytes = std::fs::read(&path).unwrap();
     let bytes_per_voxel = (bytes.len() - 128) as f64 / map.len() as f64;
-    assert_eq!(bytes_per_voxel, 124.0);
+    // Moments 100, intensity and temperature sums 24, colour sums 28.
+    assert_eq!(bytes_per_voxel, 152.0);
 
     let write = |name: &str, b: &[u8]| {
         let p = dir.path().join(name);
