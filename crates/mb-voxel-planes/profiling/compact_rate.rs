@@ -4,7 +4,8 @@
 //! recipe fed sweep by sweep.
 //!
 //! `cargo run --release -p mb-voxel-planes --example compact_rate -- INPUT CELL [name=value ...]`
-//! (INPUT a cloud file, a 3DTK folder, or `sim:RECIPE` for a simulated recipe; names are
+//! (INPUT a cloud file, a 3DTK folder, several joined by `+`, or `sim:RECIPE` for a simulated
+//! recipe; names are
 //! `normal_bits`, `offset_bits`, `rect_bits`, `attribute_bits`, `zstd_level`,
 //! `attributes=none|colour|all` (what of the points' values the map keeps; default all),
 //! `columns=x,y,z,...` for raw records, and `deltas=true` to feed the scans one by one and
@@ -143,9 +144,8 @@ fn main() {
             .expect("recipe")
             .ensemble(1),
         None => {
-            mb_io::read_input(&PathBuf::from(&args[0]), &read)
-                .expect("read")
-                .ensemble
+            let inputs: Vec<PathBuf> = args[0].split('+').map(PathBuf::from).collect();
+            mb_io::read_inputs(&inputs, &read).expect("read").ensemble
         }
     };
     let points: usize = ensemble.scans.iter().map(|s| s.cloud.len()).sum();

@@ -64,7 +64,9 @@ impl VoxelMap {
         let mut b = Vec::with_capacity(HEADER + voxels.len() * rec + 8);
         b.extend_from_slice(MAGIC);
         b.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-        b.extend_from_slice(&(u32::from(hi) | (u32::from(ht) << 1) | (u32::from(hc) << 2)).to_le_bytes());
+        b.extend_from_slice(
+            &(u32::from(hi) | (u32::from(ht) << 1) | (u32::from(hc) << 2)).to_le_bytes(),
+        );
         b.extend_from_slice(&self.voxel_size().to_le_bytes());
         b.extend_from_slice(&(voxels.len() as u64).to_le_bytes());
         b.extend_from_slice(&self.point_count().to_le_bytes());
@@ -424,7 +426,10 @@ mod tests {
         };
         coloured.insert(&pts, None, a).unwrap();
         let b = coloured.to_bytes();
-        assert_eq!(b.len(), plain.to_bytes().len() + coloured.len() * COLOUR_RECORD);
+        assert_eq!(
+            b.len(),
+            plain.to_bytes().len() + coloured.len() * COLOUR_RECORD
+        );
         let back = VoxelMap::from_bytes(&b, Path::new("c.vxm")).unwrap();
         assert!(back.has_colour());
         for (k, _) in coloured.voxels() {

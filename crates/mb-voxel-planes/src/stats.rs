@@ -91,7 +91,12 @@ impl AttrSums {
     /// Add one point's attributes, the scalars rounded to [`ATTRIBUTE_STEP`] (so the sums are
     /// exact).
     #[inline]
-    pub fn add(&mut self, intensity: Option<f32>, temperature: Option<f32>, colour: Option<[u8; 3]>) {
+    pub fn add(
+        &mut self,
+        intensity: Option<f32>,
+        temperature: Option<f32>,
+        colour: Option<[u8; 3]>,
+    ) {
         if let Some(v) = intensity {
             self.intensity += quantize_attribute(f64::from(v));
             self.n_intensity += 1;

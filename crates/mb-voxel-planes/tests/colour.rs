@@ -100,7 +100,9 @@ fn colour_is_exact_under_merge_and_remove_and_reaches_the_faces() {
 }
 
 fn shared(rel: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data").join(rel)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../../shared/data")
+        .join(rel)
 }
 
 #[test]
@@ -119,7 +121,10 @@ fn sunrgbd_faces_take_the_colour_of_their_points() {
     };
     let l = mb_io::read_input(&path, &opts).unwrap();
     let cloud: &PointCloud = &l.ensemble.scans[0].cloud;
-    let colours = cloud.color.as_ref().expect("the SUN RGB-D frame is coloured");
+    let colours = cloud
+        .color
+        .as_ref()
+        .expect("the SUN RGB-D frame is coloured");
     let mut map = VoxelMap::new(S).unwrap();
     map.insert_scan(&l.ensemble.scans[0]).unwrap();
     assert!(map.has_colour());

@@ -45,7 +45,11 @@ fn scans(count: usize, points: usize) -> Vec<Scan> {
                     .iter()
                     .map(|p| {
                         let f = |v: f64, k: f64| ((v * k).sin() * 100.0 + 128.0) as u8;
-                        [f(p.x, 1.3), f(p.y, 0.7), f(p.z, 2.1).wrapping_add((rng.next_u64() % 7) as u8)]
+                        [
+                            f(p.x, 1.3),
+                            f(p.y, 0.7),
+                            f(p.z, 2.1).wrapping_add((rng.next_u64() % 7) as u8),
+                        ]
                     })
                     .collect();
                 scan.cloud.color = Some(c);

@@ -202,12 +202,19 @@ impl CompactMap {
         }
         let place = r.place();
         let flags = r.u16("flags")?;
-        let known = if version == 1 { FLAGS_KNOWN & !FLAG_COLOUR } else { FLAGS_KNOWN };
+        let known = if version == 1 {
+            FLAGS_KNOWN & !FLAG_COLOUR
+        } else {
+            FLAGS_KNOWN
+        };
         if flags & !known != 0 {
             return Err(CompactError::at(
                 place,
                 "flags",
-                format!("unknown flag bits {:#x} for version {version}", flags & !known),
+                format!(
+                    "unknown flag bits {:#x} for version {version}",
+                    flags & !known
+                ),
             ));
         }
         let mut quant = CompactQuant {

@@ -83,9 +83,7 @@ impl CompactQuant {
         let (e1, e2) = plane_basis(n);
         let foot = cut_centre(n, d);
         let m = self.rect_mid();
-        let [u, v] = code
-            .centre
-            .map(|c| (f64::from(c) - m) / m * CENTRE_REACH);
+        let [u, v] = code.centre.map(|c| (f64::from(c) - m) / m * CENTRE_REACH);
         let steps = f64::from(1u32 << self.rect_bits);
         let theta = f64::from(code.angle) / steps * std::f64::consts::PI;
         let (s, c) = theta.sin_cos();
@@ -150,10 +148,18 @@ mod tests {
                 half: [h0, h1],
             };
             let back = q.rect(q.rect_code(&rect, n, d), n, d);
-            let dc: f64 = (0..3).map(|k| (back.centre[k] - rect.centre[k]).powi(2)).sum();
-            assert!(dc.sqrt() <= 0.71 * 0.875 / 127.0 + 1e-12, "{i}: centre {dc}");
+            let dc: f64 = (0..3)
+                .map(|k| (back.centre[k] - rect.centre[k]).powi(2))
+                .sum();
+            assert!(
+                dc.sqrt() <= 0.71 * 0.875 / 127.0 + 1e-12,
+                "{i}: centre {dc}"
+            );
             let along = dot(back.major, rect.major).abs();
-            assert!(along >= (std::f64::consts::PI / 512.0).cos() - 1e-12, "{i}: axis");
+            assert!(
+                along >= (std::f64::consts::PI / 512.0).cos() - 1e-12,
+                "{i}: axis"
+            );
             for k in 0..2 {
                 let dh = back.half[k] - rect.half[k];
                 assert!(dh.abs() <= 0.5 / 256.0 + 1e-12, "{i}: half {dh}");
