@@ -1,6 +1,6 @@
 //! Colour: exact under merge and removal, carried to the mesh's face colours and through the
 //! compact file, and close to the points' colours on the real SUN RGB-D frame.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::needless_range_loop)]
 
 use std::path::PathBuf;
 
