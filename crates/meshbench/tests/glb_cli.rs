@@ -153,7 +153,7 @@ fn a_compact_map_converts_to_a_mesh_with_a_polygon_per_voxel() {
     let vpz = dir.path().join("map.vpz");
     let (ok, err) = run(bin()
         .args(["mesh", cloud.to_str().unwrap(), "-o", vpz.to_str().unwrap()])
-        .args(["-s", "0.2", "--extent", "cube"]));
+        .args(["-s", "0.2"]));
     assert!(ok, "{err}");
     let whole = dir.path().join("whole.ply");
     let (ok, err) = run(bin()
@@ -163,7 +163,7 @@ fn a_compact_map_converts_to_a_mesh_with_a_polygon_per_voxel() {
             "-o",
             whole.to_str().unwrap(),
         ])
-        .args(["-s", "0.2", "--extent", "cube"]));
+        .args(["-s", "0.2"]));
     assert!(ok, "{err}");
     let decoded = dir.path().join("decoded.ply");
     let (ok, err) = run(bin().args([
@@ -176,8 +176,13 @@ fn a_compact_map_converts_to_a_mesh_with_a_polygon_per_voxel() {
     let a = mb_io::read_mesh_ply(&whole).unwrap();
     let b = mb_io::read_mesh_ply(&decoded).unwrap();
     assert!(a.triangle_count() > 0);
-    // Quantised planes cut the same cubes: the same polygons, so (nearly always) the same
-    // number of triangles; every voxel keeps its polygon.
+    // Quantised planes and rectangles clip the same cubes: the same polygons, so (nearly
+    // always) the same number of triangles; every voxel keeps its polygon, and its colour.
+    assert_eq!(
+        b.face_colors.as_ref().map(Vec::len),
+        Some(b.triangle_count()),
+        "the decoded mesh is coloured"
+    );
     let (ta, tb) = (a.triangle_count() as f64, b.triangle_count() as f64);
     assert!((ta - tb).abs() <= 0.02 * ta, "{ta} vs {tb} triangles");
     // The georeference offset travels in the file.
