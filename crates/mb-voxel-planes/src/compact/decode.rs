@@ -10,6 +10,7 @@ use crate::compact::error::{CompactError, Place};
 use crate::compact::format::*;
 use crate::compact::keys::read_keys;
 use crate::compact::map::CompactMap;
+use crate::compact::rect::RectCode;
 use crate::compact::voxel::{class_of, source_of, CompactQuant, CompactVoxel};
 use crate::mesh::polygon::PlaneSource;
 
@@ -107,6 +108,24 @@ fn finite_field(
     Ok(v)
 }
 
+/// A column of `n` presence bits (no bit set past the last voxel).
+fn presence<'a>(
+    s: &mut Sections<'a>,
+    n: u64,
+    field: &'static str,
+) -> Result<&'a [u8], CompactError> {
+    let present = s.exact(n.div_ceil(8), field)?;
+    let bits = present.rest();
+    if !n.is_multiple_of(8) && bits.last().is_some_and(|b| b >> (n % 8) != 0) {
+        return Err(CompactError::at(
+            present.place(),
+            field,
+            "bits set past the last voxel",
+        ));
+    }
+    Ok(bits)
+}
+
 impl CompactMap {
     /// Read a compact file.
     pub fn load(path: &Path) -> Result<Self, CompactError> {
@@ -130,7 +149,9 @@ impl CompactMap {
             ));
         }
         let version = r.u16("version")?;
-        if version != VERSION {
+        // Version 1 (before the bounded polygons' rectangles) is read as it was written:
+        // whole cuts, no rectangle columns.
+        if version != VERSION && version != 1 {
             return Err(CompactError::UnsupportedVersion {
                 found: version,
                 supported: VERSION,
@@ -181,19 +202,41 @@ impl CompactMap {
         }
         let place = r.place();
         let flags = r.u16("flags")?;
-        if flags & !FLAGS_KNOWN != 0 {
+        let known = if version == 1 {
+            FLAGS_KNOWN & !FLAG_COLOUR
+        } else {
+            FLAGS_KNOWN
+        };
+        if flags & !known != 0 {
             return Err(CompactError::at(
                 place,
                 "flags",
-                format!("unknown flag bits {:#x}", flags & !FLAGS_KNOWN),
+                format!(
+                    "unknown flag bits {:#x} for version {version}",
+                    flags & !known
+                ),
             ));
         }
-        let quant = CompactQuant {
+        let mut quant = CompactQuant {
             normal_bits: bits_field(&mut r, "normal bits")?,
             offset_bits: bits_field(&mut r, "offset bits")?,
+            rect_bits: 8,
         };
         let attribute_bits = bits_field(&mut r, "attribute bits")?;
-        r.take(3, "reserved")?;
+        let place = r.place();
+        let rect_bits = match r.u8("rectangle bits")? {
+            _ if version == 1 => 8,
+            b => b,
+        };
+        if !(4..=8).contains(&rect_bits) {
+            return Err(CompactError::at(
+                place,
+                "rectangle bits",
+                format!("{rect_bits} bits; 4 to 8 are valid"),
+            ));
+        }
+        quant.rect_bits = rect_bits;
+        r.take(2, "reserved")?;
         let voxel_size = finite_field(&mut r, "voxel size", true)?;
         let mut georef_offset = [0.0; 3];
         for v in &mut georef_offset {
@@ -302,12 +345,13 @@ impl CompactMap {
             attribute_bits,
             has_intensity: flags & FLAG_INTENSITY != 0,
             has_temperature: flags & FLAG_TEMPERATURE != 0,
+            has_colour: flags & FLAG_COLOUR != 0,
             has_source: flags & FLAG_SOURCE != 0,
             has_planarity: flags & FLAG_PLANARITY != 0,
             voxels: Vec::new(),
             removed: Vec::new(),
         };
-        map.read_columns(&payload, n, n_removed, grids)?;
+        map.read_columns(&payload, n, n_removed, grids, version)?;
         Ok(map)
     }
 
@@ -318,6 +362,7 @@ impl CompactMap {
         n: u64,
         n_removed: u64,
         grids: [(f64, f64); 2],
+        version: u16,
     ) -> Result<(), CompactError> {
         let mut s = Sections {
             r: Reader::payload(payload),
@@ -340,7 +385,29 @@ impl CompactMap {
         let mut nv = s.split(n, q.normal_bits, name::NORMAL_V)?;
         let mut off = s.split(n, q.offset_bits, name::OFFSET)?;
         let mut labels = s.exact(n, name::LABELS)?;
+        if version == 1 {
+            if let Some(i) = labels.rest().iter().position(|l| l & LABEL_RECT != 0) {
+                return Err(CompactError::at(
+                    Place::Payload(labels.place().offset() + i as u64),
+                    name::LABELS,
+                    "a rectangle in a version 1 file",
+                ));
+            }
+        }
+        let n_rects = labels
+            .rest()
+            .iter()
+            .filter(|l| **l & LABEL_RECT != 0)
+            .count() as u64;
         let mut extents = s.next(name::EXTENTS)?;
+        let mut rects = Vec::with_capacity(5);
+        if version > 1 {
+            for field in name::RECT {
+                rects.push(s.exact(n_rects, field)?);
+            }
+        }
+        let rect_max = q.rect_code_max();
+        let mut prev_rect = [0u8; 5];
         let mut planarity = if self.has_planarity {
             Some(s.exact(n, name::PLANARITY)?)
         } else {
@@ -361,20 +428,24 @@ impl CompactMap {
         .enumerate()
         {
             if on {
-                let present = s.exact(n.div_ceil(8), names.0)?;
-                let bits = present.rest();
-                if !n.is_multiple_of(8) && bits.last().is_some_and(|b| b >> (n % 8) != 0) {
-                    return Err(CompactError::at(
-                        present.place(),
-                        names.0,
-                        "bits set past the last voxel",
-                    ));
-                }
+                let bits = presence(&mut s, n, names.0)?;
                 let ones: u64 = bits.iter().map(|b| u64::from(b.count_ones())).sum();
                 let codes = s.split(ones, self.attribute_bits, names.1)?;
                 attrs[i] = Some((bits, codes));
             }
         }
+        let mut colour = if self.has_colour {
+            let present = presence(&mut s, n, name::COLOUR_PRESENT)?;
+            let ones: u64 = present.iter().map(|b| u64::from(b.count_ones())).sum();
+            let mut channels = Vec::with_capacity(3);
+            for field in name::COLOUR {
+                channels.push(s.exact(ones, field)?);
+            }
+            Some((present, channels))
+        } else {
+            None
+        };
+        let mut prev_colour = [0u8; 3];
         s.r.finish("payload")?;
         let nb = q.normal_bits;
         let half = 1i32 << (q.offset_bits - 1);
@@ -397,7 +468,7 @@ impl CompactMap {
             }
             let place = labels.place();
             let l = labels.u8(name::LABELS)?;
-            let (class, source) = match (class_of(l >> 3), source_of(l & 7)) {
+            let (class, source) = match (class_of((l & !LABEL_RECT) >> 3), source_of(l & 7)) {
                 (Some(c), Some(s)) => (c, s),
                 _ => {
                     return Err(CompactError::at(
@@ -422,6 +493,29 @@ impl CompactMap {
             } else {
                 255
             };
+            let rect = if l & LABEL_RECT != 0 {
+                let mut codes = [0u8; 5];
+                for (k, col) in rects.iter_mut().enumerate() {
+                    let place = col.place();
+                    let c = col.u8(name::RECT[k])?.wrapping_add(prev_rect[k]);
+                    if c > rect_max[k] || (k >= 3 && c == 0) {
+                        return Err(CompactError::at(
+                            place,
+                            name::RECT[k],
+                            format!("code {c} out of range for {} bits", q.rect_bits),
+                        ));
+                    }
+                    codes[k] = c;
+                }
+                prev_rect = codes;
+                Some(RectCode {
+                    centre: [codes[0], codes[1]],
+                    angle: codes[2],
+                    half: [codes[3], codes[4]],
+                })
+            } else {
+                None
+            };
             let planarity = match planarity.as_mut() {
                 Some(p) => Some(p.u8(name::PLANARITY)?),
                 None => None,
@@ -437,6 +531,17 @@ impl CompactMap {
                     }
                 }
             }
+            let colour = match colour.as_mut() {
+                Some((present, channels)) if (present[i / 8] >> (i % 8)) & 1 == 1 => {
+                    let mut c = [0u8; 3];
+                    for (k, col) in channels.iter_mut().enumerate() {
+                        c[k] = col.u8(name::COLOUR[k])?.wrapping_add(prev_colour[k]);
+                    }
+                    prev_colour = c;
+                    Some(c)
+                }
+                _ => None,
+            };
             let v = CompactVoxel {
                 key,
                 normal,
@@ -444,9 +549,11 @@ impl CompactMap {
                 class,
                 source,
                 extent,
+                rect,
                 planarity,
                 intensity: values[0],
                 temperature: values[1],
+                colour,
             };
             pred.advance(&v, q);
             voxels.push(v);

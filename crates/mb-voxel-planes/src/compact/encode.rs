@@ -7,8 +7,14 @@ use crate::compact::error::CompactError;
 use crate::compact::format::*;
 use crate::compact::keys::put_keys;
 use crate::compact::map::CompactMap;
+use crate::compact::rect::RectCode;
 use crate::compact::voxel::{class_code, source_code};
 use crate::mesh::polygon::PlaneSource;
+
+/// The five codes of a rectangle in column order.
+pub(crate) fn rect_codes(r: RectCode) -> [u8; 5] {
+    [r.centre[0], r.centre[1], r.angle, r.half[0], r.half[1]]
+}
 
 /// Codes of up to 16 bits split into a low-byte and a high-byte column.
 struct Split {
@@ -86,6 +92,24 @@ fn attribute_sections(
     )
 }
 
+/// The colour columns: presence bits, then per channel the present values as differences
+/// from the previous present one (mod 256).
+fn colour_sections(values: impl Iterator<Item = Option<[u8; 3]>>, n: usize) -> Vec<Vec<u8>> {
+    let mut present = vec![0u8; n.div_ceil(8)];
+    let mut channels: [Vec<u8>; 3] = Default::default();
+    let mut prev = [0u8; 3];
+    for (i, c) in values.enumerate() {
+        if let Some(c) = c {
+            present[i / 8] |= 1 << (i % 8);
+            for (col, (v, p)) in channels.iter_mut().zip(c.iter().zip(prev)) {
+                col.push(v.wrapping_sub(p));
+            }
+            prev = c;
+        }
+    }
+    std::iter::once(present).chain(channels).collect()
+}
+
 impl CompactMap {
     /// The file's bytes, the payload coded by zstd at `zstd_level` (0: stored).
     pub fn to_bytes(&self, zstd_level: i32) -> Vec<u8> {
@@ -109,6 +133,7 @@ impl CompactMap {
             (self.has_temperature, FLAG_TEMPERATURE),
             (self.has_planarity, FLAG_PLANARITY),
             (self.has_source, FLAG_SOURCE),
+            (self.has_colour, FLAG_COLOUR),
         ] {
             if on {
                 flags |= f;
@@ -127,7 +152,7 @@ impl CompactMap {
             self.quant.normal_bits,
             self.quant.offset_bits,
             self.attribute_bits,
-            0,
+            self.quant.rect_bits,
             0,
             0,
         ]);
@@ -181,6 +206,8 @@ impl CompactMap {
         let mut off = Split::new(q.offset_bits, n);
         let mut labels = Vec::with_capacity(n);
         let mut extents = Vec::new();
+        let mut rects: [Vec<u8>; 5] = Default::default();
+        let mut prev_rect = [0u8; 5];
         let mut planarity = Vec::new();
         let mut pred = Predictor::default();
         let half = 1i32 << (q.offset_bits - 1);
@@ -202,9 +229,19 @@ impl CompactMap {
                 (po + half) as u32,
                 q.offset_bits,
             ));
-            labels.push((class_code(v.class) << 3) | source_code(v.source));
+            let rect_bit = if v.rect.is_some() { LABEL_RECT } else { 0 };
+            labels.push((class_code(v.class) << 3) | source_code(v.source) | rect_bit);
             if v.source == PlaneSource::Splat {
                 extents.push(v.extent);
+            }
+            if let Some(r) = v.rect {
+                // The rectangle's codes as differences from the previous rectangle's
+                // (neighbouring voxels of a surface have alike rectangles).
+                let codes = rect_codes(r);
+                for (c, (col, p)) in codes.iter().zip(rects.iter_mut().zip(prev_rect)) {
+                    col.push(c.wrapping_sub(p));
+                }
+                prev_rect = codes;
             }
             if self.has_planarity {
                 planarity.push(v.planarity.unwrap_or(0));
@@ -216,6 +253,7 @@ impl CompactMap {
         out.extend(off.sections());
         out.push(labels);
         out.push(extents);
+        out.extend(rects);
         if self.has_planarity {
             out.push(planarity);
         }
@@ -237,6 +275,9 @@ impl CompactMap {
             );
             grids[1] = g;
             out.extend(s);
+        }
+        if self.has_colour {
+            out.extend(colour_sections(self.voxels.iter().map(|v| v.colour), n));
         }
         (out, grids)
     }

@@ -28,6 +28,7 @@ pub(crate) struct PlaneRecord {
     rect: Option<Rect>,
     intensity: Option<f32>,
     temperature: Option<f32>,
+    colour: Option<[u8; 3]>,
 }
 
 impl PlaneRecord {
@@ -56,6 +57,7 @@ impl PlaneRecord {
             rect: bounds(own, fit.normal, c, fit.source, params),
             intensity: attrs.and_then(|a| a.mean_intensity()),
             temperature: attrs.and_then(|a| a.mean_temperature()),
+            colour: attrs.and_then(|a| a.mean_colour()),
         })
     }
 
@@ -81,6 +83,7 @@ impl PlaneRecord {
             rect: bounds(own, normal, c, PlaneSource::Splat, params),
             intensity: attrs.and_then(|a| a.mean_intensity()),
             temperature: attrs.and_then(|a| a.mean_temperature()),
+            colour: attrs.and_then(|a| a.mean_colour()),
         })
     }
 
@@ -151,6 +154,7 @@ impl PlaneRecord {
         out.source = self.source;
         out.intensity = self.intensity;
         out.temperature = self.temperature;
+        out.colour = self.colour;
         true
     }
 
@@ -226,16 +230,26 @@ impl PlaneRecord {
             extent: self.extent,
             intensity: self.intensity,
             temperature: self.temperature,
+            colour: self.colour,
         }
     }
 
-    /// The record of plane `n·u = d` with the given labels. The compact file does not store
-    /// the points' rectangle yet, so the decoded polygon spans the voxel's whole cut.
-    pub(crate) fn from_plane(normal: [f64; 3], d: f64, labels: RecordLabels) -> Self {
+    /// The rectangle the cut is clipped to, if any.
+    pub(crate) fn rect(&self) -> Option<&Rect> {
+        self.rect.as_ref()
+    }
+
+    /// The record of plane `n·u = d` clipped to `rect`, with the given labels.
+    pub(crate) fn from_plane(
+        normal: [f64; 3],
+        d: f64,
+        rect: Option<Rect>,
+        labels: RecordLabels,
+    ) -> Self {
         Self {
             normal,
             d,
-            rect: None,
+            rect,
             planarity: labels.planarity,
             class: labels.class,
             window_points: labels.window_points,
@@ -243,6 +257,7 @@ impl PlaneRecord {
             extent: labels.extent,
             intensity: labels.intensity,
             temperature: labels.temperature,
+            colour: labels.colour,
         }
     }
 }
@@ -257,4 +272,5 @@ pub(crate) struct RecordLabels {
     pub(crate) extent: f32,
     pub(crate) intensity: Option<f32>,
     pub(crate) temperature: Option<f32>,
+    pub(crate) colour: Option<[u8; 3]>,
 }
