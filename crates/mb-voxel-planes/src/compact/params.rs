@@ -27,7 +27,7 @@ impl Default for CompactParams {
         Self {
             normal_bits: 10,
             offset_bits: 10,
-            rect_bits: 6,
+            rect_bits: 8,
             attribute_bits: 12,
             planarity: false,
             zstd_level: 9,

@@ -66,7 +66,7 @@ fn decoded_mesh_is_the_full_one_up_to_quantisation() {
         (
             MeshParams::default(),
             CompactParams {
-                rect_bits: 5,
+                rect_bits: 6,
                 ..CompactParams::default()
             },
         ),
@@ -121,8 +121,9 @@ fn decoded_mesh_is_the_full_one_up_to_quantisation() {
         m.validate().unwrap();
         let (a, b) = (m.area(), full.to_triangle_mesh().area());
         eprintln!("  area decoded / full {:.4}", a / b);
-        // Within 1 % with the default rectangle codes; coarser ones round half-extents by more.
-        let tol = if params.rect_bits >= 6 { 0.01 } else { 0.03 };
+        // Within 1 % with the default 8-bit rectangle codes; 6-bit ones (steps of 1/64 voxel
+        // edge, the floor of a lone point) round the small fill polygons' half-extents by more.
+        let tol = if params.rect_bits >= 8 { 0.01 } else { 0.03 };
         assert!((a - b).abs() < tol * b, "area {a} decoded, {b} full");
         assert!(per_voxel < 12.0, "{per_voxel} bytes a voxel");
     }
