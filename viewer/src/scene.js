@@ -1,14 +1,18 @@
-// One scene of the page: its meshes side by side, each in a cell of one canvas (one WebGL
-// context however many meshes: browsers cap the contexts of a page), one camera per cell,
-// linked by default so that moving one moves all.
+// One scene of the page: its meshes side by side, one element (cell) per mesh with its own
+// camera and orbit controls, linked by default so that moving one moves all; the page's one
+// renderer draws them (renderer.js). Each mesh is decoded on its own, and its view drawn as
+// soon as it is ready.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
-import { decodeScene, slice } from './decode.js';
+import { unpack, slice } from './decode.js';
+import { meshFromGlb } from './mesh.js';
+import { facesMaterial, pointsMaterial } from './materials.js';
 import { mapColor, categoryColor, gradientCss } from './colors.js';
 
 // The direction the camera looks along at first and after a reset (the harness's renders use it too).
 const VIEW_DIR = new THREE.Vector3(-0.55, -0.75, -0.45).normalize();
 const NO_VALUE = [150, 150, 150];
+const AXIS_Z = new THREE.Vector3(0, 0, 1);
 
 function el(tag, attrs = {}, text) {
   const e = document.createElement(tag);
@@ -18,136 +22,83 @@ function el(tag, attrs = {}, text) {
 }
 
 export class SceneView {
-  constructor(root, state) {
+  constructor(root, page) {
     this.root = root;
-    this.state = state;
+    this.page = page;
     this.meta = JSON.parse(root.querySelector('.mb-scene-meta').textContent);
     this.views = [];
     this.linked = true;
     this.mode = this.meta.modes[0] ? this.meta.modes[0].id : 'normal';
-    this.pending = false;
-  }
-
-  async load() {
-    const buffer = await decodeScene(this.root.querySelector('.mb-scene-data').textContent);
-    this.buildStage();
-    this.buildViews(buffer);
-    this.buildToolbar();
-    this.setMode(this.mode);
-    this.reset();
-    this.layout();
-    window.addEventListener('resize', () => {
-      this.layout();
-      this.requestRender();
-    });
-    this.root.querySelector('.mb-status').textContent = '';
-    this.root.dataset.ready = 'true';
-  }
-
-  buildStage() {
-    this.toolbar = el('div', { class: 'mb-toolbar' });
-    this.stage = el('div', { class: 'mb-stage' });
-    this.legend = el('div', { class: 'mb-legend' });
-    this.root.append(this.toolbar, this.stage, this.legend);
-    this.renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
-    this.renderer.setClearColor(0xf4f4f4, 1);
-    this.canvas = this.renderer.domElement;
-    this.canvas.classList.add('mb-canvas');
-    this.stage.append(this.canvas);
     const b = this.meta.bounds;
     this.center = new THREE.Vector3((b.min[0] + b.max[0]) / 2, (b.min[1] + b.max[1]) / 2, (b.min[2] + b.max[2]) / 2);
     this.radius = Math.max(0.5 * Math.hypot(b.max[0] - b.min[0], b.max[1] - b.min[1], b.max[2] - b.min[2]), 1e-3);
   }
 
-  buildViews(buffer) {
-    const points = this.meta.points ? this.buildPoints(buffer, this.meta.points) : null;
-    this.points = points;
-    for (const m of this.meta.meshes) {
-      const view = this.buildMesh(buffer, m);
-      const scene = new THREE.Scene();
-      const camera = new THREE.PerspectiveCamera(45, 1.5, this.radius / 1000, this.radius * 100);
-      camera.up.set(0, 0, 1);
-      // a headlight that moves with the camera, and a sky/ground fill so every side reads
-      const light = new THREE.DirectionalLight(0xffffff, 1.6);
-      light.position.set(0.3, 0.5, 1);
-      camera.add(light);
-      scene.add(camera, new THREE.HemisphereLight(0xffffff, 0x666666, 1.4), view.object);
-      if (points) {
-        view.overlay = new THREE.Points(points.geometry, points.material);
-        view.overlay.visible = false;
-        scene.add(view.overlay);
-      }
-      const label = el('div', {
-        class: 'mb-view',
-        'data-method': m.name,
-        'data-triangles': String(view.triangles),
-        'data-full-triangles': String(m.full_triangles),
-      });
-      const title = el('div', { class: 'mb-view-title' });
-      title.append(el('b', {}, m.name), document.createTextNode(` ${view.triangles.toLocaleString('en')} triangles`));
-      label.append(title);
-      if (m.note) {
-        const note = el('div', { class: 'mb-view-note' }, m.note + ' ');
-        if (m.full_href) note.append(el('a', { href: m.full_href }, m.full_label || 'full mesh'));
-        label.append(note);
-      }
-      label.append(el('div', { class: 'mb-view-mode' }));
-      this.stage.append(label);
-      Object.assign(view, { meta: m, scene, camera, target: new THREE.Vector3(), label, visible: true });
-      this.views.push(view);
+  // Build the views, then decode the meshes (each view drawn once its mesh is ready).
+  async load() {
+    this.toolbar = el('div', { class: 'mb-toolbar' });
+    this.stage = el('div', { class: 'mb-stage' });
+    this.legend = el('div', { class: 'mb-legend' });
+    this.root.append(this.toolbar, this.stage, this.legend);
+    const data = this.root.querySelectorAll('.mb-mesh-data');
+    if (data.length !== this.meta.meshes.length) {
+      throw new Error(`${this.meta.meshes.length} meshes described but ${data.length} embedded`);
     }
-    this.controls = new OrbitControls(this.views[0].camera, this.canvas);
-    this.controls.screenSpacePanning = true;
-    this.controls.addEventListener('change', () => this.cameraMoved());
-    this.active = 0;
-    // Before the controls see a press or a wheel turn, hand them the camera of the cell under it.
-    const pick = (ev) => this.activate(this.cellAt(ev.clientX, ev.clientY));
-    this.stage.addEventListener('pointerdown', pick, true);
-    this.stage.addEventListener('wheel', pick, true);
+    for (const m of this.meta.meshes) this.views.push(this.buildView(m));
+    this.buildToolbar();
+    this.layout();
+    this.reset();
+    window.addEventListener('resize', () => this.layout());
+    const pointsData = this.root.querySelector('.mb-points-data');
+    if (this.meta.points && pointsData) {
+      this.points = this.buildPoints(await unpack(pointsData.textContent), this.meta.points);
+      this.addOverlayControl();
+    }
+    await Promise.all(this.views.map((v, i) => this.loadMesh(v, data[i].textContent)));
+    this.setMode(this.mode);
+    this.root.querySelector('.mb-status').textContent = '';
+    this.root.dataset.ready = 'true';
   }
 
-  buildMesh(buffer, m) {
-    const nv = m.positions[1];
-    const pos = slice(buffer, 'f32', m.positions[0], nv * 3);
-    const idx = slice(buffer, 'u32', m.indices[0], m.indices[1] * 3);
-    const nt = m.indices[1];
-    // Unshared vertices (three per face) so that every per-face value colours its face alone.
-    const p = new Float32Array(nt * 9);
-    const n = new Float32Array(nt * 9);
-    const faceNormals = new Float32Array(nt * 3);
-    for (let t = 0; t < nt; t++) {
-      for (let c = 0; c < 3; c++) {
-        const v = idx[t * 3 + c];
-        if (v >= nv) throw new Error(`${m.name}: triangle ${t} refers to vertex ${v} of ${nv}`);
-        p[t * 9 + c * 3] = pos[v * 3];
-        p[t * 9 + c * 3 + 1] = pos[v * 3 + 1];
-        p[t * 9 + c * 3 + 2] = pos[v * 3 + 2];
-      }
-      const o = t * 9;
-      const ux = p[o + 3] - p[o], uy = p[o + 4] - p[o + 1], uz = p[o + 5] - p[o + 2];
-      const wx = p[o + 6] - p[o], wy = p[o + 7] - p[o + 1], wz = p[o + 8] - p[o + 2];
-      let nx = uy * wz - uz * wy, ny = uz * wx - ux * wz, nz = ux * wy - uy * wx;
-      const len = Math.hypot(nx, ny, nz) || 1;
-      nx /= len; ny /= len; nz /= len;
-      faceNormals[t * 3] = nx; faceNormals[t * 3 + 1] = ny; faceNormals[t * 3 + 2] = nz;
-      for (let c = 0; c < 3; c++) {
-        n[o + c * 3] = nx; n[o + c * 3 + 1] = ny; n[o + c * 3 + 2] = nz;
-      }
+  buildView(m) {
+    const scene = new THREE.Scene();
+    const camera = new THREE.PerspectiveCamera(45, 1.5, this.radius / 1000, this.radius * 100);
+    camera.up.copy(AXIS_Z);
+    const cell = el('div', { class: 'mb-cell' });
+    const label = el('div', {
+      class: 'mb-view',
+      'data-method': m.name,
+      'data-triangles': String(m.triangles),
+      'data-full-triangles': String(m.full_triangles),
+    });
+    const title = el('div', { class: 'mb-view-title' });
+    title.append(el('b', {}, m.name), document.createTextNode(` ${m.triangles.toLocaleString('en')} triangles`));
+    label.append(title);
+    if (m.note) {
+      const note = el('div', { class: 'mb-view-note' }, m.note + ' ');
+      if (m.full_href) note.append(el('a', { href: m.full_href }, m.full_label || 'full mesh'));
+      label.append(note);
     }
-    const geometry = new THREE.BufferGeometry();
-    geometry.setAttribute('position', new THREE.BufferAttribute(p, 3));
-    geometry.setAttribute('normal', new THREE.BufferAttribute(n, 3));
-    const colors = new Uint8Array(nt * 9);
-    geometry.setAttribute('color', new THREE.BufferAttribute(colors, 3, true));
-    geometry.computeBoundingSphere();
-    const material = new THREE.MeshLambertMaterial({ vertexColors: true, side: THREE.DoubleSide });
-    const attrs = {};
-    for (const [name, off] of Object.entries(m.attrs || {})) {
-      attrs[name] = name === 'color' ? slice(buffer, 'u8', off, nt * 3) : slice(buffer, 'f32', off, nt);
-    }
-    const object = new THREE.Mesh(geometry, material);
-    return { object, geometry, material, colors, faceNormals, attrs, triangles: nt };
+    label.append(el('div', { class: 'mb-view-mode' }, m.triangles > 0 ? 'loading…' : '(no triangles)'));
+    cell.append(label);
+    this.stage.append(cell);
+    const controls = new OrbitControls(camera, cell);
+    controls.screenSpacePanning = true;
+    const view = { meta: m, scene, camera, controls, cell, label, visible: true, object: null, triangles: m.triangles };
+    controls.addEventListener('change', () => this.cameraMoved(view));
+    return view;
+  }
+
+  async loadMesh(view, text) {
+    if (view.meta.triangles === 0) return;
+    const mesh = await meshFromGlb(await unpack(text), view.meta.name);
+    const material = facesMaterial();
+    view.object = new THREE.Mesh(mesh.geometry, material);
+    Object.assign(view, mesh, { material });
+    view.scene.add(view.object);
+    if (this.points) view.scene.add(this.overlay());
+    this.fillView(view, this.modeInfo(this.mode));
+    this.page.request();
   }
 
   buildPoints(buffer, pm) {
@@ -156,30 +107,56 @@ export class SceneView {
     const geometry = new THREE.BufferGeometry();
     geometry.setAttribute('position', new THREE.BufferAttribute(pos, 3));
     const colors = new Uint8Array(count * 3);
-    geometry.setAttribute('color', new THREE.BufferAttribute(colors, 3, true));
-    const material = new THREE.PointsMaterial({ size: 2, sizeAttenuation: false, vertexColors: true });
+    geometry.setAttribute('faceColor', new THREE.BufferAttribute(colors, 3, true));
     const attrs = {};
     for (const [name, off] of Object.entries(pm.attrs || {})) {
       attrs[name] = name === 'color' ? slice(buffer, 'u8', off, count * 3) : slice(buffer, 'f32', off, count);
     }
-    return { geometry, material, colors, attrs, count };
+    return { geometry, material: pointsMaterial(), colors, attrs, count, shown: false, objects: [] };
+  }
+
+  // The overlay's object for one view (all share the geometry and material).
+  overlay() {
+    const o = new THREE.Points(this.points.geometry, this.points.material);
+    o.visible = this.points.shown;
+    this.points.objects.push(o);
+    return o;
+  }
+
+  addOverlayControl() {
+    for (const v of this.views) if (v.object) v.scene.add(this.overlay());
+    const box = this.checkbox('mb-points', `input points (${this.points.count.toLocaleString('en')})`, false, (on) => {
+      this.points.shown = on;
+      for (const o of this.points.objects) o.visible = on;
+      this.page.request();
+    });
+    this.toolbar.insertBefore(box, this.linkControl);
+  }
+
+  checkbox(cls, text, on, fn) {
+    const box = el('input', { type: 'checkbox', class: cls });
+    box.checked = on;
+    box.addEventListener('change', () => fn(box.checked));
+    const l = el('label', {});
+    l.append(box, document.createTextNode(text));
+    return l;
   }
 
   buildToolbar() {
     const bar = this.toolbar;
     const group = el('span', { class: 'mb-methods' });
-    for (const [i, v] of this.views.entries()) {
+    group.append(el('span', { class: 'mb-caption' }, 'meshes:'));
+    for (const v of this.views) {
       const box = el('input', { type: 'checkbox', class: 'mb-toggle', 'data-method': v.meta.name });
       box.checked = true;
       box.addEventListener('change', () => {
         v.visible = box.checked;
         this.layout();
-        this.requestRender();
+        this.page.request();
       });
       const lab = el('label', { title: 'show or hide this mesh' });
       lab.append(box, document.createTextNode(v.meta.name));
       group.append(lab);
-      if (i === 0) group.prepend(el('span', { class: 'mb-caption' }, 'meshes:'));
     }
     const mode = el('select', { class: 'mb-mode', title: 'colour mode' });
     for (const m of this.meta.modes) mode.append(el('option', { value: m.id }, m.label));
@@ -187,32 +164,17 @@ export class SceneView {
     mode.addEventListener('change', () => this.setMode(mode.value));
     const modeLabel = el('label', {}, 'colour ');
     modeLabel.append(mode);
-    const check = (cls, text, on, fn) => {
-      const box = el('input', { type: 'checkbox', class: cls });
-      box.checked = on;
-      box.addEventListener('change', () => fn(box.checked));
-      const l = el('label', {});
-      l.append(box, document.createTextNode(text));
-      return l;
-    };
-    const wire = check('mb-wire', 'wireframe', false, (on) => {
-      for (const v of this.views) v.material.wireframe = on;
-      this.requestRender();
+    const wire = this.checkbox('mb-wire', 'wireframe', false, (on) => {
+      for (const v of this.views) if (v.material) v.material.wireframe = on;
+      this.page.request();
     });
-    const link = check('mb-link', 'linked cameras', true, (on) => {
+    this.linkControl = this.checkbox('mb-link', 'linked cameras', true, (on) => {
       this.linked = on;
-      if (on) this.cameraMoved();
+      if (on) this.cameraMoved(this.views.find((v) => v.visible) || this.views[0]);
     });
     const reset = el('button', { type: 'button', class: 'mb-reset', title: 'back to the first view' }, 'reset view');
     reset.addEventListener('click', () => this.reset());
-    bar.append(group, modeLabel, wire);
-    if (this.points) {
-      bar.append(check('mb-points', `input points (${this.points.count.toLocaleString('en')})`, false, (on) => {
-        for (const v of this.views) if (v.overlay) v.overlay.visible = on;
-        this.requestRender();
-      }));
-    }
-    bar.append(link, reset);
+    bar.append(group, modeLabel, wire, this.linkControl, reset);
     bar.append(el('span', { class: 'mb-help' }, 'drag: orbit · right-drag or shift-drag: pan · wheel: zoom'));
   }
 
@@ -258,19 +220,22 @@ export class SceneView {
     return true;
   }
 
+  fillView(v, info) {
+    const colors = v.geometry.attributes.faceColor;
+    const has = this.fill(colors.array, v.attrs, v.faceNormals, info, v.triangles, 3);
+    colors.needsUpdate = true;
+    v.label.querySelector('.mb-view-mode').textContent = has ? '' : `(no ${info.label} on this mesh)`;
+  }
+
   setMode(id) {
     this.mode = id;
     const info = this.modeInfo(id);
-    for (const v of this.views) {
-      const has = this.fill(v.colors, v.attrs, v.faceNormals, info, v.triangles, 3);
-      v.geometry.attributes.color.needsUpdate = true;
-      v.label.querySelector('.mb-view-mode').textContent = has ? '' : `(no ${info.label} on this mesh)`;
-    }
+    for (const v of this.views) if (v.object) this.fillView(v, info);
     if (this.points) {
       const p = this.points;
       const has = this.fill(p.colors, p.attrs, null, info, p.count, 1);
       if (!has) p.colors.fill(90);
-      p.geometry.attributes.color.needsUpdate = true;
+      p.geometry.attributes.faceColor.needsUpdate = true;
     }
     this.legend.replaceChildren();
     if (info.attr && !info.categorical) {
@@ -282,52 +247,31 @@ export class SceneView {
       );
     }
     if (info.note) this.legend.append(el('div', { class: 'mb-legend-note' }, info.note));
-    this.requestRender();
+    this.page.request();
   }
 
-  cellAt(x, y) {
-    const r = this.canvas.getBoundingClientRect();
-    for (const [i, v] of this.views.entries()) {
-      if (!v.visible || !v.cell) continue;
-      const c = v.cell;
-      if (x - r.left >= c.x && x - r.left < c.x + c.w && y - r.top >= c.y && y - r.top < c.y + c.h) return i;
-    }
-    return this.active;
-  }
-
-  activate(i) {
-    if (i === this.active) return;
-    this.views[this.active].target.copy(this.controls.target);
-    this.active = i;
-    this.controls.object = this.views[i].camera;
-    this.controls.target.copy(this.views[i].target);
-    this.controls.update();
-  }
-
-  cameraMoved() {
-    const a = this.views[this.active];
-    a.target.copy(this.controls.target);
+  // View `from`'s camera moved: the others follow when linked.
+  cameraMoved(from) {
     if (this.linked) {
       for (const v of this.views) {
-        if (v === a) continue;
-        v.camera.position.copy(a.camera.position);
-        v.camera.quaternion.copy(a.camera.quaternion);
-        v.target.copy(a.target);
+        if (v === from) continue;
+        v.camera.position.copy(from.camera.position);
+        v.camera.quaternion.copy(from.camera.quaternion);
+        v.controls.target.copy(from.controls.target);
       }
     }
-    this.requestRender();
+    this.page.request();
   }
 
   reset() {
     const dist = (this.radius / Math.sin(THREE.MathUtils.degToRad(45 / 2))) * 0.9;
     for (const v of this.views) {
       v.camera.position.copy(this.center).addScaledVector(VIEW_DIR, -dist);
-      v.target.copy(this.center);
+      v.controls.target.copy(this.center);
       v.camera.lookAt(this.center);
+      v.controls.update();
     }
-    this.controls.target.copy(this.center);
-    this.controls.update();
-    this.requestRender();
+    this.page.request();
   }
 
   layout() {
@@ -336,60 +280,39 @@ export class SceneView {
     const width = Math.max(this.stage.clientWidth, 200);
     const cols = n <= 1 ? 1 : n <= 4 ? 2 : 3;
     const rows = Math.ceil(n / cols);
-    const cw = Math.floor(width / cols);
-    const ch = Math.floor(Math.min(cw * 0.7, (window.innerHeight * 0.8) / rows));
-    this.renderer.setSize(cw * cols, ch * rows);
-    this.size = { w: cw * cols, h: ch * rows };
+    const ch = Math.floor(Math.min((width / cols) * 0.7, (window.innerHeight * 0.8) / rows));
+    this.stage.style.gridTemplateColumns = `repeat(${cols}, 1fr)`;
     for (const v of this.views) {
-      v.label.style.display = v.visible ? '' : 'none';
-      v.cell = null;
+      v.cell.style.display = v.visible ? '' : 'none';
+      v.cell.style.height = `${ch}px`;
     }
-    shown.forEach((v, k) => {
-      v.cell = { x: (k % cols) * cw, y: Math.floor(k / cols) * ch, w: cw, h: ch };
-      v.label.style.left = `${v.cell.x}px`;
-      v.label.style.top = `${v.cell.y}px`;
-      v.label.style.maxWidth = `${cw}px`;
-    });
   }
 
-  requestRender() {
-    if (this.pending) return;
-    this.pending = true;
-    requestAnimationFrame(() => {
-      this.pending = false;
-      this.draw();
-    });
-  }
-
-  draw() {
-    const r = this.renderer;
-    const { w, h } = this.size;
-    r.setScissorTest(false);
-    r.clear();
-    r.setScissorTest(true);
+  // Draw this scene's views that are on screen (a `w` × `h` window); returns how many.
+  drawViews(r, w, h) {
+    let drawn = 0;
     for (const v of this.views) {
-      if (!v.visible || !v.cell) continue;
-      const c = v.cell;
+      if (!v.visible || !v.object) continue;
+      const b = v.cell.getBoundingClientRect();
+      if (b.bottom <= 0 || b.top >= h || b.right <= 0 || b.left >= w || b.width < 1 || b.height < 1) continue;
       // WebGL counts rows from the bottom
-      r.setViewport(c.x, h - c.y - c.h, c.w, c.h);
-      r.setScissor(c.x, h - c.y - c.h, c.w, c.h);
-      v.camera.aspect = c.w / c.h;
-      v.camera.updateProjectionMatrix();
+      r.setViewport(b.left, h - b.bottom, b.width, b.height);
+      r.setScissor(b.left, h - b.bottom, b.width, b.height);
+      const aspect = b.width / b.height;
+      if (v.camera.aspect !== aspect) {
+        v.camera.aspect = aspect;
+        v.camera.updateProjectionMatrix();
+      }
       r.render(v.scene, v.camera);
+      drawn += 1;
     }
-    r.setScissorTest(false);
-    this.state.frames += 1;
-    if (this.state.firstDrawMs === null && w > 0) {
-      // read one pixel back so the time is that of a finished frame, not of a queued one
-      const gl = r.getContext();
-      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
-      this.state.firstDrawMs = performance.now();
-    }
+    return drawn;
   }
 
-  // Turn the active camera around the vertical through its target for `seconds`, a step per
-  // frame, and count the frames drawn.
+  // Turn the first view's camera around the vertical through its target for `seconds`, a step
+  // per frame (all views drawn, a pixel read back), and count the frames.
   benchOrbit(seconds) {
+    const v = this.views.find((x) => x.visible) || this.views[0];
     return new Promise((resolve) => {
       const t0 = performance.now();
       let frames = 0;
@@ -399,16 +322,13 @@ export class SceneView {
           resolve({ frames, seconds: (now - t0) / 1000, fps: frames / ((now - t0) / 1000) });
           return;
         }
-        const cam = this.views[this.active].camera;
-        const target = this.controls.target;
-        cam.position.sub(target).applyAxisAngle(new THREE.Vector3(0, 0, 1), 0.03).add(target);
-        cam.lookAt(target);
-        this.cameraMoved();
-        this.pending = false;
-        this.draw();
-        // a pixel read per frame: the count is of frames the GPU finished
-        const gl = this.renderer.getContext();
-        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+        const target = v.controls.target;
+        v.camera.position.sub(target).applyAxisAngle(AXIS_Z, 0.03).add(target);
+        v.camera.lookAt(target);
+        this.cameraMoved(v);
+        this.page.pending = false;
+        this.page.draw();
+        this.page.finish();
         frames += 1;
         requestAnimationFrame(step);
       };

@@ -24,7 +24,8 @@ export async function launch() {
 
 // Open `file` by file:// URL with the network cut; returns the page and the lists of console
 // errors and of requests that tried to leave the file system.
-export async function open(browser, file, viewport = { width: 1400, height: 1000 }) {
+// `hash` ('#views') opens the page at that anchor: views are drawn when on screen.
+export async function open(browser, file, viewport = { width: 1400, height: 1000 }, hash = '') {
   const context = await browser.newContext({ viewport, offline: true });
   const page = await context.newPage();
   const errors = [];
@@ -40,7 +41,7 @@ export async function open(browser, file, viewport = { width: 1400, height: 1000
     return route.abort();
   });
   const t0 = Date.now();
-  await page.goto(pathToFileURL(path.resolve(file)).href, { waitUntil: 'load' });
+  await page.goto(pathToFileURL(path.resolve(file)).href + hash, { waitUntil: 'load' });
   await page.waitForFunction(
     () => {
       const s = window.__meshbench;
@@ -56,26 +57,32 @@ export async function open(browser, file, viewport = { width: 1400, height: 1000
   return { context, page, errors, outside, loadMs };
 }
 
-// Per visible view of scene `s`: the mean and variance of its cell's luminance and a coarse
-// 16 × 16 thumbnail, read from the WebGL canvas (the renderer keeps its drawing buffer).
+// Per visible view of scene `s` (scrolled into the window and drawn): the mean and variance of
+// its cell's luminance and a coarse 16 × 16 thumbnail, read from the page's WebGL canvas right
+// after the draw (the canvas is fixed over the window; each view is drawn in its cell's
+// rectangle).
 export async function cellStats(page, s = 0) {
   return page.evaluate(async (si) => {
-    const scene = window.__meshbench.scenes[si];
-    scene.pending = false;
-    scene.draw();
-    const src = scene.canvas;
-    const ratio = src.width / scene.size.w;
+    const state = window.__meshbench;
+    const scene = state.scenes[si];
+    scene.stage.scrollIntoView({ block: 'center' });
+    state.page.pending = false;
+    state.page.draw();
+    const src = state.page.canvas;
+    const ratio = src.width / state.page.width;
     const out = [];
     for (const v of scene.views) {
-      if (!v.visible || !v.cell) continue;
-      const c = v.cell;
-      const w = Math.max(1, Math.floor(c.w * ratio));
-      const h = Math.max(1, Math.floor(c.h * ratio));
+      if (!v.visible) continue;
+      const b = v.cell.getBoundingClientRect();
+      const top = Math.max(b.top, 0);
+      const bottom = Math.min(b.bottom, state.page.height);
+      const w = Math.max(1, Math.floor(b.width * ratio));
+      const h = Math.max(1, Math.floor((bottom - top) * ratio));
       const tmp = document.createElement('canvas');
       tmp.width = w;
       tmp.height = h;
       const g = tmp.getContext('2d', { willReadFrequently: true });
-      g.drawImage(src, c.x * ratio, c.y * ratio, w, h, 0, 0, w, h);
+      g.drawImage(src, b.left * ratio, top * ratio, w, h, 0, 0, w, h);
       const px = g.getImageData(0, 0, w, h).data;
       let sum = 0;
       let sq = 0;
@@ -116,10 +123,9 @@ export function thumbDiff(a, b) {
 export async function dragFirstView(page, s = 0, dx = 180, dy = 60) {
   const box = await page.evaluate((si) => {
     const scene = window.__meshbench.scenes[si];
-    scene.canvas.scrollIntoView({ block: 'center' });
-    const r = scene.canvas.getBoundingClientRect();
-    const c = scene.views.find((v) => v.visible && v.cell).cell;
-    return { x: r.left + c.x + c.w / 2, y: r.top + c.y + c.h / 2 };
+    scene.stage.scrollIntoView({ block: 'center' });
+    const r = scene.views.find((v) => v.visible).cell.getBoundingClientRect();
+    return { x: r.left + r.width / 2, y: r.top + r.height / 2 };
   }, s);
   await page.mouse.move(box.x, box.y);
   await page.mouse.down();

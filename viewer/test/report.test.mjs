@@ -33,16 +33,46 @@ after(async () => {
   }
 });
 
+let evalOut = null;
 function evalDir() {
   if (process.env.MESHBENCH_REPORT_DIR) return process.env.MESHBENCH_REPORT_DIR;
+  if (evalOut) return evalOut;
   const dir = path.join(out, 'eval');
   fs.rmSync(dir, { recursive: true, force: true });
   execFileSync(process.env.MESHBENCH_BIN, [
     'eval', process.env.MESHBENCH_EVAL_DATASET || 'thermogauss', '--quick', '--out', dir,
     '--skip', 'single-thread,ablation,scaling,incremental',
   ], { stdio: ['ignore', 'inherit', 'inherit'] });
+  evalOut = dir;
   return dir;
 }
+
+// Bytes of a page and of what it loads or links beside it: the local files of its src and
+// href attributes and the views' links to full-mesh pages, each counted once.
+function pageBytes(file) {
+  const html = fs.readFileSync(file, 'utf8');
+  const seen = new Set();
+  let total = fs.statSync(file).size;
+  for (const m of html.matchAll(/(?:\s(?:src|href)=|"full_href":)"([^"#?:]+)"/g)) {
+    const target = path.resolve(path.dirname(file), decodeURIComponent(m[1]));
+    if (seen.has(target) || !fs.existsSync(target) || !fs.statSync(target).isFile()) continue;
+    seen.add(target);
+    total += fs.statSync(target).size;
+  }
+  return total;
+}
+
+// The quick eval's report with everything it loads and links (the full-mesh pages) stays
+// within this; the full evals' reports within the issue's 25 MB.
+const QUICK_REPORT_BYTES = 25_000_000;
+
+test('report.html of an eval run stays within its size budget', { skip: process.env.MESHBENCH_BIN ? false : 'MESHBENCH_BIN is not set' }, () => {
+  const report = path.join(evalDir(), 'report.html');
+  const bytes = pageBytes(report);
+  metrics.report_with_assets_bytes = bytes;
+  console.log(`report.html with what it loads and links: ${(bytes / 1e6).toFixed(1)} MB (budget ${QUICK_REPORT_BYTES / 1e6} MB)`);
+  assert.ok(bytes <= QUICK_REPORT_BYTES, `report.html and its assets take ${bytes} bytes, over the ${QUICK_REPORT_BYTES}-byte budget`);
+});
 
 // Every view must be drawn: a flat image has a luminance variance near 0.
 const MIN_VARIANCE = 25;
@@ -100,7 +130,7 @@ test('report.html of an eval run', { skip: why || false, timeout: 900_000 }, asy
   const dir = evalDir();
   const report = path.join(dir, 'report.html');
   assert.ok(fs.existsSync(report), `${report} was not written`);
-  const { context, page, errors, outside, loadMs } = await open(browser, report);
+  const { context, page, errors, outside, loadMs } = await open(browser, report, undefined, '#views');
   try {
     const state = await page.evaluate(() => ({ first: window.__meshbench.firstDrawMs, errors: window.__meshbench.errors }));
     assert.deepEqual(state.errors, [], 'the viewer reported errors');
@@ -112,6 +142,7 @@ test('report.html of an eval run', { skip: why || false, timeout: 900_000 }, asy
     await page.screenshot({ path: path.join(out, 'report-top.png') });
     const sceneEl = page.locator('.mb-scene').first();
     await sceneEl.scrollIntoViewIfNeeded();
+    await page.evaluate(() => window.__meshbench.page.draw());
     await sceneEl.screenshot({ path: path.join(out, 'report.png') });
 
     // the page's triangle counts are the CSV's, for every method of the main sweep at the

@@ -28,4 +28,12 @@ pub enum ReportError {
         /// The underlying error.
         source: serde_json::Error,
     },
+    /// A mesh could not be written as glTF binary.
+    #[error("mesh '{name}' as glTF: {source}")]
+    Gltf {
+        /// The mesh's name in the scene.
+        name: String,
+        /// The underlying error.
+        source: mb_gltf::GltfError,
+    },
 }

@@ -3,7 +3,9 @@
 //! workspace's `viewer/` folder), so a page opens from `file://` with no server and no network.
 //!
 //! A scene's meshes, light previews when large ([`preview`]: vertex clustering after Rossignac
-//! & Borrel 1993), travel in the page as base64 of gzip'd little-endian arrays.
+//! & Borrel 1993), travel in the page as glTF binary (`mb-gltf`; per-face scalars and the
+//! error as custom attributes), gzip'd and base64-encoded, read by three.js's GLTFLoader; the
+//! page has one WebGL context and draws on demand.
 //!
 //! ```
 //! use mb_core::TriangleMesh;

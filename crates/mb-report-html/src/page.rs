@@ -23,9 +23,10 @@ blockquote { border-left: 4px solid #e0b000; margin: 0.5em 0; padding: 0.2em 1em
 .mb-toolbar { display: flex; flex-wrap: wrap; gap: 0.4em 1.2em; align-items: center; padding: 0.4em 0; font-size: 14px; }
 .mb-toolbar label { white-space: nowrap; } .mb-methods label { margin-right: 0.6em; }
 .mb-caption { color: #666; margin-right: 0.4em; } .mb-help { color: #777; font-size: 12px; }
-.mb-stage { position: relative; width: 100%; background: #f4f4f4; user-select: none; }
-.mb-canvas { display: block; touch-action: none; }
-.mb-view { position: absolute; padding: 4px 8px; font-size: 13px; pointer-events: none; }
+.mb-stage { display: grid; width: 100%; user-select: none; }
+.mb-cell { position: relative; background: #f4f4f4; touch-action: none; overflow: hidden; }
+.mb-canvas { position: fixed; left: 0; top: 0; pointer-events: none; z-index: 1; }
+.mb-view { position: absolute; left: 0; top: 0; z-index: 2; padding: 4px 8px; font-size: 13px; pointer-events: none; }
 .mb-view a { pointer-events: auto; }
 .mb-view-title { background: rgba(255,255,255,0.8); display: inline-block; padding: 0 4px; }
 .mb-view-note, .mb-view-mode { font-size: 12px; color: #555; background: rgba(255,255,255,0.7); display: inline-block; padding: 0 4px; margin-top: 2px; }

@@ -1,13 +1,16 @@
 //! A scene: the meshes of one dataset (and optionally its input points) as the page's
-//! viewer reads them: a JSON description and one binary blob of little-endian arrays, each
-//! 4-byte aligned, gzip-compressed and base64-encoded into the page.
+//! viewer reads them: a JSON description, each mesh as glTF binary (three.js's GLTFLoader
+//! reads it in the page) and the overlay as one blob of little-endian arrays, each 4-byte
+//! aligned; the binaries gzip-compressed and base64-encoded into the page.
 
+use std::borrow::Cow;
 use std::collections::BTreeMap;
 use std::io::Write as _;
 
 use base64::Engine as _;
 
-use mb_core::{Rgb, TriangleMesh};
+use mb_core::{FaceScalar, Rgb, TriangleMesh};
+use mb_gltf::{GlbOptions, Normals};
 use nalgebra::{Point3, Vector3};
 use serde::Serialize;
 
@@ -93,11 +96,8 @@ struct Mode {
 #[derive(Serialize)]
 struct MeshMeta {
     name: String,
-    /// `[byte offset, vertex count]`
-    positions: [usize; 2],
-    /// `[byte offset, triangle count]`
-    indices: [usize; 2],
-    attrs: BTreeMap<String, usize>,
+    /// Triangles drawn (the preview's).
+    triangles: usize,
     full_triangles: usize,
     note: Option<String>,
     full_href: Option<String>,
@@ -142,13 +142,6 @@ impl Blob {
         self.0.len()
     }
     fn f32s(&mut self, values: impl Iterator<Item = f32>) -> usize {
-        let at = self.start();
-        for v in values {
-            self.0.extend_from_slice(&v.to_le_bytes());
-        }
-        at
-    }
-    fn u32s(&mut self, values: impl Iterator<Item = u32>) -> usize {
         let at = self.start();
         for v in values {
             self.0.extend_from_slice(&v.to_le_bytes());
@@ -249,14 +242,16 @@ impl Scene {
         Ok(())
     }
 
-    /// The scene as a page fragment: a `div.mb-scene` holding the JSON description and the
-    /// base64 data, which the viewer script turns into the views.
+    /// The scene as a page fragment: a `div.mb-scene` holding the JSON description, one
+    /// script element per mesh with its glTF binary and one with the overlay's arrays (each
+    /// gzip'd and base64-encoded), which the viewer script turns into the views.
     ///
     /// # Errors
-    /// [`ReportError::InvalidMesh`] for an inconsistent mesh or overlay.
+    /// [`ReportError::InvalidMesh`] for an inconsistent mesh or overlay, [`ReportError::Gltf`]
+    /// when a mesh cannot be written as glTF.
     pub fn to_html(&self) -> Result<String, ReportError> {
         self.check()?;
-        let (meta, blob) = self.encode()?;
+        let (meta, glbs, points) = self.encode()?;
         let json = serde_json::to_string(&meta).map_err(|source| ReportError::Json {
             scene: self.title.clone(),
             source,
@@ -264,20 +259,39 @@ impl Scene {
         // '<' never stands outside a JSON string, and "\u003c" inside one reads back the same:
         // so no "</script>" can end the element early.
         let json = json.replace('<', "\\u003c");
-        let mut gz = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::new(6));
-        let io = |source| ReportError::Io {
-            path: format!("(scene '{}' data)", self.title),
-            source,
-        };
-        gz.write_all(&blob).map_err(io)?;
-        let packed = gz.finish().map_err(io)?;
-        Ok(format!(
-            "<div class=\"mb-scene\">\n<script type=\"application/json\" class=\"mb-scene-meta\">{json}</script>\n<script type=\"application/octet-stream\" class=\"mb-scene-data\">{}</script>\n<div class=\"mb-status\">loading the 3D views… (they need JavaScript and WebGL)</div>\n</div>\n",
-            base64::engine::general_purpose::STANDARD.encode(&packed)
-        ))
+        let mut html = format!(
+            "<div class=\"mb-scene\">\n<script type=\"application/json\" class=\"mb-scene-meta\">{json}</script>\n"
+        );
+        for (glb, m) in glbs.iter().zip(&self.meshes) {
+            let data = self.pack(glb, &m.name)?;
+            html.push_str(&format!(
+                "<script type=\"model/gltf-binary\" class=\"mb-mesh-data\">{data}</script>\n"
+            ));
+        }
+        if let Some(blob) = points {
+            let data = self.pack(&blob, "input points")?;
+            html.push_str(&format!(
+                "<script type=\"application/octet-stream\" class=\"mb-points-data\">{data}</script>\n"
+            ));
+        }
+        html.push_str("<div class=\"mb-status\">loading the 3D views… (they need JavaScript and WebGL)</div>\n</div>\n");
+        Ok(html)
     }
 
-    fn encode(&self) -> Result<(Meta, Vec<u8>), ReportError> {
+    /// `bytes` gzip'd and base64-encoded (base64 never holds '<': safe inside a script element).
+    fn pack(&self, bytes: &[u8], what: &str) -> Result<String, ReportError> {
+        let io = |source| ReportError::Io {
+            path: format!("(scene '{}': {what})", self.title),
+            source,
+        };
+        let mut gz = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::new(6));
+        gz.write_all(bytes).map_err(io)?;
+        let packed = gz.finish().map_err(io)?;
+        Ok(base64::engine::general_purpose::STANDARD.encode(&packed))
+    }
+
+    /// The description, each mesh's GLB and the overlay's arrays.
+    fn encode(&self) -> Result<(Meta, Vec<Vec<u8>>, Option<Vec<u8>>), ReportError> {
         let mut all: Vec<Point3<f64>> = Vec::new();
         match &self.points {
             Some(p) if !p.positions.is_empty() => all.extend(p.positions.iter().copied()),
@@ -296,12 +310,24 @@ impl Scene {
             let d: Vector3<f64> = p - origin;
             [d.x as f32, d.y as f32, d.z as f32]
         };
-        let mut blob = Blob::default();
+        let glbs = self
+            .meshes
+            .iter()
+            .map(|m| mesh_glb(m, origin))
+            .collect::<Result<Vec<_>, _>>()?;
         let meshes = self
             .meshes
             .iter()
-            .map(|m| encode_mesh(&mut blob, m, &rel))
+            .map(|m| MeshMeta {
+                name: m.name.clone(),
+                triangles: m.mesh.triangle_count(),
+                full_triangles: m.full_triangles.max(m.mesh.triangle_count()),
+                note: m.note.clone(),
+                full_href: m.full_link.as_ref().map(|l| l.0.clone()),
+                full_label: m.full_link.as_ref().map(|l| l.1.clone()),
+            })
             .collect();
+        let mut blob = Blob::default();
         let points = self.points.as_ref().map(|p| {
             let positions = blob.f32s(p.positions.iter().flat_map(rel));
             let mut attrs = BTreeMap::new();
@@ -327,7 +353,8 @@ impl Scene {
             meshes,
             points,
         };
-        Ok((meta, blob.0))
+        let points_blob = meta.points.is_some().then_some(blob.0);
+        Ok((meta, glbs, points_blob))
     }
 
     /// The colour modes some mesh or the overlay can show: normal, real colour, then the
@@ -396,38 +423,35 @@ impl Scene {
     }
 }
 
-/// The bytes of one mesh appended to `blob` (`rel` maps a vertex to its f32 position), and
-/// where they lie. The one place a mesh's binary form is made: the seam where a glTF binary
-/// (`mb-gltf`) can take over, with the viewer's `decode.js` reading it.
-fn encode_mesh(blob: &mut Blob, m: &ViewMesh, rel: &dyn Fn(&Point3<f64>) -> [f32; 3]) -> MeshMeta {
-    let positions = blob.f32s(m.mesh.vertices.iter().flat_map(rel));
-    let indices = blob.u32s(m.mesh.triangles.iter().flatten().copied());
-    let mut attrs = BTreeMap::new();
-    if let Some(c) = &m.mesh.face_colors {
-        attrs.insert("color".to_string(), blob.rgb(c));
-    }
-    for s in &m.mesh.face_scalars {
-        attrs.insert(s.name.clone(), blob.f32s(s.values.iter().copied()));
-    }
+/// One mesh as glTF binary (`mb-gltf`): positions relative to the scene's `origin`, the
+/// mesh's face colours as `COLOR_0`, its face scalars and its per-face error ([`ERROR`]) as
+/// custom float attributes (`_PLANARITY`, `_ERROR`, ...). No `NORMAL`: the viewer derives the
+/// flat normal of each face from its corners, which keeps the page smaller.
+fn mesh_glb(m: &ViewMesh, origin: Point3<f64>) -> Result<Vec<u8>, ReportError> {
+    let mut mesh = Cow::Borrowed(&m.mesh);
     if let Some(e) = &m.error {
-        attrs.insert(ERROR.to_string(), blob.f32s(e.iter().copied()));
+        let mesh = mesh.to_mut();
+        mesh.face_scalars.retain(|s| s.name != ERROR);
+        mesh.face_scalars.push(FaceScalar {
+            name: ERROR.to_string(),
+            values: e.clone(),
+        });
     }
-    MeshMeta {
+    let options = GlbOptions {
+        origin: Some(origin),
+        normals: Normals::Off,
+        ..GlbOptions::default()
+    };
+    mb_gltf::to_glb_bytes(&mesh, &options).map_err(|source| ReportError::Gltf {
         name: m.name.clone(),
-        positions: [positions, m.mesh.vertices.len()],
-        indices: [indices, m.mesh.triangles.len()],
-        attrs,
-        full_triangles: m.full_triangles.max(m.mesh.triangle_count()),
-        note: m.note.clone(),
-        full_href: m.full_link.as_ref().map(|l| l.0.clone()),
-        full_label: m.full_link.as_ref().map(|l| l.1.clone()),
-    }
+        source,
+    })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use mb_core::FaceScalar;
+    use base64::Engine as _;
 
     fn triangle() -> TriangleMesh {
         TriangleMesh {
@@ -445,8 +469,26 @@ mod tests {
         }
     }
 
+    /// The binary of every `class` script element of a fragment, un-base64'd and gunzip'd.
+    fn embedded(html: &str, class: &str) -> Vec<Vec<u8>> {
+        let open = format!("class=\"{class}\">");
+        html.match_indices(&open)
+            .map(|(at, _)| {
+                let from = at + open.len();
+                let to = from + html[from..].find("</script>").unwrap();
+                let gz = base64::engine::general_purpose::STANDARD
+                    .decode(&html[from..to])
+                    .unwrap();
+                let mut out = Vec::new();
+                std::io::Read::read_to_end(&mut flate2::read::GzDecoder::new(&gz[..]), &mut out)
+                    .unwrap();
+                out
+            })
+            .collect()
+    }
+
     #[test]
-    fn layout_is_aligned_and_described() {
+    fn meshes_travel_as_glb_with_their_error_and_scalars() {
         let scene = Scene {
             title: "t".into(),
             meshes: vec![ViewMesh {
@@ -456,23 +498,14 @@ mod tests {
                 full_triangles: 1,
                 ..ViewMesh::default()
             }],
-            points: None,
+            points: Some(ViewPoints {
+                positions: vec![Point3::new(1000.0, 2000.0, 3.0)],
+                scalars: vec![("temperature".into(), vec![20.0])],
+                colors: None,
+            }),
         };
-        let (meta, blob) = scene.encode().unwrap();
-        let m = &meta.meshes[0];
-        assert_eq!(m.positions, [0, 3]);
-        assert_eq!(m.indices, [36, 1]);
-        let at = m.attrs["temperature"];
-        assert_eq!(at % 4, 0);
-        assert_eq!(
-            f32::from_le_bytes(blob[at..at + 4].try_into().unwrap()),
-            21.5
-        );
-        let e = m.attrs[ERROR];
-        assert_eq!(f32::from_le_bytes(blob[e..e + 4].try_into().unwrap()), 0.25);
-        // positions relative to the centre of the box: small numbers
-        let x0 = f32::from_le_bytes(blob[0..4].try_into().unwrap());
-        assert!(x0.abs() < 1.0, "{x0}");
+        let (meta, _, _) = scene.encode().unwrap();
+        assert_eq!(meta.meshes[0].triangles, 1);
         let ids: Vec<&str> = meta.modes.iter().map(|m| m.id.as_str()).collect();
         assert_eq!(ids, ["normal", "attr:temperature", "attr:error"]);
         let html = scene.to_html().unwrap();
@@ -480,6 +513,25 @@ mod tests {
             !html.contains("a</script>"),
             "the name must not end the script element"
         );
+        let glbs = embedded(&html, "mb-mesh-data");
+        assert_eq!(glbs.len(), 1);
+        assert_eq!(&glbs[0][..4], b"glTF");
+        let back = mb_gltf::from_glb_bytes(&glbs[0]).unwrap();
+        assert_eq!(back.triangles.len(), 1);
+        assert_eq!(back.face_scalar("temperature"), Some(&[21.5f32][..]));
+        assert_eq!(back.face_scalar(ERROR), Some(&[0.25f32][..]));
+        // the node's translation puts the vertices back where they were
+        for (b, a) in back.vertices.iter().zip(&scene.meshes[0].mesh.vertices) {
+            assert!((b - a).norm() < 1e-6, "{b} vs {a}");
+        }
+        // the overlay: positions relative to the centre of the box (small numbers), then the
+        // temperatures
+        let blob = &embedded(&html, "mb-points-data")[0];
+        let x0 = f32::from_le_bytes(blob[0..4].try_into().unwrap());
+        assert!(x0.abs() < 1.0, "{x0}");
+        let t = meta.points.as_ref().unwrap().attrs["temperature"];
+        assert_eq!(t % 4, 0);
+        assert_eq!(f32::from_le_bytes(blob[t..t + 4].try_into().unwrap()), 20.0);
     }
 
     #[test]

@@ -2,7 +2,8 @@
 //! peer's, read back from its PLY), the ground truth on simulated sets and the input points as
 //! an overlay, as one scene of the viewer. Each face carries its error: the mean distance of
 //! the p2s sample points whose nearest face it is. Large meshes are shown as a light preview,
-//! with a page of the full mesh (capped) beside the report, within a size budget.
+//! with a page of the full mesh (capped) beside the report; the previews shrink until the
+//! scene fits its byte budget, and the full pages share one.
 
 use std::path::Path;
 
@@ -17,17 +18,22 @@ use super::context::EvalContext;
 use super::csv::Row;
 use super::experiments::Bench;
 
-/// Triangles of all previews of one dataset's scene together (one eval) ...
-const SCENE_TRIANGLES: usize = 150_000;
+/// Triangles of one view's preview at most: software WebGL (SwiftShader, 2 cores) orbits a
+/// scene of six such views above 20 frames per second.
+const VIEW_TRIANGLES: usize = 25_000;
+/// Bytes of one dataset's scene in the page at most (one eval) ...
+const SCENE_BYTES: usize = 8_000_000;
 /// ... and of one cloud's scene in the real-data suite (several scenes on one page).
-const SUITE_SCENE_TRIANGLES: usize = 50_000;
+const SUITE_SCENE_BYTES: usize = 1_400_000;
 /// Triangles of a full-mesh page at most (a larger mesh is previewed there too, said so).
 const FULL_PAGE_TRIANGLES: usize = 1_000_000;
-/// Bytes of full-mesh pages in a results folder at most (report.html and its pages stay
-/// within 25 MB on the committed results).
-const FULL_PAGES_BYTES: u64 = 12_000_000;
-/// Input points in the overlay at most.
-const OVERLAY_POINTS: usize = 100_000;
+/// Bytes of full-mesh pages in a results folder at most: with the scenes' budget, the page
+/// script and the text, report.html and its pages stay within 25 MB.
+const FULL_PAGES_BYTES: u64 = 10_000_000;
+/// Input points in the overlay at most (one eval; a tenth of it per cloud of the suite).
+const OVERLAY_POINTS: usize = 60_000;
+/// Rounds of shrinking the previews until the scene fits its byte budget.
+const FIT_ROUNDS: usize = 4;
 
 /// The scene of this run as a page fragment, and the full-mesh pages written on the way.
 pub fn scene_html(ctx: &EvalContext, bench: &Bench, rows: &[Row]) -> Result<Option<String>> {
@@ -59,47 +65,89 @@ pub fn scene_html(ctx: &EvalContext, bench: &Bench, rows: &[Row]) -> Result<Opti
     if meshes.is_empty() {
         return Ok(None);
     }
-    let budget = if ctx.subfolder.is_some() {
-        SUITE_SCENE_TRIANGLES
+    let suite = ctx.subfolder.is_some();
+    let (bytes, overlay_points) = if suite {
+        (SUITE_SCENE_BYTES, OVERLAY_POINTS / 10)
     } else {
-        SCENE_TRIANGLES
+        (SCENE_BYTES, OVERLAY_POINTS)
     };
-    let per_mesh = budget / meshes.len();
     let sample = bench.scorer.error_sample();
+    let meshes = meshes
+        .into_iter()
+        .map(|(name, mesh)| {
+            let errors = if name == "ground truth" {
+                None
+            } else {
+                Some(face_errors(&mesh, sample)?)
+            };
+            Ok(Shown { name, mesh, errors })
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let points = overlay(ctx, &bench.scorer.points, overlay_points);
+    let title = format!("{} at {} m", ctx.name, ctx.reference_size);
+    // The largest preview per view that keeps the scene within its bytes: the page's size
+    // follows the triangles about linearly, so each round scales the cap by the overshoot.
+    let mut cap = VIEW_TRIANGLES;
+    for _ in 0..FIT_ROUNDS {
+        let size = scene(&title, &meshes, cap, &points, |_, _| Ok(None))?
+            .to_html()?
+            .len();
+        if size <= bytes || cap <= 1_000 {
+            break;
+        }
+        cap = ((cap as f64 * bytes as f64 / size as f64 * 0.95) as usize).max(1_000);
+    }
+    let scene = scene(&title, &meshes, cap, &points, |m, note| {
+        let link = full_page(ctx, &m.name, &m.mesh, m.errors.as_deref())?;
+        if link.is_none() {
+            note.push_str("; the full mesh is the PLY in meshes/ (no full page: the report's size budget is spent)");
+        }
+        Ok(link)
+    })?;
+    Ok(Some(scene.to_html()?))
+}
+
+/// A mesh of the scene at full size, with its per-face error.
+struct Shown {
+    name: String,
+    mesh: TriangleMesh,
+    errors: Option<Vec<f32>>,
+}
+
+/// The scene with every mesh previewed at `cap` triangles at most; `full` gives a previewed
+/// mesh its link to the full mesh (and may add to its note).
+fn scene(
+    title: &str,
+    meshes: &[Shown],
+    cap: usize,
+    points: &ViewPoints,
+    mut full: impl FnMut(&Shown, &mut String) -> Result<Option<(String, String)>>,
+) -> Result<Scene> {
     let mut views = Vec::new();
-    for (name, mesh) in meshes {
-        let errors = if name == "ground truth" {
-            None
-        } else {
-            Some(face_errors(&mesh, sample)?)
-        };
-        let shown = preview(&mesh, per_mesh);
+    for m in meshes {
+        let shown = preview(&m.mesh, cap);
         let mut view = ViewMesh {
-            name: name.clone(),
-            full_triangles: mesh.triangle_count(),
-            error: errors
+            name: m.name.clone(),
+            full_triangles: m.mesh.triangle_count(),
+            error: m
+                .errors
                 .as_ref()
                 .map(|e| shown.source_faces.iter().map(|&f| e[f as usize]).collect()),
             ..ViewMesh::default()
         };
-        if shown.mesh.triangle_count() < mesh.triangle_count() {
-            view.note = Some(preview_note(&shown, mesh.triangle_count()));
-            view.full_link = full_page(ctx, &name, &mesh, errors.as_deref())?;
-            if view.full_link.is_none() {
-                view.note = view.note.map(|n| {
-                    format!("{n}; the full mesh is the PLY in meshes/ (no full page: the report's size budget is spent)")
-                });
-            }
+        if shown.mesh.triangle_count() < m.mesh.triangle_count() {
+            let mut note = preview_note(&shown, m.mesh.triangle_count());
+            view.full_link = full(m, &mut note)?;
+            view.note = Some(note);
         }
         view.mesh = shown.mesh;
         views.push(view);
     }
-    let scene = Scene {
-        title: format!("{} at {} m", ctx.name, ctx.reference_size),
+    Ok(Scene {
+        title: title.to_string(),
         meshes: views,
-        points: Some(overlay(ctx, &bench.scorer.points)),
-    };
-    Ok(Some(scene.to_html()?))
+        points: Some(points.clone()),
+    })
 }
 
 /// How a preview was made, for the line under its view.
@@ -147,10 +195,9 @@ pub fn face_errors(mesh: &TriangleMesh, sample: &[Point3<f64>]) -> Result<Vec<f3
         .collect())
 }
 
-/// The input points, every k-th so that at most [`OVERLAY_POINTS`] remain, with their scalars
-/// and colours.
-fn overlay(ctx: &EvalContext, points: &[Point3<f64>]) -> ViewPoints {
-    let step = points.len().div_ceil(OVERLAY_POINTS).max(1);
+/// The input points, every k-th so that at most `max` remain, with their scalars and colours.
+fn overlay(ctx: &EvalContext, points: &[Point3<f64>], max: usize) -> ViewPoints {
+    let step = points.len().div_ceil(max.max(1)).max(1);
     let cloud = ctx.data.ensemble.merged_cloud();
     let pick = |v: &Vec<f32>| -> Option<Vec<f32>> {
         (v.len() == points.len()).then(|| v.iter().step_by(step).copied().collect())

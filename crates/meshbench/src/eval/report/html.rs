@@ -1,5 +1,6 @@
 //! `report.html` beside `report.md`: the same text and tables (sortable), the plots inline as
-//! SVG, and a section of interactive 3D views, one scene per dataset, after the first section.
+//! SVG, the static renders as links, and a section of interactive 3D views, one scene per
+//! dataset, after the first section.
 
 use std::path::Path;
 
@@ -8,7 +9,9 @@ use anyhow::Result;
 /// Write `out/report.html` from the report's markdown `md` and the scenes' page fragments
 /// (`(dataset, fragment)`); returns the bytes written.
 pub fn write(out: &Path, title: &str, md: &str, scenes: &[(String, String)]) -> Result<u64> {
-    let body = mb_report_html::markdown_to_html(md, out);
+    // The static renders show the meshes the 3D views show: linked, not loaded, so that the
+    // page and what it loads stay within their size budget.
+    let body = mb_report_html::markdown_to_html(md, out, &["renders/"]);
     let mut views = String::new();
     if !scenes.is_empty() {
         views.push_str("<h2 id=\"views\">3D views</h2>\n<p>Every method's mesh at the reference voxel size, side by side with linked cameras (drag to orbit, right-drag to pan, wheel to zoom). Colour modes: normal, real colour, intensity and temperature where the scans carry them, planarity and plane source (voxel planes), and the error heat map (per face, the distance of the input points nearest to it, the numbers of results.csv's p2s columns). Large meshes are light previews, said so over their view, with the full mesh one click away.</p>\n");
