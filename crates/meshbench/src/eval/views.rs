@@ -16,11 +16,16 @@ use rayon::prelude::*;
 
 use super::context::EvalContext;
 use super::csv::Row;
-use super::experiments::Bench;
+use super::experiments::{settings_for, Bench};
 
-/// Triangles of one view's preview at most: software WebGL (SwiftShader, 2 cores) orbits a
-/// scene of six such views above 20 frames per second.
+/// Triangles of one view's preview at most ...
 const VIEW_TRIANGLES: usize = 25_000;
+/// ... and of all of a scene's previews together: software WebGL (SwiftShader on 2 cores)
+/// draws about this many flat-shaded triangles 20 times a second (measured by the browser
+/// tests' orbit).
+const SCENE_TRIANGLES: usize = 50_000;
+/// Coarser voxel-planes levels tried for its preview (2, 4, 8, 16 times the voxel size).
+const VOXEL_PLANES_LEVELS: i32 = 4;
 /// Bytes of one dataset's scene in the page at most (one eval) ...
 const SCENE_BYTES: usize = 8_000_000;
 /// ... and of one cloud's scene in the real-data suite (several scenes on one page).
@@ -32,8 +37,12 @@ const FULL_PAGE_TRIANGLES: usize = 1_000_000;
 const FULL_PAGES_BYTES: u64 = 10_000_000;
 /// Input points in the overlay at most (one eval; a tenth of it per cloud of the suite).
 const OVERLAY_POINTS: usize = 60_000;
-/// Rounds of shrinking the previews until the scene fits its byte budget.
+/// Rounds of shrinking the previews until the scene fits its byte budget ...
 const FIT_ROUNDS: usize = 4;
+/// ... down to this many triangles per view.
+const MIN_CAP: usize = 1_000;
+/// Clouds of the real-data suite the full pages' budget is shared among.
+const SUITE_CLOUDS: usize = 8;
 
 /// The scene of this run as a page fragment, and the full-mesh pages written on the way.
 pub fn scene_html(ctx: &EvalContext, bench: &Bench, rows: &[Row]) -> Result<Option<String>> {
@@ -80,41 +89,93 @@ pub fn scene_html(ctx: &EvalContext, bench: &Bench, rows: &[Row]) -> Result<Opti
             } else {
                 Some(face_errors(&mesh, sample)?)
             };
-            Ok(Shown { name, mesh, errors })
+            let levels = if name == VOXEL_PLANES {
+                coarser_levels(ctx, &mesh, sample)?
+            } else {
+                Vec::new()
+            };
+            Ok(Shown {
+                name,
+                mesh,
+                errors,
+                levels,
+            })
         })
         .collect::<Result<Vec<_>>>()?;
     let points = overlay(ctx, &bench.scorer.points, overlay_points);
     let title = format!("{} at {} m", ctx.name, ctx.reference_size);
-    // The largest preview per view that keeps the scene within its bytes: the page's size
-    // follows the triangles about linearly, so each round scales the cap by the overshoot.
-    let mut cap = VIEW_TRIANGLES;
-    for _ in 0..FIT_ROUNDS {
-        let size = scene(&title, &meshes, cap, &points, |_, _| Ok(None))?
-            .to_html()?
-            .len();
-        if size <= bytes || cap <= 1_000 {
-            break;
-        }
-        cap = ((cap as f64 * bytes as f64 / size as f64 * 0.95) as usize).max(1_000);
-    }
+    let cap = fit(
+        VIEW_TRIANGLES.min(SCENE_TRIANGLES / meshes.len()),
+        bytes,
+        |cap| {
+            Ok(scene(&title, &meshes, cap, &points, |_, _| Ok(None))?
+                .to_html()?
+                .len())
+        },
+    )?;
+    let share = FULL_PAGES_BYTES as usize / meshes.len() / if suite { SUITE_CLOUDS } else { 1 };
     let scene = scene(&title, &meshes, cap, &points, |m, note| {
-        let link = full_page(ctx, &m.name, &m.mesh, m.errors.as_deref())?;
+        let link = full_page(ctx, m, share, cap)?;
         if link.is_none() {
-            note.push_str("; the full mesh is the PLY in meshes/ (no full page: the report's size budget is spent)");
+            note.push_str("; the full mesh is the PLY in meshes/ (no page of it: the report's size budget is spent)");
         }
         Ok(link)
     })?;
     Ok(Some(scene.to_html()?))
 }
 
-/// A mesh of the scene at full size, with its per-face error.
+/// The method whose map has coarser levels.
+const VOXEL_PLANES: &str = "voxel-planes";
+
+/// A mesh of the scene at full size, with its per-face error and, for voxel planes, its
+/// coarser levels (finest first).
 struct Shown {
     name: String,
     mesh: TriangleMesh,
     errors: Option<Vec<f32>>,
+    levels: Vec<Level>,
 }
 
-/// The scene with every mesh previewed at `cap` triangles at most; `full` gives a previewed
+/// The voxel-planes mesh at a coarser voxel size, with its own per-face error.
+struct Level {
+    voxel_size: f64,
+    mesh: TriangleMesh,
+    errors: Vec<f32>,
+}
+
+/// Voxel planes at 2, 4, ... times the reference voxel size (its map's coarser levels: the
+/// map coarsened 2x2x2 equals the map built at twice the size), each with its error, until one
+/// has no more than [`SCENE_TRIANGLES`] / 4 triangles.
+fn coarser_levels(
+    ctx: &EvalContext,
+    mesh: &TriangleMesh,
+    sample: &[Point3<f64>],
+) -> Result<Vec<Level>> {
+    let Some(factory) = ctx.methods.iter().find(|f| f.name() == VOXEL_PLANES) else {
+        return Ok(Vec::new());
+    };
+    let mut levels = Vec::new();
+    let mut triangles = mesh.triangle_count();
+    for k in 1..=VOXEL_PLANES_LEVELS {
+        if triangles <= SCENE_TRIANGLES / 4 {
+            break;
+        }
+        let voxel_size = ctx.reference_size * 2f64.powi(k);
+        let mesher = factory.create(&settings_for(ctx, *factory, voxel_size))?;
+        let mesh = mesher.mesh(&ctx.data.ensemble)?.mesh;
+        triangles = mesh.triangle_count();
+        let errors = face_errors(&mesh, sample)?;
+        levels.push(Level {
+            voxel_size,
+            mesh,
+            errors,
+        });
+    }
+    Ok(levels)
+}
+
+/// The scene with every mesh previewed at `cap` triangles at most (voxel planes: its finest
+/// coarser level that fits, else vertex clustering of the coarsest); `full` gives a previewed
 /// mesh its link to the full mesh (and may add to its note).
 fn scene(
     title: &str,
@@ -125,18 +186,31 @@ fn scene(
 ) -> Result<Scene> {
     let mut views = Vec::new();
     for m in meshes {
-        let shown = preview(&m.mesh, cap);
+        let full_triangles = m.mesh.triangle_count();
+        let level = (full_triangles > cap)
+            .then(|| {
+                m.levels
+                    .iter()
+                    .find(|l| l.mesh.triangle_count() <= cap)
+                    .or(m.levels.last())
+            })
+            .flatten();
+        let (source, errors) = match level {
+            Some(l) => (&l.mesh, Some(&l.errors)),
+            None => (&m.mesh, m.errors.as_ref()),
+        };
+        let shown = preview(source, cap);
         let mut view = ViewMesh {
             name: m.name.clone(),
-            full_triangles: m.mesh.triangle_count(),
-            error: m
-                .errors
-                .as_ref()
-                .map(|e| shown.source_faces.iter().map(|&f| e[f as usize]).collect()),
+            full_triangles,
+            error: errors.map(|e| shown.source_faces.iter().map(|&f| e[f as usize]).collect()),
             ..ViewMesh::default()
         };
-        if shown.mesh.triangle_count() < m.mesh.triangle_count() {
-            let mut note = preview_note(&shown, m.mesh.triangle_count());
+        if shown.mesh.triangle_count() < full_triangles {
+            let mut note = match level {
+                Some(l) => level_note(l, &shown, full_triangles),
+                None => preview_note(&shown, full_triangles),
+            };
             view.full_link = full(m, &mut note)?;
             view.note = Some(note);
         }
@@ -150,18 +224,37 @@ fn scene(
     })
 }
 
+/// How a coarser voxel-planes level stands for the mesh, for the line under its view.
+fn level_note(l: &Level, p: &mb_report_html::Preview, full: usize) -> String {
+    let clustered = if p.mesh.triangle_count() < l.mesh.triangle_count() {
+        format!(", then {}", preview_how(p))
+    } else {
+        String::new()
+    };
+    format!(
+        "preview: {} of {full} triangles, the map's coarser level at {} m{clustered}; its error heat map is this level's own",
+        p.mesh.triangle_count(),
+        l.voxel_size
+    )
+}
+
 /// How a preview was made, for the line under its view.
 fn preview_note(p: &mb_report_html::Preview, full: usize) -> String {
-    let how = match (p.cell, p.strided) {
+    format!(
+        "preview: {} of {} triangles ({})",
+        p.mesh.triangle_count(),
+        full,
+        preview_how(p)
+    )
+}
+
+/// The decimation of a preview.
+fn preview_how(p: &mb_report_html::Preview) -> String {
+    match (p.cell, p.strided) {
         (Some(c), false) => format!("vertex clustering in {c:.3} m cells"),
         (Some(c), true) => format!("vertex clustering in {c:.3} m cells, then every k-th face"),
         _ => "every k-th face".to_string(),
-    };
-    format!(
-        "preview: {} of {} triangles ({how})",
-        p.mesh.triangle_count(),
-        full
-    )
+    }
 }
 
 /// Per face of `mesh`: the mean distance of the `sample` points whose nearest face it is (the
@@ -222,43 +315,59 @@ fn overlay(ctx: &EvalContext, points: &[Point3<f64>], max: usize) -> ViewPoints 
     }
 }
 
-/// Write the page of one full mesh (capped at [`FULL_PAGE_TRIANGLES`]) into `views/`, unless
-/// the folder's pages already fill [`FULL_PAGES_BYTES`]; returns the link from the report.
+/// Write the page of one full mesh into `views/`, or of a finer preview than the report's
+/// when the mesh takes more than its `share` of [`FULL_PAGES_BYTES`]; no page when what fits
+/// is not at least twice the report's `preview_cap` or the folder's budget is spent. Returns
+/// the link from the report.
 fn full_page(
     ctx: &EvalContext,
-    name: &str,
-    mesh: &TriangleMesh,
-    errors: Option<&[f32]>,
+    m: &Shown,
+    share: usize,
+    preview_cap: usize,
 ) -> Result<Option<(String, String)>> {
-    let views = ctx.out.join("views");
-    let used = folder_bytes(&views);
-    let shown = preview(mesh, FULL_PAGE_TRIANGLES);
-    let file = format!("{}.html", name.replace([' ', '/', '(', ')'], "_"));
-    let rel = ctx.file("views", &file);
-    let mut view = ViewMesh {
-        name: name.to_string(),
-        full_triangles: mesh.triangle_count(),
-        error: errors.map(|e| shown.source_faces.iter().map(|&f| e[f as usize]).collect()),
-        ..ViewMesh::default()
+    let left = FULL_PAGES_BYTES.saturating_sub(folder_bytes(&ctx.out.join("views")));
+    let budget = share
+        .min(usize::try_from(left).unwrap_or(usize::MAX))
+        .saturating_sub(mb_report_html::VIEWER_JS.len());
+    let full = m.mesh.triangle_count();
+    let title = format!("{}: {} at {} m", m.name, ctx.name, ctx.reference_size);
+    let scene = |cap: usize| -> Scene {
+        let shown = preview(&m.mesh, cap);
+        let mut view = ViewMesh {
+            name: m.name.clone(),
+            full_triangles: full,
+            error: m
+                .errors
+                .as_ref()
+                .map(|e| shown.source_faces.iter().map(|&f| e[f as usize]).collect()),
+            ..ViewMesh::default()
+        };
+        if shown.mesh.triangle_count() < full {
+            view.note = Some(format!(
+                "{}; the full mesh is the PLY in meshes/",
+                preview_note(&shown, full)
+            ));
+        }
+        view.mesh = shown.mesh;
+        Scene {
+            title: title.clone(),
+            meshes: vec![view],
+            points: None,
+        }
     };
-    if shown.mesh.triangle_count() < mesh.triangle_count() {
-        view.note = Some(format!(
-            "{}; the full mesh is the PLY in meshes/",
-            preview_note(&shown, mesh.triangle_count())
-        ));
-    }
-    view.mesh = shown.mesh;
-    let scene = Scene {
-        title: format!("{name}: {} at {} m", ctx.name, ctx.reference_size),
-        meshes: vec![view],
-        points: None,
-    };
-    let fragment = scene.to_html()?;
-    // an estimate of the page before writing it: the fragment and the viewer script
-    let estimate = (fragment.len() + mb_report_html::VIEWER_JS.len()) as u64;
-    if used + estimate > FULL_PAGES_BYTES {
+    let cap = fit(FULL_PAGE_TRIANGLES.min(full), budget, |cap| {
+        Ok(scene(cap).to_html()?.len())
+    })?;
+    if cap < 2 * preview_cap {
         return Ok(None);
     }
+    let scene = scene(cap);
+    let fragment = scene.to_html()?;
+    if fragment.len() > budget {
+        return Ok(None);
+    }
+    let file = format!("{}.html", m.name.replace([' ', '/', '(', ')'], "_"));
+    let rel = ctx.file("views", &file);
     let path = ctx.out.join(&rel);
     if let Some(dir) = path.parent() {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
@@ -270,7 +379,30 @@ fn full_page(
         mb_report_html::escape(&scene.title)
     );
     mb_report_html::write_page(&path, &scene.title, &body)?;
-    Ok(Some((rel, "full mesh".to_string())))
+    let label = if cap >= full {
+        "full mesh".to_string()
+    } else {
+        format!("finer preview ({cap} triangles at most)")
+    };
+    Ok(Some((rel, label)))
+}
+
+/// The largest triangle cap from `cap` down (at least [`MIN_CAP`]) whose page fragment,
+/// `size_of(cap)` bytes, fits `bytes`: the size follows the triangles about linearly, so each
+/// round scales the cap by the overshoot.
+fn fit(
+    mut cap: usize,
+    bytes: usize,
+    mut size_of: impl FnMut(usize) -> Result<usize>,
+) -> Result<usize> {
+    for _ in 0..FIT_ROUNDS {
+        let size = size_of(cap)?;
+        if size <= bytes || cap <= MIN_CAP {
+            break;
+        }
+        cap = ((cap as f64 * bytes as f64 / size as f64 * 0.95) as usize).max(MIN_CAP);
+    }
+    Ok(cap)
 }
 
 /// Bytes of the files under `dir` (0 when it does not exist).

@@ -1,0 +1,22 @@
+import { launch, open } from './test/browser.mjs';
+const file = process.argv[2];
+const b = await launch();
+const { page } = await open(b, file, { width: 1400, height: 1000 }, '#views');
+const r = await page.evaluate(() => {
+  const s = window.__meshbench.scenes[0];
+  const p = window.__meshbench.page;
+  const time = (fn, n = 10) => { p.finish(); const t0 = performance.now(); for (let i = 0; i < n; i++) fn(); p.finish(); return (performance.now() - t0) / n; };
+  const out = {};
+  out.finishOnly = time(() => p.finish());
+  s.views.forEach((v) => { v.visible = false; });
+  out.emptyDrawFinish = time(() => { p.draw(); p.finish(); });
+  s.views.forEach((v, i) => { v.visible = i === 0; });
+  out.vpDraw = time(() => { p.draw(); });
+  out.vpDrawFinish = time(() => { p.draw(); p.finish(); });
+  s.views.forEach((v, i) => { v.visible = true; });
+  out.allDraw = time(() => { p.draw(); });
+  out.allDrawFinish = time(() => { p.draw(); p.finish(); });
+  return out;
+});
+console.log(r);
+await b.close();

@@ -1,0 +1,28 @@
+import { launch, open } from './test/browser.mjs';
+const file = process.argv[2];
+const b = await launch();
+const { page } = await open(b, file, { width: 1400, height: 1000 }, '#views');
+const r = await page.evaluate(() => {
+  const s = window.__meshbench.scenes[0];
+  const p = window.__meshbench.page;
+  const time = (fn, n = 10) => { p.finish(); const t0 = performance.now(); for (let i = 0; i < n; i++) fn(); p.finish(); return (performance.now() - t0) / n; };
+  const out = {};
+  s.views.forEach((v, i) => { v.visible = i === 0; });
+  s.layout();
+  out.vp = time(() => p.draw());
+  s.views[0].cell.style.height = '60px';
+  out.vpSmall = time(() => p.draw());
+  s.layout();
+  const v = s.views[0];
+  const g = v.geometry;
+  out.tris = g.attributes.position.count / 3;
+  g.setDrawRange(0, 3 * 2000);
+  out.vp2k = time(() => p.draw());
+  g.setDrawRange(0, Infinity);
+  const THREE = null;
+  v.object.material.side = 0; v.object.material.needsUpdate = true;
+  out.vpFront = time(() => p.draw());
+  return out;
+});
+console.log(r);
+await b.close();
