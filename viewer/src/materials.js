@@ -5,21 +5,21 @@
 import * as THREE from 'three';
 
 const FACES_VERTEX = `
-attribute vec3 faceColor;
+attribute vec4 faceColor;
 varying vec3 vColor;
 void main() {
   vec3 n = normalize(normalMatrix * normal);
   // |n . l|: a face seen from behind is lit as from the front (open surfaces, either winding)
   float lit = 0.38 + 0.62 * abs(dot(n, normalize(vec3(0.3, 0.5, 1.0))));
-  vColor = faceColor * lit;
+  vColor = faceColor.rgb * lit;
   gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
 }`;
 
 const POINTS_VERTEX = `
-attribute vec3 faceColor;
+attribute vec4 faceColor;
 varying vec3 vColor;
 void main() {
-  vColor = faceColor;
+  vColor = faceColor.rgb;
   gl_PointSize = 2.0;
   gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
 }`;

@@ -76,7 +76,9 @@ function faceLayout(g, name) {
   const geometry = new THREE.BufferGeometry();
   geometry.setAttribute('position', new THREE.BufferAttribute(p, 3));
   geometry.setAttribute('normal', new THREE.BufferAttribute(n, 3));
-  geometry.setAttribute('faceColor', new THREE.BufferAttribute(new Uint8Array(nt * 9), 3, true));
+  // RGBA, filled per colour mode: software WebGL (ANGLE on SwiftShader) converts three-byte
+  // vertex colours on every draw, which made drawing 2.7 times slower
+  geometry.setAttribute('faceColor', new THREE.BufferAttribute(new Uint8Array(nt * 12), 4, true));
   geometry.computeBoundingSphere();
   return { geometry, faceNormals, attrs, triangles: nt };
 }

@@ -106,8 +106,9 @@ export class SceneView {
     const pos = slice(buffer, 'f32', pm.positions[0], count * 3);
     const geometry = new THREE.BufferGeometry();
     geometry.setAttribute('position', new THREE.BufferAttribute(pos, 3));
-    const colors = new Uint8Array(count * 3);
-    geometry.setAttribute('faceColor', new THREE.BufferAttribute(colors, 3, true));
+    // RGBA: software WebGL converts three-byte vertex colours on every draw
+    const colors = new Uint8Array(count * 4);
+    geometry.setAttribute('faceColor', new THREE.BufferAttribute(colors, 4, true));
     const attrs = {};
     for (const [name, off] of Object.entries(pm.attrs || {})) {
       attrs[name] = name === 'color' ? slice(buffer, 'u8', off, count * 3) : slice(buffer, 'f32', off, count);
@@ -182,12 +183,13 @@ export class SceneView {
     return this.meta.modes.find((m) => m.id === id) || { id: 'normal', label: 'normal' };
   }
 
-  // Fill `out` (three bytes per item, `per` items per value) with the colours of mode `info`.
+  // Fill `out` (RGBA bytes, `per` items per value) with the colours of mode `info`.
   fill(out, attrs, normals, info, count, per) {
     const rgb = [0, 0, 0];
     const put = (i, c) => {
       for (let k = 0; k < per; k++) {
-        out[(i * per + k) * 3] = c[0]; out[(i * per + k) * 3 + 1] = c[1]; out[(i * per + k) * 3 + 2] = c[2];
+        const o = (i * per + k) * 4;
+        out[o] = c[0]; out[o + 1] = c[1]; out[o + 2] = c[2]; out[o + 3] = 255;
       }
     };
     if (info.id === 'normal' && normals) {
