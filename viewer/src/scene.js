@@ -194,7 +194,14 @@ export class SceneView {
     };
     if (info.id === 'normal' && normals) {
       for (let i = 0; i < count; i++) {
-        for (let c = 0; c < 3; c++) rgb[c] = (normals[i * 3 + c] * 0.5 + 0.5) * 255;
+        // Either side of a face alike (the methods' windings differ, and a wall whose faces
+        // alternate would look striped): the normal turned so its largest component is positive.
+        const x = normals[i * 3], y = normals[i * 3 + 1], z = normals[i * 3 + 2];
+        const big = Math.abs(x) >= Math.abs(y) && Math.abs(x) >= Math.abs(z) ? x : Math.abs(y) >= Math.abs(z) ? y : z;
+        const sign = big < 0 ? -1 : 1;
+        rgb[0] = (sign * x * 0.5 + 0.5) * 255;
+        rgb[1] = (sign * y * 0.5 + 0.5) * 255;
+        rgb[2] = (sign * z * 0.5 + 0.5) * 255;
         put(i, rgb);
       }
       return true;

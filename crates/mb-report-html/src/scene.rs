@@ -130,6 +130,15 @@ const SCALARS: &[ScalarMode] = &[
     (ERROR, "error heat map", "heat", Some("m"), false, Some("each face: the mean distance to the mesh of the input points (the p2s sample of results.csv) whose nearest face it is; grey: no sample point is nearest to it")),
 ];
 
+/// A scene as the page carries it.
+struct Encoded {
+    meta: Meta,
+    /// Each mesh as glTF binary, in view order.
+    glbs: Vec<Vec<u8>>,
+    /// The overlay's arrays.
+    points: Option<Vec<u8>>,
+}
+
 /// Bytes of little-endian arrays, each starting at a multiple of 4.
 #[derive(Default)]
 struct Blob(Vec<u8>);
@@ -251,7 +260,7 @@ impl Scene {
     /// when a mesh cannot be written as glTF.
     pub fn to_html(&self) -> Result<String, ReportError> {
         self.check()?;
-        let (meta, glbs, points) = self.encode()?;
+        let Encoded { meta, glbs, points } = self.encode()?;
         let json = serde_json::to_string(&meta).map_err(|source| ReportError::Json {
             scene: self.title.clone(),
             source,
@@ -291,7 +300,7 @@ impl Scene {
     }
 
     /// The description, each mesh's GLB and the overlay's arrays.
-    fn encode(&self) -> Result<(Meta, Vec<Vec<u8>>, Option<Vec<u8>>), ReportError> {
+    fn encode(&self) -> Result<Encoded, ReportError> {
         let mut all: Vec<Point3<f64>> = Vec::new();
         match &self.points {
             Some(p) if !p.positions.is_empty() => all.extend(p.positions.iter().copied()),
@@ -353,8 +362,8 @@ impl Scene {
             meshes,
             points,
         };
-        let points_blob = meta.points.is_some().then_some(blob.0);
-        Ok((meta, glbs, points_blob))
+        let points = meta.points.is_some().then_some(blob.0);
+        Ok(Encoded { meta, glbs, points })
     }
 
     /// The colour modes some mesh or the overlay can show: normal, real colour, then the
@@ -374,7 +383,7 @@ impl Scene {
         let mut modes = vec![plain(
             "normal",
             "normal",
-            Some("RGB = the face normal's x, y, z"),
+            Some("RGB = the face normal's x, y, z (-1 to 1), turned so that its largest component is positive: both sides of a face alike"),
         )];
         let has_color = self.meshes.iter().any(|m| m.mesh.face_colors.is_some())
             || self.points.as_ref().is_some_and(|p| p.colors.is_some());
@@ -451,7 +460,6 @@ fn mesh_glb(m: &ViewMesh, origin: Point3<f64>) -> Result<Vec<u8>, ReportError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use base64::Engine as _;
 
     fn triangle() -> TriangleMesh {
         TriangleMesh {
@@ -504,7 +512,7 @@ mod tests {
                 colors: None,
             }),
         };
-        let (meta, _, _) = scene.encode().unwrap();
+        let meta = scene.encode().unwrap().meta;
         assert_eq!(meta.meshes[0].triangles, 1);
         let ids: Vec<&str> = meta.modes.iter().map(|m| m.id.as_str()).collect();
         assert_eq!(ids, ["normal", "attr:temperature", "attr:error"]);
