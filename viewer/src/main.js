@@ -6,7 +6,9 @@ import { initTables } from './tables.js';
 import { SceneView } from './scene.js';
 import { PageRenderer } from './renderer.js';
 
-const state = { frames: 0, firstDrawMs: null, scenes: [], errors: [] };
+// firstDrawMs: the first frame with a view drawn; meshReadyMs: when each mesh was decoded (ms
+// after navigation).
+const state = { frames: 0, firstDrawMs: null, meshReadyMs: [], scenes: [], errors: [] };
 window.__meshbench = state;
 
 function start() {

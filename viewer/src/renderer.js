@@ -3,6 +3,7 @@
 // screen is drawn into its element's rectangle (viewport and scissor). It draws on demand,
 // when a camera moved, a colour changed, the page scrolled or resized, never in a loop.
 import * as THREE from 'three';
+import { facesMaterial } from './materials.js';
 
 export class PageRenderer {
   constructor(state) {
@@ -18,11 +19,36 @@ export class PageRenderer {
     this.renderer.autoClear = false;
     this.pixel = new Uint8Array(4);
     this.resize();
+    this.warmUp();
     window.addEventListener('resize', () => {
       this.resize();
       this.request();
     });
     window.addEventListener('scroll', () => this.request(), { passive: true });
+  }
+
+  // Draw one triangle with the views' material and vertex layout into one pixel, then clear
+  // it: the shader program and the software rasteriser's routines are compiled while the
+  // meshes are still decoding, not at the first real draw.
+  warmUp() {
+    const r = this.renderer;
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0]), 3));
+    g.setAttribute('normal', new THREE.BufferAttribute(new Float32Array([0, 0, 1, 0, 0, 1, 0, 0, 1]), 3));
+    g.setAttribute('faceColor', new THREE.BufferAttribute(new Uint8Array(12).fill(255), 4, true));
+    const material = facesMaterial();
+    const scene = new THREE.Scene();
+    scene.add(new THREE.Mesh(g, material));
+    const camera = new THREE.PerspectiveCamera(45, 1, 0.1, 10);
+    camera.position.set(0.3, 0.3, 2);
+    r.setViewport(0, 0, 1, 1);
+    r.setScissor(0, 0, 1, 1);
+    r.setScissorTest(true);
+    r.render(scene, camera);
+    r.setScissorTest(false);
+    r.clear();
+    g.dispose();
+    material.dispose();
   }
 
   resize() {

@@ -44,17 +44,22 @@ export class SceneView {
     if (data.length !== this.meta.meshes.length) {
       throw new Error(`${this.meta.meshes.length} meshes described but ${data.length} embedded`);
     }
+    // the decompression starts first and runs while the views are built
+    const buffers = this.meta.meshes.map((m, i) => (m.triangles > 0 ? unpack(data[i].textContent) : null));
+    const pointsData = this.root.querySelector('.mb-points-data');
+    const pointsBuffer = this.meta.points && pointsData ? unpack(pointsData.textContent) : null;
     for (const m of this.meta.meshes) this.views.push(this.buildView(m));
     this.buildToolbar();
     this.layout();
     this.reset();
     window.addEventListener('resize', () => this.layout());
-    const pointsData = this.root.querySelector('.mb-points-data');
-    if (this.meta.points && pointsData) {
-      this.points = this.buildPoints(await unpack(pointsData.textContent), this.meta.points);
-      this.addOverlayControl();
-    }
-    await Promise.all(this.views.map((v, i) => this.loadMesh(v, data[i].textContent)));
+    await Promise.all([
+      ...this.views.map((v, i) => this.loadMesh(v, buffers[i])),
+      pointsBuffer && pointsBuffer.then((b) => {
+        this.points = this.buildPoints(b, this.meta.points);
+        this.addOverlayControl();
+      }),
+    ]);
     this.setMode(this.mode);
     this.root.querySelector('.mb-status').textContent = '';
     this.root.dataset.ready = 'true';
@@ -89,9 +94,10 @@ export class SceneView {
     return view;
   }
 
-  async loadMesh(view, text) {
-    if (view.meta.triangles === 0) return;
-    const mesh = await meshFromGlb(await unpack(text), view.meta.name);
+  async loadMesh(view, buffer) {
+    if (!buffer) return;
+    const mesh = await meshFromGlb(await buffer, view.meta.name);
+    this.page.state.meshReadyMs.push(Math.round(performance.now()));
     const material = facesMaterial();
     view.object = new THREE.Mesh(mesh.geometry, material);
     Object.assign(view, mesh, { material });

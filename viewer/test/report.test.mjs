@@ -132,11 +132,15 @@ test('report.html of an eval run', { skip: why || false, timeout: 900_000 }, asy
   assert.ok(fs.existsSync(report), `${report} was not written`);
   const { context, page, errors, outside, loadMs } = await open(browser, report, undefined, '#views');
   try {
-    const state = await page.evaluate(() => ({ first: window.__meshbench.firstDrawMs, errors: window.__meshbench.errors }));
+    const state = await page.evaluate(() => ({
+      first: window.__meshbench.firstDrawMs, ready: window.__meshbench.meshReadyMs, errors: window.__meshbench.errors,
+    }));
     assert.deepEqual(state.errors, [], 'the viewer reported errors');
     assert.deepEqual(errors, [], 'console errors');
     assert.deepEqual(outside, [], 'requests off the file system');
     metrics.report_first_view_ms = Math.round(state.first);
+    metrics.report_first_mesh_ready_ms = Math.min(...state.ready);
+    metrics.report_all_meshes_ready_ms = Math.max(...state.ready);
     metrics.report_load_ms = loadMs;
     metrics.report_bytes = fs.statSync(report).size;
     await page.screenshot({ path: path.join(out, 'report-top.png') });
