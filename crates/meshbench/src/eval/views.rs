@@ -419,3 +419,20 @@ fn folder_bytes(dir: &Path) -> u64 {
         })
         .sum()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fit_shrinks_the_cap_until_the_bytes_fit() {
+        // a page of 100 bytes a triangle and 50 kB of script
+        let size = |cap: usize| Ok(50_000 + 100 * cap);
+        let cap = fit(25_000, 1_000_000, size).unwrap();
+        assert!(size(cap).unwrap() <= 1_000_000, "{cap}");
+        assert!(cap > 8_000, "{cap}: not more than needed");
+        // what fits is kept; the floor holds when nothing fits
+        assert_eq!(fit(5_000, 1_000_000, size).unwrap(), 5_000);
+        assert_eq!(fit(25_000, 10, size).unwrap(), MIN_CAP);
+    }
+}
