@@ -9,6 +9,8 @@
 //! | --- | --- |
 //! | `meshbench.mesh(points, method, voxel_size, **params)` | [`meshbench::registry`] factories; voxel planes through `VoxelPlanesBatch` on the caller's buffer |
 //! | `meshbench.VoxelMap` | [`mb_voxel_planes::IncrementalMap`] (insert, remove, update → delta, polygons, mesh, coarsen, save / load) |
+//! | `meshbench.VoxelMap` bytes, pickling, `merge`, tiles | `VoxelMap::to_bytes` / `from_bytes` / `merge`, [`mb_voxel_planes::partition`] |
+//! | `meshbench.read_chunks` | [`mb_io::PointStream`] |
 //! | `meshbench.read`, `read_mesh`, `Mesh.write` | [`mb_io::read_input`], [`mb_io::read_mesh_ply`] / [`mb_gltf::read_glb`], [`mb_io::write_mesh_with`] / [`mb_gltf::write_glb`] |
 //! | `meshbench.evaluate` | [`mb_eval::metrics`], the measurements of `meshbench eval` |
 //!
@@ -50,10 +52,12 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 mod arrays;
+mod chunks;
 mod cloud;
 mod errors;
 mod evaluate;
 mod interrupt;
+mod map_tiles;
 mod mesh_arrays;
 mod mesh_fn;
 mod params;
@@ -101,6 +105,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(methods, m)?)?;
     m.add_function(wrap_pyfunction!(read::read, m)?)?;
     m.add_function(wrap_pyfunction!(read::read_mesh, m)?)?;
+    m.add_function(wrap_pyfunction!(chunks::read_chunks, m)?)?;
+    m.add_function(wrap_pyfunction!(map_tiles::_voxel_map_from_state, m)?)?;
     m.add_function(wrap_pyfunction!(read::write_mesh, m)?)?;
     m.add_function(wrap_pyfunction!(evaluate::evaluate, m)?)?;
     m.add_function(wrap_pyfunction!(threads::set_threads, m)?)?;
@@ -109,6 +115,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<cloud::Cloud>()?;
     m.add_class::<cloud::Scan>()?;
     m.add_class::<voxel_map::PyVoxelMap>()?;
+    m.add_class::<chunks::ChunkReader>()?;
     m.add_class::<polygons::Polygons>()?;
     m.add_class::<polygons::MapDelta>()?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;

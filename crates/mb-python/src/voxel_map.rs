@@ -15,10 +15,11 @@ use mb_voxel_planes::mesher::params_from_settings;
 use mb_voxel_planes::{Contribution, IncrementalMap, MeshParams, VoxelMapError};
 use pyo3::exceptions::PyKeyError;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyBytes, PyDict, PyTuple};
 
 use crate::errors::{map_error, mesh_error};
 use crate::interrupt::detached;
+use crate::map_tiles;
 use crate::mesh_arrays::{json_to_py, mesh_result_to_py, MeshResult};
 use crate::params;
 use crate::polygons::{MapDelta, Polygons};
@@ -29,16 +30,33 @@ use crate::scan_ref::{insert_finite, ScanArrays};
 /// around what changed.
 #[pyclass(module = "meshbench._native", name = "VoxelMap")]
 pub struct PyVoxelMap {
-    map: IncrementalMap,
-    settings: MesherSettings,
-    params: MeshParams,
+    pub(crate) map: IncrementalMap,
+    pub(crate) settings: MesherSettings,
+    pub(crate) params: MeshParams,
     kept: BTreeMap<u64, Contribution>,
     next_scan: u64,
 }
 
-const PREFIX: &str = "VoxelMap: ";
+pub(crate) const PREFIX: &str = "VoxelMap: ";
 
 impl PyVoxelMap {
+    /// A Python map of `map` with the meshing parameters given as the constructor's keywords.
+    pub(crate) fn from_map_with(
+        map: mb_voxel_planes::VoxelMap,
+        params: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
+        let settings = params::settings(map.voxel_size(), params)?;
+        Self::with_map(map, settings)
+    }
+
+    /// A Python map of `map` with `settings` (its voxel size must be the map's).
+    pub(crate) fn with_settings(
+        map: mb_voxel_planes::VoxelMap,
+        settings: MesherSettings,
+    ) -> PyResult<Self> {
+        Self::with_map(map, settings)
+    }
+
     fn with_map(map: mb_voxel_planes::VoxelMap, settings: MesherSettings) -> PyResult<Self> {
         let (_, params) = params_from_settings(&settings).map_err(mesh_error)?;
         Ok(Self {
@@ -186,6 +204,99 @@ impl PyVoxelMap {
         Self::with_map(map, settings)
     }
 
+    /// The map's bytes (the format of `save`): send a map to another process or machine and
+    /// rebuild it with `VoxelMap.from_bytes`. Kept scans and meshing parameters are not in it.
+    fn to_bytes<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyBytes>> {
+        map_tiles::to_bytes(py, self.map.map())
+    }
+
+    /// A map from the bytes of `to_bytes` (or of a map file), with meshing parameters as for
+    /// the constructor.
+    #[staticmethod]
+    #[pyo3(signature = (data, **params))]
+    fn from_bytes(
+        py: Python<'_>,
+        data: &[u8],
+        params: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<PyVoxelMap> {
+        let map = map_tiles::from_bytes(py, data, "<bytes>")?;
+        Self::from_map_with(map, params)
+    }
+
+    /// Pickling: the map's bytes and its meshing parameters (kept scans are not pickled).
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        map_tiles::reduce(py, self)
+    }
+
+    /// Add another map's statistics: exactly the map one ingest of both maps' points would
+    /// have built, in any order of merges. Refuses a map of another voxel size or other
+    /// meshing parameters (`ValueError`); the next `update` re-meshes what it touched.
+    fn merge(&mut self, py: Python<'_>, other: PyRef<'_, PyVoxelMap>) -> PyResult<()> {
+        map_tiles::merge(py, self, &other)
+    }
+
+    /// The halo (blocks of 8 voxels) that meshing a tile with this map's parameters reads: 1,
+    /// or 0 for the single window without the fill.
+    #[getter]
+    fn halo_blocks(&self) -> u32 {
+        mb_voxel_planes::halo_blocks(&self.params)
+    }
+
+    /// The voxels of tile `(i, j, k)` (tiles of `tile_blocks` blocks of 8 voxels per edge) and
+    /// of the `halo` blocks around it (default: `halo_blocks`), with the map's global sums.
+    #[pyo3(signature = (tile, tile_blocks, halo=None))]
+    fn restrict(
+        &self,
+        py: Python<'_>,
+        tile: (i32, i32, i32),
+        tile_blocks: u32,
+        halo: Option<u32>,
+    ) -> PyResult<PyVoxelMap> {
+        let (t, h) = (map_tiles::tiling(tile_blocks)?, map_tiles::halo(self, halo));
+        let map = self.map.map();
+        let sub = detached(py, || map.restrict(t, map_tiles::tile_id(tile), h))?
+            .map_err(|e| map_error(e, PREFIX))?;
+        map_tiles::like(self, sub)
+    }
+
+    /// The map cut into tiles for a distributed build: `{(i, j, k): VoxelMap}`, each voxel in
+    /// its own tile and in every tile whose halo holds it, without the global sums (merge
+    /// `global_part()` of every part into each tile's owner).
+    #[pyo3(signature = (tile_blocks, halo=None))]
+    fn split_tiles<'py>(
+        &self,
+        py: Python<'py>,
+        tile_blocks: u32,
+        halo: Option<u32>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        map_tiles::split(py, self, tile_blocks, halo)
+    }
+
+    /// A map without voxels carrying this map's global sums (the points without a sensor
+    /// origin, the attribute flags).
+    fn global_part(&self, py: Python<'_>) -> PyResult<PyVoxelMap> {
+        let map = self.map.map();
+        let g = detached(py, || map.global_part())?.map_err(|e| map_error(e, PREFIX))?;
+        map_tiles::like(self, g)
+    }
+
+    /// The mesh of tile `(i, j, k)`: exactly the triangles of `mesh()` of the whole map whose
+    /// voxels lie in the tile, when this map holds the tile and its halo.
+    fn mesh_tile<'py>(
+        &self,
+        py: Python<'py>,
+        tile: (i32, i32, i32),
+        tile_blocks: u32,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        map_tiles::mesh_tile(py, self, tile, tile_blocks)
+    }
+
+    /// The tiles holding a voxel: a list of dicts with `tile`, `voxels`, `points`, `blocks`
+    /// and `bounds` (metres), sorted by tile.
+    fn tiles<'py>(&self, py: Python<'py>, tile_blocks: u32) -> PyResult<Vec<Bound<'py, PyDict>>> {
+        map_tiles::tiles(py, self, tile_blocks)
+    }
+
     /// Number of occupied voxels.
     fn __len__(&self) -> usize {
         self.map.map().len()
@@ -251,7 +362,7 @@ impl PyVoxelMap {
 }
 
 impl PyVoxelMap {
-    fn resolved_params(&self) -> serde_json::Value {
+    pub(crate) fn resolved_params(&self) -> serde_json::Value {
         use mb_core::Mesher;
         mb_voxel_planes::VoxelPlanesMesher {
             voxel_size: self.map.map().voxel_size(),

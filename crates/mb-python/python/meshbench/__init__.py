@@ -18,6 +18,8 @@ NaN/Inf points are dropped with a ``UserWarning`` as the command line's readers 
 Ctrl-C raises ``KeyboardInterrupt``; ``set_threads(n)`` sizes the worker pool.
 """
 
+from typing import Any, NamedTuple
+
 from . import _native
 from ._mesh import Mesh
 from ._native import (
@@ -47,8 +49,10 @@ __all__ = [
     "mesh",
     "methods",
     "read",
+    "read_chunks",
     "read_mesh",
     "set_threads",
+    "Chunk",
 ]
 
 
@@ -75,3 +79,39 @@ def read_mesh(path):
     Polygons are fan-triangulated; face normals, colours and scalar face properties are kept.
     """
     return _native.read_mesh(path)
+
+
+class Chunk(NamedTuple):
+    """One chunk of points of an input read by :func:`read_chunks`."""
+
+    positions: Any
+    """N x 3 float64 points in the world frame (shifted to the local origin)."""
+    scan: str
+    """The name of the chunk's scan."""
+    scan_index: int
+    """The index of the scan in its input."""
+    sensor_origin: Any
+    """The scan's sensor position, a (3,) float64 array, or None."""
+    intensity: Any
+    """Per-point intensity (float32) or None."""
+    temperature: Any
+    """Per-point temperature (float32) or None."""
+    georef_offset: Any
+    """Offset to add to ``positions`` to get the file's coordinates back."""
+    first_point: int
+    """Index of the chunk's first point among its scan's points."""
+
+
+def read_chunks(path, chunk_points=65536, *, shift=None, **options):
+    """Read a point-cloud file (any format of :func:`read`) or a 3DTK folder chunk by chunk.
+
+    Yields :class:`Chunk` s of at most ``chunk_points`` points, in file order, with their
+    scan's name and sensor origin and their attributes, over the command line's streaming
+    readers: the whole cloud is never in memory. The points are shifted to the local origin
+    :func:`read` would choose (decided by the first point), unless ``shift`` gives one
+    (``(0, 0, 0)``: none) — pass the first file's ``georef_offset`` to read several files in
+    one frame. Concatenated, the chunks' positions are ``read(path).points``. ``options`` are
+    :func:`read`'s (``format``, ``columns``, ``strict_nonfinite``, ...).
+    """
+    for t in _native.read_chunks(path, chunk_points, shift=shift, **options):
+        yield Chunk(*t)

@@ -1,7 +1,7 @@
 """Type stubs of the meshbench package (see the module docstrings for the full text)."""
 
 from os import PathLike
-from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, Iterable, Iterator, List, NamedTuple, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -212,6 +212,30 @@ class VoxelMap:
     @staticmethod
     def load(path: _Path, **params: Any) -> "VoxelMap":
         """Load a map saved by save()."""
+    def to_bytes(self) -> bytes:
+        """The map's bytes (the format of save())."""
+    @staticmethod
+    def from_bytes(data: bytes, **params: Any) -> "VoxelMap":
+        """A map from to_bytes() bytes, with meshing parameters."""
+    def merge(self, other: "VoxelMap") -> None:
+        """Add another map's statistics (same voxel size and parameters)."""
+    @property
+    def halo_blocks(self) -> int:
+        """Blocks of halo that meshing a tile reads (0 or 1)."""
+    def restrict(
+        self, tile: Tuple[int, int, int], tile_blocks: int, halo: Optional[int] = ...
+    ) -> "VoxelMap":
+        """The tile and its halo, with the map's global sums."""
+    def split_tiles(
+        self, tile_blocks: int, halo: Optional[int] = ...
+    ) -> Dict[Tuple[int, int, int], "VoxelMap"]:
+        """Per-tile pieces (each voxel in its tile and the halos holding it)."""
+    def global_part(self) -> "VoxelMap":
+        """No voxels; the map's global sums (unseen points, attribute flags)."""
+    def mesh_tile(self, tile: Tuple[int, int, int], tile_blocks: int) -> Mesh:
+        """The whole mesh's triangles in one tile."""
+    def tiles(self, tile_blocks: int) -> List[Dict[str, Any]]:
+        """The occupied tiles with counts and bounds."""
     def __len__(self) -> int:
         """Number of occupied voxels."""
     @property
@@ -284,3 +308,21 @@ def set_threads(threads: Optional[int] = ...) -> None:
 
 def get_threads() -> int:
     """The number of worker threads."""
+
+
+class Chunk(NamedTuple):
+    """One chunk of points of read_chunks()."""
+
+    positions: npt.NDArray[np.float64]
+    scan: str
+    scan_index: int
+    sensor_origin: Optional[npt.NDArray[np.float64]]
+    intensity: Optional[npt.NDArray[np.float32]]
+    temperature: Optional[npt.NDArray[np.float32]]
+    georef_offset: npt.NDArray[np.float64]
+    first_point: int
+
+def read_chunks(
+    path: _Path, chunk_points: int = ..., *, shift: _Origin = ..., **options: Any
+) -> Iterator[Chunk]:
+    """Read any input chunk by chunk over the streaming readers."""
