@@ -1,0 +1,123 @@
+"""Maps that move: bytes, pickling, merge, tiles, and reading any input chunk by chunk."""
+
+import pickle
+
+import numpy as np
+import pytest
+
+import meshbench
+
+from test_voxel_map import meshes_equal, sweeps
+
+
+def built(parts, **params):
+    m = meshbench.VoxelMap(0.1, **params)
+    for points, origin in parts:
+        m.insert(points, origin, keep=False)
+    return m
+
+
+def test_bytes_and_pickle_round_trip_with_parameters():
+    m = built(sweeps()[:2], window="octant", fill="lod")
+    b = m.to_bytes()
+    assert isinstance(b, bytes) and b[:8] == b"MBVOXMAP"
+    again = meshbench.VoxelMap.from_bytes(b, window="octant", fill="lod")
+    assert again.to_bytes() == b
+    meshes_equal(again.mesh(), m.mesh())
+    p = pickle.loads(pickle.dumps(m))
+    assert p.to_bytes() == b and p.params == m.params and len(p) == len(m)
+    meshes_equal(p.mesh(), m.mesh())
+    with pytest.raises(ValueError, match="not a voxel-planes map"):
+        meshbench.VoxelMap.from_bytes(b"garbage")
+
+
+def test_merge_of_two_halves_equals_the_whole_map():
+    parts = sweeps()
+    whole = built(parts)
+    a, b = built(parts[:1]), built(parts[1:])
+    # Points without a sensor origin too: their sums (a global quantity) add as well.
+    extra = meshbench._native._scene_sweep((1.0, 1.0, 1.5), 20_000, seed=9)
+    whole.insert(extra, None, keep=False)
+    b.insert(extra, None, keep=False)
+    a.merge(b)
+    assert a.to_bytes() == whole.to_bytes()
+    meshes_equal(a.mesh(), whole.mesh())
+    with pytest.raises(ValueError, match="voxel size"):
+        a.merge(meshbench.VoxelMap(0.2))
+    with pytest.raises(ValueError, match="parameters differ"):
+        a.merge(meshbench.VoxelMap(0.1, window="octant"))
+
+
+def test_tiles_pieces_and_owners_give_the_whole_mesh():
+    parts = sweeps()
+    whole = built(parts)
+    full = whole.mesh()
+    tb = 2
+    tiles = whole.tiles(tb)
+    assert len(tiles) > 4 and sum(t["voxels"] for t in tiles) == len(whole)
+    # Owners merged from per-part pieces plus every part's global part.
+    owners = {}
+    globals_ = []
+    for part in parts:
+        m = built([part])
+        globals_.append(m.global_part())
+        for tile, piece in m.split_tiles(tb).items():
+            if tile in owners:
+                owners[tile].merge(piece)
+            else:
+                owners[tile] = meshbench.VoxelMap.from_bytes(piece.to_bytes())
+    triangles = 0
+    records = []
+    for t in tiles:
+        tile = t["tile"]
+        owner = owners[tile]
+        for g in globals_:
+            owner.merge(g)
+        assert owner.to_bytes() == whole.restrict(tile, tb).to_bytes()
+        got = owner.mesh_tile(tile, tb)
+        meshes_equal(got, whole.mesh_tile(tile, tb))
+        triangles += len(got.triangles)
+        records.append(got.vertices[got.triangles].reshape(len(got.triangles), -1))
+    assert triangles == len(full.triangles)
+    union = np.concatenate(records)
+    want = full.vertices[full.triangles].reshape(len(full.triangles), -1)
+    order = lambda a: a[np.lexsort(a.T[::-1])]
+    np.testing.assert_array_equal(order(union), order(want))
+
+
+def test_chunks_concatenated_equal_read(sample):
+    cloud = meshbench.read(sample)
+    chunks = list(meshbench.read_chunks(sample, chunk_points=50_000))
+    assert len(chunks) > len(cloud.scans)
+    assert all(len(c.positions) <= 50_000 for c in chunks)
+    np.testing.assert_array_equal(np.concatenate([c.positions for c in chunks]), cloud.points)
+    for i, scan in enumerate(cloud.scans):
+        mine = [c for c in chunks if c.scan_index == i]
+        assert mine and all(c.scan == scan.name for c in mine)
+        np.testing.assert_array_equal(mine[0].sensor_origin, scan.sensor_origin)
+    # Streamed into a map, the chunks mesh as the whole cloud does.
+    m = meshbench.VoxelMap(0.2)
+    for c in chunks:
+        m.insert(c.positions, c.sensor_origin, intensity=c.intensity, keep=False)
+    meshes_equal(m.mesh(), meshbench.mesh(cloud, voxel_size=0.2))
+
+
+def test_chunks_of_a_georeferenced_laz_equal_read():
+    path = meshbench_real("lone-star.laz")
+    cloud = meshbench.read(path)
+    chunks = list(meshbench.read_chunks(path, chunk_points=100_000))
+    np.testing.assert_array_equal(np.concatenate([c.positions for c in chunks]), cloud.points)
+    np.testing.assert_array_equal(chunks[0].georef_offset, cloud.georef_offset)
+    if cloud.intensity is not None:
+        np.testing.assert_array_equal(np.concatenate([c.intensity for c in chunks]), cloud.intensity)
+    with pytest.raises(FileNotFoundError, match="nope.laz"):
+        list(meshbench.read_chunks(path.parent / "nope.laz"))
+
+
+def meshbench_real(name):
+    from conftest import ROOT
+
+    p = ROOT.parent / "shared" / "data" / "real-dev" / name
+    if not p.exists():
+        pytest.skip(f"{p} is absent: skipping the real-data check")
+    return p
