@@ -1,7 +1,8 @@
 //! Compact binary map files.
 //!
 //! Layout (little-endian), version 3: a 120-byte header — magic `MBVOXMAP`, format version
-//! (u32), flags (u32: bit 0 intensity, bit 1 temperature), voxel size (f64), voxel count (u64),
+//! (u32), flags (u32: bit 0 intensity, bit 1 temperature, bit 2 [`FLAG_PART`]), voxel size
+//! (f64), voxel count (u64),
 //! point count (u64), then the sums of the points inserted without a sensor origin (count u64,
 //! Σ key 3×i128, Σ in-voxel offset 3×f64) — then one record per voxel sorted by key
 //! (block-major, [`VoxelKey`]'s order) — key (3×i32), count (u32), sensor sum (3×i32), Σu
@@ -32,6 +33,10 @@ const HEADER_V2: usize = 40;
 /// Header bytes of version 3: the version-2 header and the unseen sums.
 const HEADER: usize = HEADER_V2 + 8 + 48 + 24;
 const RECORD: usize = 100;
+/// Header flag of a part of a partitioned map (a tile with its halo, a global part:
+/// [`crate::partition`]): its unseen sums are those of the whole map, so their count exceeds
+/// the part's own points. Set exactly when it does; without it such a count is damage.
+pub const FLAG_PART: u32 = 4;
 const ATTR_RECORD: usize = 24;
 
 /// The 64-bit checksum a map file ends with, over every byte before it (exposed so tools that
@@ -60,7 +65,12 @@ impl VoxelMap {
         let mut b = Vec::with_capacity(HEADER + voxels.len() * rec + 8);
         b.extend_from_slice(MAGIC);
         b.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-        b.extend_from_slice(&(u32::from(hi) | (u32::from(ht) << 1)).to_le_bytes());
+        let part = if self.unseen.count > self.point_count() {
+            FLAG_PART
+        } else {
+            0
+        };
+        b.extend_from_slice(&(u32::from(hi) | (u32::from(ht) << 1) | part).to_le_bytes());
         b.extend_from_slice(&self.voxel_size().to_le_bytes());
         b.extend_from_slice(&(voxels.len() as u64).to_le_bytes());
         b.extend_from_slice(&self.point_count().to_le_bytes());
@@ -170,9 +180,11 @@ impl VoxelMap {
         // is allocated (a damaged count cannot ask for a huge vector), and in u128 so that no
         // count overflows the product.
         let flags = u32_at(12);
-        if flags & !3 != 0 {
+        let known = if version >= 3 { 3 | FLAG_PART } else { 3 };
+        if flags & !known != 0 {
             return Err(corrupt(format!("unknown header flags {flags:#x}")));
         }
+        let part = flags & FLAG_PART != 0;
         let (hi, ht) = (flags & 1 != 0, flags & 2 != 0);
         let rec = RECORD + if hi || ht { ATTR_RECORD } else { 0 };
         let voxel_size = f64_at(16);
@@ -207,27 +219,31 @@ impl VoxelMap {
         }
         // 5. Version 3's sums of the points inserted without a sensor origin (older files have
         // none: such points were not tracked).
-        let unseen = if version >= 3 {
-            let i128_at = |o: usize| {
-                let mut w = [0u8; 16];
-                w.copy_from_slice(&b[o..o + 16]);
-                i128::from_le_bytes(w)
-            };
-            let u = UnseenSums {
-                count: u64_at(HEADER_V2),
-                key_sum: [0, 1, 2].map(|a| i128_at(HEADER_V2 + 8 + 16 * a)),
-                offset_sum: [0, 1, 2].map(|a| f64_at(HEADER_V2 + 56 + 8 * a)),
-            };
-            if !u.offset_sum.iter().all(|v| v.is_finite()) || u.count > points {
-                return Err(corrupt(format!(
-                    "the sums of the points without a sensor are damaged ({} of {points} points)",
-                    u.count
+        let unseen =
+            if version >= 3 {
+                let i128_at = |o: usize| {
+                    let mut w = [0u8; 16];
+                    w.copy_from_slice(&b[o..o + 16]);
+                    i128::from_le_bytes(w)
+                };
+                let u = UnseenSums {
+                    count: u64_at(HEADER_V2),
+                    key_sum: [0, 1, 2].map(|a| i128_at(HEADER_V2 + 8 + 16 * a)),
+                    offset_sum: [0, 1, 2].map(|a| f64_at(HEADER_V2 + 56 + 8 * a)),
+                };
+                // A part of a partitioned map carries the whole map's unseen sums (more points
+                // than its own voxels hold); any other map's are a subset of its points.
+                if !u.offset_sum.iter().all(|v| v.is_finite()) || (u.count > points) != part {
+                    return Err(corrupt(format!(
+                    "the sums of the points without a sensor are damaged ({} of {points} points{})",
+                    u.count,
+                    if part { ", flagged as a part of a larger map" } else { "" }
                 )));
-            }
-            u
-        } else {
-            UnseenSums::default()
-        };
+                }
+                u
+            } else {
+                UnseenSums::default()
+            };
         // 6. The records: each key in range and strictly after the previous one (block-major
         // order; version 1 wrote (x, y, z) order), a count the exact sums allow, finite sums.
         // The counts must add up to the header's point count.

@@ -12,6 +12,7 @@ use mb_voxel_planes::{
     FillStrategy, MeshParams, PointAttributes, Polygon, TileId, Tiling, VoxelMap, WindowMode,
 };
 use nalgebra::Point3;
+use std::path::Path;
 
 /// Every parameter set whose halo differs, or whose solve reads other state.
 fn param_sets() -> Vec<MeshParams> {
@@ -83,7 +84,10 @@ fn check_tiles(map: &VoxelMap, params: &MeshParams, tile_blocks: u32, what: &str
     let mut union = Vec::with_capacity(whole.len());
     for t in &tiles {
         let sub = map.restrict(tiling, t.tile, halo).unwrap();
-        assert_eq!(sub.point_count(), t.points, "{what}");
+        // The restriction counts its halo's points too, so its bytes load as any map's.
+        assert!(sub.point_count() >= t.points, "{what}");
+        let loaded = VoxelMap::from_bytes(&sub.to_bytes(), Path::new("restricted")).unwrap();
+        assert_eq!(loaded.to_bytes(), sub.to_bytes(), "{what}");
         let got = sub.mesh_tile(tiling, t.tile, params).unwrap().polygons;
         let want = in_tile(&whole, tiling, t.tile);
         assert_eq!(
@@ -160,13 +164,20 @@ fn pieces_merged_at_their_owners_mesh_as_the_whole_map() {
     let params = MeshParams::default();
     let tiling = Tiling::new(2).unwrap();
     let halo = mb_voxel_planes::halo_blocks(&params);
-    // Each part built apart (as one input file on one worker), split by tile.
+    // Each part built apart (as one input file on one worker), split by tile; every piece and
+    // global part travels as bytes (another process, another machine) before it is merged.
+    let travel = |m: &VoxelMap, what: &str| VoxelMap::from_bytes(&m.to_bytes(), Path::new(what));
     let mut owners: std::collections::BTreeMap<TileId, VoxelMap> = Default::default();
     let mut globals = Vec::new();
+    let mut halo_only_pieces = 0;
     for part in &parts {
         let m = build(std::slice::from_ref(part), 0.25);
-        globals.push(m.global_part().unwrap());
+        globals.push(travel(&m.global_part().unwrap(), "global part").unwrap());
+        let own_tiles: Vec<TileId> = m.tiles(tiling).iter().map(|t| t.tile).collect();
         for (tile, piece) in m.split_tiles(tiling, halo).unwrap() {
+            halo_only_pieces += usize::from(!own_tiles.contains(&tile));
+            let piece = travel(&piece, "piece")
+                .unwrap_or_else(|e| panic!("tile {tile:?}'s piece does not load: {e}"));
             match owners.get_mut(&tile) {
                 Some(o) => o.merge(&piece).unwrap(),
                 None => {
@@ -175,14 +186,16 @@ fn pieces_merged_at_their_owners_mesh_as_the_whole_map() {
             }
         }
     }
+    assert!(
+        halo_only_pieces > 0,
+        "some piece must hold halo voxels only"
+    );
     let whole = whole_map.mesh(&params).polygons;
     let mut union = Vec::new();
-    let mut points = 0;
     for (tile, owner) in &mut owners {
         for g in &globals {
             owner.merge(g).unwrap();
         }
-        points += owner.point_count();
         // The owner holds exactly the whole map's restriction to its tile and halo.
         let restricted = whole_map.restrict(tiling, *tile, halo).unwrap();
         assert_eq!(owner.to_bytes(), restricted.to_bytes(), "tile {tile:?}");
@@ -190,7 +203,6 @@ fn pieces_merged_at_their_owners_mesh_as_the_whole_map() {
         assert_eq!(got, in_tile(&whole, tiling, *tile), "tile {tile:?}");
         union.extend(got);
     }
-    assert_eq!(points, whole_map.point_count());
     union.sort_by_key(|p| p.key);
     assert_eq!(records(&union), records(&whole));
 }
@@ -218,4 +230,33 @@ fn tiles_of_the_3dtk_sample_join_into_the_whole_mesh() {
         let n = check_tiles(&map, &params, tile_blocks, "3dtk sample");
         assert!(n > 1, "{n}");
     }
+}
+
+#[test]
+fn a_part_of_a_map_is_flagged_and_a_wrong_flag_is_damage() {
+    let whole = build(&synthetic_parts(), 0.25);
+    let global = whole.global_part().unwrap();
+    let flags = |b: &[u8]| u32::from_le_bytes([b[12], b[13], b[14], b[15]]);
+    let reseal = |mut b: Vec<u8>, flags: u32| {
+        b[12..16].copy_from_slice(&flags.to_le_bytes());
+        let body = b.len() - 8;
+        let c = mb_voxel_planes::io::checksum(&b[..body]);
+        b[body..].copy_from_slice(&c.to_le_bytes());
+        b
+    };
+    let part_flag = mb_voxel_planes::io::FLAG_PART;
+    // The whole map's unseen points are among its points: no flag, and a flag set is damage.
+    let b = whole.to_bytes();
+    assert_eq!(flags(&b) & part_flag, 0);
+    let wrong = reseal(b.clone(), flags(&b) | part_flag);
+    let e = VoxelMap::from_bytes(&wrong, Path::new("whole.map")).unwrap_err();
+    assert!(e.to_string().contains("whole.map"), "{e}");
+    // The global part carries the whole map's unseen sums and no point: flagged, and loads.
+    let g = global.to_bytes();
+    assert_ne!(flags(&g) & part_flag, 0);
+    let loaded = VoxelMap::from_bytes(&g, Path::new("global.map")).unwrap();
+    assert_eq!(loaded.to_bytes(), g);
+    let wrong = reseal(g.clone(), flags(&g) & !part_flag);
+    let e = VoxelMap::from_bytes(&wrong, Path::new("global.map")).unwrap_err();
+    assert!(e.to_string().contains("without a sensor"), "{e}");
 }

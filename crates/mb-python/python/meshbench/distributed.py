@@ -10,7 +10,7 @@ PCD, XYZ, 3DTK folders) over the workers of a ``dask.distributed`` client:
 2. per tile, an owner task merges the tile's pieces from every input and the inputs' global
    sums (``VoxelMap.merge`` adds exact sums, so the order of arrival does not matter), meshes
    the tile (``VoxelMap.mesh_tile``: exactly the single-process mesh's polygons in the tile)
-   and writes ``tile_I_J_K.ply`` atomically with a sidecar ``tile_I_J_K.json`` (the inputs'
+   and writes ``tile_I_J_K.ply`` (or ``.glb``, ``.obj``) atomically with a sidecar ``tile_I_J_K.json`` (the inputs'
    digest, the mesh's SHA-256);
 3. ``index.json`` (bounds, voxel/point/triangle counts per tile, the inputs with their sizes,
    the parameters, ``"complete": true``) is written last.
@@ -200,7 +200,8 @@ def _mesh_owner(
         "file": name,
         "bounds": {"min": list(bounds[0]), "max": list(bounds[1])} if bounds else None,
         "voxels": info[0]["voxels"] if info else 0,
-        "points": owner.point_count,
+        # The tile's own points (the owner's map counts its halo's too).
+        "points": info[0]["points"] if info else 0,
         "triangles": int(len(mesh.triangles)),
         "sha256": _sha256(path),
     }
@@ -249,15 +250,16 @@ def mesh_tiles(
 
     ``client`` is a ``dask.distributed.Client`` (default: the current one, or a new
     ``LocalCluster``'s). ``tile_blocks`` is the tile edge in blocks of 8 voxels (16 at 0.1 m:
-    12.8 m tiles). ``format`` is ``"ply"`` or ``"obj"``. ``params`` are the voxel-planes
+    12.8 m tiles). ``format`` is ``"ply"`` (binary), ``"glb"`` (glTF binary) or ``"obj"``,
+    written by the command line's writers. ``params`` are the voxel-planes
     parameters (``window``, ``fill``, ...), ``read_options`` those of :func:`meshbench.read`.
     The union of the tile meshes is the mesh one process makes of all inputs, polygon for
     polygon.
     """
     from dask.distributed import Client, default_client
 
-    if format not in ("ply", "obj"):
-        raise ValueError(f"format must be 'ply' or 'obj', not {format!r}")
+    if format not in ("ply", "glb", "obj"):
+        raise ValueError(f"format must be 'ply', 'glb' or 'obj', not {format!r}")
     files = [os.fspath(f) for f in files]
     if not files:
         raise ValueError("mesh_tiles: give at least one input file")

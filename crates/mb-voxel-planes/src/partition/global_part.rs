@@ -13,6 +13,6 @@ impl VoxelMap {
     /// # Errors
     /// As [`VoxelMap::restrict`].
     pub fn global_part(&self) -> Result<VoxelMap, VoxelMapError> {
-        self.rebuilt(0, true, Vec::new())
+        self.rebuilt(true, Vec::new())
     }
 }

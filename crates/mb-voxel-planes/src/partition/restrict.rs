@@ -14,7 +14,8 @@ impl VoxelMap {
     /// sums (the points inserted without a sensor origin, the attribute flags) kept whole, so
     /// that [`VoxelMap::mesh_tile`] of the result equals that of `self` when `halo` is at
     /// least [`crate::partition::halo_blocks`] of the parameters. Its point count is the
-    /// points of the tile's own voxels (so the counts of all tiles add up to the map's).
+    /// points its voxels hold, halo included (as in every map: the count is the sum of the
+    /// voxels' counts); [`VoxelMap::tiles`] counts the tile's own points.
     ///
     /// # Errors
     /// Only what rebuilding a map of this map's voxel size can give (nothing for a valid map).
@@ -27,31 +28,27 @@ impl VoxelMap {
         let (hi, ht) = self.has_attributes();
         let with_attrs = hi || ht;
         let mut parts: Vec<Part> = Vec::new();
-        let mut points = 0u64;
         for (bk, b) in self.sorted_blocks() {
             if !tiling.in_halo(bk, tile, halo) {
                 continue;
             }
-            let own = tiling.tile_of_block(bk) == tile;
             for ((l, st), j) in crate::block::mask_iter(&b.occ).zip(&b.stats).zip(0..) {
-                if own {
-                    points += u64::from(st.n);
-                }
                 let attrs = with_attrs.then(|| b.attrs.get(j).copied().unwrap_or_default());
                 parts.push((crate::block::key_at(bk, l), *st, attrs));
             }
         }
-        self.rebuilt(points, true, parts)
+        self.rebuilt(true, parts)
     }
 
-    /// A map of this one's voxel size and attribute flags holding `parts`, `points` points and,
-    /// with `global`, this map's unseen sums (else none).
+    /// A map of this one's voxel size and attribute flags holding `parts` (its point count the
+    /// sum of theirs, the invariant every map and map file keeps) and, with `global`, this
+    /// map's unseen sums (else none).
     pub(crate) fn rebuilt(
         &self,
-        points: u64,
         global: bool,
         parts: Vec<Part>,
     ) -> Result<VoxelMap, VoxelMapError> {
+        let points = parts.iter().map(|(_, st, _)| u64::from(st.n)).sum();
         let (hi, ht) = self.has_attributes();
         let unseen = if global {
             self.unseen

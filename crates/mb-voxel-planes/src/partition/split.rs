@@ -12,8 +12,9 @@ impl VoxelMap {
     /// `halo` blocks, the piece of those voxels (each voxel goes to its own tile and to every
     /// tile whose halo holds it), sorted by tile. The pieces carry the attribute flags but not
     /// the unseen sums (each would count them again): merge [`VoxelMap::global_part`] of every
-    /// part into each tile's owner. A piece's point count is the points of its own tile's
-    /// voxels, so the pieces' counts add up to the map's.
+    /// part into each tile's owner. A piece's point count is the points its voxels hold, halo
+    /// included, so a piece's bytes load as any map's and the pieces of one tile merged from
+    /// every part equal the whole map's [`VoxelMap::restrict`] to that tile, byte for byte.
     ///
     /// # Errors
     /// As [`VoxelMap::restrict`].
@@ -24,15 +25,10 @@ impl VoxelMap {
     ) -> Result<Vec<(TileId, VoxelMap)>, VoxelMapError> {
         let (hi, ht) = self.has_attributes();
         let with_attrs = hi || ht;
-        let mut pieces: BTreeMap<TileId, (u64, Vec<Part>)> = BTreeMap::new();
+        let mut pieces: BTreeMap<TileId, Vec<Part>> = BTreeMap::new();
         for (bk, b) in self.sorted_blocks() {
-            let own = tiling.tile_of_block(bk);
-            let block_points: u64 = b.stats.iter().map(|s| u64::from(s.n)).sum();
             for tile in tiling.tiles_near_block(bk, halo) {
-                let (points, parts) = pieces.entry(tile).or_default();
-                if tile == own {
-                    *points += block_points;
-                }
+                let parts = pieces.entry(tile).or_default();
                 for ((l, st), j) in crate::block::mask_iter(&b.occ).zip(&b.stats).zip(0..) {
                     let attrs = with_attrs.then(|| b.attrs.get(j).copied().unwrap_or_default());
                     parts.push((crate::block::key_at(bk, l), *st, attrs));
@@ -41,7 +37,7 @@ impl VoxelMap {
         }
         pieces
             .into_iter()
-            .map(|(tile, (points, parts))| Ok((tile, self.rebuilt(points, false, parts)?)))
+            .map(|(tile, parts)| Ok((tile, self.rebuilt(false, parts)?)))
             .collect()
     }
 }
