@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The Python package's CI: a fresh venv, maturin + pytest + numpy + dask[distributed] (the
-# `meshbench[distributed]` extra, for the distributed tests) from PyPI, the package built
-# and installed from this folder, the command-line binary the tests compare against, pytest.
+# The Python package's CI: a fresh venv, maturin + pytest + pytest-timeout (no distributed
+# test may hang) + numpy + dask[distributed] (the `meshbench[distributed]` extra, for the
+# distributed tests) from PyPI, the package built and installed from this folder, the
+# command-line binary the tests compare against, pytest.
 # Needs python3 (>= 3.9, with venv) and the Rust toolchain. Reuses the workspace's target/
 # (CARGO_TARGET_DIR): the first run compiles the workspace in release once, later runs only
 # relink. The command line is built together with mb-python (`-p meshbench -p mb-python`) so
@@ -18,7 +19,7 @@ python3 -m venv "$venv"
 # shellcheck disable=SC1091
 . "$venv/bin/activate"
 python -m pip install --quiet --upgrade pip
-python -m pip install --quiet "maturin>=1.5,<2" pytest numpy "dask[distributed]>=2023.1"
+python -m pip install --quiet "maturin>=1.5,<2" pytest "pytest-timeout>=2.1" numpy "dask[distributed]>=2024.1"
 
 # The Cargo profile of the wheel and of the command line: release for users; the workspace CI
 # passes MESHBENCH_PY_PROFILE=dev to reuse the test build (the results are the same bytes).

@@ -4,6 +4,7 @@ and no complete index, a rerun redoes only the missing tiles."""
 
 import json
 import os
+import signal
 
 import numpy as np
 import pytest
@@ -16,6 +17,9 @@ from meshbench.distributed import InputError, mesh_tiles  # noqa: E402
 from conftest import ROOT  # noqa: E402
 
 LONE_STAR = ROOT.parent / "shared" / "data" / "real-dev" / "lone-star.laz"
+
+# No distributed test may hang: each fails after this many seconds (pytest-timeout).
+pytestmark = pytest.mark.timeout(150)
 
 
 def cluster(n):
@@ -55,12 +59,13 @@ def check_against_single_process(index, out, files, voxel_size, tmp_path):
     tb = index["tile_blocks"]
     assert [e["tile"] for e in index["tiles"]] == [list(t["tile"]) for t in whole.tiles(tb)]
     assert index["points"] == whole.point_count and index["voxels"] == len(whole)
+    assert sum(e["points"] for e in index["tiles"]) == whole.point_count
     parts = []
     for e in index["tiles"]:
         got = (out / e["file"]).read_bytes()
         want = whole.mesh_tile(tuple(e["tile"]), tb)
         want.georef_offset = index["georef_offset"]
-        ref = tmp_path / "ref.ply"
+        ref = tmp_path / ("ref." + index["format"])
         want.write(ref)
         assert got == ref.read_bytes(), e["tile"]
         parts.append(meshbench.read_mesh(out / e["file"]))
@@ -130,31 +135,33 @@ def test_lone_star_in_four_files_equals_the_single_process_mesh(
 def test_a_killed_worker_gives_the_identical_result(sample, tmp_path):
     marker = tmp_path / "killed-once"
 
-    class KillFirstIngest(distributed.WorkerPlugin):
-        """Kills its worker process when an ingest task first starts executing."""
+    class KillAtFirstTile(distributed.WorkerPlugin):
+        """Kills its worker process (SIGKILL) when the run's first tile task starts on it: the
+        ingest results that worker held are lost with it and must be recomputed."""
 
         def __init__(self, marker):
             self.marker = str(marker)
 
         def transition(self, key, start, finish, **kwargs):
             name = key if isinstance(key, str) else str(key)
-            if finish == "executing" and "meshbench-ingest" in name:
-                if not os.path.exists(self.marker):
-                    open(self.marker, "w").close()
-                    os._exit(1)
+            if finish == "executing" and "meshbench-tile" in name:
+                try:
+                    # O_EXCL: only the first worker to get here dies.
+                    os.close(os.open(self.marker, os.O_CREAT | os.O_EXCL | os.O_WRONLY))
+                except FileExistsError:
+                    return
+                os.kill(os.getpid(), signal.SIGKILL)
 
     with cluster(2) as c, distributed.Client(c) as cl:
-        clean = mesh_tiles([sample], tmp_path / "clean", 0.2, client=cl, tile_blocks=4)
-        if hasattr(cl, "register_plugin"):
-            cl.register_plugin(KillFirstIngest(marker))
-        else:
-            cl.register_worker_plugin(KillFirstIngest(marker))
-        faulty = mesh_tiles([sample], tmp_path / "faulty", 0.2, client=cl, tile_blocks=4)
+        clean = mesh_tiles([sample], tmp_path / "clean", 0.2, client=cl, tile_blocks=4, format="glb")
+        cl.register_plugin(KillAtFirstTile(marker))
+        faulty = mesh_tiles([sample], tmp_path / "faulty", 0.2, client=cl, tile_blocks=4, format="glb")
     assert marker.exists(), "the plugin did not kill a worker"
     assert faulty["tiles"] == clean["tiles"]
     for e in clean["tiles"]:
         a = (tmp_path / "clean" / e["file"]).read_bytes()
         assert a == (tmp_path / "faulty" / e["file"]).read_bytes()
+    check_against_single_process(faulty, tmp_path / "faulty", [sample], 0.2, tmp_path)
 
 
 def test_a_bad_file_stops_the_run_naming_it(sample, tmp_path):
