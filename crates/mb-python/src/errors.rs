@@ -34,6 +34,16 @@ pub fn io_error(e: IoError) -> PyErr {
     }
 }
 
+/// A compact map file's error (`path` names the file for a damaged one).
+pub fn compact_error(e: mb_voxel_planes::compact::CompactError, path: &str) -> PyErr {
+    match &e {
+        mb_voxel_planes::compact::CompactError::Io { source, .. } => {
+            os_error(source.kind(), e.to_string())
+        }
+        _ => PyValueError::new_err(format!("{path}: {e}")),
+    }
+}
+
 /// A GLB reader's or writer's error.
 pub fn gltf_error(e: mb_gltf::GltfError) -> PyErr {
     let kind = match &e {

@@ -4,6 +4,7 @@
 use std::path::Path;
 
 use mb_core::{MeshOutput, MesherSettings};
+use mb_voxel_planes::compact::{CompactMap, CompactParams};
 use mb_voxel_planes::{TileId, Tiling, VoxelMap};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -144,6 +145,31 @@ pub fn mesh_tile<'py>(
             georef_offset: nalgebra::Vector3::zeros(),
         },
     )
+}
+
+/// `compact_tile`: the `.vpz` bytes (`mb_voxel_planes::compact`, default quantisation) of the
+/// planes of the voxels in `tile`, solved as `mesh_tile` solves them (tile and halo), with
+/// `georef_offset` as the file's offset to the world frame.
+pub fn compact_tile<'py>(
+    py: Python<'py>,
+    m: &PyVoxelMap,
+    tile: (i32, i32, i32),
+    tile_blocks: u32,
+    georef_offset: [f64; 3],
+) -> PyResult<Bound<'py, PyBytes>> {
+    let t = tiling(tile_blocks)?;
+    let (map, params, id) = (m.map.map(), &m.params, tile_id(tile));
+    let bytes = detached(py, || {
+        let sub = map.restrict(t, id, mb_voxel_planes::halo_blocks(params))?;
+        let quant = CompactParams::default();
+        let mut compact = CompactMap::from_map(&sub, params, &quant);
+        // The halo's planes were solved without their own halos: only the tile's are kept.
+        compact.voxels.retain(|v| t.tile_of(v.key) == id);
+        compact.georef_offset = georef_offset;
+        Ok::<_, mb_voxel_planes::VoxelMapError>(compact.to_bytes(quant.zstd_level))
+    })?
+    .map_err(|e| map_error(e, PREFIX))?;
+    Ok(PyBytes::new(py, &bytes))
 }
 
 /// `tiles`: one dict per tile with a voxel (`tile`, `voxels`, `points`, `blocks`, `bounds`

@@ -9,7 +9,9 @@ use pyo3::prelude::*;
 
 use crate::arrays::origin_arg;
 use crate::cloud::Cloud;
-use crate::errors::{gltf_error, io_error};
+use mb_voxel_planes::compact::CompactMap;
+
+use crate::errors::{compact_error, gltf_error, io_error};
 use crate::interrupt::interruptible;
 use crate::mesh_arrays::{mesh_dict, mesh_from_py, wrap_mesh};
 
@@ -70,13 +72,18 @@ fn extension(path: &Path) -> Option<String> {
 
 /// Read a triangle mesh from a PLY file (meshbench's own, or PCL's, VTK's, Open3D's): polygons
 /// are fan-triangulated; face normals, colours and scalar face properties are kept. A `.glb`
-/// (glTF binary) is read by mb-gltf, in world coordinates (node transforms applied).
+/// (glTF binary) is read by mb-gltf, in world coordinates (node transforms applied); a `.vpz`
+/// (compact voxel-planes map) is decoded to its polygons' triangles.
 #[pyfunction]
 pub fn read_mesh(py: Python<'_>, path: PathBuf) -> PyResult<Bound<'_, PyAny>> {
-    let mesh = if extension(&path).as_deref() == Some("glb") {
-        interruptible(py, move || mb_gltf::read_glb(&path))?.map_err(gltf_error)?
-    } else {
-        interruptible(py, move || mb_io::read_mesh_ply(&path))?.map_err(io_error)?
+    let mesh = match extension(&path).as_deref() {
+        Some("glb") => interruptible(py, move || mb_gltf::read_glb(&path))?.map_err(gltf_error)?,
+        Some("vpz") => {
+            let shown = path.display().to_string();
+            interruptible(py, move || CompactMap::load(&path).map(|c| c.to_triangle_mesh()))?
+                .map_err(|e| compact_error(e, &shown))?
+        }
+        _ => interruptible(py, move || mb_io::read_mesh_ply(&path))?.map_err(io_error)?,
     };
     wrap_mesh(py, mesh_dict(py, mesh)?)
 }

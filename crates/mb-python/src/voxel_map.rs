@@ -291,6 +291,21 @@ impl PyVoxelMap {
         map_tiles::mesh_tile(py, self, tile, tile_blocks)
     }
 
+    /// The compact `.vpz` bytes of tile `(i, j, k)`'s planes (those `mesh_tile` solves, lossily
+    /// quantised as `meshbench mesh -o map.vpz` does; `meshbench convert` decodes them), with
+    /// `georef_offset` as the file's offset to the world frame.
+    #[pyo3(signature = (tile, tile_blocks, georef_offset=(0.0, 0.0, 0.0)))]
+    fn compact_tile<'py>(
+        &self,
+        py: Python<'py>,
+        tile: (i32, i32, i32),
+        tile_blocks: u32,
+        georef_offset: (f64, f64, f64),
+    ) -> PyResult<Bound<'py, PyBytes>> {
+        let (x, y, z) = georef_offset;
+        map_tiles::compact_tile(py, self, tile, tile_blocks, [x, y, z])
+    }
+
     /// The tiles holding a voxel: a list of dicts with `tile`, `voxels`, `points`, `blocks`
     /// and `bounds` (metres), sorted by tile.
     fn tiles<'py>(&self, py: Python<'py>, tile_blocks: u32) -> PyResult<Vec<Bound<'py, PyDict>>> {

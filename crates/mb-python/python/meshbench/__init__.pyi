@@ -234,6 +234,13 @@ class VoxelMap:
         """No voxels; the map's global sums (unseen points, attribute flags)."""
     def mesh_tile(self, tile: Tuple[int, int, int], tile_blocks: int) -> Mesh:
         """The whole mesh's triangles in one tile."""
+    def compact_tile(
+        self,
+        tile: Tuple[int, int, int],
+        tile_blocks: int,
+        georef_offset: Tuple[float, float, float] = ...,
+    ) -> bytes:
+        """The .vpz bytes of one tile's planes."""
     def tiles(self, tile_blocks: int) -> List[Dict[str, Any]]:
         """The occupied tiles with counts and bounds."""
     def __len__(self) -> int:

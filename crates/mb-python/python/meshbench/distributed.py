@@ -10,7 +10,7 @@ PCD, XYZ, 3DTK folders) over the workers of a ``dask.distributed`` client:
 2. per tile, an owner task merges the tile's pieces from every input and the inputs' global
    sums (``VoxelMap.merge`` adds exact sums, so the order of arrival does not matter), meshes
    the tile (``VoxelMap.mesh_tile``: exactly the single-process mesh's polygons in the tile)
-   and writes ``tile_I_J_K.ply`` (or ``.glb``, ``.obj``) atomically with a sidecar ``tile_I_J_K.json`` (the inputs'
+   and writes ``tile_I_J_K.ply`` (or ``.glb``, ``.obj``, ``.vpz``) atomically with a sidecar ``tile_I_J_K.json`` (the inputs'
    digest, the mesh's SHA-256);
 3. ``index.json`` (bounds, voxel/point/triangle counts per tile, the inputs with their sizes,
    the parameters, ``"complete": true``) is written last.
@@ -192,7 +192,10 @@ def _mesh_owner(
     mesh.georef_offset = list(georef_offset)
     name = _tile_name(tile, fmt)
     path = os.path.join(out_dir, name)
-    mesh.write(path)
+    if fmt == "vpz":
+        _atomic_write(path, owner.compact_tile(tile, tile_blocks, tuple(georef_offset)))
+    else:
+        mesh.write(path)
     info = [t for t in owner.tiles(tile_blocks) if tuple(t["tile"]) == tuple(tile)]
     bounds = info[0]["bounds"] if info else None
     entry = {
@@ -251,15 +254,16 @@ def mesh_tiles(
     ``client`` is a ``dask.distributed.Client`` (default: the current one, or a new
     ``LocalCluster``'s). ``tile_blocks`` is the tile edge in blocks of 8 voxels (16 at 0.1 m:
     12.8 m tiles). ``format`` is ``"ply"`` (binary), ``"glb"`` (glTF binary) or ``"obj"``,
-    written by the command line's writers. ``params`` are the voxel-planes
+    written by the command line's writers, or ``"vpz"``, the compact map file of the tile's
+    planes (``VoxelMap.compact_tile``; the index still counts the mesh's triangles). ``params`` are the voxel-planes
     parameters (``window``, ``fill``, ...), ``read_options`` those of :func:`meshbench.read`.
     The union of the tile meshes is the mesh one process makes of all inputs, polygon for
     polygon.
     """
     from dask.distributed import Client, default_client
 
-    if format not in ("ply", "glb", "obj"):
-        raise ValueError(f"format must be 'ply', 'glb' or 'obj', not {format!r}")
+    if format not in ("ply", "glb", "obj", "vpz"):
+        raise ValueError(f"format must be 'ply', 'glb', 'obj' or 'vpz', not {format!r}")
     files = [os.fspath(f) for f in files]
     if not files:
         raise ValueError("mesh_tiles: give at least one input file")

@@ -121,3 +121,33 @@ def meshbench_real(name):
     if not p.exists():
         pytest.skip(f"{p} is absent: skipping the real-data check")
     return p
+
+
+def triangle_rows(mesh):
+    """The triangles as rows of their 9 vertex coordinates, sorted."""
+    a = mesh.vertices[mesh.triangles].reshape(len(mesh.triangles), -1)
+    return a[np.lexsort(a.T[::-1])]
+
+
+def test_compact_tiles_decode_to_the_whole_maps_planes(tmp_path):
+    whole = built(sweeps())
+
+    def decoded(tile_blocks):
+        rows = []
+        for t in whole.tiles(tile_blocks):
+            f = tmp_path / "tile_{}_{}_{}.vpz".format(*t["tile"])
+            f.write_bytes(whole.compact_tile(t["tile"], tile_blocks, (10.0, 0.0, 0.0)))
+            m = meshbench.read_mesh(f)
+            rows.append(triangle_rows(m))
+        union = np.concatenate(rows)
+        return union[np.lexsort(union.T[::-1])]
+
+    # Tiles so large that the map lies in the tiles around the origin, against small ones: the
+    # planes of a voxel are quantised alone, so both decode to the same triangles.
+    small, large = decoded(2), decoded(1 << 20)
+    assert len(small) > 0
+    np.testing.assert_array_equal(small, large)
+    with pytest.raises(ValueError, match="broken.vpz"):
+        bad = tmp_path / "broken.vpz"
+        bad.write_bytes(whole.compact_tile((0, 0, 0), 2)[:40])
+        meshbench.read_mesh(bad)
