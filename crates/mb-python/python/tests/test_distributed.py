@@ -69,7 +69,10 @@ def check_against_single_process(index, out, files, voxel_size, tmp_path):
         want.write(ref)
         assert got == ref.read_bytes(), e["tile"]
         parts.append(meshbench.read_mesh(out / e["file"]))
-    full = whole.mesh()
+    # The whole mesh through the same writer and reader (PLY stores float32 vertices).
+    full_path = tmp_path / ("full." + index["format"])
+    whole.mesh().write(full_path)
+    full = meshbench.read_mesh(full_path)
     union = np.concatenate([triangle_records(p) for p in parts])
     np.testing.assert_array_equal(union[np.lexsort(union.T[::-1])], triangle_records(full))
     assert index["triangles"] == len(full.triangles)
