@@ -69,8 +69,11 @@ def check_against_single_process(index, out, files, voxel_size, tmp_path):
         want.write(ref)
         assert got == ref.read_bytes(), e["tile"]
         parts.append(meshbench.read_mesh(out / e["file"]))
+    if index["format"] != "ply":
+        # A GLB stores float32 vertices relative to its own mesh's centre: no exact union.
+        return
     # The whole mesh through the same writer and reader (PLY stores float32 vertices).
-    full_path = tmp_path / ("full." + index["format"])
+    full_path = tmp_path / "full.ply"
     whole.mesh().write(full_path)
     full = meshbench.read_mesh(full_path)
     union = np.concatenate([triangle_records(p) for p in parts])
