@@ -27,6 +27,9 @@
 //! halo holds it, with the global sums left out; [`VoxelMap::global_part`](crate::VoxelMap::global_part) carries those sums
 //! alone. Merging, at a tile's owner, the tile's pieces from every part and every part's
 //! global part ([`VoxelMap::merge`](crate::VoxelMap::merge), exact) gives the whole map restricted to the tile.
+//! Every one of these parts counts the points its voxels hold and travels as any map's bytes
+//! ([`VoxelMap::to_bytes`](crate::VoxelMap::to_bytes)); one whose unseen sums (the whole
+//! map's) exceed that count is flagged in the file ([`crate::io::FLAG_PART`]).
 
 mod global_part;
 mod mesh_tile;
