@@ -81,7 +81,7 @@ def dask_run(files, out, workers):
     from dask.distributed import Client, LocalCluster
 
     with LocalCluster(
-        n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None
+        n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0"
     ) as c, Client(c) as client:
         client.run(lambda: meshbench.set_threads(1))
         t0 = time.perf_counter()

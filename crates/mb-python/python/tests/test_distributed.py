@@ -24,7 +24,7 @@ pytestmark = pytest.mark.timeout(150)
 
 def cluster(n):
     return distributed.LocalCluster(
-        n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None
+        n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0"
     )
 
 

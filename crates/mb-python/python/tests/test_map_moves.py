@@ -52,7 +52,7 @@ def test_tiles_pieces_and_owners_give_the_whole_mesh():
     parts = sweeps()
     whole = built(parts)
     full = whole.mesh()
-    tb = 2
+    tb = 4
     tiles = whole.tiles(tb)
     assert len(tiles) > 4 and sum(t["voxels"] for t in tiles) == len(whole)
     # Owners merged from per-part pieces plus every part's global part.
@@ -144,7 +144,7 @@ def test_compact_tiles_decode_to_the_whole_maps_planes(tmp_path):
 
     # Tiles so large that the map lies in the tiles around the origin, against small ones: the
     # planes of a voxel are quantised alone, so both decode to the same triangles.
-    small, large = decoded(2), decoded(1 << 20)
+    small, large = decoded(4), decoded(1 << 20)
     assert len(small) > 0
     np.testing.assert_array_equal(small, large)
     with pytest.raises(ValueError, match="broken.vpz"):
