@@ -80,8 +80,10 @@ pub fn read_mesh(py: Python<'_>, path: PathBuf) -> PyResult<Bound<'_, PyAny>> {
         Some("glb") => interruptible(py, move || mb_gltf::read_glb(&path))?.map_err(gltf_error)?,
         Some("vpz") => {
             let shown = path.display().to_string();
-            interruptible(py, move || CompactMap::load(&path).map(|c| c.to_triangle_mesh()))?
-                .map_err(|e| compact_error(e, &shown))?
+            interruptible(py, move || {
+                CompactMap::load(&path).map(|c| c.to_triangle_mesh())
+            })?
+            .map_err(|e| compact_error(e, &shown))?
         }
         _ => interruptible(py, move || mb_io::read_mesh_ply(&path))?.map_err(io_error)?,
     };
