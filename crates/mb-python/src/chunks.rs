@@ -18,6 +18,7 @@ use pyo3::types::PyTuple;
 use crate::arrays::{column, origin_arg, rows3};
 use crate::errors::io_error;
 use crate::mesh_arrays::offset_to_py;
+use crate::read::input_format;
 
 /// An iterator over the point chunks of one input (see the module doc). Each item is a tuple
 /// `(positions, scan_name, scan_index, sensor_origin, intensity, temperature, georef_offset,
@@ -60,16 +61,8 @@ pub fn read_chunks(
             "read_chunks: chunk_points must be at least 1",
         ));
     }
-    let format = match format {
-        None => None,
-        Some(name) => Some(mb_io::InputFormat::from_name(name).ok_or_else(|| {
-            PyValueError::new_err(format!(
-                "unknown format `{name}`: give one of ply, pcd, xyz (txt, csv, pts), las (laz), raw, 3dtk"
-            ))
-        })?),
-    };
     let options = ReadOptions {
-        format,
+        format: input_format(format)?,
         columns,
         start: None,
         end: None,

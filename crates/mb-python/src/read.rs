@@ -37,16 +37,8 @@ pub fn read(
     reflectance_is_temperature: bool,
     sensor_origin: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Cloud> {
-    let format = match format {
-        None => None,
-        Some(name) => Some(mb_io::InputFormat::from_name(name).ok_or_else(|| {
-            PyValueError::new_err(format!(
-                "unknown format `{name}`: give one of ply, pcd, xyz (txt, csv, pts), las (laz), raw, 3dtk"
-            ))
-        })?),
-    };
     let options = mb_io::ReadOptions {
-        format,
+        format: input_format(format)?,
         columns,
         start,
         end,
@@ -61,6 +53,19 @@ pub fn read(
         PyErr::warn(py, &py.get_type::<PyUserWarning>(), &message, 1)?;
     }
     Ok(Cloud::new(loaded))
+}
+
+/// The input format a `format=` keyword names (`None`: decided by the path).
+pub fn input_format(format: Option<&str>) -> PyResult<Option<mb_io::InputFormat>> {
+    format
+        .map(|name| {
+            mb_io::InputFormat::from_name(name).ok_or_else(|| {
+                PyValueError::new_err(format!(
+                    "unknown format `{name}`: give one of ply, pcd, xyz (txt, csv, pts), las (laz), raw, 3dtk"
+                ))
+            })
+        })
+        .transpose()
 }
 
 /// The lower-cased extension of `path`.
