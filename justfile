@@ -29,9 +29,14 @@ datasets:
 fetch name:
     cargo run --release -p meshbench -- datasets fetch {{name}}
 
-# Run every test (the command CI runs)
+# Run every Rust test
 test:
     cargo test --workspace --locked
+
+# Run every test: the Rust tests, the Python package's (a fresh venv: maturin, pytest, numpy, Dask from PyPI) and the real-browser tests (Debian chromium, npm ci) — the command CI runs
+test-all: test
+    MESHBENCH_PY_PROFILE=dev bash crates/mb-python/ci.sh
+    MESHBENCH_BIN={{justfile_directory()}}/target/debug/meshbench bash scripts/browser-tests.sh
 
 # The real-browser tests of report.html and `meshbench view` (chromium + npm; skip with a notice without them)
 browser-test:
