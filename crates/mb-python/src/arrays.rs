@@ -204,6 +204,8 @@ pub struct FinitePoints {
     pub intensity: Option<Vec<f32>>,
     /// Their temperatures, if given.
     pub temperature: Option<Vec<f32>>,
+    /// Their colours, if given.
+    pub colour: Option<Vec<mb_core::Rgb>>,
     /// How many points were dropped.
     pub dropped: usize,
 }
@@ -213,24 +215,31 @@ pub fn keep_finite(
     points: &[Point3<f64>],
     intensity: Option<&[f32]>,
     temperature: Option<&[f32]>,
+    colour: Option<&[mb_core::Rgb]>,
 ) -> FinitePoints {
-    let finite = |p: &Point3<f64>| p.x.is_finite() && p.y.is_finite() && p.z.is_finite();
-    let pick = |values: Option<&[f32]>| {
-        values.map(|v| {
-            v.iter()
-                .zip(points)
-                .filter(|(_, p)| finite(p))
-                .map(|(x, _)| *x)
-                .collect::<Vec<f32>>()
-        })
-    };
     let kept: Vec<Point3<f64>> = points.iter().copied().filter(finite).collect();
     FinitePoints {
         dropped: points.len() - kept.len(),
         points: kept,
-        intensity: pick(intensity),
-        temperature: pick(temperature),
+        intensity: intensity.map(|v| at_finite(v, points)),
+        temperature: temperature.map(|v| at_finite(v, points)),
+        colour: colour.map(|v| at_finite(v, points)),
     }
+}
+
+/// Whether every coordinate of `p` is finite.
+fn finite(p: &Point3<f64>) -> bool {
+    p.x.is_finite() && p.y.is_finite() && p.z.is_finite()
+}
+
+/// The values of `values` whose point in `points` is finite.
+fn at_finite<T: Copy>(values: &[T], points: &[Point3<f64>]) -> Vec<T> {
+    values
+        .iter()
+        .zip(points)
+        .filter(|(_, p)| finite(p))
+        .map(|(x, _)| *x)
+        .collect()
 }
 
 /// The error for a non-finite point when `strict_nonfinite` is set (the readers' wording).

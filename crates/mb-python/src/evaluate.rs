@@ -148,7 +148,7 @@ pub fn evaluate<'py>(
         match first_nonfinite(slice) {
             None => slice.to_vec(),
             Some(_) => {
-                let finite = keep_finite(slice, None, None);
+                let finite = keep_finite(slice, None, None, None);
                 warn_dropped(py, "points", finite.dropped)?;
                 finite.points
             }

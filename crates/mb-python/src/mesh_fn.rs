@@ -52,12 +52,13 @@ fn ensemble_of(py: Python<'_>, scan: &ScanRef<'_>, strict_nonfinite: bool) -> Py
     let cloud = match first_nonfinite(scan.points) {
         Some(index) if strict_nonfinite => return Err(nonfinite_error(scan.name, index)),
         Some(_) => {
-            let finite = keep_finite(scan.points, scan.intensity, scan.temperature);
+            let finite = keep_finite(scan.points, scan.intensity, scan.temperature, scan.colour);
             warn_dropped(py, scan.name, finite.dropped)?;
             PointCloud {
                 positions: finite.points,
                 intensity: finite.intensity,
                 temperature: finite.temperature,
+                color: finite.colour,
                 ..PointCloud::default()
             }
         }
@@ -65,6 +66,7 @@ fn ensemble_of(py: Python<'_>, scan: &ScanRef<'_>, strict_nonfinite: bool) -> Py
             positions: scan.points.to_vec(),
             intensity: scan.intensity.map(<[f32]>::to_vec),
             temperature: scan.temperature.map(<[f32]>::to_vec),
+            color: scan.colour.map(<[mb_core::Rgb]>::to_vec),
             ..PointCloud::default()
         },
     };

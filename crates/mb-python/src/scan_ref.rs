@@ -24,6 +24,8 @@ pub struct ScanRef<'a> {
     pub intensity: Option<&'a [f32]>,
     /// Temperature per point.
     pub temperature: Option<&'a [f32]>,
+    /// Colour per point.
+    pub colour: Option<&'a [mb_core::Rgb]>,
 }
 
 impl<'a> ScanRef<'a> {
@@ -35,6 +37,7 @@ impl<'a> ScanRef<'a> {
             origin: scan.sensor_origin_in_world,
             intensity: scan.cloud.intensity.as_deref(),
             temperature: scan.cloud.temperature.as_deref(),
+            colour: scan.cloud.color.as_deref(),
         }
     }
 
@@ -53,7 +56,7 @@ impl<'a> ScanRef<'a> {
         PointAttributes {
             intensity: self.intensity,
             temperature: self.temperature,
-            colour: None,
+            colour: self.colour,
         }
     }
 }
@@ -96,6 +99,7 @@ impl<'py> ScanArrays<'py> {
                 .as_ref()
                 .map(Scalars::as_slice)
                 .transpose()?,
+            colour: None,
         })
     }
 }
@@ -119,7 +123,7 @@ pub fn insert_finite<T: Send, E: Send>(
     if strict_nonfinite {
         return Err(nonfinite_error(scan.name, index));
     }
-    let finite = keep_finite(scan.points, scan.intensity, scan.temperature);
+    let finite = keep_finite(scan.points, scan.intensity, scan.temperature, scan.colour);
     warn_dropped(py, scan.name, finite.dropped)?;
     let finite_scan = ScanRef {
         name: scan.name,
@@ -127,6 +131,7 @@ pub fn insert_finite<T: Send, E: Send>(
         origin: scan.origin,
         intensity: finite.intensity.as_deref(),
         temperature: finite.temperature.as_deref(),
+        colour: finite.colour.as_deref(),
     };
     detached(py, || insert(&finite_scan))
 }
