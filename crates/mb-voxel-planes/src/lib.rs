@@ -21,8 +21,9 @@
 //! [`partition::halo_blocks`]); `compact` (the `.vpz` file: quantised planes and deltas) |
 //! `mesher` (the harness's meshers, one batch path on borrowed scans: [`VoxelPlanesBatch`]).
 //!
-//! Throughput: on one core of the project's 2-core VM about 37 M points/s ingested and 3 M
-//! voxels/s meshed (the simulated hall of [`scene`], s = 0.1 m;
+//! Throughput: on the project's 2-core VM about 19 M points/s ingested on one thread (37 M on
+//! two) and 0.85 M voxels/s meshed on one thread, polygons bounded by their points (the
+//! simulated hall of [`scene`], s = 0.1 m;
 //! `cargo bench -p mb-voxel-planes --bench voxel_planes -- 'ingest|mesh'`; figures and their
 //! history in `benches/README.md`).
 //!
