@@ -1,5 +1,6 @@
 //! A map restricted to one tile and its halo.
 
+use crate::block::Block;
 use crate::error::VoxelMapError;
 use crate::key::VoxelKey;
 use crate::map::VoxelMap;
@@ -8,6 +9,14 @@ use crate::stats::{AttrSums, VoxelStats};
 
 /// One voxel as [`VoxelMap::from_parts`] takes it.
 pub(crate) type Part = (VoxelKey, VoxelStats, Option<AttrSums>);
+
+/// Append the voxels of block `bk` to `parts`, with their attribute sums when `with_attrs`.
+pub(crate) fn push_block_parts(parts: &mut Vec<Part>, bk: VoxelKey, b: &Block, with_attrs: bool) {
+    for ((l, st), j) in crate::block::mask_iter(&b.occ).zip(&b.stats).zip(0..) {
+        let attrs = with_attrs.then(|| b.attrs.get(j).copied().unwrap_or_default());
+        parts.push((crate::block::key_at(bk, l), *st, attrs));
+    }
+}
 
 impl VoxelMap {
     /// The voxels of this map in `tile` and within `halo` blocks of it, with the map's global
@@ -28,12 +37,8 @@ impl VoxelMap {
         let with_attrs = self.keeps_attrs();
         let mut parts: Vec<Part> = Vec::new();
         for (bk, b) in self.sorted_blocks() {
-            if !tiling.in_halo(bk, tile, halo) {
-                continue;
-            }
-            for ((l, st), j) in crate::block::mask_iter(&b.occ).zip(&b.stats).zip(0..) {
-                let attrs = with_attrs.then(|| b.attrs.get(j).copied().unwrap_or_default());
-                parts.push((crate::block::key_at(bk, l), *st, attrs));
+            if tiling.in_halo(bk, tile, halo) {
+                push_block_parts(&mut parts, bk, b, with_attrs);
             }
         }
         self.rebuilt(true, parts)

@@ -4,7 +4,7 @@ use std::collections::BTreeMap;
 
 use crate::error::VoxelMapError;
 use crate::map::VoxelMap;
-use crate::partition::restrict::Part;
+use crate::partition::restrict::{push_block_parts, Part};
 use crate::partition::tiling::{TileId, Tiling};
 
 impl VoxelMap {
@@ -27,11 +27,7 @@ impl VoxelMap {
         let mut pieces: BTreeMap<TileId, Vec<Part>> = BTreeMap::new();
         for (bk, b) in self.sorted_blocks() {
             for tile in tiling.tiles_near_block(bk, halo) {
-                let parts = pieces.entry(tile).or_default();
-                for ((l, st), j) in crate::block::mask_iter(&b.occ).zip(&b.stats).zip(0..) {
-                    let attrs = with_attrs.then(|| b.attrs.get(j).copied().unwrap_or_default());
-                    parts.push((crate::block::key_at(bk, l), *st, attrs));
-                }
+                push_block_parts(pieces.entry(tile).or_default(), bk, b, with_attrs);
             }
         }
         pieces
