@@ -1,17 +1,14 @@
-// The viewer's two materials, as cheap as software WebGL can draw: the colour of a face times
-// a fixed light from the upper front in view space, computed per vertex (the normal is the
-// face's, so the shading is flat), both sides alike; no shadows, no per-pixel lighting. The
-// colours are sRGB bytes written as they are.
+// The viewer's two materials, as cheap as software WebGL can draw: a colour per vertex written
+// as it is (sRGB bytes), no lighting in the shaders. A face's shading is baked into its colour
+// when a colour mode is filled (scene.js, `shade`): a fixed light in the scene's frame, so the
+// vertex shader only transforms positions.
 import * as THREE from 'three';
 
 const FACES_VERTEX = `
 attribute vec4 faceColor;
 varying vec3 vColor;
 void main() {
-  vec3 n = normalize(normalMatrix * normal);
-  // |n . l|: a face seen from behind is lit as from the front (open surfaces, either winding)
-  float lit = 0.38 + 0.62 * abs(dot(n, normalize(vec3(0.3, 0.5, 1.0))));
-  vColor = faceColor.rgb * lit;
+  vColor = faceColor.rgb;
   gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
 }`;
 

@@ -1,7 +1,8 @@
 // A mesh of the page: its glTF binary (mb-gltf: POSITION relative to the scene's origin,
 // COLOR_0 in linear light, one `_NAME` float attribute per face scalar, the error as `_ERROR`)
 // read by three.js's GLTFLoader and laid out three vertices per face, so that every per-face
-// value colours its face alone and every face has its flat normal.
+// value colours its face alone; each face's flat normal is kept for its shading and the normal
+// colour mode.
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 
@@ -32,7 +33,6 @@ function faceLayout(g, name) {
   const nt = Math.floor((index ? index.length : nv) / 3);
   const corner = (i) => (index ? index[i] : i);
   const p = new Float32Array(nt * 9);
-  const n = new Float32Array(nt * 9);
   const faceNormals = new Float32Array(nt * 3);
   for (let t = 0; t < nt; t++) {
     const o = t * 9;
@@ -49,9 +49,6 @@ function faceLayout(g, name) {
     const len = Math.hypot(nx, ny, nz) || 1;
     nx /= len; ny /= len; nz /= len;
     faceNormals[t * 3] = nx; faceNormals[t * 3 + 1] = ny; faceNormals[t * 3 + 2] = nz;
-    for (let c = 0; c < 3; c++) {
-      n[o + c * 3] = nx; n[o + c * 3 + 1] = ny; n[o + c * 3 + 2] = nz;
-    }
   }
   // mb-gltf splits vertices where the faces' values differ: a face's first corner carries them.
   const names = (g.userData && g.userData[SCALAR_NAMES]) || {};
@@ -75,7 +72,6 @@ function faceLayout(g, name) {
   }
   const geometry = new THREE.BufferGeometry();
   geometry.setAttribute('position', new THREE.BufferAttribute(p, 3));
-  geometry.setAttribute('normal', new THREE.BufferAttribute(n, 3));
   // RGBA, filled per colour mode: software WebGL (ANGLE on SwiftShader) converts three-byte
   // vertex colours on every draw, which made drawing 2.7 times slower
   geometry.setAttribute('faceColor', new THREE.BufferAttribute(new Uint8Array(nt * 12), 4, true));

@@ -1,7 +1,8 @@
 // The page's one WebGL renderer (browsers cap a page's contexts, and each costs memory): a
-// canvas fixed over the window, transparent, under the views' labels, on which every view on
-// screen is drawn into its element's rectangle (viewport and scissor). It draws on demand,
-// when a camera moved, a colour changed, the page scrolled or resized, never in a loop.
+// transparent canvas, fixed under the views' labels and fitted to the views on screen, on which
+// each of them is drawn into its element's rectangle (viewport and scissor). The canvas covers
+// no more than the views because the browser composites all of it on every frame. It draws on
+// demand, when a camera moved, a colour changed, the page scrolled or resized, never in a loop.
 import * as THREE from 'three';
 import { facesMaterial } from './materials.js';
 
@@ -16,6 +17,7 @@ export class PageRenderer {
     this.renderer = new THREE.WebGLRenderer({ canvas: this.canvas, antialias: false, alpha: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     this.renderer.setClearColor(0x000000, 0);
+    this.rect = { left: 0, top: 0, width: 0, height: 0 };
     this.renderer.autoClear = false;
     this.pixel = new Uint8Array(4);
     this.resize();
@@ -34,7 +36,6 @@ export class PageRenderer {
     const r = this.renderer;
     const g = new THREE.BufferGeometry();
     g.setAttribute('position', new THREE.BufferAttribute(new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0]), 3));
-    g.setAttribute('normal', new THREE.BufferAttribute(new Float32Array([0, 0, 1, 0, 0, 1, 0, 0, 1]), 3));
     g.setAttribute('faceColor', new THREE.BufferAttribute(new Uint8Array(12).fill(255), 4, true));
     const material = facesMaterial();
     const scene = new THREE.Scene();
@@ -54,7 +55,31 @@ export class PageRenderer {
   resize() {
     this.width = document.documentElement.clientWidth;
     this.height = window.innerHeight;
-    this.renderer.setSize(this.width, this.height);
+  }
+
+  // Fit the canvas to the union of the `cells`' rectangles (window coordinates, clipped to the
+  // window), resizing it only when that changed; returns the canvas's rectangle.
+  place(cells) {
+    let left = this.width, top = this.height, right = 0, bottom = 0;
+    for (const { rect } of cells) {
+      left = Math.min(left, Math.floor(rect.left));
+      top = Math.min(top, Math.floor(rect.top));
+      right = Math.max(right, Math.ceil(rect.right));
+      bottom = Math.max(bottom, Math.ceil(rect.bottom));
+    }
+    left = Math.max(Math.min(left, this.width - 1), 0);
+    top = Math.max(Math.min(top, this.height - 1), 0);
+    right = Math.max(Math.min(right, this.width), left + 1);
+    bottom = Math.max(Math.min(bottom, this.height), top + 1);
+    const box = { left, top, width: right - left, height: bottom - top };
+    const r = this.rect;
+    if (box.left !== r.left || box.top !== r.top || box.width !== r.width || box.height !== r.height) {
+      this.rect = box;
+      this.canvas.style.left = `${left}px`;
+      this.canvas.style.top = `${top}px`;
+      this.renderer.setSize(box.width, box.height);
+    }
+    return box;
   }
 
   add(scene) {
@@ -74,11 +99,17 @@ export class PageRenderer {
   draw() {
     const r = this.renderer;
     if (document.documentElement.clientWidth !== this.width || window.innerHeight !== this.height) this.resize();
+    const cells = [];
+    for (const s of this.scenes) s.visibleCells(this.width, this.height, cells);
+    const box = this.place(cells);
     r.setScissorTest(false);
     r.clear();
     r.setScissorTest(true);
     let drawn = 0;
-    for (const s of this.scenes) drawn += s.drawViews(r, this.width, this.height);
+    for (const c of cells) {
+      c.scene.drawView(r, c.view, c.rect, box);
+      drawn += 1;
+    }
     r.setScissorTest(false);
     this.state.frames += 1;
     if (drawn > 0 && this.state.firstDrawMs === null) {

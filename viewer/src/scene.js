@@ -13,6 +13,9 @@ import { mapColor, categoryColor, gradientCss } from './colors.js';
 const VIEW_DIR = new THREE.Vector3(-0.55, -0.75, -0.45).normalize();
 const NO_VALUE = [150, 150, 150];
 const AXIS_Z = new THREE.Vector3(0, 0, 1);
+// The light that shades the faces, fixed in the scene's frame: from above and from the side the
+// first view looks from.
+const LIGHT = new THREE.Vector3(0.55, 0.75, 1.05).normalize();
 
 function el(tag, attrs = {}, text) {
   const e = document.createElement(tag);
@@ -235,9 +238,22 @@ export class SceneView {
     return true;
   }
 
+  // Shade the face colours `out` (RGBA bytes, three corners a face) by the light: |n · l|, so a
+  // face seen from behind is lit as from the front (open surfaces, either winding).
+  shade(out, normals, count) {
+    for (let i = 0; i < count; i++) {
+      const d = normals[i * 3] * LIGHT.x + normals[i * 3 + 1] * LIGHT.y + normals[i * 3 + 2] * LIGHT.z;
+      const lit = 0.38 + 0.62 * Math.abs(d);
+      for (let k = i * 12; k < i * 12 + 12; k += 4) {
+        out[k] *= lit; out[k + 1] *= lit; out[k + 2] *= lit;
+      }
+    }
+  }
+
   fillView(v, info) {
     const colors = v.geometry.attributes.faceColor;
     const has = this.fill(colors.array, v.attrs, v.faceNormals, info, v.triangles, 3);
+    this.shade(colors.array, v.faceNormals, v.triangles);
     colors.needsUpdate = true;
     v.label.querySelector('.mb-view-mode').textContent = has ? '' : `(no ${info.label} on this mesh)`;
   }
@@ -303,25 +319,31 @@ export class SceneView {
     }
   }
 
-  // Draw this scene's views that are on screen (a `w` × `h` window); returns how many.
-  drawViews(r, w, h) {
-    let drawn = 0;
+  // Push this scene's views with a mesh that are on screen (a `w` × `h` window) to `out`, each
+  // with its cell's rectangle.
+  visibleCells(w, h, out) {
     for (const v of this.views) {
       if (!v.visible || !v.object) continue;
-      const b = v.cell.getBoundingClientRect();
-      if (b.bottom <= 0 || b.top >= h || b.right <= 0 || b.left >= w || b.width < 1 || b.height < 1) continue;
-      // WebGL counts rows from the bottom
-      r.setViewport(b.left, h - b.bottom, b.width, b.height);
-      r.setScissor(b.left, h - b.bottom, b.width, b.height);
-      const aspect = b.width / b.height;
-      if (v.camera.aspect !== aspect) {
-        v.camera.aspect = aspect;
-        v.camera.updateProjectionMatrix();
-      }
-      r.render(v.scene, v.camera);
-      drawn += 1;
+      const rect = v.cell.getBoundingClientRect();
+      if (rect.bottom <= 0 || rect.top >= h || rect.right <= 0 || rect.left >= w || rect.width < 1 || rect.height < 1) continue;
+      out.push({ scene: this, view: v, rect });
     }
-    return drawn;
+  }
+
+  // Draw view `v` into its cell's rectangle `b` on the canvas at `box` (both in window
+  // coordinates).
+  drawView(r, v, b, box) {
+    // WebGL counts rows from the bottom
+    const x = b.left - box.left;
+    const y = box.top + box.height - b.bottom;
+    r.setViewport(x, y, b.width, b.height);
+    r.setScissor(x, y, b.width, b.height);
+    const aspect = b.width / b.height;
+    if (v.camera.aspect !== aspect) {
+      v.camera.aspect = aspect;
+      v.camera.updateProjectionMatrix();
+    }
+    r.render(v.scene, v.camera);
   }
 
   // Turn the first view's camera around the vertical through its target for `seconds`, a step
@@ -340,6 +362,9 @@ export class SceneView {
         const target = v.controls.target;
         v.camera.position.sub(target).applyAxisAngle(AXIS_Z, 0.03).add(target);
         v.camera.lookAt(target);
+        // as a drag does: the camera moves and the page draws once (the draw this move
+        // requests is the one drawn here, not another on the next frame)
+        this.page.pending = true;
         this.cameraMoved(v);
         this.page.pending = false;
         this.page.draw();

@@ -15,7 +15,10 @@ export function missing() {
 }
 
 export async function launch() {
-  const args = ['--enable-unsafe-swiftshader', '--use-angle=swiftshader', '--ignore-gpu-blocklist'];
+  // Software WebGL (SwiftShader) and nothing else, as on a user's machine without a GPU: there
+  // Chromium composites the page on the CPU. Forcing GPU compositing onto SwiftShader as well
+  // (`--use-angle=swiftshader --ignore-gpu-blocklist`) made a frame about 1.5 times as long.
+  const args = ['--enable-unsafe-swiftshader'];
   // Chromium refuses to start its sandbox as root (CI containers run as root).
   if (process.getuid && process.getuid() === 0) args.push('--no-sandbox');
   // launch() gives every browser a fresh temporary profile
@@ -59,8 +62,8 @@ export async function open(browser, file, viewport = { width: 1400, height: 1000
 
 // Per visible view of scene `s` (scrolled into the window and drawn): the mean and variance of
 // its cell's luminance and a coarse 16 × 16 thumbnail, read from the page's WebGL canvas right
-// after the draw (the canvas is fixed over the window; each view is drawn in its cell's
-// rectangle).
+// after the draw (the canvas is fixed over the views on screen, at `page.rect`; each view is
+// drawn in its cell's rectangle).
 export async function cellStats(page, s = 0) {
   return page.evaluate(async (si) => {
     const state = window.__meshbench;
@@ -69,7 +72,8 @@ export async function cellStats(page, s = 0) {
     state.page.pending = false;
     state.page.draw();
     const src = state.page.canvas;
-    const ratio = src.width / state.page.width;
+    const box = state.page.rect;
+    const ratio = src.width / box.width;
     const out = [];
     for (const v of scene.views) {
       if (!v.visible) continue;
@@ -82,7 +86,7 @@ export async function cellStats(page, s = 0) {
       tmp.width = w;
       tmp.height = h;
       const g = tmp.getContext('2d', { willReadFrequently: true });
-      g.drawImage(src, b.left * ratio, top * ratio, w, h, 0, 0, w, h);
+      g.drawImage(src, (b.left - box.left) * ratio, (top - box.top) * ratio, w, h, 0, 0, w, h);
       const px = g.getImageData(0, 0, w, h).data;
       let sum = 0;
       let sq = 0;

@@ -181,9 +181,14 @@ test('report.html of an eval run', { skip: why || false, timeout: 900_000 }, asy
     assert.equal(shown, total - 1);
     await page.evaluate(() => document.querySelector('.mb-scene .mb-toggle').click());
 
-    // orbit frame rate with the preview level
-    const orbit = await page.evaluate(() => window.__meshbench.benchOrbit(3));
-    metrics.report_orbit_fps = Math.round(orbit.fps * 10) / 10;
+    // orbit frame rate with the preview level: the median of three 2-second orbits, the scene
+    // on screen as a reader scrolls to it
+    await page.evaluate(() => window.__meshbench.scenes[0].stage.scrollIntoView({ block: 'center' }));
+    const rates = [];
+    for (let i = 0; i < 3; i++) rates.push((await page.evaluate(() => window.__meshbench.benchOrbit(2))).fps);
+    rates.sort((a, b) => a - b);
+    metrics.report_orbit_fps = Math.round(rates[1] * 10) / 10;
+    metrics.report_orbit_fps_runs = rates.map((r) => Math.round(r * 10) / 10);
     metrics.report_views = total;
     // a sortable table: a click on a header orders its rows
     const sorted = await page.evaluate(() => {
@@ -241,5 +246,5 @@ test('report.html performance figures', { skip: why || false }, () => {
   assert.ok(metrics.report_first_view_ms !== undefined, 'the report test did not measure');
   const first = metrics.report_first_view_ms <= 3000 ? 'meets' : 'misses';
   const fps = metrics.report_orbit_fps > 20 ? 'meets' : 'misses';
-  console.log(`first 3D view after ${metrics.report_first_view_ms} ms (${first} the 3 s target); orbit at ${metrics.report_orbit_fps} frames per second (${fps} the 20 fps target)`);
+  console.log(`first 3D view after ${metrics.report_first_view_ms} ms (${first} the 3 s target); orbit at ${metrics.report_orbit_fps} frames per second, the median of ${metrics.report_orbit_fps_runs.join(' / ')} (${fps} the 20 fps target)`);
 });

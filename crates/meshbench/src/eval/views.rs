@@ -20,9 +20,9 @@ use super::experiments::{settings_for, Bench};
 
 /// Triangles of one view's preview at most ...
 const VIEW_TRIANGLES: usize = 25_000;
-/// ... and of all of a scene's previews together: software WebGL (SwiftShader on 2 cores)
-/// draws about this many flat-shaded triangles 20 times a second (measured by the browser
-/// tests' orbit).
+/// ... and of all of a scene's previews together. Software WebGL (SwiftShader on 2 cores) costs
+/// about 0.6 µs a triangle; the browser tests orbit the quick thermogauss scene (29k
+/// triangles) at 26–36 frames a second, most of a frame being the page's compositing.
 const SCENE_TRIANGLES: usize = 50_000;
 /// Coarser voxel-planes levels tried for its preview (2, 4, 8, 16 times the voxel size).
 const VOXEL_PLANES_LEVELS: i32 = 4;
