@@ -167,7 +167,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             a + (b - a) * u + (c - a) * v
         })
         .collect();
-    let points = render_points(&pts, None, &cam, 800, 500, 2)?;
+    let points = render_points(&pts, &PointPaint::Depth, &cam, 800, 500, 2)?;
     let side =
         compose_side_by_side(&[("input points", points), ("mesh (normal)", normal.clone())])?;
     save_png(&out.join("side_by_side.png"), &side)?;

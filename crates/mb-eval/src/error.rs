@@ -51,6 +51,11 @@ pub enum EvalError {
         /// The names the mesh carries.
         available: Vec<String>,
     },
+    /// A mesh was to be drawn in its own colours but carries none.
+    #[error(
+        "the mesh has no face colours; colour it from a cloud with RGB, or use ColorMode::Normal"
+    )]
+    MissingColors,
     /// Per-element values do not match the element count.
     #[error("{what} has {found} values for {expected} elements")]
     LengthMismatch {

@@ -226,6 +226,56 @@ fn eval_on_a_user_cloud_writes_csv_report_plots_and_renders() {
     assert!(report.contains("The paper's three claims"), "{report}");
 }
 
+/// An eval of a real RGB-D frame draws its meshes in the scan's own colours too: the picture is
+/// there, named in the report, and its voxel-planes panel holds coloured (not grey) faces.
+#[test]
+fn eval_of_a_coloured_scan_renders_its_colours() {
+    let cloud = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../../shared/data/real-dev/sunrgbd_000017.bin");
+    if !cloud.exists() {
+        eprintln!("NOTICE: {} is absent; skipping", cloud.display());
+        return;
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("out");
+    run_ok(bin().args([
+        "eval",
+        cloud.to_str().unwrap(),
+        "--format",
+        "raw",
+        "--columns",
+        "x,y,z,r,g,b",
+        "--sensor-origin",
+        "0,0,0",
+        "--voxel-sizes",
+        "0.1",
+        "--methods",
+        "voxel-planes",
+        "--quick",
+        "--skip",
+        "single-thread,ablation,scaling,incremental",
+        "--out",
+        out.to_str().unwrap(),
+    ]));
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(
+        report.contains("renders/side_by_side_colour.png"),
+        "{report}"
+    );
+    let img = image::open(out.join("renders/side_by_side_colour.png"))
+        .unwrap()
+        .to_rgb8();
+    // the right half is the voxel-planes panel (two panels side by side); a saturated pixel
+    // has a channel at least 20 levels from another (grey shading keeps them equal)
+    let coloured = img
+        .enumerate_pixels()
+        .filter(|(x, _, p)| {
+            *x > img.width() / 2 && p.0.iter().max().unwrap() - p.0.iter().min().unwrap() >= 20
+        })
+        .count();
+    assert!(coloured > 500, "{coloured} coloured pixels");
+}
+
 /// The rows of a results.csv with a column lookup.
 fn read_results(path: &Path) -> (Vec<String>, Vec<csv::StringRecord>) {
     let mut reader = csv::Reader::from_path(path).unwrap();

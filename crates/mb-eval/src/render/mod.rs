@@ -19,7 +19,7 @@ pub use compose::{add_color_bar, compose_grid, compose_side_by_side, draw_text};
 
 use std::path::Path;
 
-use image::RgbImage;
+pub use image::RgbImage;
 use mb_core::{Aabb, TriangleMesh};
 use nalgebra::{Point3, Vector3};
 use rayon::prelude::*;
@@ -221,9 +221,22 @@ pub enum ColorMode {
     },
     /// One colour, shaded.
     Uniform([u8; 3]),
+    /// The mesh's own face colours ([`TriangleMesh::face_colors`], sRGB), shaded.
+    FaceColors,
 }
 
-/// Per-point scalar colouring for [`render_points`].
+/// How [`render_points`] colours the points.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PointPaint<'a> {
+    /// Shaded by depth from the camera.
+    Depth,
+    /// By a per-point scalar through a colour map.
+    Scalar(PointScalar<'a>),
+    /// By each point's own colour (sRGB), one per point.
+    Rgb(&'a [[u8; 3]]),
+}
+
+/// Per-point scalar colouring for [`PointPaint::Scalar`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PointScalar<'a> {
     /// One value per point.
@@ -311,6 +324,7 @@ pub fn render_mesh(
                 .collect()
         }
         ColorMode::Uniform(c) => vec![*c; mesh.triangles.len()],
+        ColorMode::FaceColors => mesh.face_colors.clone().ok_or(EvalError::MissingColors)?,
     };
     let (ambient, diffuse) = match mode {
         ColorMode::Normal | ColorMode::NormalSigned => (0.6, 0.4),
@@ -427,15 +441,16 @@ fn raster_triangle(
 
 /// Render points as square splats of `point_size` pixels with a z-buffer.
 ///
-/// With `scalar`, each point takes the colour map's colour of its value; without, a dark blue
-/// whose brightness follows depth (near = dark), so the shape reads without normals.
+/// [`PointPaint::Scalar`] gives each point the colour map's colour of its value,
+/// [`PointPaint::Rgb`] its own colour, [`PointPaint::Depth`] a dark blue whose brightness
+/// follows depth (near = dark), so the shape reads without normals.
 ///
 /// # Errors
-/// [`EvalError::LengthMismatch`] when the scalar has not one value per point,
+/// [`EvalError::LengthMismatch`] when the scalar or the colours have not one value per point,
 /// [`EvalError::InvalidParameter`] for a bad size or `point_size` outside 1..=64.
 pub fn render_points(
     points_in_world: &[Point3<f64>],
-    scalar: Option<&PointScalar<'_>>,
+    paint: &PointPaint<'_>,
     camera: &Camera,
     width: u32,
     height: u32,
@@ -449,12 +464,17 @@ pub fn render_points(
             reason: "splat size must be 1..=64 pixels",
         });
     }
-    if let Some(s) = scalar {
-        if s.values.len() != points_in_world.len() {
+    let values = match paint {
+        PointPaint::Depth => None,
+        PointPaint::Scalar(s) => Some(("point scalar", s.values.len())),
+        PointPaint::Rgb(c) => Some(("point colours", c.len())),
+    };
+    if let Some((what, found)) = values {
+        if found != points_in_world.len() {
             return Err(EvalError::LengthMismatch {
-                what: "point scalar",
+                what,
                 expected: points_in_world.len(),
-                found: s.values.len(),
+                found,
             });
         }
     }
@@ -518,11 +538,13 @@ pub fn render_points(
                     px.copy_from_slice(&BACKGROUND);
                     continue;
                 }
-                let c = match scalar {
-                    Some(s) => s
-                        .colormap
-                        .map_range(s.values[id as usize] as f64, s.min, s.max),
-                    None => {
+                let c = match paint {
+                    PointPaint::Scalar(s) => {
+                        s.colormap
+                            .map_range(s.values[id as usize] as f64, s.min, s.max)
+                    }
+                    PointPaint::Rgb(c) => c[id as usize],
+                    PointPaint::Depth => {
                         let t = ((1.0 / screen[id as usize].inv_depth - dmin) / span) as f32;
                         let base = [30.0f32, 70.0, 140.0];
                         base.map(|v| (v + (230.0 - v) * 0.75 * t).round() as u8)

@@ -178,7 +178,7 @@ fn renders_are_identical_for_any_thread_count() {
             .install(|| {
                 (
                     render_mesh(&m, &cam, 333, 207, &ColorMode::Normal).unwrap(),
-                    render_points(&pts, Some(&sc), &cam, 333, 207, 2).unwrap(),
+                    render_points(&pts, &PointPaint::Scalar(sc), &cam, 333, 207, 2).unwrap(),
                 )
             })
     };
@@ -190,7 +190,7 @@ fn renders_are_identical_for_any_thread_count() {
 #[test]
 fn points_splat_with_size_and_depth() {
     let cam = top_camera();
-    let img = render_points(&[Point3::origin()], None, &cam, 101, 101, 3).unwrap();
+    let img = render_points(&[Point3::origin()], &PointPaint::Depth, &cam, 101, 101, 3).unwrap();
     let covered: Vec<(u32, u32)> = img
         .enumerate_pixels()
         .filter(|(_, _, p)| p.0 != BACKGROUND)
@@ -215,12 +215,28 @@ fn points_splat_with_size_and_depth() {
             values: &vals,
             ..sc
         };
-        let img = render_points(&pts, Some(&sc2), &cam, 101, 101, 1).unwrap();
+        let img = render_points(&pts, &PointPaint::Scalar(sc2), &cam, 101, 101, 1).unwrap();
         assert_eq!(img.get_pixel(50, 50).0, [255, 255, 255]);
         let _ = &sc;
     }
     assert!(matches!(
-        render_points(&[Point3::origin()], Some(&sc), &cam, 10, 10, 1),
+        render_points(
+            &[Point3::origin()],
+            &PointPaint::Scalar(sc),
+            &cam,
+            10,
+            10,
+            1
+        ),
+        Err(EvalError::LengthMismatch { .. })
+    ));
+    // Own colours: the nearer point's colour, and one colour a point.
+    let pts = [Point3::new(0.0, 0.0, 1.0), Point3::origin()];
+    let rgb = [[200, 10, 30], [5, 6, 7]];
+    let img = render_points(&pts, &PointPaint::Rgb(&rgb), &cam, 101, 101, 1).unwrap();
+    assert_eq!(img.get_pixel(50, 50).0, [200, 10, 30]);
+    assert!(matches!(
+        render_points(&pts, &PointPaint::Rgb(&rgb[..1]), &cam, 10, 10, 1),
         Err(EvalError::LengthMismatch { .. })
     ));
 }
@@ -281,5 +297,28 @@ fn compose_colour_bar_and_save() {
     assert!(matches!(
         save_png(&dir.path().join("missing/x.png"), &bar),
         Err(EvalError::Io { .. })
+    ));
+}
+
+#[test]
+fn face_colours_are_the_uniform_colour_of_each_face() {
+    // A face drawn in its own colour shades exactly as the same colour given uniformly.
+    let mut m = quad(0.0, 1.0, 0.0);
+    m.face_colors = Some(vec![[40, 180, 90]; m.triangles.len()]);
+    let own = render_mesh(&m, &top_camera(), 120, 90, &ColorMode::FaceColors).unwrap();
+    let uniform = render_mesh(
+        &m,
+        &top_camera(),
+        120,
+        90,
+        &ColorMode::Uniform([40, 180, 90]),
+    )
+    .unwrap();
+    assert_eq!(own, uniform);
+    assert!(!is_bg(&own, 60, 45));
+    m.face_colors = None;
+    assert!(matches!(
+        render_mesh(&m, &top_camera(), 10, 10, &ColorMode::FaceColors),
+        Err(EvalError::MissingColors)
     ));
 }

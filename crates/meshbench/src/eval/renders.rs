@@ -1,9 +1,10 @@
 //! Rendered images of an evaluation: the input points and every kept mesh from one camera,
-//! each alone and side by side (by normal, and by temperature when the input has one).
+//! each alone and side by side (by normal; by temperature and in the scan's own colours when
+//! the input has them).
 
 use anyhow::Result;
 use mb_core::TriangleMesh;
-use mb_eval::render::{self, Camera, ColorMode, Colormap, PointScalar};
+use mb_eval::render::{self, Camera, ColorMode, Colormap, PointPaint, PointScalar};
 use nalgebra::{Point3, Vector3};
 
 use super::context::EvalContext;
@@ -42,15 +43,12 @@ pub fn renders(
     };
     let camera = Camera::fit(&bounds, Vector3::new(-0.55, -0.75, -0.45));
     let columns = (normal_columns(meshes.len() + 1)).max(1);
-    let temps: Option<Vec<f32>> = {
-        let c = ctx.data.ensemble.merged_cloud();
-        c.temperature
-    };
+    let cloud = ctx.data.ensemble.merged_cloud();
     let step = (points.len() / 2_000_000).max(1);
     let shown: Vec<Point3<f64>> = points.iter().step_by(step).copied().collect();
     let mut normal_panels = vec![(
         "input points".to_string(),
-        render::render_points(&shown, None, &camera, W, H, 1)?,
+        render::render_points(&shown, &PointPaint::Depth, &camera, W, H, 1)?,
     )];
     for m in meshes {
         normal_panels.push((
@@ -73,7 +71,9 @@ pub fn renders(
     render::save_png(&ctx.out.join(&rel), &side)?;
     out.images
         .insert(0, ("side by side, coloured by normal".into(), rel));
-    if let Some(t) = temps {
+    // The attribute pictures go right after the normal one, in this order.
+    let mut at = 1;
+    if let Some(t) = &cloud.temperature {
         let t_shown: Vec<f32> = t.iter().step_by(step).copied().collect();
         let (lo, hi) = render::robust_range(&t_shown, 2.0, 98.0).unwrap_or((0.0, 1.0));
         let scalar = PointScalar {
@@ -82,43 +82,64 @@ pub fn renders(
             max: hi,
             colormap: Colormap::Inferno,
         };
-        let mut panels = vec![(
-            "input points".to_string(),
-            render::render_points(&shown, Some(&scalar), &camera, W, H, 1)?,
-        )];
-        for m in meshes {
-            if m.mesh.face_scalar("temperature").is_some() {
-                panels.push((
-                    m.method.clone(),
-                    render::render_mesh(
-                        &m.mesh,
-                        &camera,
-                        W,
-                        H,
-                        &ColorMode::Scalar {
-                            name: "temperature".into(),
-                            min: lo,
-                            max: hi,
-                            colormap: Colormap::Inferno,
-                        },
-                    )?,
-                ));
-            }
-        }
-        let columns = normal_columns(panels.len());
-        let side = render::compose_grid(&panels, columns)?;
+        let mode = ColorMode::Scalar {
+            name: "temperature".into(),
+            min: lo,
+            max: hi,
+            colormap: Colormap::Inferno,
+        };
+        let side = attribute_side_by_side(
+            &shown,
+            &PointPaint::Scalar(scalar),
+            meshes
+                .iter()
+                .filter(|m| m.mesh.face_scalar("temperature").is_some()),
+            &mode,
+            &camera,
+        )?;
         let side = render::add_color_bar(&side, Colormap::Inferno, lo, hi, "temperature (°C)")?;
         let rel = ctx.file("renders", "side_by_side_temperature.png");
         render::save_png(&ctx.out.join(&rel), &side)?;
-        out.images.insert(
-            1,
-            (
-                format!("side by side, coloured by temperature ({lo:.1} to {hi:.1} °C)"),
-                rel,
-            ),
-        );
+        let caption = format!("side by side, coloured by temperature ({lo:.1} to {hi:.1} °C)");
+        out.images.insert(at, (caption, rel));
+        at += 1;
+    }
+    if let Some(c) = &cloud.color {
+        let c_shown: Vec<[u8; 3]> = c.iter().step_by(step).copied().collect();
+        let side = attribute_side_by_side(
+            &shown,
+            &PointPaint::Rgb(&c_shown),
+            meshes.iter().filter(|m| m.mesh.face_colors.is_some()),
+            &ColorMode::FaceColors,
+            &camera,
+        )?;
+        let rel = ctx.file("renders", "side_by_side_colour.png");
+        render::save_png(&ctx.out.join(&rel), &side)?;
+        out.images
+            .insert(at, ("side by side, in the scan's own colours".into(), rel));
     }
     Ok(out)
+}
+
+/// The input points painted by `paint` beside each of `meshes` drawn in `mode`, on one grid.
+fn attribute_side_by_side<'a>(
+    points: &[Point3<f64>],
+    paint: &PointPaint<'_>,
+    meshes: impl Iterator<Item = &'a RenderMesh>,
+    mode: &ColorMode,
+    camera: &Camera,
+) -> Result<render::RgbImage> {
+    let mut panels = vec![(
+        "input points".to_string(),
+        render::render_points(points, paint, camera, W, H, 1)?,
+    )];
+    for m in meshes {
+        panels.push((
+            m.method.clone(),
+            render::render_mesh(&m.mesh, camera, W, H, mode)?,
+        ));
+    }
+    Ok(render::compose_grid(&panels, normal_columns(panels.len()))?)
 }
 
 /// Panels per row: a roughly square grid (3 columns for 5 panels).
