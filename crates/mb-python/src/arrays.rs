@@ -164,6 +164,65 @@ pub fn scalars_arg<'py>(
     Ok(Some(Scalars(readonly(&converted, what)?)))
 }
 
+/// Read an optional per-point colour array of `n` rows: N×3 integers 0–255 (uint8 as the
+/// readers give) or N×3 floats in [0, 1] (Open3D's convention, rounded to the nearest of 256
+/// levels). A value outside its range raises `ValueError` naming its row and channel.
+pub fn colors_arg(obj: Option<&Bound<'_, PyAny>>, n: usize) -> PyResult<Option<Vec<mb_core::Rgb>>> {
+    let Some(obj) = obj.filter(|o| !o.is_none()) else {
+        return Ok(None);
+    };
+    let arr = as_numeric_array(obj, "colors")?;
+    let shape = arr.shape();
+    if shape.len() != 2 || shape[0] != n || shape[1] != 3 {
+        return Err(PyValueError::new_err(format!(
+            "colors must hold one r, g, b row per point ({n}, 3), got shape {}",
+            shape_text(shape)
+        )));
+    }
+    let np = obj.py().import("numpy")?;
+    let is_float = arr.dtype().getattr("kind")?.extract::<String>()? == "f";
+    let (lo, hi, range) = if is_float {
+        (0.0, 1.0, "0 to 1 (float colours)")
+    } else {
+        (0.0, 255.0, "0 to 255 (integer colours)")
+    };
+    let values = np.call_method1("asarray", (arr, "float64"))?;
+    // the first value outside the range (NaN included), located by row and channel
+    let inside = np.call_method1(
+        "logical_and",
+        (
+            values.call_method1("__ge__", (lo,))?,
+            values.call_method1("__le__", (hi,))?,
+        ),
+    )?;
+    let bad = np.call_method1("logical_not", (inside,))?;
+    if bad.call_method0("any")?.extract::<bool>()? {
+        let at: usize = bad.call_method0("argmax")?.extract()?;
+        let v: f64 = values.call_method0("ravel")?.get_item(at)?.extract()?;
+        return Err(PyValueError::new_err(format!(
+            "colors row {} ({}) is {v}: give {range}",
+            at / 3,
+            ["red", "green", "blue"][at % 3]
+        )));
+    }
+    let scaled = if is_float {
+        np.call_method1("rint", (values.call_method1("__mul__", (255.0,))?,))?
+    } else {
+        values
+    };
+    let bytes = np
+        .call_method1("ascontiguousarray", (scaled, "uint8"))?
+        .cast_into::<PyArray2<u8>>()
+        .map_err(|_| PyTypeError::new_err("colors: conversion to uint8 failed"))?;
+    let view = readonly(&bytes, "colors")?;
+    let flat = view
+        .as_slice()
+        .map_err(|e| PyValueError::new_err(format!("colors: {e}")))?;
+    Ok(Some(
+        flat.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect(),
+    ))
+}
+
 /// Read an optional sensor origin `(x, y, z)`; it must be finite.
 pub fn origin_arg(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Option<Point3<f64>>> {
     let Some(obj) = obj.filter(|o| !o.is_none()) else {

@@ -81,13 +81,14 @@ fn ensemble_of(py: Python<'_>, scan: &ScanRef<'_>, strict_nonfinite: bool) -> Py
 /// Mesh a point cloud with a registered method.
 ///
 /// `points` is an N×3 array (float64 read in place; float32 or anything else converted once)
-/// or a `Cloud` from `meshbench.read`. `voxel_size` (metres) is the common scale of every
-/// method; further keyword arguments are the method's parameters by their command-line names
+/// or a `Cloud` from `meshbench.read`, with optional per-point `intensity`, `temperature` and
+/// `colors` (N×3 uint8, or floats in [0, 1]) for an array. `voxel_size` (metres) is the common
+/// scale of every method; further keyword arguments are the method's parameters by their command-line names
 /// (`window="octant"`, `min_points=4`, `mu=2.5`, ...; see `meshbench.methods()`). Unknown names
 /// and bad values raise `ValueError` with the command line's message. Returns the fields of a
 /// `meshbench.Mesh`.
 #[pyfunction]
-#[pyo3(signature = (points, method="voxel-planes", voxel_size=None, sensor_origin=None, *, intensity=None, temperature=None, strict_nonfinite=false, **params))]
+#[pyo3(signature = (points, method="voxel-planes", voxel_size=None, sensor_origin=None, *, intensity=None, temperature=None, colors=None, strict_nonfinite=false, **params))]
 #[allow(clippy::too_many_arguments)]
 pub fn mesh<'py>(
     py: Python<'py>,
@@ -97,6 +98,7 @@ pub fn mesh<'py>(
     sensor_origin: Option<&Bound<'py, PyAny>>,
     intensity: Option<&Bound<'py, PyAny>>,
     temperature: Option<&Bound<'py, PyAny>>,
+    colors: Option<&Bound<'py, PyAny>>,
     strict_nonfinite: bool,
     params: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
@@ -120,9 +122,10 @@ pub fn mesh<'py>(
         if sensor_origin.is_some_and(|o| !o.is_none())
             || intensity.is_some_and(|o| !o.is_none())
             || temperature.is_some_and(|o| !o.is_none())
+            || colors.is_some_and(|o| !o.is_none())
         {
             return Err(PyValueError::new_err(
-                "a Cloud carries its own sensor origins and attributes: pass sensor_origin, intensity and temperature only with an array",
+                "a Cloud carries its own sensor origins and attributes: pass sensor_origin, intensity, temperature and colors only with an array",
             ));
         }
         let ensemble = Arc::clone(&cloud.get().ensemble);
@@ -135,7 +138,7 @@ pub fn mesh<'py>(
         };
         (out, georef)
     } else {
-        let arrays = ScanArrays::from_py(points, sensor_origin, intensity, temperature)?;
+        let arrays = ScanArrays::from_py(points, sensor_origin, intensity, temperature, colors)?;
         let scan = arrays.scan_ref()?;
         let out = if method_name == VOXEL_PLANES {
             voxel_planes(py, &[scan], &settings, strict_nonfinite)?

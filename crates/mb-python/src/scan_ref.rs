@@ -7,8 +7,8 @@ use nalgebra::Point3;
 use pyo3::prelude::*;
 
 use crate::arrays::{
-    keep_finite, nonfinite_error, origin_arg, points_arg, scalars_arg, warn_dropped, Points,
-    Scalars,
+    colors_arg, keep_finite, nonfinite_error, origin_arg, points_arg, scalars_arg, warn_dropped,
+    Points, Scalars,
 };
 use crate::interrupt::detached;
 
@@ -67,6 +67,7 @@ pub struct ScanArrays<'py> {
     origin: Option<Point3<f64>>,
     intensity: Option<Scalars<'py>>,
     temperature: Option<Scalars<'py>>,
+    colour: Option<Vec<mb_core::Rgb>>,
 }
 
 impl<'py> ScanArrays<'py> {
@@ -76,6 +77,7 @@ impl<'py> ScanArrays<'py> {
         sensor_origin: Option<&Bound<'py, PyAny>>,
         intensity: Option<&Bound<'py, PyAny>>,
         temperature: Option<&Bound<'py, PyAny>>,
+        colors: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Self> {
         let points = points_arg(points, "points")?;
         let n = points.as_slice()?.len();
@@ -83,6 +85,7 @@ impl<'py> ScanArrays<'py> {
             origin: origin_arg(sensor_origin)?,
             intensity: scalars_arg(intensity, n, "intensity")?,
             temperature: scalars_arg(temperature, n, "temperature")?,
+            colour: colors_arg(colors, n)?,
             points,
         })
     }
@@ -99,7 +102,7 @@ impl<'py> ScanArrays<'py> {
                 .as_ref()
                 .map(Scalars::as_slice)
                 .transpose()?,
-            colour: None,
+            colour: self.colour.as_deref(),
         })
     }
 }

@@ -86,10 +86,10 @@ impl PyVoxelMap {
 
     /// Insert a sweep: N×3 points in the world frame seen from `sensor_origin` (which orients
     /// the polygons; without it they face away from the sweep's centroid), with optional
-    /// per-point `intensity` / `temperature`. NaN/Inf points are dropped with a warning (an
+    /// per-point `intensity` / `temperature` / `colors` (N×3 uint8, or floats in [0, 1]). NaN/Inf points are dropped with a warning (an
     /// error with `strict_nonfinite=True`); on any error the map is unchanged. Returns the
     /// scan's id for `remove`.
-    #[pyo3(signature = (points, sensor_origin=None, *, intensity=None, temperature=None, keep=true, strict_nonfinite=false))]
+    #[pyo3(signature = (points, sensor_origin=None, *, intensity=None, temperature=None, colors=None, keep=true, strict_nonfinite=false))]
     #[allow(clippy::too_many_arguments)]
     fn insert(
         &mut self,
@@ -98,10 +98,11 @@ impl PyVoxelMap {
         sensor_origin: Option<&Bound<'_, PyAny>>,
         intensity: Option<&Bound<'_, PyAny>>,
         temperature: Option<&Bound<'_, PyAny>>,
+        colors: Option<&Bound<'_, PyAny>>,
         keep: bool,
         strict_nonfinite: bool,
     ) -> PyResult<u64> {
-        let arrays = ScanArrays::from_py(points, sensor_origin, intensity, temperature)?;
+        let arrays = ScanArrays::from_py(points, sensor_origin, intensity, temperature, colors)?;
         let scan = arrays.scan_ref()?;
         let map = &mut self.map;
         let kept = insert_finite(py, &scan, strict_nonfinite, nonfinite_at, |s| {

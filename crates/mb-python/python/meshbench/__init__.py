@@ -66,7 +66,8 @@ def mesh(points, method="voxel-planes", voxel_size=None, sensor_origin=None, **p
     ``sensor_origin`` (x, y, z) orients the normals. Further keyword arguments are the
     method's parameters by their command-line names (``window="octant"``, ``min_points=4``,
     ``fill="lod"``, ...; see :func:`methods`), plus ``intensity=``/``temperature=`` (one
-    value per point) and ``strict_nonfinite=``. Unknown names and bad values raise
+    value per point), ``colors=`` (N x 3: uint8 0-255, or floats in [0, 1] as Open3D keeps
+    them) and ``strict_nonfinite=``. Unknown names and bad values raise
     ``ValueError`` with the command line's message.
     """
     return _native.mesh(points, method, voxel_size, sensor_origin, **params)

@@ -193,6 +193,7 @@ class VoxelMap:
         *,
         intensity: Optional[npt.ArrayLike] = ...,
         temperature: Optional[npt.ArrayLike] = ...,
+        colors: Optional[npt.ArrayLike] = ...,
         keep: bool = ...,
         strict_nonfinite: bool = ...,
     ) -> int:
