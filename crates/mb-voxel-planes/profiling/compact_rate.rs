@@ -125,6 +125,8 @@ fn main() {
             "attribute_bits" => params.attribute_bits = v.parse().unwrap(),
             "zstd_level" => params.zstd_level = v.parse().unwrap(),
             "rect_bits" => params.rect_bits = v.parse().unwrap(),
+            "rect_min_clip" => params.rect_min_clip = v.parse().unwrap(),
+            "rate_tolerance" => params.rate_tolerance = v.parse().unwrap(),
             "attributes" => {
                 attributes = match v {
                     "none" => Kept::None,
@@ -157,11 +159,17 @@ fn main() {
     let (full, mesh_s) = time(3, || {
         map.triangle_mesh_timed(&mesh, &mut Default::default()).0
     });
-    let (compact, quantise_s) = time(3, || CompactMap::from_map(&map, &mesh, &params));
-    let (bytes, encode_s) = time(3, || compact.to_bytes(params.zstd_level));
-    let (decoded, decode_s) = time(3, || {
-        CompactMap::from_bytes(&bytes).unwrap().to_triangle_mesh()
+    // The mesh and the compact map from one solve: the compact map's share is the time
+    // beyond the plain mesh step.
+    let ((compact, meshed), meshed_s) = time(3, || {
+        CompactMap::from_map_meshed(&map, &mesh, &params)
     });
+    assert_eq!(meshed.triangles, full.triangles, "one solve, the same mesh");
+    let quantise_s = (meshed_s - mesh_s).max(0.0);
+    let (bytes, encode_s) = time(3, || compact.to_bytes(params.zstd_level));
+    let (back, decode_s) = time(3, || CompactMap::from_bytes(&bytes).unwrap());
+    assert_eq!(back, compact, "the file round-trips");
+    let (decoded, draw_s) = time(3, || back.to_triangle_mesh());
     let all: Vec<_> = ensemble
         .scans
         .iter()
@@ -169,9 +177,18 @@ fn main() {
         .collect();
     let p2s = |m| point_to_surface(&all, &MeshDistance::new(m).unwrap(), 300_000, 7).mean / s;
     let (p_full, p_dec) = (p2s(&full), p2s(&decoded));
+    let area = |m: &mb_core::TriangleMesh| -> f64 {
+        m.triangles
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|i| m.vertices[i as usize]);
+                0.5 * (b - a).cross(&(c - a)).norm()
+            })
+            .sum()
+    };
     let n = compact.voxels.len();
     println!(
-        "{{\"input\": {:?}, \"cell\": {s}, \"points\": {points}, \"voxels\": {n}, \"points_per_voxel\": {:.2}, \"attributes\": \"{:?}\", \"rects\": {}, \"bytes\": {}, \"bytes_per_voxel\": {:.3}, \"raw_points_bytes\": {}, \"p2s_full\": {p_full:.5}, \"p2s_decoded\": {p_dec:.5}, \"p2s_ratio\": {:.4}, \"build_s\": {build_s:.4}, \"mesh_s\": {mesh_s:.4}, \"quantise_s\": {quantise_s:.4}, \"encode_s\": {encode_s:.4}, \"decode_s\": {decode_s:.4}, \"codec_share_of_mesh\": {:.3}, \"triangles\": [{}, {}], \"params\": \"{:?}\", \"coders\": {}}}",
+        "{{\"input\": {:?}, \"cell\": {s}, \"points\": {points}, \"voxels\": {n}, \"points_per_voxel\": {:.2}, \"attributes\": \"{:?}\", \"rects\": {}, \"bytes\": {}, \"bytes_per_voxel\": {:.3}, \"raw_points_bytes\": {}, \"p2s_full\": {p_full:.5}, \"p2s_decoded\": {p_dec:.5}, \"p2s_ratio\": {:.4}, \"build_s\": {build_s:.4}, \"mesh_s\": {mesh_s:.4}, \"quantise_s\": {quantise_s:.4}, \"encode_s\": {encode_s:.4}, \"decode_s\": {decode_s:.4}, \"draw_s\": {draw_s:.4}, \"meshed_s\": {meshed_s:.4}, \"codec_share_of_mesh\": {:.3}, \"area_ratio\": {:.4}, \"quant\": \"{:?}\", \"triangles\": [{}, {}], \"params\": \"{:?}\", \"coders\": {}}}",
         args[0],
         points as f64 / n.max(1) as f64,
         attributes,
@@ -181,6 +198,8 @@ fn main() {
         points * 12,
         p_dec / p_full,
         (quantise_s + encode_s + decode_s) / (build_s + mesh_s),
+        area(&decoded) / area(&full),
+        compact.quant,
         full.triangles.len(),
         decoded.triangles.len(),
         params,
@@ -198,6 +217,7 @@ fn measure_deltas(
 ) {
     let mut map = IncrementalMap::with_voxel_size(s).unwrap();
     let mut receiver: Option<CompactMap> = None;
+    let mut params = *params;
     let mut rows = Vec::new();
     for scan in &e.scans {
         let scan = kept(scan, attributes);
@@ -208,26 +228,39 @@ fn measure_deltas(
         )
         .unwrap();
         let delta = map.update(mesh);
-        let d = CompactMap::from_delta(&map, &delta, params);
-        let bytes = d.to_bytes(params.zstd_level);
+        let d = CompactMap::from_delta(&map, &delta, &params);
         let changed = d.voxels.len() + d.removed.len();
+        // The sender knows what the receiver holds: only what changed in the coding is sent.
+        let d = match receiver.as_ref() {
+            Some(r) => d.without_unchanged(r),
+            None => d,
+        };
+        let bytes = d.to_bytes(params.zstd_level);
+        let sent = d.voxels.len() + d.removed.len();
         match receiver.as_mut() {
-            None => receiver = Some(CompactMap::from_map(map.map(), mesh, params)),
+            None => {
+                let first = CompactMap::from_map(map.map(), mesh, &params);
+                // The deltas take the first map's bits.
+                params = params.with_quant(first.quant);
+                receiver = Some(first);
+            }
             Some(r) => r.apply(&CompactMap::from_bytes(&bytes).unwrap()).unwrap(),
         }
-        rows.push((bytes.len(), changed, scan.cloud.len()));
+        rows.push((bytes.len(), changed, scan.cloud.len(), sent));
     }
-    let last = CompactMap::from_map(map.map(), mesh, params);
+    let last = CompactMap::from_map(map.map(), mesh, &params);
     let equal = receiver.is_some_and(|r| r.voxels == last.voxels);
     let later = &rows[1..];
     let bytes: usize = later.iter().map(|r| r.0).sum();
     let changed: usize = later.iter().map(|r| r.1).sum();
+    let sent: usize = later.iter().map(|r| r.3).sum();
     println!(
-        "{{\"sweeps\": {}, \"cell\": {s}, \"delta_bytes_per_sweep\": {:.1}, \"changed_voxels_per_sweep\": {:.1}, \"bytes_per_changed_voxel\": {:.3}, \"points_per_sweep\": {:.0}, \"final_voxels\": {}, \"final_map_bytes\": {}, \"receiver_equals_final\": {equal}}}",
+        "{{\"sweeps\": {}, \"cell\": {s}, \"delta_bytes_per_sweep\": {:.1}, \"changed_voxels_per_sweep\": {:.1}, \"bytes_per_changed_voxel\": {:.3}, \"sent_voxels_per_sweep\": {:.1}, \"points_per_sweep\": {:.0}, \"final_voxels\": {}, \"final_map_bytes\": {}, \"receiver_equals_final\": {equal}}}",
         rows.len(),
         bytes as f64 / later.len().max(1) as f64,
         changed as f64 / later.len().max(1) as f64,
         bytes as f64 / changed.max(1) as f64,
+        sent as f64 / later.len().max(1) as f64,
         later.iter().map(|r| r.2).sum::<usize>() as f64 / later.len().max(1) as f64,
         last.voxels.len(),
         last.to_bytes(params.zstd_level).len(),

@@ -1,5 +1,6 @@
 //! Quantising a map's planes: the whole map, or the change of one incremental update.
 
+use mb_core::TriangleMesh;
 use rayon::prelude::*;
 
 use crate::block::local_of;
@@ -7,6 +8,7 @@ use crate::compact::encode::{attribute_code, attribute_grid};
 use crate::compact::format::CompactKind;
 use crate::compact::map::CompactMap;
 use crate::compact::params::CompactParams;
+use crate::compact::rate::choose_quant;
 use crate::compact::voxel::{CompactQuant, CompactVoxel};
 use crate::incremental::delta::MeshDelta;
 use crate::incremental::IncrementalMap;
@@ -15,32 +17,61 @@ use crate::map::VoxelMap;
 use crate::mesh::params::MeshParams;
 use crate::mesh::plane_record::PlaneRecord;
 use crate::mesh::polygon::NO_POLYGON;
+use crate::mesh::triangulate::{MeshArrays, MeshBuilder};
 
 impl CompactMap {
     /// The compact map of `map` meshed with `mesh`: every voxel with a polygon, its plane
     /// quantised by `params` (solved as [`VoxelMap::mesh`] solves it; the incremental cache is
-    /// not touched).
+    /// not touched). To have the mesh too, [`CompactMap::from_map_meshed`] solves once for
+    /// both.
     pub fn from_map(map: &VoxelMap, mesh: &MeshParams, params: &CompactParams) -> Self {
         let blocks = map.sorted_blocks();
-        let s = map.voxel_size();
         let (parts, _) = map.solve_runs(&blocks, mesh, Vec::with_capacity, |out, k, r| {
             out.push((k, *r));
         });
         let records: Vec<(VoxelKey, PlaneRecord)> = parts.into_iter().flatten().collect();
-        let (hi, ht) = map.has_attributes();
-        quantised(
-            CompactKind::Map,
-            records,
-            Vec::new(),
-            s,
-            (hi, ht, map.has_colour(), mesh.fill.uses_levels()),
-            params,
-        )
+        of_map_records(map, mesh, records, params)
+    }
+
+    /// The full-precision triangle mesh of `map` meshed with `mesh` (equal to
+    /// [`VoxelMap::triangle_mesh_timed`]'s) and its compact map (equal to
+    /// [`CompactMap::from_map`]'s), from one solve: each plane record is cut into the mesh and
+    /// kept for the compact map, so the compact map costs only its quantisation.
+    pub fn from_map_meshed(
+        map: &VoxelMap,
+        mesh: &MeshParams,
+        params: &CompactParams,
+    ) -> (Self, TriangleMesh) {
+        let blocks = map.sorted_blocks();
+        let s = map.voxel_size();
+        let scalars = map.face_scalars(mesh);
+        let make = |voxels| {
+            (
+                MeshBuilder::with_capacity(voxels, scalars),
+                NO_POLYGON,
+                Vec::with_capacity(voxels),
+            )
+        };
+        let (parts, _) = map.solve_runs(&blocks, mesh, make, |(b, poly, out), k, r| {
+            if r.write_polygon(poly, k, s) {
+                b.push(poly);
+            }
+            out.push((k, *r));
+        });
+        let mut meshes = Vec::with_capacity(parts.len());
+        let mut records = Vec::with_capacity(parts.iter().map(|p| p.2.len()).sum());
+        for (b, _, r) in parts {
+            meshes.push(b.out);
+            records.extend(r);
+        }
+        let triangles = MeshArrays::concat(meshes, scalars).into_mesh();
+        (of_map_records(map, mesh, records, params), triangles)
     }
 
     /// The delta of the update that returned `delta` (call right after
     /// [`IncrementalMap::update`]): its changed voxels' planes (from the map's incremental cache)
-    /// and its deleted keys.
+    /// and its deleted keys, quantised with the fixed bits of `params` (a delta applies to a map
+    /// of the same bits: give [`CompactParams::with_quant`] of the receiver's map).
     pub fn from_delta(inc: &IncrementalMap, delta: &MeshDelta, params: &CompactParams) -> Self {
         let map = &inc.map;
         let records: Vec<(VoxelKey, PlaneRecord)> = delta
@@ -50,13 +81,18 @@ impl CompactMap {
             .collect();
         let (hi, ht) = map.has_attributes();
         let source = inc.cache.params.is_some_and(|p| p.fill.uses_levels());
+        let quant = CompactQuant {
+            normal_bits: params.normal_bits,
+            offset_bits: params.offset_bits,
+            rect_bits: params.rect_bits,
+        };
         quantised(
             CompactKind::Delta,
             records,
             delta.deleted.clone(),
             map.voxel_size(),
             (hi, ht, map.has_colour(), source),
-            params,
+            (quant, params),
         )
     }
 }
@@ -68,21 +104,36 @@ impl IncrementalMap {
     }
 }
 
+/// The compact map of the records of the whole of `map` meshed with `mesh`, its bits chosen by
+/// rate control.
+fn of_map_records(
+    map: &VoxelMap,
+    mesh: &MeshParams,
+    records: Vec<(VoxelKey, PlaneRecord)>,
+    params: &CompactParams,
+) -> CompactMap {
+    let quant = choose_quant(map, &records, params);
+    let (hi, ht) = map.has_attributes();
+    quantised(
+        CompactKind::Map,
+        records,
+        Vec::new(),
+        map.voxel_size(),
+        (hi, ht, map.has_colour(), mesh.fill.uses_levels()),
+        (quant, params),
+    )
+}
+
 /// The compact map of `records` (sorted by key): each with a full-precision polygon is
-/// quantised; `flags` are (intensity, temperature, colour, plane source).
+/// quantised with `quant`; `flags` are (intensity, temperature, colour, plane source).
 fn quantised(
     kind: CompactKind,
     records: Vec<(VoxelKey, PlaneRecord)>,
     mut removed: Vec<VoxelKey>,
     voxel_size: f64,
     flags: (bool, bool, bool, bool),
-    params: &CompactParams,
+    (quant, params): (CompactQuant, &CompactParams),
 ) -> CompactMap {
-    let quant = CompactQuant {
-        normal_bits: params.normal_bits,
-        offset_bits: params.offset_bits,
-        rect_bits: params.rect_bits,
-    };
     let bits = params.attribute_bits;
     let grids = [
         attribute_grid(
@@ -106,7 +157,7 @@ fn quantised(
             if !r.write_polygon(&mut p, *k, voxel_size) {
                 return None;
             }
-            CompactVoxel::quantise(*k, r, quant, params.planarity, attr, voxel_size)
+            CompactVoxel::quantise(*k, r, quant, params, attr, voxel_size)
         })
         .collect();
     // A voxel whose quantised plane gives no polygon is sent as removed (receivers drop it).

@@ -23,6 +23,16 @@ impl<'a> Reader<'a> {
         }
     }
 
+    /// A reader over file bytes that start at file offset `base`.
+    pub(crate) fn file_at(bytes: &'a [u8], base: u64) -> Self {
+        Self {
+            bytes,
+            pos: 0,
+            in_payload: false,
+            base,
+        }
+    }
+
     /// A reader over the decompressed payload.
     pub(crate) fn payload(bytes: &'a [u8]) -> Self {
         Self {

@@ -1,11 +1,12 @@
 //! Reading a compact file: header, checksum, payload, columns; every count checked against
 //! the bytes that hold it before anything is allocated.
 
-use std::io::Read;
 use std::path::Path;
 
 use crate::compact::bytes::Reader;
+use crate::compact::coder::decode_payload;
 use crate::compact::columns::{name, wrap_add, Predictor};
+use crate::compact::encode::rect_prediction;
 use crate::compact::error::{CompactError, Place};
 use crate::compact::format::*;
 use crate::compact::keys::read_keys;
@@ -150,8 +151,8 @@ impl CompactMap {
         }
         let version = r.u16("version")?;
         // Version 1 (before the bounded polygons' rectangles) is read as it was written:
-        // whole cuts, no rectangle columns.
-        if version != VERSION && version != 1 {
+        // whole cuts, no rectangle columns; version 2 with its one zstd frame.
+        if !(1..=VERSION).contains(&version) {
             return Err(CompactError::UnsupportedVersion {
                 found: version,
                 supported: VERSION,
@@ -193,11 +194,11 @@ impl CompactMap {
         };
         let place = r.place();
         let coder = r.u8("coder")?;
-        if coder != CODER_STORED && coder != CODER_ZSTD {
+        if coder > CODER_ZSTD_COLUMNS || (coder == CODER_ZSTD_COLUMNS && version < 3) {
             return Err(CompactError::at(
                 place,
                 "coder",
-                format!("{coder}: 0 (stored) or 1 (zstd)"),
+                format!("{coder}: 0 (stored), 1 (zstd) or, from version 3, 2 (zstd per column)"),
             ));
         }
         let place = r.place();
@@ -271,48 +272,7 @@ impl CompactMap {
             ));
         }
         let stored = &bytes[HEADER..body];
-        let payload = match coder {
-            CODER_STORED => {
-                if raw_len != stored_len {
-                    return Err(CompactError::at(
-                        raw_place,
-                        "payload length",
-                        "differs from the stored length of a stored payload",
-                    ));
-                }
-                std::borrow::Cow::Borrowed(stored)
-            }
-            _ => {
-                // Decompress at most the announced length plus one byte (to detect more): the
-                // buffer grows with the data, never with what the header claims.
-                let mut out = Vec::new();
-                zstd::stream::read::Decoder::new(stored)
-                    .and_then(|d| d.take(raw_len.saturating_add(1)).read_to_end(&mut out))
-                    .map_err(|e| {
-                        CompactError::at(
-                            Place::File(HEADER as u64),
-                            "payload",
-                            format!("zstd: {e}"),
-                        )
-                    })?;
-                if out.len() as u64 != raw_len {
-                    return Err(CompactError::at(
-                        raw_place,
-                        "payload length",
-                        format!(
-                            "{raw_len} bytes announced, {}{} decompressed",
-                            out.len(),
-                            if out.len() as u64 > raw_len {
-                                " or more"
-                            } else {
-                                ""
-                            }
-                        ),
-                    ));
-                }
-                std::borrow::Cow::Owned(out)
-            }
-        };
+        let payload = decode_payload(coder, stored, raw_len, raw_place)?;
         // Every voxel takes at least two bytes of the payload (normal codes and offset code
         // are at least a byte each; a removed key at least a mask bit): check the counts
         // against the payload before anything is sized by them.
@@ -494,10 +454,16 @@ impl CompactMap {
                 255
             };
             let rect = if l & LABEL_RECT != 0 {
+                // Version 2 differenced every code from the previous rectangle's.
+                let predicted = if version >= 3 {
+                    rect_prediction(prev_rect)
+                } else {
+                    prev_rect
+                };
                 let mut codes = [0u8; 5];
                 for (k, col) in rects.iter_mut().enumerate() {
                     let place = col.place();
-                    let c = col.u8(name::RECT[k])?.wrapping_add(prev_rect[k]);
+                    let c = col.u8(name::RECT[k])?.wrapping_add(predicted[k]);
                     if c > rect_max[k] || (k >= 3 && c == 0) {
                         return Err(CompactError::at(
                             place,

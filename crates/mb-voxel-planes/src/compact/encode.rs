@@ -2,6 +2,7 @@
 
 use std::path::Path;
 
+use crate::compact::coder::encode_payload;
 use crate::compact::columns::{wrap_sub, Predictor};
 use crate::compact::error::CompactError;
 use crate::compact::format::*;
@@ -14,6 +15,15 @@ use crate::mesh::polygon::PlaneSource;
 /// The five codes of a rectangle in column order.
 pub(crate) fn rect_codes(r: RectCode) -> [u8; 5] {
     [r.centre[0], r.centre[1], r.angle, r.half[0], r.half[1]]
+}
+
+/// The prediction of a rectangle's codes from the previous rectangle's (version 3): the
+/// angle and half-extents are the previous ones (neighbouring voxels of a surface have alike
+/// rectangles); the centre's offsets from the cut's centre are independent from voxel to
+/// voxel (the points' centroid scatters about the cut's centre), so they are predicted as
+/// 0, the middle code, rather than differenced (which would double their variance).
+pub(crate) fn rect_prediction(prev: [u8; 5]) -> [u8; 5] {
+    [0, 0, prev[2], prev[3], prev[4]]
 }
 
 /// Codes of up to 16 bits split into a low-byte and a high-byte column.
@@ -114,19 +124,7 @@ impl CompactMap {
     /// The file's bytes, the payload coded by zstd at `zstd_level` (0: stored).
     pub fn to_bytes(&self, zstd_level: i32) -> Vec<u8> {
         let (sections, grids) = self.sections();
-        let mut payload = Vec::with_capacity(sections.iter().map(|s| s.len() + 4).sum());
-        for s in &sections {
-            payload.extend_from_slice(&(s.len() as u32).to_le_bytes());
-            payload.extend_from_slice(s);
-        }
-        let (coder, stored) = match zstd_level {
-            0 => (CODER_STORED, None),
-            l => (CODER_ZSTD, zstd::bulk::compress(&payload, l).ok()),
-        };
-        let (coder, stored) = match stored {
-            Some(s) => (coder, s),
-            None => (CODER_STORED, payload.clone()),
-        };
+        let (coder, raw_len, stored) = encode_payload(&sections, zstd_level);
         let mut flags = 0;
         for (on, f) in [
             (self.has_intensity, FLAG_INTENSITY),
@@ -166,7 +164,7 @@ impl CompactMap {
             b.extend_from_slice(&min.to_le_bytes());
             b.extend_from_slice(&step.to_le_bytes());
         }
-        b.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+        b.extend_from_slice(&raw_len.to_le_bytes());
         b.extend_from_slice(&(stored.len() as u64).to_le_bytes());
         debug_assert_eq!(b.len(), HEADER);
         b.extend_from_slice(&stored);
@@ -235,10 +233,8 @@ impl CompactMap {
                 extents.push(v.extent);
             }
             if let Some(r) = v.rect {
-                // The rectangle's codes as differences from the previous rectangle's
-                // (neighbouring voxels of a surface have alike rectangles).
                 let codes = rect_codes(r);
-                for (c, (col, p)) in codes.iter().zip(rects.iter_mut().zip(prev_rect)) {
+                for (c, (col, p)) in codes.iter().zip(rects.iter_mut().zip(rect_prediction(prev_rect))) {
                     col.push(c.wrapping_sub(p));
                 }
                 prev_rect = codes;

@@ -4,7 +4,7 @@
 /// EOF, LF, so text-mode transfers and truncation to 7 bits are detected).
 pub const MAGIC: &[u8; 8] = b"\x89VPZ\r\n\x1a\n";
 /// The format version this build writes and reads.
-pub const VERSION: u16 = 2;
+pub const VERSION: u16 = 3;
 /// Header bytes before the payload.
 pub(crate) const HEADER: usize = 116;
 /// Checksum bytes after the payload (CRC-32 of everything before them).
@@ -31,6 +31,8 @@ pub(crate) const LABEL_RECT: u8 = 0x20;
 pub(crate) const CODER_STORED: u8 = 0;
 /// Payload coder: one zstd frame.
 pub(crate) const CODER_ZSTD: u8 = 1;
+/// Payload coder: a zstd frame per column (module `coder`; version 3).
+pub(crate) const CODER_ZSTD_COLUMNS: u8 = 2;
 
 /// What a compact file holds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -62,6 +62,7 @@
 
 mod build;
 mod bytes;
+mod coder;
 mod columns;
 mod decode;
 mod encode;
@@ -71,6 +72,8 @@ mod keys;
 mod map;
 mod octahedral;
 mod params;
+mod rate;
+mod unchanged;
 mod rect;
 mod voxel;
 

@@ -4,10 +4,14 @@ use crate::compact::octahedral;
 use crate::compact::rect::RectCode;
 use crate::key::VoxelKey;
 use crate::mesh::cut::cut_unit_cube_plane;
-use crate::mesh::extent::Rect;
+use crate::compact::params::CompactParams;
+use crate::mesh::extent::{clip_to_rect, Rect};
 use crate::mesh::params::PlanarityClass;
 use crate::mesh::plane_record::{PlaneRecord, RecordLabels};
-use crate::mesh::polygon::{PlaneSource, NO_POLYGON};
+use crate::mesh::polygon::{PlaneSource, MAX_POLYGON_VERTICES, NO_POLYGON};
+
+/// A polygon's vertices in a voxel (voxel units), as the cut and the clip hold them.
+type Polygon3 = [[f64; 3]; MAX_POLYGON_VERTICES];
 
 /// A voxel as a compact file holds it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -126,7 +130,7 @@ impl CompactVoxel {
         key: VoxelKey,
         r: &PlaneRecord,
         q: CompactQuant,
-        planarity: bool,
+        params: &CompactParams,
         attr: impl Fn(usize, f32) -> f32,
         voxel_size: f64,
     ) -> Option<Self> {
@@ -134,25 +138,32 @@ impl CompactVoxel {
         let labels = r.labels();
         let code = octahedral::encode(n, q.normal_bits);
         let nq = octahedral::decode(code, q.normal_bits);
-        // Pivot the plane about the centre of its full-precision polygon, so a tilted normal
-        // moves the polygon least where it lies.
         let (cut, len) = cut_unit_cube_plane(n, d);
         let len = len.max(1);
-        let mut p = [0.0; 3];
-        for v in &cut[..len] {
-            for a in 0..3 {
-                p[a] += v[a] / len as f64;
-            }
-        }
-        let t = nq[0] * (p[0] - 0.5) + nq[1] * (p[1] - 0.5) + nq[2] * (p[2] - 0.5);
-        let mut off = q.offset_code(nq, t);
-        // A rectangle that contains the whole cut (to within half a code step of its
-        // half-extents, what its quantisation moves its sides) clips nothing: the polygon is the cut,
-        // and no rectangle is stored.
+        // A rectangle that clips less than `rect_min_clip` of the cut's area is not stored:
+        // the polygon is the whole cut (a little larger, never farther from any point).
         let rect = r
             .rect()
-            .filter(|rect| !contains(rect, n, &cut[..len], 0.5 * q.rect_half_step()))
+            .filter(|rect| clipped_share(rect, n, &cut, len) > params.rect_min_clip)
             .copied();
+        // Pivot the plane about the points' centroid (the rectangle's centre, through which
+        // the plane passes), else the centre of its cut, so a tilted normal moves the plane
+        // least where the points lie.
+        let p = match r.rect() {
+            Some(rect) => rect.centre,
+            None => {
+                let mut p = [0.0; 3];
+                for v in &cut[..len] {
+                    for a in 0..3 {
+                        p[a] += v[a] / len as f64;
+                    }
+                }
+                p
+            }
+        };
+        let t = nq[0] * (p[0] - 0.5) + nq[1] * (p[1] - 0.5) + nq[2] * (p[2] - 0.5);
+        let mut off = q.offset_code(nq, t);
+        let planarity = params.planarity;
         let mut v = Self {
             key,
             normal: code,
@@ -229,17 +240,32 @@ impl CompactVoxel {
     }
 }
 
-/// Whether every vertex of `cut` (in the plane of unit normal `n`) lies inside `rect` grown
-/// by `tol` on every side.
-fn contains(rect: &Rect, n: [f64; 3], cut: &[[f64; 3]], tol: f64) -> bool {
-    let minor = [
-        n[1] * rect.major[2] - n[2] * rect.major[1],
-        n[2] * rect.major[0] - n[0] * rect.major[2],
-        n[0] * rect.major[1] - n[1] * rect.major[0],
-    ];
-    cut.iter().all(|p| {
-        let r = [0, 1, 2].map(|i| p[i] - rect.centre[i]);
-        let along = |e: [f64; 3]| (r[0] * e[0] + r[1] * e[1] + r[2] * e[2]).abs();
-        along(rect.major) <= rect.half[0] + tol && along(minor) <= rect.half[1] + tol
-    })
+/// The share of the area of the cut `cut[..len]` (in the plane of unit normal `n`) that
+/// `rect` clips off (0 when the rectangle contains the cut).
+fn clipped_share(rect: &Rect, n: [f64; 3], cut: &Polygon3, len: usize) -> f64 {
+    let whole = area(n, &cut[..len]);
+    let mut kept = *cut;
+    let k = clip_to_rect(&mut kept, len, n, rect);
+    if whole <= 0.0 {
+        return 0.0;
+    }
+    1.0 - area(n, &kept[..k]) / whole
+}
+
+/// The area of a planar convex polygon of unit normal `n`.
+fn area(n: [f64; 3], v: &[[f64; 3]]) -> f64 {
+    let mut s = 0.0;
+    for i in 1..v.len().saturating_sub(1) {
+        let (a, b) = (
+            [0, 1, 2].map(|k| v[i][k] - v[0][k]),
+            [0, 1, 2].map(|k| v[i + 1][k] - v[0][k]),
+        );
+        let c = [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ];
+        s += c[0] * n[0] + c[1] * n[1] + c[2] * n[2];
+    }
+    0.5 * s.abs()
 }
