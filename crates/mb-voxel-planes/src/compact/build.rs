@@ -93,6 +93,7 @@ impl CompactMap {
             map.voxel_size(),
             (hi, ht, map.has_colour(), source),
             (quant, params),
+            map,
         )
     }
 }
@@ -121,6 +122,7 @@ fn of_map_records(
         map.voxel_size(),
         (hi, ht, map.has_colour(), mesh.fill.uses_levels()),
         (quant, params),
+        map,
     )
 }
 
@@ -133,7 +135,9 @@ fn quantised(
     voxel_size: f64,
     flags: (bool, bool, bool, bool),
     (quant, params): (CompactQuant, &CompactParams),
+    map: &VoxelMap,
 ) -> CompactMap {
+    let points = |k: VoxelKey| map.get(k).map_or(0, |s| s.n);
     let bits = params.attribute_bits;
     let grids = [
         attribute_grid(
@@ -157,7 +161,8 @@ fn quantised(
             if !r.write_polygon(&mut p, *k, voxel_size) {
                 return None;
             }
-            CompactVoxel::quantise(*k, r, quant, params, attr, voxel_size)
+            let n = points(*k);
+            CompactVoxel::quantise(*k, r, quant, params, attr, voxel_size, n)
         })
         .collect();
     // A voxel whose quantised plane gives no polygon is sent as removed (receivers drop it).

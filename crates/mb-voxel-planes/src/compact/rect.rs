@@ -96,6 +96,105 @@ impl CompactQuant {
     }
 }
 
+/// The rectangle of points covering the plane `n·u = d`'s cut of the cube evenly (voxel
+/// units): centred on the cut's area centroid, along the principal axes of its area
+/// covariance, half-extents `√3·σᵢ` (exact for a rectangular cut). An interior voxel of a
+/// densely sampled surface has nearly this rectangle, so the file need not store it; `None`
+/// when the plane misses the cube. Also returns `σᵢ`.
+pub(crate) fn predicted_rect(n: [f64; 3], d: f64) -> Option<(Rect, [f64; 2])> {
+    let (cut, len) = cut_unit_cube_plane(n, d);
+    if len < 3 {
+        return None;
+    }
+    let (e1, e2) = plane_basis(n);
+    let p = cut.map(|v| [dot(v, e1), dot(v, e2)]);
+    // Fan triangles: area, first and second moments (a triangle's E[xxᵀ] is
+    // (Σ vᵢvᵢᵀ + (Σ vᵢ)(Σ vᵢ)ᵀ)/12).
+    let (mut area, mut m1, mut m2) = (0.0, [0.0; 2], [0.0; 3]);
+    for i in 1..len - 1 {
+        let (a, b, c) = (p[0], p[i], p[i + 1]);
+        let w = 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])).abs();
+        let s = [a[0] + b[0] + c[0], a[1] + b[1] + c[1]];
+        area += w;
+        m1[0] += w * s[0] / 3.0;
+        m1[1] += w * s[1] / 3.0;
+        let sq = |i: usize, j: usize| a[i] * a[j] + b[i] * b[j] + c[i] * c[j] + s[i] * s[j];
+        m2[0] += w * sq(0, 0) / 12.0;
+        m2[1] += w * sq(0, 1) / 12.0;
+        m2[2] += w * sq(1, 1) / 12.0;
+    }
+    if area <= 1e-12 {
+        return None;
+    }
+    let g = [m1[0] / area, m1[1] / area];
+    let (a, b, c) = (
+        m2[0] / area - g[0] * g[0],
+        m2[1] / area - g[0] * g[1],
+        m2[2] / area - g[1] * g[1],
+    );
+    let mid = 0.5 * (a + c);
+    let r = (0.25 * (a - c) * (a - c) + b * b).sqrt();
+    let (lmax, lmin) = ((mid + r).max(0.0), (mid - r).max(0.0));
+    let (x, y) = if r <= 1e-300 {
+        (1.0, 0.0)
+    } else if a >= c {
+        (lmax - c, b)
+    } else {
+        (b, lmax - a)
+    };
+    let l = (x * x + y * y).sqrt();
+    let (x, y) = (x / l, y / l);
+    // The centroid lies on the plane: the basis components plus the plane's offset along n.
+    let centre = [0, 1, 2].map(|i| g[0] * e1[i] + g[1] * e2[i] + d * n[i]);
+    let sigma = [lmax.sqrt(), lmin.sqrt()];
+    Some((
+        Rect {
+            centre,
+            major: [0, 1, 2].map(|i| x * e1[i] + y * e2[i]),
+            half: sigma.map(|s| 3f64.sqrt() * s),
+        },
+        sigma,
+    ))
+}
+
+/// Whether `rect` (the rectangle of `n_points` points) is the predicted rectangle `(pred,
+/// sigma)` up to the sampling error of its own estimate: its centre within `z·σᵢ/√n` of the
+/// prediction's along each of the prediction's axes, and its reach along them within
+/// `z·hᵢ/√(2n)` of the prediction's half-extents (the standard errors of a mean and of a
+/// standard deviation of `n` samples), `z` = [`PREDICTION_Z`].
+pub(crate) fn within_sampling_error(
+    rect: &Rect,
+    n: [f64; 3],
+    (pred, sigma): &(Rect, [f64; 2]),
+    n_points: u32,
+) -> bool {
+    if n_points < 2 {
+        return false;
+    }
+    let k = f64::from(n_points).sqrt();
+    let minor = cross(n, pred.major);
+    let rminor = cross(n, rect.major);
+    let rel = [0, 1, 2].map(|i| rect.centre[i] - pred.centre[i]);
+    [(pred.major, 0), (minor, 1)].iter().all(|(axis, i)| {
+        let reach = rect.half[0] * dot(rect.major, *axis).abs()
+            + rect.half[1] * dot(rminor, *axis).abs();
+        dot(rel, *axis).abs() <= PREDICTION_Z * sigma[*i] / k
+            && (reach - pred.half[*i]).abs() <= PREDICTION_Z * pred.half[*i] / (k * 2f64.sqrt())
+    })
+}
+
+/// The number of standard errors within which a voxel's rectangle counts as the predicted
+/// one (two: about 95 % of evenly covered voxels).
+pub(crate) const PREDICTION_Z: f64 = 2.0;
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
 /// The mean of the vertices of the plane `n·u = d`'s cut of the cube (voxel units); the foot
 /// of the cube's centre on the plane when the plane misses the cube.
 fn cut_centre(n: [f64; 3], d: f64) -> [f64; 3] {
