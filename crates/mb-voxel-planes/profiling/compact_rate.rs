@@ -104,12 +104,6 @@ fn coders(columns: &[Vec<u8>]) -> String {
         e.write_all(&raw).unwrap();
         e.finish().unwrap().len()
     });
-    // Each column's bytes through zstd-9 alone, in payload order.
-    let each: Vec<String> = columns
-        .iter()
-        .map(|c| zstd::bulk::compress(c, 9).unwrap().len().to_string())
-        .collect();
-    out.push(format!("\"zstd-9-each-column\": [{}]", each.join(", ")));
     format!("{{{}}}", out.join(", "))
 }
 

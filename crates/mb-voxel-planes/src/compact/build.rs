@@ -93,7 +93,6 @@ impl CompactMap {
             map.voxel_size(),
             (hi, ht, map.has_colour(), source),
             (quant, params),
-            map,
         )
     }
 }
@@ -122,7 +121,6 @@ fn of_map_records(
         map.voxel_size(),
         (hi, ht, map.has_colour(), mesh.fill.uses_levels()),
         (quant, params),
-        map,
     )
 }
 
@@ -135,9 +133,7 @@ fn quantised(
     voxel_size: f64,
     flags: (bool, bool, bool, bool),
     (quant, params): (CompactQuant, &CompactParams),
-    map: &VoxelMap,
 ) -> CompactMap {
-    let points = |k: VoxelKey| map.get(k).map_or(0, |s| s.n);
     let bits = params.attribute_bits;
     let grids = [
         attribute_grid(
@@ -161,8 +157,7 @@ fn quantised(
             if !r.write_polygon(&mut p, *k, voxel_size) {
                 return None;
             }
-            let n = points(*k);
-            CompactVoxel::quantise(*k, r, quant, params, attr, voxel_size, n)
+            CompactVoxel::quantise(*k, r, quant, params, attr, voxel_size)
         })
         .collect();
     // A voxel whose quantised plane gives no polygon is sent as removed (receivers drop it).

@@ -428,11 +428,8 @@ impl CompactMap {
             }
             let place = labels.place();
             let l = labels.u8(name::LABELS)?;
-            let predicted_bit = if version >= 3 { LABEL_PREDICTED } else { 0 };
-            let rect_predicted = l & predicted_bit != 0;
-            let class = class_of((l & !(LABEL_RECT | predicted_bit)) >> 3);
-            let (class, source) = match (class, source_of(l & 7)) {
-                (Some(c), Some(s)) if !(rect_predicted && l & LABEL_RECT != 0) => (c, s),
+            let (class, source) = match (class_of((l & !LABEL_RECT) >> 3), source_of(l & 7)) {
+                (Some(c), Some(s)) => (c, s),
                 _ => {
                     return Err(CompactError::at(
                         place,
@@ -519,7 +516,6 @@ impl CompactMap {
                 source,
                 extent,
                 rect,
-                rect_predicted,
                 planarity,
                 intensity: values[0],
                 temperature: values[1],

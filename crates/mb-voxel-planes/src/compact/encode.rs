@@ -227,11 +227,7 @@ impl CompactMap {
                 (po + half) as u32,
                 q.offset_bits,
             ));
-            let rect_bit = match (v.rect.is_some(), v.rect_predicted) {
-                (true, _) => LABEL_RECT,
-                (false, true) => LABEL_PREDICTED,
-                (false, false) => 0,
-            };
+            let rect_bit = if v.rect.is_some() { LABEL_RECT } else { 0 };
             labels.push((class_code(v.class) << 3) | source_code(v.source) | rect_bit);
             if v.source == PlaneSource::Splat {
                 extents.push(v.extent);

@@ -26,9 +26,6 @@ pub(crate) const FLAGS_KNOWN: u16 = 31;
 /// The bit of the class-and-source byte that marks a voxel whose polygon is clipped to a
 /// stored rectangle.
 pub(crate) const LABEL_RECT: u8 = 0x20;
-/// The bit of the class-and-source byte that marks a voxel whose polygon is clipped to the
-/// predicted rectangle (version 3; never with [`LABEL_RECT`]).
-pub(crate) const LABEL_PREDICTED: u8 = 0x40;
 
 /// Payload coder: stored as it is.
 pub(crate) const CODER_STORED: u8 = 0;

@@ -1,7 +1,7 @@
 //! One voxel of a compact file: its plane quantised, and its labels.
 
 use crate::compact::octahedral;
-use crate::compact::rect::{predicted_rect, within_sampling_error, RectCode};
+use crate::compact::rect::RectCode;
 use crate::key::VoxelKey;
 use crate::mesh::cut::cut_unit_cube_plane;
 use crate::compact::params::CompactParams;
@@ -33,11 +33,6 @@ pub struct CompactVoxel {
     /// The rectangle the polygon is clipped to, when it is bounded by its points and the
     /// rectangle cuts something off the cut ([`crate::Extent`]).
     pub rect: Option<RectCode>,
-    /// Whether the polygon is clipped to the rectangle of points covering its cut evenly
-    /// (module `rect`, `predicted_rect`), which the decoder computes: the voxel's rectangle
-    /// is that one up to its sampling error, and nothing of it is stored. `rect` is then
-    /// `None`.
-    pub rect_predicted: bool,
     /// Planarity in 255ths, when stored.
     pub planarity: Option<u8>,
     /// Mean intensity (quantised), if the voxel's points carried one.
@@ -138,7 +133,6 @@ impl CompactVoxel {
         params: &CompactParams,
         attr: impl Fn(usize, f32) -> f32,
         voxel_size: f64,
-        n_points: u32,
     ) -> Option<Self> {
         let (n, d) = r.plane();
         let labels = r.labels();
@@ -182,7 +176,6 @@ impl CompactVoxel {
                 255
             },
             rect: None,
-            rect_predicted: false,
             planarity: planarity.then(|| (labels.planarity.clamp(0.0, 1.0) * 255.0).round() as u8),
             intensity: labels.intensity.map(|x| attr(0, x)),
             temperature: labels.temperature.map(|x| attr(1, x)),
@@ -197,20 +190,6 @@ impl CompactVoxel {
         loop {
             v.offset = off;
             let (nd, dd) = q.plane(code, off);
-            // The rectangle the decoder predicts from the decoded cut, when the voxel's own
-            // is that one up to its sampling error.
-            let predicted = rect.is_some_and(|rect| {
-                predicted_rect(nd, dd)
-                    .is_some_and(|p| within_sampling_error(&rect, nd, &p, n_points))
-            });
-            if predicted {
-                v.rect = None;
-                v.rect_predicted = true;
-                if v.record(q).write_polygon(&mut poly, key, voxel_size) {
-                    return Some(v);
-                }
-                v.rect_predicted = false;
-            }
             let first = rect.map(|rect| q.rect_code(&rect, nd, dd));
             v.rect = first;
             if v.record(q).write_polygon(&mut poly, key, voxel_size) {
@@ -242,11 +221,7 @@ impl CompactVoxel {
         PlaneRecord::from_plane(
             n,
             d,
-            match self.rect {
-                Some(c) => Some(q.rect(c, n, d)),
-                None if self.rect_predicted => predicted_rect(n, d).map(|p| p.0),
-                None => None,
-            },
+            self.rect.map(|c| q.rect(c, n, d)),
             RecordLabels {
                 planarity: self.planarity.map_or(f32::NAN, |p| f32::from(p) / 255.0),
                 class: self.class,
