@@ -161,9 +161,8 @@ fn main() {
     });
     // The mesh and the compact map from one solve: the compact map's share is the time
     // beyond the plain mesh step.
-    let ((compact, meshed), meshed_s) = time(3, || {
-        CompactMap::from_map_meshed(&map, &mesh, &params)
-    });
+    let ((compact, meshed), meshed_s) =
+        time(3, || CompactMap::from_map_meshed(&map, &mesh, &params));
     assert_eq!(meshed.triangles, full.triangles, "one solve, the same mesh");
     let quantise_s = (meshed_s - mesh_s).max(0.0);
     let (bytes, encode_s) = time(3, || compact.to_bytes(params.zstd_level));

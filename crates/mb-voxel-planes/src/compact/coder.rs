@@ -129,10 +129,8 @@ pub(crate) fn decode_payload(
                     FRAME_ZSTD => {
                         let n = r.varint("column frame length")?;
                         let at = r.place().offset();
-                        let frame = r.take(
-                            usize::try_from(n).unwrap_or(usize::MAX),
-                            "column frame",
-                        )?;
+                        let frame =
+                            r.take(usize::try_from(n).unwrap_or(usize::MAX), "column frame")?;
                         inflate(frame, len, at, &mut out)?;
                     }
                     k => {

@@ -234,7 +234,10 @@ impl CompactMap {
             }
             if let Some(r) = v.rect {
                 let codes = rect_codes(r);
-                for (c, (col, p)) in codes.iter().zip(rects.iter_mut().zip(rect_prediction(prev_rect))) {
+                for (c, (col, p)) in codes
+                    .iter()
+                    .zip(rects.iter_mut().zip(rect_prediction(prev_rect)))
+                {
                     col.push(c.wrapping_sub(p));
                 }
                 prev_rect = codes;

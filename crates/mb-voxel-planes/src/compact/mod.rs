@@ -73,8 +73,8 @@ mod map;
 mod octahedral;
 mod params;
 mod rate;
-mod unchanged;
 mod rect;
+mod unchanged;
 mod voxel;
 
 #[cfg(test)]

@@ -37,14 +37,14 @@ pub struct CompactParams {
 impl Default for CompactParams {
     fn default() -> Self {
         Self {
-            rate_tolerance: 0.01,
+            rate_tolerance: 0.002,
             normal_bits: 10,
             offset_bits: 10,
             rect_bits: 8,
             rect_min_clip: 0.0,
             attribute_bits: 12,
             planarity: false,
-            zstd_level: 9,
+            zstd_level: 3,
         }
     }
 }

@@ -90,7 +90,7 @@ fn decoded_mesh_is_the_full_one_up_to_quantisation() {
         assert!(dec.has_intensity && dec.has_source);
         // The tilt of an octahedral code of b bits is below 1.6 cells of 2/(2^b − 1) rad
         // (module `octahedral`'s test).
-        let tilt = 3.2 / f64::from((1u32 << params.normal_bits) - 1);
+        let tilt = 3.2 / f64::from((1u32 << c.quant.normal_bits) - 1);
         for (a, b) in dec.polygons.iter().zip(&full.polygons) {
             assert_eq!((a.key, a.class, a.source), (b.key, b.class, b.source));
             assert!(a.normal.dot(&b.normal) > tilt.cos(), "{:?}", a.key);
@@ -140,6 +140,11 @@ fn deltas_applied_to_the_base_give_the_final_map() {
     map.update(&mesh);
     let base_bytes = CompactMap::from_map(map.map(), &mesh, &params).to_bytes(3);
     let mut receiver = CompactMap::from_bytes(&base_bytes).unwrap();
+    // The deltas take the receiver's bits (the map's were chosen by rate control); a
+    // second receiver gets the deltas thinned against what it holds.
+    let params = params.with_quant(receiver.quant);
+    let mut thin_receiver = receiver.clone();
+    let (mut sent, mut changed) = (0, 0);
     // Insert three sweeps and remove the first: every kind of change.
     for step in 1..5 {
         if step < 4 {
@@ -166,7 +171,17 @@ fn deltas_applied_to_the_base_give_the_final_map() {
             );
         }
         receiver.apply(&back).unwrap();
+        let thin = d.without_unchanged(&thin_receiver);
+        changed += back.voxels.len() + back.removed.len();
+        sent += thin.voxels.len() + thin.removed.len();
+        let thin = CompactMap::from_bytes(&thin.to_bytes(3)).unwrap();
+        thin_receiver.apply(&thin).unwrap();
+        assert_eq!(
+            thin_receiver, receiver,
+            "step {step}: thinning changes nothing"
+        );
     }
+    assert!(sent < changed, "{sent} voxels sent of {changed} changed");
     let last = CompactMap::from_map(map.map(), &mesh, &params);
     assert_eq!(receiver.voxels, last.voxels);
     assert!(receiver.apply(&last).is_err(), "a map is not a delta");
@@ -230,6 +245,61 @@ fn hostile_bytes_give_located_errors() {
 }
 
 #[test]
+fn one_solve_gives_the_mesh_and_the_compact_map() {
+    let map = map_of(&sweeps(1), true);
+    let mesh = MeshParams::default();
+    let params = CompactParams::default();
+    let (c, m) = CompactMap::from_map_meshed(&map, &mesh, &params);
+    assert_eq!(c, CompactMap::from_map(&map, &mesh, &params));
+    let full = map.triangle_mesh_timed(&mesh, &mut Default::default()).0;
+    assert_eq!(m.triangles, full.triangles);
+    assert_eq!(m.vertices, full.vertices);
+}
+
+#[test]
+fn rate_control_follows_the_tolerance() {
+    let map = map_of(&sweeps(1), false);
+    let mesh = MeshParams::default();
+    let bits = |t: f64| {
+        let p = CompactParams {
+            rate_tolerance: t,
+            ..CompactParams::default()
+        };
+        let q = CompactMap::from_map(&map, &mesh, &p).quant;
+        (q.normal_bits, q.offset_bits)
+    };
+    let (loose, tight) = (bits(0.05), bits(0.0005));
+    assert!(
+        tight.0 >= loose.0 && tight.1 > loose.1,
+        "{tight:?} against {loose:?}"
+    );
+    assert_eq!(bits(0.0), (10, 10), "0: the fixed bits");
+}
+
+#[test]
+fn version_2_files_still_load() {
+    // Without rectangles and stored, version 2's columns are version 3's: a version 3 file
+    // relabelled as version 2 (checksum recomputed) loads to the same map.
+    let map = map_of(&sweeps(1), true);
+    let c = CompactMap::from_map(&map, &whole_cut(), &CompactParams::default());
+    assert!(c.voxels.iter().all(|v| v.rect.is_none()));
+    let mut b = c.to_bytes(0);
+    b[8..10].copy_from_slice(&2u16.to_le_bytes());
+    let body = b.len() - 4;
+    let crc = checksum(&b[..body]);
+    b[body..].copy_from_slice(&crc.to_le_bytes());
+    assert_eq!(CompactMap::from_bytes(&b).unwrap(), c);
+    // A version 2 file cannot use the per-column coder.
+    let mut z = c.to_bytes(3);
+    z[8..10].copy_from_slice(&2u16.to_le_bytes());
+    let body = z.len() - 4;
+    let crc = checksum(&z[..body]);
+    z[body..].copy_from_slice(&crc.to_le_bytes());
+    let e = CompactMap::from_bytes(&z).unwrap_err().to_string();
+    assert!(e.contains("coder"), "{e}");
+}
+
+#[test]
 fn empty_map_round_trips() {
     let map = VoxelMap::new(0.5).unwrap();
     let c = CompactMap::from_map(&map, &whole_cut(), &CompactParams::default());
@@ -262,7 +332,9 @@ fn decoded_area_is_the_full_one_within_a_percent() {
     let map = map_of(&sweeps(2), false);
     let mesh = MeshParams::default();
     let (c, full) = CompactMap::from_map_meshed(&map, &mesh, &CompactParams::default());
-    let decoded = CompactMap::from_bytes(&c.to_bytes(9)).unwrap().to_triangle_mesh();
+    let decoded = CompactMap::from_bytes(&c.to_bytes(9))
+        .unwrap()
+        .to_triangle_mesh();
     let (a, b) = (mesh_area(&decoded), mesh_area(&full));
     assert!((a / b - 1.0).abs() < 0.01, "area {a} against {b}");
 }

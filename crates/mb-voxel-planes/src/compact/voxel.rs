@@ -1,10 +1,10 @@
 //! One voxel of a compact file: its plane quantised, and its labels.
 
 use crate::compact::octahedral;
+use crate::compact::params::CompactParams;
 use crate::compact::rect::RectCode;
 use crate::key::VoxelKey;
 use crate::mesh::cut::cut_unit_cube_plane;
-use crate::compact::params::CompactParams;
 use crate::mesh::extent::{clip_to_rect, Rect};
 use crate::mesh::params::PlanarityClass;
 use crate::mesh::plane_record::{PlaneRecord, RecordLabels};
