@@ -7,25 +7,31 @@
 //! the incremental map encodes as a delta in the same coding ([`CompactMap::from_delta`],
 //! [`CompactMap::apply`]).
 //!
-//! ## Layout (version 2, little-endian)
+//! ## Layout (version 3, little-endian)
 //! A 116-byte header — magic [`MAGIC`], version (u16), kind (u8: 0 map, 1 delta), coder (u8:
-//! 0 stored, 1 zstd), flags (u16: 1 intensity, 2 temperature, 4 planarity, 8 plane source,
-//! 16 colour), normal bits, offset bits, attribute bits, rectangle bits (u8 each), 2 reserved
-//! bytes, voxel size (f64),
+//! 0 stored, 1 one zstd frame, 2 a zstd frame per column), flags (u16: 1 intensity, 2
+//! temperature, 4 planarity, 8 plane source, 16 colour), normal bits, offset bits, attribute
+//! bits, rectangle bits (u8 each), 2 reserved bytes, voxel size (f64),
 //! georeference offset (3×f64, added to every decoded vertex's frame by the caller), voxel
 //! count, removed-key count (u64), intensity and temperature grids (minimum and step,
 //! f64), payload length and stored payload length (u64) — then the stored payload, then the
-//! CRC-32 of everything before it. The payload is a sequence of columns (u32 length, bytes):
+//! CRC-32 of everything before it. The payload is a sequence of columns (u32 length, bytes);
+//! with coder 2 each column is stored as its length (varint), a frame byte (0 stored, 1 zstd)
+//! and, for zstd, the frame's length (varint) and the frame (module `coder`). The columns:
 //! for a delta the removed keys; the keys (module `keys`: per 8³ block a delta-coded block key
 //! and three levels of octree child masks); the normal as octahedral codes (module
 //! `octahedral`) and the offset from the voxel centre along the normal, both as differences
 //! from a prediction by the previous voxel (module `columns`), in low- and high-byte columns
 //! when wider than 8 bits; class, source and a rectangle bit (a byte); splat extents; the
-//! rectangles (module `rect`: five columns of codes, each the difference from the previous
-//! rectangle's; a rectangle that contains the whole cut is not stored); then the optional
-//! planarity, attribute and colour columns (presence bits, then red, green and blue as
-//! differences from the previous voxel's). Version 1 (no rectangles, no colour) is read too.
-//! A file's version is the format's; [`VERSION`] is what this build writes.
+//! rectangles (module `rect`: five columns of codes — the centre's two offsets from the cut's
+//! centre as they are, the angle and half-extents as differences from the previous
+//! rectangle's; a rectangle that clips at most [`CompactParams::rect_min_clip`] of the cut is
+//! not stored); then the optional planarity, attribute and colour columns (presence bits,
+//! then red, green and blue as differences from the previous voxel's). The encoder chooses
+//! the normal and offset bits from the planes' residuals (module `rate`,
+//! [`CompactParams::rate_tolerance`]). Version 2 (one zstd frame, every rectangle code a
+//! difference) and version 1 (no rectangles, no colour) are read too. A file's version is
+//! the format's; [`VERSION`] is what this build writes.
 //!
 //! Counts are checked against the bytes that hold them before anything is allocated, the
 //! payload is decompressed into a buffer that grows with the data (never to a length a header
