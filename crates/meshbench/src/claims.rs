@@ -5,8 +5,10 @@
 //!
 //! Ryde, Dhiman & Platt (IROS 2013) report voxel planes about 3× faster than marching cubes
 //! over a distance field, with about 10× lower point-to-surface error, and about 300× the
-//! compression of greedy projection triangulation. With `--peers`, each claim is also measured
-//! against the libraries' implementations of its baseline.
+//! compression of greedy projection triangulation. The compression claim is measured twice:
+//! mesh against mesh, and voxel planes' own representation (its compact map file) against
+//! greedy projection's binary PLY. With `--peers`, each claim is also measured against the
+//! libraries' implementations of its baseline.
 
 /// What a claim compares.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -15,8 +17,12 @@ pub enum Quantity {
     Time,
     /// Mean point-to-surface distance (lower is better).
     Error,
-    /// Input bytes over output bytes (higher is better).
+    /// Input bytes over output bytes, both meshes counted as 12 bytes a vertex and 12 a
+    /// triangle (higher is better).
     Compression,
+    /// Bytes of the stored result: the subject's compact map file (`compact_bytes`) against
+    /// the baseline's binary PLY (`ply_bytes`) (lower is better).
+    StoredBytes,
 }
 
 impl Quantity {
@@ -26,6 +32,17 @@ impl Quantity {
             Quantity::Time => "time",
             Quantity::Error => "error",
             Quantity::Compression => "compression",
+            Quantity::StoredBytes => "bytes",
+        }
+    }
+
+    /// What the report calls the quantity of the subject's (`subject`) or the baseline's row.
+    pub fn word_of(self, subject: bool) -> &'static str {
+        match (self, subject) {
+            (Quantity::Compression, _) => "mesh compression",
+            (Quantity::StoredBytes, true) => "compact file bytes",
+            (Quantity::StoredBytes, false) => "PLY bytes",
+            _ => self.word(),
         }
     }
 
@@ -98,7 +115,28 @@ pub static CLAIMS: &[Claim] = &[
         one_thread: false,
         peer_baselines: &["pcl-greedy-projection"],
     },
+    Claim {
+        subject: "voxel-planes",
+        baseline: "greedy-projection",
+        quantity: Quantity::StoredBytes,
+        paper_factor: "≈ 300×",
+        one_thread: false,
+        peer_baselines: &["pcl-greedy-projection"],
+    },
 ];
+
+/// How many claims the paper makes: [`CLAIMS`] measures one of them twice (the same subject,
+/// baseline and factor on another quantity).
+pub fn paper_claim_count() -> usize {
+    let mut seen: Vec<(&str, &str, &str)> = Vec::new();
+    for c in CLAIMS {
+        let k = (c.subject, c.baseline, c.paper_factor);
+        if !seen.contains(&k) {
+            seen.push(k);
+        }
+    }
+    seen.len()
+}
 
 /// Labels of the methods the claims name.
 pub static LABELS: &[MethodLabel] = &[
@@ -147,6 +185,20 @@ pub fn label(method: &str) -> Option<&'static MethodLabel> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_paper_makes_three_claims_and_compression_is_measured_twice() {
+        assert_eq!(paper_claim_count(), 3);
+        let compression: Vec<Quantity> = CLAIMS
+            .iter()
+            .filter(|c| c.baseline == "greedy-projection")
+            .map(|c| c.quantity)
+            .collect();
+        assert_eq!(
+            compression,
+            [Quantity::Compression, Quantity::StoredBytes]
+        );
+    }
 
     #[test]
     fn every_claim_names_registered_methods_with_labels() {

@@ -248,7 +248,7 @@ fn eval_with_peers(tmp: &Path, env: &[(&str, &Path)]) -> (String, PathBuf) {
         "--repeats",
         "1",
         "--skip",
-        "single-thread,ablation,scaling,incremental",
+        "rate-distortion,single-thread,ablation,scaling,incremental",
         "--peers",
     ]);
     for (k, v) in env {
@@ -321,7 +321,137 @@ fn eval_with_peers_puts_them_in_the_csv_report_and_renders() {
     );
     assert!(report.contains("VTK-UD time / VP time"), "{report}");
     assert!(
-        report.contains("VP compression / PCL-GP compression"),
+        report.contains("VP mesh compression / PCL-GP mesh compression"),
         "{report}"
     );
+    assert!(
+        report.contains("PCL-GP PLY bytes / VP compact file bytes"),
+        "{report}"
+    );
+}
+
+/// A cell of `r` as a number (panics on an empty or malformed cell).
+fn num(r: &csv::StringRecord, i: usize) -> f64 {
+    r[i].parse()
+        .unwrap_or_else(|e| panic!("column {i} `{}`: {e}", &r[i]))
+}
+
+#[test]
+fn eval_records_the_compact_file_of_the_measured_map_and_its_claim() {
+    use mb_voxel_planes::compact::{CompactMap, CompactParams};
+    use mb_voxel_planes::{ScanSlices, VoxelPlanesBatch};
+
+    let tmp = tempfile::tempdir().unwrap();
+    let cloud = small_cloud(tmp.path());
+    let out = tmp.path().join("results");
+    run_ok(bin().arg("eval").arg(&cloud).arg("--out").arg(&out).args([
+        "--voxel-sizes",
+        "0.1,0.2",
+        "--repeats",
+        "1",
+        "--skip",
+        "single-thread,ablation,scaling,incremental,renders",
+    ]));
+    let (cols, rows) = read_results(&out.join("results.csv"));
+    let col = |name: &str| {
+        cols.iter()
+            .position(|c| c == name)
+            .unwrap_or_else(|| panic!("no column {name}"))
+    };
+    const COMPACT: [&str; 9] = [
+        "compact_params",
+        "compact_voxels",
+        "compact_bytes",
+        "compact_bytes_per_voxel",
+        "points_per_voxel",
+        "compact_encode_ms",
+        "compact_decode_ms",
+        "compact_p2s_mean",
+        "compact_p2s_ratio",
+    ];
+    // The map the eval meshed, built here from the same file as the mesher builds it.
+    let input = mb_io::read_inputs(&[cloud.clone()], &mb_io::ReadOptions::default())
+        .unwrap()
+        .ensemble;
+    let defaults = CompactParams::default();
+    let main = |method: &str| -> Vec<&csv::StringRecord> {
+        rows.iter()
+            .filter(|r| &r[col("experiment")] == "main" && &r[col("method")] == method)
+            .collect()
+    };
+    let planes = main("voxel-planes");
+    assert_eq!(planes.len(), 2);
+    for r in planes {
+        assert_eq!(&r[col("status")], "ok");
+        assert_eq!(&r[col("error")], "", "the compact file was measured");
+        let s = num(r, col("voxel_size"));
+        let settings = mb_core::MesherSettings::new(s);
+        let (_, mesh_params) = mb_voxel_planes::mesher::params_from_settings(&settings).unwrap();
+        let mut batch = VoxelPlanesBatch::from_settings(&settings).unwrap();
+        for scan in &input.scans {
+            batch.insert(ScanSlices::of_scan(scan)).unwrap();
+        }
+        let compact = CompactMap::from_map(batch.map(), &mesh_params, &defaults);
+        let bytes = compact.to_bytes(defaults.zstd_level);
+        assert_eq!(num(r, col("compact_bytes")) as usize, bytes.len(), "s = {s}");
+        assert_eq!(
+            num(r, col("compact_voxels")) as usize,
+            compact.voxels.len()
+        );
+        let written = std::fs::read(out.join(format!("meshes/voxel-planes_{s}m.vpz"))).unwrap();
+        assert_eq!(written.len(), bytes.len());
+        assert_eq!(CompactMap::from_bytes(&written).unwrap().voxels, compact.voxels);
+        let per_voxel = num(r, col("compact_bytes_per_voxel"));
+        assert!((per_voxel - bytes.len() as f64 / compact.voxels.len() as f64).abs() < 1e-9);
+        let density = num(r, col("points_per_voxel"));
+        assert!((density * compact.voxels.len() as f64 - num(r, col("input_points"))).abs() < 1e-6);
+        let p2s = num(r, col("compact_p2s_mean"));
+        let ratio = num(r, col("compact_p2s_ratio"));
+        assert!(p2s.is_finite() && p2s > 0.0, "{p2s}");
+        assert!((ratio - p2s / num(r, col("p2s_mean"))).abs() < 1e-9);
+        assert!((0.99..1.05).contains(&ratio), "decoded p2s / full: {ratio}");
+        assert!(num(r, col("compact_encode_ms")) >= 0.0);
+        assert!(num(r, col("compact_decode_ms")) >= 0.0);
+        assert!(r[col("compact_params")].contains("\"normal_bits\":10"));
+    }
+    for method in ["marching-cubes", "greedy-projection", "occupancy-cubes"] {
+        for r in main(method) {
+            for c in COMPACT {
+                assert_eq!(&r[col(c)], "", "{method} {c} is not empty");
+            }
+        }
+    }
+    // The sweep of quantisation bits at the reference size, one row per setting.
+    let sweep: Vec<_> = rows
+        .iter()
+        .filter(|r| &r[col("experiment")] == "rate-distortion")
+        .collect();
+    assert_eq!(sweep.len(), 7);
+    let widths: Vec<f64> = sweep
+        .iter()
+        .map(|r| {
+            assert_eq!(&r[col("status")], "ok", "{}", &r[col("error")]);
+            assert!(num(r, col("compact_p2s_ratio")) > 0.99);
+            num(r, col("compact_bytes_per_voxel"))
+        })
+        .collect();
+    // More normal and offset bits, more bytes (the first four rows: 6, 8, 10, 12 bits).
+    assert!(widths[..4].windows(2).all(|w| w[0] < w[1]), "{widths:?}");
+    assert!(out.join("plots/compact_rate_distortion.svg").is_file());
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.contains("The paper's three claims"), "{report}");
+    assert!(
+        report.contains("GP PLY bytes / VP compact file bytes"),
+        "{report}"
+    );
+    assert!(report.contains("VP points / voxel"), "{report}");
+    assert!(report.contains("plots/compact_rate_distortion.png"), "{report}");
+    // The factor of the claim row is the ratio of the files' sizes.
+    let at = |method: &str, c: &str| num(main(method)[0], col(c));
+    let factor = at("greedy-projection", "ply_bytes") / at("voxel-planes", "compact_bytes");
+    let line = report
+        .lines()
+        .find(|l| l.starts_with("| 0.1 m |"))
+        .unwrap();
+    assert!(line.contains(&format!("{factor:.1}×")), "{line} lacks {factor:.1}×");
 }

@@ -151,7 +151,7 @@ fn every_mesher_writes_identical_ply_for_1_2_8_threads_and_reruns() {
 }
 
 /// Columns that measure the run rather than the result.
-const RUN_COLUMNS: [&str; 8] = [
+const RUN_COLUMNS: [&str; 10] = [
     "time_s",
     "time_min_s",
     "time_max_s",
@@ -159,6 +159,8 @@ const RUN_COLUMNS: [&str; 8] = [
     "peak_mem_bytes",
     "threads",
     "update_s",
+    "compact_encode_ms",
+    "compact_decode_ms",
     "params",
 ];
 

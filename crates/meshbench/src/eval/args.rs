@@ -38,7 +38,8 @@ pub struct EvalArgs {
     /// run; the CSV records how many ran)
     #[arg(long, default_value_t = 20.0)]
     pub repeat_budget_s: f64,
-    /// Experiments to skip, comma-separated: single-thread, ablation, scaling, incremental, renders
+    /// Experiments to skip, comma-separated: rate-distortion, single-thread, ablation, scaling,
+    /// incremental, renders
     /// (the real-data suite skips scaling unless --skip is given)
     #[arg(long, value_delimiter = ',')]
     pub skip: Vec<String>,

@@ -10,6 +10,7 @@
 //! suite ([`suite`]): the same on every real cloud, into one report.
 
 mod args;
+mod compact;
 mod context;
 mod csv;
 mod experiments;

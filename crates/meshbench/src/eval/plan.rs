@@ -6,6 +6,7 @@ use super::context::EvalContext;
 use super::csv::Row;
 use super::experiments::incremental::{self, IncrementalUnit};
 use super::experiments::peers::{self, PeerUnit};
+use super::experiments::rate_distortion::{self, RateDistortionUnit};
 use super::experiments::scaling::{self, ScalingUnit};
 use super::experiments::sweep::{self, SweepUnit};
 use super::experiments::{ablation, Bench, Experiment};
@@ -16,6 +17,8 @@ pub enum Step {
     Sweep(SweepUnit),
     /// A peer in the main sweep.
     Peer(PeerUnit),
+    /// Voxel planes' compact file over a sweep of quantisation bits.
+    RateDistortion(RateDistortionUnit),
     /// A subsample.
     Scaling(ScalingUnit),
     /// Scans one at a time.
@@ -28,6 +31,7 @@ impl Step {
         match self {
             Step::Sweep(u) => u.describe(),
             Step::Peer(u) => u.describe(),
+            Step::RateDistortion(u) => u.describe(),
             Step::Scaling(u) => u.describe(),
             Step::Incremental(u) => u.describe(),
         }
@@ -44,6 +48,7 @@ impl Step {
         Ok(match self {
             Step::Sweep(u) => vec![sweep::run(u, ctx, bench)?],
             Step::Peer(u) => vec![peers::run(u, ctx, bench)?],
+            Step::RateDistortion(u) => rate_distortion::run(u, ctx, bench, rows, check)?,
             Step::Scaling(u) => vec![scaling::run(u, ctx, bench, rows)?],
             Step::Incremental(u) => incremental::run(u, ctx, bench, check)?,
         })
@@ -56,6 +61,13 @@ pub fn plan(ctx: &EvalContext) -> Vec<Step> {
     let wanted = |e: Experiment| e == Experiment::Main || !ctx.skips(e.name());
     steps.extend(sweep::plan_main(ctx).into_iter().map(Step::Sweep));
     steps.extend(peers::plan(ctx).into_iter().map(Step::Peer));
+    if wanted(Experiment::RateDistortion) {
+        steps.extend(
+            rate_distortion::plan(ctx)
+                .into_iter()
+                .map(Step::RateDistortion),
+        );
+    }
     if wanted(Experiment::SingleThread) {
         steps.extend(sweep::plan_single_thread(ctx).into_iter().map(Step::Sweep));
     }

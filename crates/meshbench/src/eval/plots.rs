@@ -7,7 +7,8 @@ use mb_eval::plots::{self, BarChartSpec, BarSeries, ChartSpec, Series};
 
 use super::context::EvalContext;
 use super::csv::Row;
-use super::experiments::ablation;
+use super::experiments::{ablation, Experiment};
+use mb_voxel_planes::compact::CompactParams;
 use crate::peers::label;
 
 /// The characters of a method's name per line under its bars (at most nine groups across).
@@ -56,7 +57,8 @@ pub fn plots(ctx: &EvalContext, rows: &[Row]) -> Result<()> {
     method_bars(ctx, &dir, rows)?;
     curves(ctx, &dir, rows)?;
     ablation_bars(ctx, &dir, rows)?;
-    precision_vs_coverage(ctx, &dir, rows)
+    precision_vs_coverage(ctx, &dir, rows)?;
+    compact_rate_distortion(ctx, &dir, rows)
 }
 
 /// Time, error and compression per method at the reference voxel size.
@@ -340,6 +342,93 @@ fn precision_vs_coverage(ctx: &EvalContext, dir: &Path, rows: &[Row]) -> Result<
     Ok(())
 }
 
+/// The compact file's curves over the rate-distortion rows: bytes per voxel (x) against the
+/// decoded mesh's point-to-surface mean over the full mesh's (y), one series varying the
+/// normal and offset bits (rectangle bits at their default), one varying the rectangle bits
+/// (normal and offset bits at their default); each point labelled with its bits. The
+/// settings are read from each row's `compact_params`. A series may have no points.
+pub fn rate_distortion_series(rows: &[Row]) -> [Series; 2] {
+    let d = CompactParams::default();
+    let bits = |r: &Row, key: &str| -> Option<u64> {
+        serde_json::from_str::<serde_json::Value>(&r.compact_params)
+            .ok()?
+            .get(key)?
+            .as_u64()
+    };
+    let mut plane = (Vec::new(), Vec::new());
+    let mut rect = (Vec::new(), Vec::new());
+    for r in ok(rows, Experiment::RateDistortion.name()) {
+        let (Some(x), Some(y)) = (r.compact_bytes_per_voxel, r.compact_p2s_ratio) else {
+            continue;
+        };
+        let (Some(n), Some(o), Some(b)) = (
+            bits(r, "normal_bits"),
+            bits(r, "offset_bits"),
+            bits(r, "rect_bits"),
+        ) else {
+            continue;
+        };
+        if b == u64::from(d.rect_bits) && n == o {
+            plane.0.push((x, y));
+            plane.1.push(format!("{n} bits"));
+        }
+        if n == u64::from(d.normal_bits) && o == u64::from(d.offset_bits) {
+            rect.0.push((x, y));
+            rect.1.push(format!("rect {b}"));
+        }
+    }
+    let series = |name: String, (points, labels): (Vec<(f64, f64)>, Vec<String>)| {
+        let mut by_x: Vec<((f64, f64), String)> = points.into_iter().zip(labels).collect();
+        by_x.sort_by(|a, b| a.0 .0.total_cmp(&b.0 .0));
+        let (points, point_labels) = by_x.into_iter().unzip();
+        Series {
+            point_labels,
+            ..Series::new(name, points)
+        }
+    };
+    [
+        series(
+            format!("normal & offset bits (rectangles {} bits)", d.rect_bits),
+            plane,
+        ),
+        series(
+            format!(
+                "rectangle bits (normal & offset {} bits)",
+                d.normal_bits
+            ),
+            rect,
+        ),
+    ]
+}
+
+/// The compact file's rate-distortion curves at the reference size ([`rate_distortion_series`]).
+fn compact_rate_distortion(ctx: &EvalContext, dir: &Path, rows: &[Row]) -> Result<()> {
+    let series: Vec<Series> = rate_distortion_series(rows)
+        .into_iter()
+        .filter(|s| !s.points.is_empty())
+        .collect();
+    if series.is_empty() {
+        return Ok(());
+    }
+    plots::line_chart(
+        &dir.join(RATE_DISTORTION_PLOT),
+        &ChartSpec {
+            title: format!(
+                "{} — compact map file: size against decoded error at s = {} m",
+                ctx.name, ctx.reference_size
+            ),
+            x_label: "compact file bytes per voxel".into(),
+            y_label: "decoded p2s mean / full mesh's".into(),
+            series,
+            ..ChartSpec::default()
+        },
+    )?;
+    Ok(())
+}
+
+/// The rate-distortion plot's file stem.
+pub const RATE_DISTORTION_PLOT: &str = "compact_rate_distortion";
+
 fn bar(name: impl Into<String>, values: Vec<f64>) -> BarSeries {
     BarSeries {
         name: name.into(),
@@ -350,4 +439,61 @@ fn bar(name: impl Into<String>, values: Vec<f64>) -> BarSeries {
 
 fn mm(v: Option<f64>) -> f64 {
     v.map(|x| x * 1000.0).unwrap_or(f64::NAN)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rd_row(normal: u8, offset: u8, rect: u8, bytes: f64, ratio: f64) -> Row {
+        Row {
+            experiment: Experiment::RateDistortion.name().into(),
+            method: "voxel-planes".into(),
+            status: "ok".into(),
+            compact_params: format!(
+                "{{\"normal_bits\":{normal},\"offset_bits\":{offset},\"rect_bits\":{rect},\"zstd_level\":9}}"
+            ),
+            compact_bytes_per_voxel: Some(bytes),
+            compact_p2s_ratio: Some(ratio),
+            ..Row::default()
+        }
+    }
+
+    #[test]
+    fn rate_distortion_series_split_by_the_bits_varied() {
+        let d = CompactParams::default();
+        let (n, r) = (d.normal_bits, d.rect_bits);
+        let mut failed = rd_row(6, 6, r, 1.0, 1.0);
+        failed.status = "failed".into();
+        let mut main = rd_row(n, n, r, 8.0, 1.0);
+        main.experiment = "main".into();
+        let rows = vec![
+            rd_row(12, 12, r, 9.5, 1.0001),
+            rd_row(6, 6, r, 5.0, 1.3),
+            rd_row(n, n, r, 8.0, 1.001),
+            rd_row(n, n, 5, 6.0, 1.02),
+            rd_row(n, n, 7, 7.0, 1.005),
+            // Neither sweep: normal and offset differ and the rectangles are not the default.
+            rd_row(8, 12, 6, 3.0, 2.0),
+            failed,
+            main,
+        ];
+        let [plane, rect] = rate_distortion_series(&rows);
+        assert!(plane.name.starts_with("normal & offset bits"), "{}", plane.name);
+        assert_eq!(plane.points, [(5.0, 1.3), (8.0, 1.001), (9.5, 1.0001)]);
+        assert_eq!(
+            plane.point_labels,
+            ["6 bits".to_string(), format!("{n} bits"), "12 bits".into()]
+        );
+        assert!(rect.name.starts_with("rectangle bits"), "{}", rect.name);
+        // The default setting is a point of both curves.
+        assert_eq!(rect.points, [(6.0, 1.02), (7.0, 1.005), (8.0, 1.001)]);
+        assert_eq!(
+            rect.point_labels,
+            ["rect 5".to_string(), "rect 7".into(), format!("rect {r}")]
+        );
+        assert!(rate_distortion_series(&rows[5..])
+            .iter()
+            .all(|s| s.points.is_empty()));
+    }
 }

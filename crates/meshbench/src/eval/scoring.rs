@@ -65,6 +65,16 @@ impl Scorer {
         &self.error_sample
     }
 
+    /// The point-to-surface mean of `mesh` over the error sample (the `p2s_mean` of
+    /// [`Scorer::score`]); `None` for an empty mesh.
+    pub fn p2s_mean(&self, mesh: &TriangleMesh) -> Result<Option<f64>> {
+        if mesh.is_empty() {
+            return Ok(None);
+        }
+        let d = MeshDistance::new(mesh)?.distances(&self.error_sample);
+        Ok(Some(metrics::DistanceStats::from_distances(d).mean))
+    }
+
     /// Fill the count, compression, error and (simulated data) ground-truth columns of `row`
     /// for `mesh` made at voxel size `s`.
     pub fn score(

@@ -2,11 +2,13 @@
 //! mesher is in the main sweep, the one-thread run and the scaling experiment; the ablation
 //! measures the parameters its factory declares ([`mb_core::MesherFactory::ablations`]); the
 //! incremental experiment takes the meshers whose factory builds an incremental mesher. The
-//! peers (`--peers`) join the main sweep.
+//! peers (`--peers`) join the main sweep. The rate-distortion experiment measures voxel
+//! planes' compact file.
 
 pub mod ablation;
 pub mod incremental;
 pub mod peers;
+pub mod rate_distortion;
 pub mod scaling;
 pub mod sweep;
 
@@ -26,6 +28,8 @@ use crate::pools::Pools;
 pub enum Experiment {
     /// Every method at every voxel size of the sweep, all threads.
     Main,
+    /// Voxel planes' compact file at the reference size over a sweep of quantisation bits.
+    RateDistortion,
     /// Every method at the reference size on one thread.
     SingleThread,
     /// The declared parameter variants at the reference size.
@@ -41,6 +45,7 @@ impl Experiment {
     pub fn name(self) -> &'static str {
         match self {
             Experiment::Main => "main",
+            Experiment::RateDistortion => "rate-distortion",
             Experiment::SingleThread => "single-thread",
             Experiment::Ablation => "ablation",
             Experiment::Scaling => "scaling",

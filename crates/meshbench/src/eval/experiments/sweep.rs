@@ -2,9 +2,11 @@
 //! reference size: time the mesh step, write the mesh, score it.
 
 use anyhow::Result;
-use mb_core::MesherFactory;
+use mb_core::{MesherFactory, MesherSettings};
+use mb_voxel_planes::compact::CompactParams;
 
 use super::{failed, fmt_size, settings_for, Bench, Experiment};
+use crate::eval::compact::{PlanesMap, METHOD};
 use crate::eval::context::EvalContext;
 use crate::eval::csv::{Row, Variant};
 use crate::eval::renders::RenderMesh;
@@ -75,7 +77,8 @@ pub fn plan_single_thread(ctx: &EvalContext) -> Vec<SweepUnit> {
 }
 
 /// Time `mesh` `repeats` times, then (main sweep) write the mesh and (except one-thread runs)
-/// score it; main-sweep meshes at the reference size are kept for the renders.
+/// score it; main-sweep meshes at the reference size are kept for the renders. In the main
+/// sweep, voxel planes' map is also written as its compact file and measured.
 pub fn run(unit: &SweepUnit, ctx: &EvalContext, bench: &mut Bench) -> Result<Row> {
     let (f, s) = (unit.factory, unit.voxel_size);
     let mut row = bench.base_row(ctx, unit.experiment, f.name(), s);
@@ -118,6 +121,12 @@ pub fn run(unit: &SweepUnit, ctx: &EvalContext, bench: &mut Bench) -> Result<Row
     if unit.experiment != Experiment::SingleThread {
         bench.scorer.score(ctx, &mut row, &mesh, s)?;
     }
+    if unit.experiment == Experiment::Main && f.name() == METHOD {
+        // The mesh row stands without its compact columns; the reason goes in `error`.
+        if let Err(e) = compact_file(ctx, bench, &settings, &mut row) {
+            row.error = format!("compact file: {e:#}");
+        }
+    }
     if unit.experiment == Experiment::Main && ctx.is_reference(s) {
         bench.kept.push(RenderMesh {
             method: f.name().to_string(),
@@ -125,4 +134,26 @@ pub fn run(unit: &SweepUnit, ctx: &EvalContext, bench: &mut Bench) -> Result<Row
         });
     }
     Ok(row)
+}
+
+/// Voxel planes' compact file (default quantisation) of the map `row` measured: written beside
+/// its PLY, and its columns filled.
+fn compact_file(
+    ctx: &EvalContext,
+    bench: &mut Bench,
+    settings: &MesherSettings,
+    row: &mut Row,
+) -> Result<()> {
+    let pool = bench.pools.get(row.threads)?;
+    let map = PlanesMap::build(ctx, settings, pool)?;
+    let encoded = map.encode(ctx, &CompactParams::default(), pool)?;
+    let rel = ctx.file(
+        "meshes",
+        &format!("{METHOD}_{}.vpz", fmt_size(row.voxel_size)),
+    );
+    mb_io::atomic_write(&ctx.out.join(&rel), |w| {
+        std::io::Write::write_all(w, &encoded.bytes)
+    })?;
+    let full = row.p2s_mean;
+    encoded.fill(row, &bench.scorer, full)
 }

@@ -4,18 +4,20 @@
 
 use std::fmt::Write as _;
 
-use super::format::{find, ratio};
+use super::format::{f, find, ratio};
 use crate::claims::{self, Claim, Quantity, CLAIMS};
 use crate::eval::context::EvalContext;
 use crate::eval::csv::Row;
 use crate::eval::experiments::Experiment;
 
-/// The value a claim compares in `row`.
-fn value(quantity: Quantity, row: &Row) -> Option<f64> {
+/// The value a claim compares in `row`, the subject's (`subject`) or the baseline's.
+fn value(quantity: Quantity, row: &Row, subject: bool) -> Option<f64> {
     match quantity {
         Quantity::Time => row.time_s,
         Quantity::Error => row.p2s_mean,
         Quantity::Compression => row.compression_bytes,
+        Quantity::StoredBytes if subject => row.compact_bytes.map(|b| b as f64),
+        Quantity::StoredBytes => row.ply_bytes.map(|b| b as f64),
     }
 }
 
@@ -35,17 +37,19 @@ struct Column<'a> {
 impl Column<'_> {
     fn header(&self, threads: usize) -> String {
         let q = self.claim.quantity;
+        let subject = (self.claim.subject, q.word_of(true));
+        let baseline = (self.baseline, q.word_of(false));
         let (top, bottom) = if q.higher_is_better() {
-            (self.claim.subject, self.baseline)
+            (subject, baseline)
         } else {
-            (self.baseline, self.claim.subject)
+            (baseline, subject)
         };
         let mut h = format!(
             "{} {} / {} {}",
-            short(top),
-            q.word(),
-            short(bottom),
-            q.word()
+            short(top.0),
+            top.1,
+            short(bottom.0),
+            bottom.1
         );
         if q == Quantity::Time {
             let t = if self.one_thread { 1 } else { threads };
@@ -57,7 +61,7 @@ impl Column<'_> {
     /// The measured factor at voxel size `s` (one-thread columns: at the reference size only).
     fn factor(&self, ctx: &EvalContext, rows: &[Row], s: f64) -> Option<f64> {
         let q = self.claim.quantity;
-        let of = |method: &str| -> Option<f64> {
+        let of = |method: &str, subject: bool| -> Option<f64> {
             let row = if self.one_thread {
                 if !ctx.is_reference(s) {
                     return None;
@@ -70,9 +74,9 @@ impl Column<'_> {
             } else {
                 find(rows, Experiment::Main.name(), method, s)
             };
-            row.and_then(|r| value(q, r))
+            row.and_then(|r| value(q, r, subject))
         };
-        let (subject, baseline) = (of(self.claim.subject), of(self.baseline));
+        let (subject, baseline) = (of(self.claim.subject, true), of(self.baseline, false));
         if q.higher_is_better() {
             ratio(subject, baseline)
         } else {
@@ -146,7 +150,7 @@ pub fn write(md: &mut String, ctx: &EvalContext, rows: &[Row]) {
     let _ = writeln!(
         md,
         "\n## The paper's {} claims, measured\n",
-        count_word(CLAIMS.len())
+        count_word(claims::paper_claim_count())
     );
     tables(md, "voxel size", &lines, rows);
 }
@@ -157,16 +161,32 @@ pub fn tables(md: &mut String, first: &str, lines: &[At<'_>], all: &[Row]) {
     let (ours, peers) = columns(all);
     let threads = lines.first().map_or(1, |l| l.ctx.threads);
     let x = |v: Option<f64>| v.map(|v| format!("{v:.1}×")).unwrap_or_else(|| "–".into());
-    let headers: Vec<String> = ours.iter().map(|c| c.header(threads)).collect();
+    // The compact file's size depends on how many points each voxel summarises: stated
+    // beside the factors.
+    let stored = CLAIMS
+        .iter()
+        .find(|c| c.quantity == Quantity::StoredBytes);
+    let mut headers: Vec<String> = ours.iter().map(|c| c.header(threads)).collect();
+    if let Some(c) = stored {
+        headers.push(format!("{} points / voxel", short(c.subject)));
+    }
     let _ = writeln!(md, "| {first} | {} |", headers.join(" | "));
-    let _ = writeln!(md, "|---|{}", "---|".repeat(ours.len()));
-    let paper: Vec<&str> = ours.iter().map(|c| c.claim.paper_factor).collect();
+    let _ = writeln!(md, "|---|{}", "---|".repeat(headers.len()));
+    let mut paper: Vec<&str> = ours.iter().map(|c| c.claim.paper_factor).collect();
+    if stored.is_some() {
+        paper.push("–");
+    }
     let _ = writeln!(md, "| paper | {} |", paper.join(" | "));
     for at in lines {
-        let cells: Vec<String> = ours
+        let mut cells: Vec<String> = ours
             .iter()
             .map(|c| x(c.factor(at.ctx, at.rows, at.s)))
             .collect();
+        if let Some(c) = stored {
+            let density = find(at.rows, Experiment::Main.name(), c.subject, at.s)
+                .and_then(|r| r.points_per_voxel);
+            cells.push(f(density, 1));
+        }
         let _ = writeln!(md, "| {} | {} |", at.label, cells.join(" | "));
     }
     if !peers.is_empty() {
@@ -209,4 +229,21 @@ pub fn tables(md: &mut String, first: &str, lines: &[At<'_>], all: &[Row]) {
         "\nRatios are taken within this one run (same machine, same moment). {}.",
         legend.join(", ")
     );
+    if let Some(c) = stored {
+        let long = |m: &'static str| claims::label(m).map_or(m, |l| l.long);
+        let _ = writeln!(
+            md,
+            "\nThe compression claim is measured two ways. *Mesh compression* compares the \
+             meshes: for each method the input points as 12 bytes each over its mesh as 12 \
+             bytes a vertex and 12 a triangle (what a binary PLY of positions and faces holds), \
+             and the column is the ratio of the two methods' figures. *Compact file bytes* \
+             compares the representations: the bytes of {}'s binary PLY file as written to \
+             `meshes/` over the bytes of {}'s compact map file (`.vpz`, default quantisation) \
+             of the map whose mesh is measured; the decoded file's error against the full \
+             mesh's is `compact_p2s_ratio` in `results.csv`. Points per voxel: the input points \
+             over the voxels the compact file holds.",
+            long(c.baseline),
+            long(c.subject)
+        );
+    }
 }

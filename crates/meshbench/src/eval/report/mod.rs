@@ -90,6 +90,10 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
             ),
             ("time_vs_voxel_size", "Time against voxel size"),
             ("error_vs_compression", "Error against compression"),
+            (
+                super::plots::RATE_DISTORTION_PLOT,
+                "Compact map file: bytes per voxel against the decoded mesh's error (relative to the full mesh's) over a sweep of quantisation bits",
+            ),
             ("time_vs_points", "Time against points (scaling)"),
             ("incremental_latency", "Incremental latency per scan"),
             (

@@ -2,12 +2,15 @@
 //! time, error both ways, coverage and compression.
 
 use anyhow::Result;
-use mb_eval::plots::{self, BarChartSpec, BarSeries};
+use std::path::Path;
+
+use mb_eval::plots::{self, BarChartSpec, BarSeries, ChartSpec, Series};
 
 use super::outcome::SuiteRun;
 use super::report::PLOTS;
 use crate::eval::csv::Row;
 use crate::eval::experiments::Experiment;
+use crate::eval::plots::{rate_distortion_series, RATE_DISTORTION_PLOT};
 
 /// What each plot of [`PLOTS`] shows: y label, log axis, the value of a row.
 type Measure = (&'static str, bool, fn(&Row) -> Option<f64>);
@@ -86,5 +89,37 @@ pub fn plots(suite: &SuiteRun, rows: &[Row]) -> Result<()> {
             },
         )?;
     }
+    rate_distortion(&dir, &clouds, rows)
+}
+
+/// Voxel planes' compact file per cloud: bytes per voxel against the decoded error relative
+/// to the full mesh's, over the normal and offset bits (each cloud's first curve of
+/// [`rate_distortion_series`]).
+fn rate_distortion(dir: &Path, clouds: &[(&str, f64)], rows: &[Row]) -> Result<()> {
+    let series: Vec<Series> = clouds
+        .iter()
+        .filter_map(|(c, s)| {
+            let of: Vec<Row> = rows.iter().filter(|r| r.dataset == *c).cloned().collect();
+            let [plane, _] = rate_distortion_series(&of);
+            (!plane.points.is_empty()).then(|| Series {
+                name: format!("{c} ({s} m)"),
+                ..plane
+            })
+        })
+        .collect();
+    if series.is_empty() {
+        return Ok(());
+    }
+    plots::line_chart(
+        &dir.join(RATE_DISTORTION_PLOT),
+        &ChartSpec {
+            title: "real clouds — compact map file: size against decoded error (normal & offset bits)"
+                .into(),
+            x_label: "compact file bytes per voxel".into(),
+            y_label: "decoded p2s mean / full mesh's".into(),
+            series,
+            ..ChartSpec::default()
+        },
+    )?;
     Ok(())
 }

@@ -80,13 +80,18 @@ pub fn write(suite: &SuiteRun, rows: &[Row], partial: bool) -> Result<()> {
         let _ = writeln!(
             md,
             "\n## The paper's {} claims on real clouds\n",
-            claims::count_word(crate::claims::CLAIMS.len())
+            claims::count_word(crate::claims::paper_claim_count())
         );
         claims::tables(&mut md, "cloud (cell)", &lines, rows);
     }
     let plots_dir = suite.out.join("plots");
+    let rate_distortion = (
+        crate::eval::plots::RATE_DISTORTION_PLOT,
+        "Compact map file: bytes per voxel against the decoded error (relative to the full mesh's) per cloud",
+    );
     let present: Vec<_> = PLOTS
         .iter()
+        .chain(std::iter::once(&rate_distortion))
         .filter(|(name, _)| plots_dir.join(format!("{name}.png")).exists())
         .collect();
     if !present.is_empty() {
