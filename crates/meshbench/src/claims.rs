@@ -194,10 +194,7 @@ mod tests {
             .filter(|c| c.baseline == "greedy-projection")
             .map(|c| c.quantity)
             .collect();
-        assert_eq!(
-            compression,
-            [Quantity::Compression, Quantity::StoredBytes]
-        );
+        assert_eq!(compression, [Quantity::Compression, Quantity::StoredBytes]);
     }
 
     #[test]

@@ -370,7 +370,7 @@ fn eval_records_the_compact_file_of_the_measured_map_and_its_claim() {
         "compact_p2s_ratio",
     ];
     // The map the eval meshed, built here from the same file as the mesher builds it.
-    let input = mb_io::read_inputs(&[cloud.clone()], &mb_io::ReadOptions::default())
+    let input = mb_io::read_inputs(std::slice::from_ref(&cloud), &mb_io::ReadOptions::default())
         .unwrap()
         .ensemble;
     let defaults = CompactParams::default();
@@ -393,14 +393,18 @@ fn eval_records_the_compact_file_of_the_measured_map_and_its_claim() {
         }
         let compact = CompactMap::from_map(batch.map(), &mesh_params, &defaults);
         let bytes = compact.to_bytes(defaults.zstd_level);
-        assert_eq!(num(r, col("compact_bytes")) as usize, bytes.len(), "s = {s}");
         assert_eq!(
-            num(r, col("compact_voxels")) as usize,
-            compact.voxels.len()
+            num(r, col("compact_bytes")) as usize,
+            bytes.len(),
+            "s = {s}"
         );
+        assert_eq!(num(r, col("compact_voxels")) as usize, compact.voxels.len());
         let written = std::fs::read(out.join(format!("meshes/voxel-planes_{s}m.vpz"))).unwrap();
         assert_eq!(written.len(), bytes.len());
-        assert_eq!(CompactMap::from_bytes(&written).unwrap().voxels, compact.voxels);
+        assert_eq!(
+            CompactMap::from_bytes(&written).unwrap().voxels,
+            compact.voxels
+        );
         let per_voxel = num(r, col("compact_bytes_per_voxel"));
         assert!((per_voxel - bytes.len() as f64 / compact.voxels.len() as f64).abs() < 1e-9);
         let density = num(r, col("points_per_voxel"));
@@ -445,13 +449,16 @@ fn eval_records_the_compact_file_of_the_measured_map_and_its_claim() {
         "{report}"
     );
     assert!(report.contains("VP points / voxel"), "{report}");
-    assert!(report.contains("plots/compact_rate_distortion.png"), "{report}");
+    assert!(
+        report.contains("plots/compact_rate_distortion.png"),
+        "{report}"
+    );
     // The factor of the claim row is the ratio of the files' sizes.
     let at = |method: &str, c: &str| num(main(method)[0], col(c));
     let factor = at("greedy-projection", "ply_bytes") / at("voxel-planes", "compact_bytes");
-    let line = report
-        .lines()
-        .find(|l| l.starts_with("| 0.1 m |"))
-        .unwrap();
-    assert!(line.contains(&format!("{factor:.1}×")), "{line} lacks {factor:.1}×");
+    let line = report.lines().find(|l| l.starts_with("| 0.1 m |")).unwrap();
+    assert!(
+        line.contains(&format!("{factor:.1}×")),
+        "{line} lacks {factor:.1}×"
+    );
 }

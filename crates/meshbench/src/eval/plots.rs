@@ -8,8 +8,8 @@ use mb_eval::plots::{self, BarChartSpec, BarSeries, ChartSpec, Series};
 use super::context::EvalContext;
 use super::csv::Row;
 use super::experiments::{ablation, Experiment};
-use mb_voxel_planes::compact::CompactParams;
 use crate::peers::label;
+use mb_voxel_planes::compact::CompactParams;
 
 /// The characters of a method's name per line under its bars (at most nine groups across).
 const CATEGORY_WIDTH: usize = 13;
@@ -392,10 +392,7 @@ pub fn rate_distortion_series(rows: &[Row]) -> [Series; 2] {
             plane,
         ),
         series(
-            format!(
-                "rectangle bits (normal & offset {} bits)",
-                d.normal_bits
-            ),
+            format!("rectangle bits (normal & offset {} bits)", d.normal_bits),
             rect,
         ),
     ]
@@ -479,7 +476,11 @@ mod tests {
             main,
         ];
         let [plane, rect] = rate_distortion_series(&rows);
-        assert!(plane.name.starts_with("normal & offset bits"), "{}", plane.name);
+        assert!(
+            plane.name.starts_with("normal & offset bits"),
+            "{}",
+            plane.name
+        );
         assert_eq!(plane.points, [(5.0, 1.3), (8.0, 1.001), (9.5, 1.0001)]);
         assert_eq!(
             plane.point_labels,

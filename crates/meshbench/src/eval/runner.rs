@@ -58,13 +58,12 @@ fn summary(r: &Row) -> String {
         );
     }
     let mut s = format!(
-        "{} {} s={} t={}: {:.3} s",
-        r.experiment,
-        r.method,
-        r.voxel_size,
-        r.threads,
-        r.time_s.unwrap_or(f64::NAN)
+        "{} {} s={} t={}",
+        r.experiment, r.method, r.voxel_size, r.threads
     );
+    if let Some(t) = r.time_s {
+        s.push_str(&format!(": {t:.3} s"));
+    }
     if let Some(t) = r.triangles {
         s.push_str(&format!(", {t} triangles"));
     }
@@ -73,6 +72,11 @@ fn summary(r: &Row) -> String {
     }
     if let Some(c) = r.compression_bytes {
         s.push_str(&format!(", compression {c:.1}x"));
+    }
+    if let (Some(b), Some(x)) = (r.compact_bytes_per_voxel, r.compact_p2s_ratio) {
+        s.push_str(&format!(
+            ", compact file {b:.2} B/voxel (decoded p2s {x:.4}x the full mesh's)"
+        ));
     }
     if let Some(i) = r.scan_index {
         s.push_str(&format!(", scan {i}"));

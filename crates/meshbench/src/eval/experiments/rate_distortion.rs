@@ -27,7 +27,9 @@ pub fn settings() -> Vec<CompactParams> {
         offset_bits: b,
         ..d
     });
-    let rect = RECT_BITS.iter().map(|&b| CompactParams { rect_bits: b, ..d });
+    let rect = RECT_BITS
+        .iter()
+        .map(|&b| CompactParams { rect_bits: b, ..d });
     plane.chain(rect).collect()
 }
 
@@ -40,7 +42,10 @@ pub struct RateDistortionUnit {
 impl RateDistortionUnit {
     /// The progress bar's text.
     pub fn describe(&self) -> String {
-        format!("{METHOD} compact file rate-distortion s={} m", self.voxel_size)
+        format!(
+            "{METHOD} compact file rate-distortion s={} m",
+            self.voxel_size
+        )
     }
 }
 

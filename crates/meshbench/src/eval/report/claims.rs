@@ -163,9 +163,7 @@ pub fn tables(md: &mut String, first: &str, lines: &[At<'_>], all: &[Row]) {
     let x = |v: Option<f64>| v.map(|v| format!("{v:.1}×")).unwrap_or_else(|| "–".into());
     // The compact file's size depends on how many points each voxel summarises: stated
     // beside the factors.
-    let stored = CLAIMS
-        .iter()
-        .find(|c| c.quantity == Quantity::StoredBytes);
+    let stored = CLAIMS.iter().find(|c| c.quantity == Quantity::StoredBytes);
     let mut headers: Vec<String> = ours.iter().map(|c| c.header(threads)).collect();
     if let Some(c) = stored {
         headers.push(format!("{} points / voxel", short(c.subject)));
@@ -237,9 +235,9 @@ pub fn tables(md: &mut String, first: &str, lines: &[At<'_>], all: &[Row]) {
              meshes: for each method the input points as 12 bytes each over its mesh as 12 \
              bytes a vertex and 12 a triangle (what a binary PLY of positions and faces holds), \
              and the column is the ratio of the two methods' figures. *Compact file bytes* \
-             compares the representations: the bytes of {}'s binary PLY file as written to \
-             `meshes/` over the bytes of {}'s compact map file (`.vpz`, default quantisation) \
-             of the map whose mesh is measured; the decoded file's error against the full \
+             compares the representations: the bytes of the binary PLY file of {} as written \
+             to `meshes/` over the bytes of the compact map file (`.vpz`, default \
+             quantisation) of {}, for the map whose mesh is measured; the decoded file's error against the full \
              mesh's is `compact_p2s_ratio` in `results.csv`. Points per voxel: the input points \
              over the voxels the compact file holds.",
             long(c.baseline),

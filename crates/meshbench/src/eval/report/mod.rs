@@ -69,6 +69,7 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
     claims::write(&mut md, ctx, rows);
 
     sections::results(&mut md, "##", rows);
+    sections::compact_file(&mut md, "##", rows);
     sections::ground_truth(&mut md, "##", rows);
     sections::published_protocol(&mut md, "##", rows);
     sections::single_thread(&mut md, "##", ctx, rows);

@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 use super::format::{capitalised, f, find, machine, mm, ratio};
 use crate::eval::context::EvalContext;
 use crate::eval::csv::Row;
-use crate::eval::experiments::ablation;
+use crate::eval::experiments::{ablation, Experiment};
 use crate::eval::renders::Renders;
 use crate::peers::label;
 
@@ -52,6 +52,65 @@ pub fn results(md: &mut String, h: &str, rows: &[Row]) {
             } else {
                 format!("failed: {}", r.error)
             }
+        );
+    }
+}
+
+/// Voxel planes' compact map file: the main sweep's (default quantisation) and the
+/// rate-distortion sweep's, each with its size, codec times and decoded error.
+pub fn compact_file(md: &mut String, h: &str, rows: &[Row]) {
+    let encoded: Vec<&Row> = rows
+        .iter()
+        .filter(|r| r.status == "ok" && r.compact_bytes.is_some())
+        .filter(|r| {
+            r.experiment == Experiment::Main.name()
+                || r.experiment == Experiment::RateDistortion.name()
+        })
+        .collect();
+    if encoded.is_empty() {
+        return;
+    }
+    let _ = writeln!(md, "\n{h} Compact map file (`.vpz`)\n");
+    let _ = writeln!(
+        md,
+        "The map each voxel-planes row meshed, quantised and coded (`compact_params`: normal, \
+         offset and rectangle bits, zstd level), then decoded and its mesh scored by the same \
+         point-to-surface code; rate-distortion rows sweep the bits at the reference size. \
+         Encode: quantise and code; decode: read and cut the decoded planes (one run each).\n"
+    );
+    let _ = writeln!(
+        md,
+        "| experiment | s (m) | bits (normal / offset / rect) | voxels | points / voxel | bytes | bytes / voxel | encode (ms) | decode (ms) | decoded p2s mean (mm) | / full mesh |"
+    );
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|");
+    for r in encoded {
+        let bits = serde_json::from_str::<serde_json::Value>(&r.compact_params)
+            .ok()
+            .map(|v| {
+                let b = |k: &str| v.get(k).map_or_else(|| "?".into(), |x| x.to_string());
+                format!(
+                    "{} / {} / {}",
+                    b("normal_bits"),
+                    b("offset_bits"),
+                    b("rect_bits")
+                )
+            })
+            .unwrap_or_else(|| "–".into());
+        let _ = writeln!(
+            md,
+            "| {} | {} | {bits} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            r.experiment,
+            r.voxel_size,
+            r.compact_voxels
+                .map_or_else(|| "–".into(), |v| v.to_string()),
+            f(r.points_per_voxel, 1),
+            r.compact_bytes
+                .map_or_else(|| "–".into(), |v| v.to_string()),
+            f(r.compact_bytes_per_voxel, 2),
+            f(r.compact_encode_ms, 1),
+            f(r.compact_decode_ms, 1),
+            mm(r.compact_p2s_mean),
+            f(r.compact_p2s_ratio, 4)
         );
     }
 }

@@ -113,8 +113,9 @@ fn rate_distortion(dir: &Path, clouds: &[(&str, f64)], rows: &[Row]) -> Result<(
     plots::line_chart(
         &dir.join(RATE_DISTORTION_PLOT),
         &ChartSpec {
-            title: "real clouds — compact map file: size against decoded error (normal & offset bits)"
-                .into(),
+            title:
+                "real clouds — compact map file: size against decoded error (normal & offset bits)"
+                    .into(),
             x_label: "compact file bytes per voxel".into(),
             y_label: "decoded p2s mean / full mesh's".into(),
             series,

@@ -187,6 +187,7 @@ fn cloud_section(md: &mut String, ctx: &EvalContext, renders: &Renders, rows: &[
         let _ = writeln!(md, "Attributes: {}.", attrs.join(", "));
     }
     sections::results(md, "###", rows);
+    sections::compact_file(md, "###", rows);
     sections::single_thread(md, "###", ctx, rows);
     sections::ablations(md, "###", ctx, rows);
     sections::incremental(md, "###", ctx, rows);
