@@ -2,7 +2,9 @@
 //!
 //! Plan: resolve the dataset (real, simulated look-alike or a user path), then run the
 //! experiments ([`experiments`]): the main sweep over voxel sizes (all threads, median of
-//! repeats), a one-thread run at the reference voxel size, the ablations the meshers declare,
+//! repeats; voxel planes' map also written as its compact file, decoded and scored: [`compact`]),
+//! the compact file's rate-distortion sweep of quantisation bits, a one-thread run at the
+//! reference voxel size, the ablations the meshers declare,
 //! the scaling experiment (seeded subsamples 1/16..1) and the incremental experiment (scans fed
 //! one at a time). Every measurement is one CSV row; the CSV is rewritten atomically after each
 //! row, so an interrupted run leaves a complete, parseable file. Then plots, renders and

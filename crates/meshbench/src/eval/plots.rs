@@ -368,13 +368,24 @@ pub fn rate_distortion_series(rows: &[Row]) -> [Series; 2] {
         ) else {
             continue;
         };
-        if b == u64::from(d.rect_bits) && n == o {
+        let default_rect = b == u64::from(d.rect_bits);
+        let default_plane = n == u64::from(d.normal_bits) && o == u64::from(d.offset_bits);
+        if default_rect && n == o {
             plane.0.push((x, y));
-            plane.1.push(format!("{n} bits"));
+            plane.1.push(if default_plane {
+                format!("{n} bits, rect {b} (default)")
+            } else {
+                format!("{n} bits")
+            });
         }
-        if n == u64::from(d.normal_bits) && o == u64::from(d.offset_bits) {
+        if default_plane {
             rect.0.push((x, y));
-            rect.1.push(format!("rect {b}"));
+            // The default point is labelled once, on the other curve.
+            rect.1.push(if default_rect {
+                String::new()
+            } else {
+                format!("rect {b}")
+            });
         }
     }
     let series = |name: String, (points, labels): (Vec<(f64, f64)>, Vec<String>)| {
@@ -484,14 +495,18 @@ mod tests {
         assert_eq!(plane.points, [(5.0, 1.3), (8.0, 1.001), (9.5, 1.0001)]);
         assert_eq!(
             plane.point_labels,
-            ["6 bits".to_string(), format!("{n} bits"), "12 bits".into()]
+            [
+                "6 bits".to_string(),
+                format!("{n} bits, rect {r} (default)"),
+                "12 bits".into()
+            ]
         );
         assert!(rect.name.starts_with("rectangle bits"), "{}", rect.name);
         // The default setting is a point of both curves.
         assert_eq!(rect.points, [(6.0, 1.02), (7.0, 1.005), (8.0, 1.001)]);
         assert_eq!(
             rect.point_labels,
-            ["rect 5".to_string(), "rect 7".into(), format!("rect {r}")]
+            ["rect 5".to_string(), "rect 7".into(), String::new()]
         );
         assert!(rate_distortion_series(&rows[5..])
             .iter()

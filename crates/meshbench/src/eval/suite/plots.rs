@@ -1,5 +1,6 @@
 //! The suite's plots across clouds: one bar per method and cloud (at the cloud's cell) for
-//! time, error both ways, coverage and compression.
+//! time, error both ways, coverage and compression; and voxel planes' compact-file
+//! rate-distortion curve of every cloud.
 
 use anyhow::Result;
 use std::path::Path;
