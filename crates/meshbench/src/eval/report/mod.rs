@@ -69,6 +69,7 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
     claims::write(&mut md, ctx, rows);
 
     sections::results(&mut md, "##", rows);
+    sections::compact_file(&mut md, "##", rows);
     sections::ground_truth(&mut md, "##", rows);
     sections::published_protocol(&mut md, "##", rows);
     sections::single_thread(&mut md, "##", ctx, rows);
@@ -90,6 +91,10 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
             ),
             ("time_vs_voxel_size", "Time against voxel size"),
             ("error_vs_compression", "Error against compression"),
+            (
+                super::plots::RATE_DISTORTION_PLOT,
+                "Compact map file: bytes per voxel against the decoded mesh's error (relative to the full mesh's) over a sweep of quantisation bits",
+            ),
             ("time_vs_points", "Time against points (scaling)"),
             ("incremental_latency", "Incremental latency per scan"),
             (
