@@ -466,7 +466,11 @@ fn eval_records_the_compact_file_of_the_measured_map_and_its_claim() {
         assert!((0.99..1.05).contains(&ratio), "decoded p2s / full: {ratio}");
         assert!(num(r, col("compact_encode_ms")) >= 0.0);
         assert!(num(r, col("compact_decode_ms")) >= 0.0);
-        assert!(r[col("compact_params")].contains("\"normal_bits\":10"));
+        // The bits recorded are those rate control chose and the file holds.
+        let params: serde_json::Value = serde_json::from_str(&r[col("compact_params")]).unwrap();
+        assert_eq!(params["rate_tolerance"], defaults.rate_tolerance);
+        assert_eq!(params["normal_bits"], compact.quant.normal_bits);
+        assert_eq!(params["offset_bits"], compact.quant.offset_bits);
     }
     for method in ["marching-cubes", "greedy-projection", "occupancy-cubes"] {
         for r in main(method) {
@@ -480,7 +484,7 @@ fn eval_records_the_compact_file_of_the_measured_map_and_its_claim() {
         .iter()
         .filter(|r| &r[col("experiment")] == "rate-distortion")
         .collect();
-    assert_eq!(sweep.len(), 7);
+    assert_eq!(sweep.len(), 8);
     let widths: Vec<f64> = sweep
         .iter()
         .map(|r| {
@@ -489,9 +493,19 @@ fn eval_records_the_compact_file_of_the_measured_map_and_its_claim() {
             num(r, col("compact_bytes_per_voxel"))
         })
         .collect();
-    // More normal and offset bits, more bytes (the first four rows: 6, 8, 10, 12 bits).
+    // More fixed normal and offset bits, more bytes (the first four rows: 6, 8, 10, 12 bits).
     assert!(widths[..4].windows(2).all(|w| w[0] < w[1]), "{widths:?}");
+    // The fifth row is the default: the main sweep's file at the reference size.
+    let reference = main("voxel-planes")
+        .into_iter()
+        .find(|r| (num(r, col("voxel_size")) - num(sweep[4], col("voxel_size"))).abs() < 1e-12)
+        .unwrap();
+    assert_eq!(
+        &sweep[4][col("compact_bytes")],
+        &reference[col("compact_bytes")]
+    );
     assert!(out.join("plots/compact_rate_distortion.svg").is_file());
+    assert!(out.join("plots/rate_distortion_methods.svg").is_file());
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(report.contains("The paper's three claims"), "{report}");
     assert!(

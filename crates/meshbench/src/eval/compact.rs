@@ -6,7 +6,7 @@ use std::time::Instant;
 
 use anyhow::Result;
 use mb_core::{MesherSettings, TriangleMesh};
-use mb_voxel_planes::compact::{CompactMap, CompactParams};
+use mb_voxel_planes::compact::{CompactMap, CompactParams, CompactQuant};
 use mb_voxel_planes::mesher::params_from_settings;
 use mb_voxel_planes::{MeshParams, ScanSlices, VoxelPlanesBatch};
 
@@ -62,6 +62,7 @@ impl PlanesMap {
             let decode_ms = t1.elapsed().as_secs_f64() * 1e3;
             Ok(Encoded {
                 params: *compact,
+                quant: map.quant,
                 voxels: map.voxels.len(),
                 bytes,
                 encode_ms,
@@ -74,8 +75,10 @@ impl PlanesMap {
 
 /// One compact file of a map and its decoded mesh.
 pub struct Encoded {
-    /// The quantisation and coding it was written with.
+    /// The quantisation and coding asked for.
     pub params: CompactParams,
+    /// The bits it was written with (rate control's choice, or the parameters' own).
+    pub quant: CompactQuant,
     /// Voxels it holds.
     pub voxels: usize,
     /// The file's bytes.
@@ -89,14 +92,15 @@ pub struct Encoded {
 }
 
 impl Encoded {
-    /// Fill the compact columns of `row` (whose `input_points` is set): the decoded mesh is
+    /// Fill the compact columns of `row` (whose `input_points` and `input_bytes` are set): the decoded mesh is
     /// scored by `scorer` and compared with `full_p2s`, the full-precision mesh's mean.
     pub fn fill(&self, row: &mut Row, scorer: &Scorer, full_p2s: Option<f64>) -> Result<()> {
         let p = &self.params;
         row.compact_params = serde_json::json!({
-            "normal_bits": p.normal_bits,
-            "offset_bits": p.offset_bits,
-            "rect_bits": p.rect_bits,
+            "rate_tolerance": p.rate_tolerance,
+            "normal_bits": self.quant.normal_bits,
+            "offset_bits": self.quant.offset_bits,
+            "rect_bits": self.quant.rect_bits,
             "zstd_level": p.zstd_level,
         })
         .to_string();
@@ -108,6 +112,9 @@ impl Encoded {
         row.compact_encode_ms = Some(self.encode_ms);
         row.compact_decode_ms = Some(self.decode_ms);
         row.compact_p2s_mean = scorer.p2s_mean(&self.decoded)?;
+        row.compact_compression_bytes = row
+            .input_bytes
+            .map(|b| b as f64 / self.bytes.len().max(1) as f64);
         row.compact_p2s_ratio = match (row.compact_p2s_mean, full_p2s) {
             (Some(d), Some(f)) if f > 0.0 => Some(d / f),
             _ => None,

@@ -135,7 +135,8 @@ pub struct Row {
     /// Protocol: F-score at its τ.
     pub proto_fscore: Option<f64>,
     /// Compact map file (voxel planes' `.vpz`, main sweep and rate-distortion rows): its
-    /// quantisation and coding, JSON (`normal_bits`, `offset_bits`, `rect_bits`, `zstd_level`).
+    /// quantisation and coding, JSON (`rate_tolerance`, and the `normal_bits`, `offset_bits`,
+    /// `rect_bits` written, `zstd_level`).
     pub compact_params: String,
     /// Compact file: voxels it holds (every occupied voxel with a polygon).
     pub compact_voxels: Option<usize>,
@@ -155,6 +156,9 @@ pub struct Row {
     pub compact_p2s_mean: Option<f64>,
     /// Compact file: `compact_p2s_mean` over the full-precision mesh's `p2s_mean`.
     pub compact_p2s_ratio: Option<f64>,
+    /// Compact file: `input_bytes` over `compact_bytes` (the compression over the input
+    /// points, as `compression_bytes` is the mesh file's).
+    pub compact_compression_bytes: Option<f64>,
     /// Ablation: the parameter this row varies and its value (the value is also in `params`).
     #[serde(skip)]
     pub variant: Option<Variant>,
@@ -172,7 +176,7 @@ pub struct Variant {
 }
 
 /// The header the writer produces (kept in sync with [`Row`] by a test).
-pub const HEADER: &str = "experiment,dataset,provenance,source,seed,recipe_version,input_points,input_scans,method,voxel_size,params,threads,repeats,status,error,time_s,time_min_s,time_max_s,phases,peak_mem_bytes,vertices,triangles,ply_bytes,input_bytes,output_bytes,compression_bytes,points_per_vertex,points_per_triangle,p2s_mean,p2s_rms,p2s_median,p2s_p95,p2s_max,p2s_points,coverage,s2p_mean,s2p_rms,s2p_median,s2p_p95,s2p_max,gt_tau,gt_accuracy_mean,gt_completeness_mean,gt_chamfer_l1,gt_precision,gt_recall,gt_fscore,subsample_fraction,scan_index,update_s,update_recomputed,incremental_equals_batch,mesh_path,implementation,library,proto_name,proto_accuracy_mean,proto_completeness_mean,proto_chamfer_l1,proto_chamfer_l2,proto_precision,proto_recall,proto_fscore,compact_params,compact_voxels,compact_bytes,compact_bytes_per_voxel,points_per_voxel,compact_encode_ms,compact_decode_ms,compact_p2s_mean,compact_p2s_ratio";
+pub const HEADER: &str = "experiment,dataset,provenance,source,seed,recipe_version,input_points,input_scans,method,voxel_size,params,threads,repeats,status,error,time_s,time_min_s,time_max_s,phases,peak_mem_bytes,vertices,triangles,ply_bytes,input_bytes,output_bytes,compression_bytes,points_per_vertex,points_per_triangle,p2s_mean,p2s_rms,p2s_median,p2s_p95,p2s_max,p2s_points,coverage,s2p_mean,s2p_rms,s2p_median,s2p_p95,s2p_max,gt_tau,gt_accuracy_mean,gt_completeness_mean,gt_chamfer_l1,gt_precision,gt_recall,gt_fscore,subsample_fraction,scan_index,update_s,update_recomputed,incremental_equals_batch,mesh_path,implementation,library,proto_name,proto_accuracy_mean,proto_completeness_mean,proto_chamfer_l1,proto_chamfer_l2,proto_precision,proto_recall,proto_fscore,compact_params,compact_voxels,compact_bytes,compact_bytes_per_voxel,points_per_voxel,compact_encode_ms,compact_decode_ms,compact_p2s_mean,compact_p2s_ratio,compact_compression_bytes";
 
 /// The columns of the first published schema: later columns are only ever appended after them.
 #[cfg(test)]

@@ -58,7 +58,15 @@ pub fn plots(ctx: &EvalContext, rows: &[Row]) -> Result<()> {
     curves(ctx, &dir, rows)?;
     ablation_bars(ctx, &dir, rows)?;
     precision_vs_coverage(ctx, &dir, rows)?;
-    compact_rate_distortion(ctx, &dir, rows)
+    compact_rate_distortion(ctx, &dir, rows)?;
+    rate_distortion_methods(
+        &dir,
+        format!(
+            "{} — file size against error, every method (one point per voxel size)",
+            ctx.name
+        ),
+        rows,
+    )
 }
 
 /// Time, error and compression per method at the reference voxel size.
@@ -343,17 +351,18 @@ fn precision_vs_coverage(ctx: &EvalContext, dir: &Path, rows: &[Row]) -> Result<
 }
 
 /// The compact file's curves over the rate-distortion rows: bytes per voxel (x) against the
-/// decoded mesh's point-to-surface mean over the full mesh's (y), one series varying the
-/// normal and offset bits (rectangle bits at their default), one varying the rectangle bits
-/// (normal and offset bits at their default); each point labelled with its bits. The
-/// settings are read from each row's `compact_params`. A series may have no points.
+/// decoded mesh's point-to-surface mean over the full mesh's (y), one series at fixed normal
+/// and offset bits (rectangle bits at their default), one with rate-controlled normal and
+/// offset bits varying the rectangle bits (its default point is the default setting); each
+/// point labelled with its bits. The settings are read from each row's `compact_params`. A
+/// series may have no points.
 pub fn rate_distortion_series(rows: &[Row]) -> [Series; 2] {
     let d = CompactParams::default();
-    let bits = |r: &Row, key: &str| -> Option<u64> {
+    let param = |r: &Row, key: &str| -> Option<f64> {
         serde_json::from_str::<serde_json::Value>(&r.compact_params)
             .ok()?
             .get(key)?
-            .as_u64()
+            .as_f64()
     };
     let mut plane = (Vec::new(), Vec::new());
     let mut rect = (Vec::new(), Vec::new());
@@ -361,31 +370,25 @@ pub fn rate_distortion_series(rows: &[Row]) -> [Series; 2] {
         let (Some(x), Some(y)) = (r.compact_bytes_per_voxel, r.compact_p2s_ratio) else {
             continue;
         };
-        let (Some(n), Some(o), Some(b)) = (
-            bits(r, "normal_bits"),
-            bits(r, "offset_bits"),
-            bits(r, "rect_bits"),
+        let (Some(tolerance), Some(n), Some(o), Some(b)) = (
+            param(r, "rate_tolerance"),
+            param(r, "normal_bits"),
+            param(r, "offset_bits"),
+            param(r, "rect_bits"),
         ) else {
             continue;
         };
-        let default_rect = b == u64::from(d.rect_bits);
-        let default_plane = n == u64::from(d.normal_bits) && o == u64::from(d.offset_bits);
-        if default_rect && n == o {
-            plane.0.push((x, y));
-            plane.1.push(if default_plane {
-                format!("{n} bits, rect {b} (default)")
-            } else {
-                format!("{n} bits")
-            });
-        }
-        if default_plane {
+        let default_rect = b == f64::from(d.rect_bits);
+        if tolerance > 0.0 {
             rect.0.push((x, y));
-            // The default point is labelled once, on the other curve.
             rect.1.push(if default_rect {
-                String::new()
+                format!("rate control {n}+{o} bits, rect {b} (default)")
             } else {
                 format!("rect {b}")
             });
+        } else if default_rect && n == o {
+            plane.0.push((x, y));
+            plane.1.push(format!("{n} bits"));
         }
     }
     let series = |name: String, (points, labels): (Vec<(f64, f64)>, Vec<String>)| {
@@ -399,15 +402,74 @@ pub fn rate_distortion_series(rows: &[Row]) -> [Series; 2] {
     };
     [
         series(
-            format!("normal & offset bits (rectangles {} bits)", d.rect_bits),
+            format!(
+                "fixed normal & offset bits (rectangles {} bits)",
+                d.rect_bits
+            ),
             plane,
         ),
         series(
-            format!("rectangle bits (normal & offset {} bits)", d.normal_bits),
+            "rectangle bits (rate-controlled normal & offset bits)".into(),
             rect,
         ),
     ]
 }
+
+/// Every method's and peer's mesh file, and voxel planes' compact file, over the main
+/// sweep's rows: the file's bytes per input point (x) against the point-to-surface mean in
+/// cells (y, the decoded mesh's for the compact file); one point per row, i.e. per voxel
+/// size of one dataset, or per cloud across a suite.
+pub fn rate_distortion_methods_series(rows: &[Row]) -> Vec<Series> {
+    let per_point =
+        |bytes: Option<u64>, r: &Row| Some(bytes? as f64 / r.input_points.max(1) as f64);
+    let mut series = series_by_method(
+        rows,
+        Experiment::Main.name(),
+        |r| per_point(r.output_bytes, r),
+        |r| Some(r.p2s_mean? / r.voxel_size),
+    );
+    let mut compact: Vec<(f64, f64)> = ok(rows, Experiment::Main.name())
+        .filter_map(|r| {
+            Some((
+                per_point(r.compact_bytes, r)?,
+                r.compact_p2s_mean? / r.voxel_size,
+            ))
+        })
+        .filter(|(a, b)| a.is_finite() && b.is_finite())
+        .collect();
+    compact.sort_by(|a, b| a.0.total_cmp(&b.0));
+    if !compact.is_empty() {
+        series.push(Series::new(
+            format!("{} compact file (.vpz)", crate::eval::compact::METHOD),
+            compact,
+        ));
+    }
+    series
+}
+
+/// Write the plot of [`rate_distortion_methods_series`] under `title` into `dir`.
+pub fn rate_distortion_methods(dir: &Path, title: String, rows: &[Row]) -> Result<()> {
+    let series = rate_distortion_methods_series(rows);
+    if series.is_empty() {
+        return Ok(());
+    }
+    plots::line_chart(
+        &dir.join(RATE_DISTORTION_METHODS_PLOT),
+        &ChartSpec {
+            title,
+            x_label: "file bytes per input point (log)".into(),
+            y_label: "mean point-to-surface distance / cell s (log)".into(),
+            log_x: true,
+            log_y: true,
+            series,
+            ..ChartSpec::default()
+        },
+    )?;
+    Ok(())
+}
+
+/// The file stem of the plot of every method's bytes against its error.
+pub const RATE_DISTORTION_METHODS_PLOT: &str = "rate_distortion_methods";
 
 /// The compact file's rate-distortion curves at the reference size ([`rate_distortion_series`]).
 fn compact_rate_distortion(ctx: &EvalContext, dir: &Path, rows: &[Row]) -> Result<()> {
@@ -453,13 +515,13 @@ fn mm(v: Option<f64>) -> f64 {
 mod tests {
     use super::*;
 
-    fn rd_row(normal: u8, offset: u8, rect: u8, bytes: f64, ratio: f64) -> Row {
+    fn rd_row(tolerance: f64, normal: u8, offset: u8, rect: u8, bytes: f64, ratio: f64) -> Row {
         Row {
             experiment: Experiment::RateDistortion.name().into(),
             method: "voxel-planes".into(),
             status: "ok".into(),
             compact_params: format!(
-                "{{\"normal_bits\":{normal},\"offset_bits\":{offset},\"rect_bits\":{rect},\"zstd_level\":9}}"
+                "{{\"rate_tolerance\":{tolerance},\"normal_bits\":{normal},\"offset_bits\":{offset},\"rect_bits\":{rect},\"zstd_level\":3}}"
             ),
             compact_bytes_per_voxel: Some(bytes),
             compact_p2s_ratio: Some(ratio),
@@ -469,47 +531,76 @@ mod tests {
 
     #[test]
     fn rate_distortion_series_split_by_the_bits_varied() {
-        let d = CompactParams::default();
-        let (n, r) = (d.normal_bits, d.rect_bits);
-        let mut failed = rd_row(6, 6, r, 1.0, 1.0);
+        let r = CompactParams::default().rect_bits;
+        let mut failed = rd_row(0.0, 6, 6, r, 1.0, 1.0);
         failed.status = "failed".into();
-        let mut main = rd_row(n, n, r, 8.0, 1.0);
+        let mut main = rd_row(0.002, 8, 7, r, 8.0, 1.0);
         main.experiment = "main".into();
         let rows = vec![
-            rd_row(12, 12, r, 9.5, 1.0001),
-            rd_row(6, 6, r, 5.0, 1.3),
-            rd_row(n, n, r, 8.0, 1.001),
-            rd_row(n, n, 5, 6.0, 1.02),
-            rd_row(n, n, 7, 7.0, 1.005),
-            // Neither sweep: normal and offset differ and the rectangles are not the default.
-            rd_row(8, 12, 6, 3.0, 2.0),
+            rd_row(0.0, 12, 12, r, 9.5, 1.0001),
+            rd_row(0.0, 6, 6, r, 5.0, 1.3),
+            rd_row(0.0, 10, 10, r, 8.0, 1.001),
+            rd_row(0.002, 8, 7, r, 7.5, 1.002),
+            rd_row(0.002, 8, 7, 5, 6.0, 1.02),
+            rd_row(0.002, 8, 7, 7, 7.0, 1.005),
+            // Neither sweep: fixed bits, normal and offset differ.
+            rd_row(0.0, 8, 12, r, 3.0, 2.0),
             failed,
             main,
         ];
         let [plane, rect] = rate_distortion_series(&rows);
         assert!(
-            plane.name.starts_with("normal & offset bits"),
+            plane.name.starts_with("fixed normal & offset"),
             "{}",
             plane.name
         );
         assert_eq!(plane.points, [(5.0, 1.3), (8.0, 1.001), (9.5, 1.0001)]);
-        assert_eq!(
-            plane.point_labels,
-            [
-                "6 bits".to_string(),
-                format!("{n} bits, rect {r} (default)"),
-                "12 bits".into()
-            ]
-        );
+        assert_eq!(plane.point_labels, ["6 bits", "10 bits", "12 bits"]);
         assert!(rect.name.starts_with("rectangle bits"), "{}", rect.name);
-        // The default setting is a point of both curves.
-        assert_eq!(rect.points, [(6.0, 1.02), (7.0, 1.005), (8.0, 1.001)]);
+        assert_eq!(rect.points, [(6.0, 1.02), (7.0, 1.005), (7.5, 1.002)]);
         assert_eq!(
             rect.point_labels,
-            ["rect 5".to_string(), "rect 7".into(), String::new()]
+            [
+                "rect 5".to_string(),
+                "rect 7".into(),
+                format!("rate control 8+7 bits, rect {r} (default)")
+            ]
         );
-        assert!(rate_distortion_series(&rows[5..])
+        assert!(rate_distortion_series(&rows[6..])
             .iter()
             .all(|s| s.points.is_empty()));
+    }
+
+    #[test]
+    fn rate_distortion_methods_put_the_compact_file_beside_every_mesh_file() {
+        let row = |method: &str, bytes: u64, p2s: f64| Row {
+            experiment: "main".into(),
+            method: method.into(),
+            status: "ok".into(),
+            input_points: 1000,
+            voxel_size: 0.5,
+            output_bytes: Some(bytes),
+            p2s_mean: Some(p2s),
+            ..Row::default()
+        };
+        let mut vp = row("voxel-planes", 20_000, 0.01);
+        vp.compact_bytes = Some(400);
+        vp.compact_p2s_mean = Some(0.0101);
+        let mut failed = row("pcl-greedy-projection", 1, 1.0);
+        failed.status = "failed".into();
+        let rows = vec![vp, row("pcl-greedy-projection", 90_000, 0.02), failed];
+        let series = rate_distortion_methods_series(&rows);
+        let names: Vec<&str> = series.iter().map(|s| s.name.as_str()).collect();
+        assert_eq!(
+            names,
+            [
+                "voxel-planes",
+                "pcl-greedy-projection",
+                "voxel-planes compact file (.vpz)"
+            ]
+        );
+        assert_eq!(series[0].points, [(20.0, 0.02)]);
+        assert_eq!(series[1].points, [(90.0, 0.04)]);
+        assert_eq!(series[2].points, [(0.4, 0.0202)]);
     }
 }

@@ -11,18 +11,20 @@ use crate::eval::context::EvalContext;
 use crate::eval::csv::Row;
 use crate::eval::report::format::find;
 
-/// Bits of the normal and offset codes swept with the rectangles at their default.
+/// Bits of the normal and offset codes swept at fixed bits (no rate control), the
+/// rectangles at their default.
 pub const PLANE_BITS: [u8; 4] = [6, 8, 10, 12];
 
-/// Bits of the rectangle codes swept with the normal and offset at their default (the
-/// default itself is a point of the plane sweep).
+/// Bits of the rectangle codes swept with rate-controlled normal and offset bits (the
+/// default's own rectangle bits are the sweep's default point).
 pub const RECT_BITS: [u8; 3] = [5, 6, 7];
 
-/// The sweep: the defaults with the normal and offset bits of [`PLANE_BITS`], then with the
-/// rectangle bits of [`RECT_BITS`].
+/// The sweep: fixed normal and offset bits of [`PLANE_BITS`], then the defaults (rate
+/// control), then the defaults with the rectangle bits of [`RECT_BITS`].
 pub fn settings() -> Vec<CompactParams> {
     let d = CompactParams::default();
     let plane = PLANE_BITS.iter().map(|&b| CompactParams {
+        rate_tolerance: 0.0,
         normal_bits: b,
         offset_bits: b,
         ..d
@@ -30,7 +32,7 @@ pub fn settings() -> Vec<CompactParams> {
     let rect = RECT_BITS
         .iter()
         .map(|&b| CompactParams { rect_bits: b, ..d });
-    plane.chain(rect).collect()
+    plane.chain(std::iter::once(d)).chain(rect).collect()
 }
 
 /// The sweep on the map of one voxel size.
@@ -74,6 +76,7 @@ pub fn run(
     base.threads = ctx.threads;
     base.repeats = 1;
     base.params = main.map(|r| r.params.clone()).unwrap_or_default();
+    base.input_bytes = main.and_then(|r| r.input_bytes);
     let full_p2s = main.and_then(|r| r.p2s_mean);
     let Some(factory) = ctx.methods.iter().find(|f| f.name() == METHOD) else {
         return Ok(Vec::new());

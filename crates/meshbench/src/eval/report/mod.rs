@@ -95,6 +95,10 @@ pub fn write(ctx: &EvalContext, rows: &[Row], renders: &Renders, partial: bool) 
                 super::plots::RATE_DISTORTION_PLOT,
                 "Compact map file: bytes per voxel against the decoded mesh's error (relative to the full mesh's) over a sweep of quantisation bits",
             ),
+            (
+                super::plots::RATE_DISTORTION_METHODS_PLOT,
+                "File size against error: every method's mesh file and voxel planes' compact file, bytes per input point against the point-to-surface mean in cells",
+            ),
             ("time_vs_points", "Time against points (scaling)"),
             ("incremental_latency", "Incremental latency per scan"),
             (

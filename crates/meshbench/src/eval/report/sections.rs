@@ -73,16 +73,16 @@ pub fn compact_file(md: &mut String, h: &str, rows: &[Row]) {
     let _ = writeln!(md, "\n{h} Compact map file (`.vpz`)\n");
     let _ = writeln!(
         md,
-        "The map each voxel-planes row meshed, quantised and coded (`compact_params`: normal, \
-         offset and rectangle bits, zstd level), then decoded and its mesh scored by the same \
+        "The map each voxel-planes row meshed, quantised and coded (`compact_params`: rate \
+         control's tolerance, the normal, offset and rectangle bits written, zstd level), then decoded and its mesh scored by the same \
          point-to-surface code; rate-distortion rows sweep the bits at the reference size. \
          Encode: quantise and code; decode: read and cut the decoded planes (one run each).\n"
     );
     let _ = writeln!(
         md,
-        "| experiment | s (m) | bits (normal / offset / rect) | voxels | points / voxel | bytes | bytes / voxel | encode (ms) | decode (ms) | decoded p2s mean (mm) | / full mesh |"
+        "| experiment | s (m) | bits (normal / offset / rect) | voxels | points / voxel | bytes | bytes / voxel | input bytes / file bytes | encode (ms) | decode (ms) | decoded p2s mean (mm) | / full mesh |"
     );
-    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|---|");
     for r in encoded {
         let bits = serde_json::from_str::<serde_json::Value>(&r.compact_params)
             .ok()
@@ -98,7 +98,7 @@ pub fn compact_file(md: &mut String, h: &str, rows: &[Row]) {
             .unwrap_or_else(|| "–".into());
         let _ = writeln!(
             md,
-            "| {} | {} | {bits} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {bits} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             r.experiment,
             r.voxel_size,
             r.compact_voxels
@@ -107,6 +107,7 @@ pub fn compact_file(md: &mut String, h: &str, rows: &[Row]) {
             r.compact_bytes
                 .map_or_else(|| "–".into(), |v| v.to_string()),
             f(r.compact_bytes_per_voxel, 2),
+            f(r.compact_compression_bytes, 1),
             f(r.compact_encode_ms, 1),
             f(r.compact_decode_ms, 1),
             mm(r.compact_p2s_mean),

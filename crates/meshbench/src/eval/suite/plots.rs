@@ -1,6 +1,6 @@
 //! The suite's plots across clouds: one bar per method and cloud (at the cloud's cell) for
-//! time, error both ways, coverage and compression; and voxel planes' compact-file
-//! rate-distortion curve of every cloud.
+//! time, error both ways, coverage and compression; voxel planes' compact-file
+//! rate-distortion curve of every cloud; every method's file size against its error.
 
 use anyhow::Result;
 use std::path::Path;
@@ -11,7 +11,7 @@ use super::outcome::SuiteRun;
 use super::report::PLOTS;
 use crate::eval::csv::Row;
 use crate::eval::experiments::Experiment;
-use crate::eval::plots::{rate_distortion_series, RATE_DISTORTION_PLOT};
+use crate::eval::plots::{rate_distortion_methods, rate_distortion_series, RATE_DISTORTION_PLOT};
 
 /// What each plot of [`PLOTS`] shows: y label, log axis, the value of a row.
 type Measure = (&'static str, bool, fn(&Row) -> Option<f64>);
@@ -90,11 +90,16 @@ pub fn plots(suite: &SuiteRun, rows: &[Row]) -> Result<()> {
             },
         )?;
     }
-    rate_distortion(&dir, &clouds, rows)
+    rate_distortion(&dir, &clouds, rows)?;
+    rate_distortion_methods(
+        &dir,
+        "real clouds — file size against error, every method and peer (one point per cloud)".into(),
+        rows,
+    )
 }
 
 /// Voxel planes' compact file per cloud: bytes per voxel against the decoded error relative
-/// to the full mesh's, over the normal and offset bits (each cloud's first curve of
+/// to the full mesh's, over fixed normal and offset bits (each cloud's first curve of
 /// [`rate_distortion_series`]).
 fn rate_distortion(dir: &Path, clouds: &[(&str, f64)], rows: &[Row]) -> Result<()> {
     let series: Vec<Series> = clouds
@@ -115,7 +120,7 @@ fn rate_distortion(dir: &Path, clouds: &[(&str, f64)], rows: &[Row]) -> Result<(
         &dir.join(RATE_DISTORTION_PLOT),
         &ChartSpec {
             title:
-                "real clouds — compact map file: size against decoded error (normal & offset bits)"
+                "real clouds — compact map file: size against decoded error (fixed normal & offset bits)"
                     .into(),
             x_label: "compact file bytes per voxel".into(),
             y_label: "decoded p2s mean / full mesh's".into(),

@@ -89,9 +89,13 @@ pub fn write(suite: &SuiteRun, rows: &[Row], partial: bool) -> Result<()> {
         crate::eval::plots::RATE_DISTORTION_PLOT,
         "Compact map file: bytes per voxel against the decoded error (relative to the full mesh's) per cloud",
     );
+    let methods = (
+        crate::eval::plots::RATE_DISTORTION_METHODS_PLOT,
+        "File size against error: every method's and peer's mesh file and voxel planes' compact file, bytes per input point against the point-to-surface mean in cells, one point per cloud",
+    );
     let present: Vec<_> = PLOTS
         .iter()
-        .chain(std::iter::once(&rate_distortion))
+        .chain([&rate_distortion, &methods])
         .filter(|(name, _)| plots_dir.join(format!("{name}.png")).exists())
         .collect();
     if !present.is_empty() {
