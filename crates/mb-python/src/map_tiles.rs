@@ -147,7 +147,7 @@ pub fn mesh_tile<'py>(
     )
 }
 
-/// `compact_tile`: the `.vpz` bytes (`mb_voxel_planes::compact`, default quantisation) of the
+/// `compact_tile`: the `.vpz` bytes (`mb_voxel_planes::compact`, the default's fixed bits) of the
 /// planes of the voxels in `tile`, solved as `mesh_tile` solves them (tile and halo), with
 /// `georef_offset` as the file's offset to the world frame.
 pub fn compact_tile<'py>(
@@ -161,7 +161,8 @@ pub fn compact_tile<'py>(
     let (map, params, id) = (m.map.map(), &m.params, tile_id(tile));
     let bytes = detached(py, || {
         let sub = map.restrict(t, id, mb_voxel_planes::halo_blocks(params))?;
-        let quant = CompactParams::default();
+        // Fixed bits: every tile of the map is quantised alike, so the tiles join seamlessly.
+        let quant = CompactParams::default().fixed_bits();
         let mut compact = CompactMap::from_map(&sub, params, &quant);
         // The halo's planes were solved without their own halos: only the tile's are kept.
         compact.voxels.retain(|v| t.tile_of(v.key) == id);

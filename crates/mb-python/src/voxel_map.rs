@@ -293,7 +293,8 @@ impl PyVoxelMap {
     }
 
     /// The compact `.vpz` bytes of tile `(i, j, k)`'s planes (those `mesh_tile` solves, lossily
-    /// quantised as `meshbench mesh -o map.vpz` does; `meshbench convert` decodes them), with
+    /// quantised at fixed bits shared by every tile, where `meshbench mesh -o map.vpz` lets rate
+    /// control choose; `meshbench convert` decodes them), with
     /// `georef_offset` as the file's offset to the world frame.
     #[pyo3(signature = (tile, tile_blocks, georef_offset=(0.0, 0.0, 0.0)))]
     fn compact_tile<'py>(

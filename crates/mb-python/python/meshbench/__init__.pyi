@@ -241,7 +241,7 @@ class VoxelMap:
         tile_blocks: int,
         georef_offset: Tuple[float, float, float] = ...,
     ) -> bytes:
-        """The .vpz bytes of one tile's planes."""
+        """The .vpz bytes of one tile's planes (fixed quantisation bits, the same for every tile)."""
     def tiles(self, tile_blocks: int) -> List[Dict[str, Any]]:
         """The occupied tiles with counts and bounds."""
     def __len__(self) -> int:

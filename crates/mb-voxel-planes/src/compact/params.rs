@@ -50,6 +50,16 @@ impl Default for CompactParams {
 }
 
 impl CompactParams {
+    /// These parameters without rate control: `normal_bits` and `offset_bits` as given. Files
+    /// that must decode to the same planes whatever voxels each holds — the tiles of one map
+    /// — take these, since rate control chooses each file's bits from its own voxels.
+    pub fn fixed_bits(self) -> Self {
+        Self {
+            rate_tolerance: 0.0,
+            ..self
+        }
+    }
+
     /// These parameters with the fixed bits of `quant` (e.g. a receiver's map, for its
     /// deltas) and no rate control.
     pub fn with_quant(self, quant: CompactQuant) -> Self {
