@@ -13,6 +13,8 @@ import { mapColor, categoryColor, gradientCss } from './colors.js';
 const VIEW_DIR = new THREE.Vector3(-0.55, -0.75, -0.45).normalize();
 const NO_VALUE = [150, 150, 150];
 const AXIS_Z = new THREE.Vector3(0, 0, 1);
+// The least height of a view cell (CSS pixels) when a scene has too many views to fit the window.
+const MIN_CELL_HEIGHT = 260;
 // The light that shades the faces, fixed in the scene's frame: from above and from the side the
 // first view looks from.
 const LIGHT = new THREE.Vector3(0.55, 0.75, 1.05).normalize();
@@ -311,7 +313,11 @@ export class SceneView {
     const width = Math.max(this.stage.clientWidth, 200);
     const cols = n <= 1 ? 1 : n <= 4 ? 2 : 3;
     const rows = Math.ceil(n / cols);
-    const ch = Math.floor(Math.min((width / cols) * 0.7, (window.innerHeight * 0.8) / rows));
+    // Every view fits 80 % of the window where it can; with many views (a suite with its
+    // peers) a cell keeps at least MIN_CELL_HEIGHT and the scene scrolls, since a view under
+    // its title and note would show little of its mesh.
+    const fit = Math.max((window.innerHeight * 0.8) / rows, MIN_CELL_HEIGHT);
+    const ch = Math.floor(Math.min((width / cols) * 0.7, fit));
     this.stage.style.gridTemplateColumns = `repeat(${cols}, 1fr)`;
     for (const v of this.views) {
       v.cell.style.display = v.visible ? '' : 'none';

@@ -123,6 +123,13 @@ export function thumbDiff(a, b) {
   return d / a.length;
 }
 
+// Largest absolute difference of two thumbnails' cells.
+export function thumbMaxDiff(a, b) {
+  let d = 0;
+  for (let i = 0; i < a.length; i++) d = Math.max(d, Math.abs(a[i] - b[i]));
+  return d;
+}
+
 // Drag the mouse over the middle of the first visible view of scene `s` (an orbit).
 export async function dragFirstView(page, s = 0, dx = 180, dy = 60) {
   const box = await page.evaluate((si) => {

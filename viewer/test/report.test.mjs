@@ -11,7 +11,7 @@ import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import {
-  missing, launch, open, cellStats, thumbDiff, dragFirstView, cameras, artefactDir, readCsv,
+  missing, launch, open, cellStats, thumbDiff, thumbMaxDiff, dragFirstView, cameras, artefactDir, readCsv,
 } from './browser.mjs';
 
 const why = missing() || (process.env.MESHBENCH_BIN ? null : 'MESHBENCH_BIN is not set (run scripts/browser-tests.sh)');
@@ -76,8 +76,11 @@ test('report.html of an eval run stays within its size budget', { skip: process.
 
 // Every view must be drawn: a flat image has a luminance variance near 0.
 const MIN_VARIANCE = 25;
-// A camera move or a colour change moves the 16 × 16 thumbnail by more than this (0–2805 scale).
+// A camera move or a colour change moves the 16 × 16 thumbnail by more than this on average
+// (0–2805 scale) ...
 const MIN_CHANGE = 3;
+// ... or of its most changed thumbnail cell (the cells weigh r + 3 g + 7 b, 0 to 2805).
+const MIN_CELL_CHANGE = 30;
 
 async function checkViews(page, label) {
   const count = await page.evaluate(() => window.__meshbench.scenes.length);
@@ -109,8 +112,11 @@ async function checkViews(page, label) {
         sel.dispatchEvent(new Event('change'));
       }, [s, mode]);
       const now = await cellStats(page, s);
+      // A mode that recolours a sparse mesh (voxel planes on a LiDAR sweep) changes few
+      // thumbnail cells, strongly: the mean over the view dilutes it, the largest cell does not.
       const best = Math.max(...now.map((c, i) => thumbDiff(last[i].thumb, c.thumb)));
-      assert.ok(best > MIN_CHANGE, `${label}: colour mode ${mode} of scene ${s} changed no view (${best.toFixed(2)})`);
+      const cell = Math.max(...now.map((c, i) => thumbMaxDiff(last[i].thumb, c.thumb)));
+      assert.ok(best > MIN_CHANGE || cell > MIN_CELL_CHANGE, `${label}: colour mode ${mode} of scene ${s} changed no view (mean ${best.toFixed(2)}, largest cell ${cell.toFixed(1)})`);
       last = now;
     }
   }

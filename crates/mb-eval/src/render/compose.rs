@@ -9,6 +9,14 @@ use crate::error::EvalError;
 use crate::fonts::{ensure_fonts, FONT_FAMILY};
 use crate::plots::format_tick;
 
+/// `image` scaled down by the whole factor `k` (1 returns a copy; each output pixel weighs the
+/// source pixels under it), for a composite of panels that are also kept at full size.
+pub fn downscale(image: &RgbImage, k: u32) -> RgbImage {
+    let k = k.max(1);
+    let (w, h) = ((image.width() / k).max(1), (image.height() / k).max(1));
+    image::imageops::resize(image, w, h, image::imageops::FilterType::Triangle)
+}
+
 /// Anchor of [`draw_text`]'s position.
 fn anchor(centered: bool) -> Pos {
     if centered {

@@ -15,7 +15,7 @@ mod colormap;
 mod compose;
 
 pub use colormap::{robust_range, Colormap, NAN_COLOR};
-pub use compose::{add_color_bar, compose_grid, compose_side_by_side, draw_text};
+pub use compose::{add_color_bar, compose_grid, compose_side_by_side, downscale, draw_text};
 
 use std::path::Path;
 

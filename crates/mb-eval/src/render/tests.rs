@@ -322,3 +322,20 @@ fn face_colours_are_the_uniform_colour_of_each_face() {
         Err(EvalError::MissingColors)
     ));
 }
+
+#[test]
+fn downscale_halves_each_side_and_keeps_flat_colour() {
+    let mut img = RgbImage::from_pixel(9, 4, image::Rgb([200, 10, 30]));
+    let half = downscale(&img, 2);
+    assert_eq!(half.dimensions(), (4, 2));
+    assert!(half.pixels().all(|p| p.0 == [200, 10, 30]));
+    // The left half black, the right half white: the halves stay apart.
+    for (x, _, p) in img.enumerate_pixels_mut() {
+        p.0 = if x < 4 { [0; 3] } else { [255; 3] };
+    }
+    let half = downscale(&img, 2);
+    assert!(half.get_pixel(0, 0).0[0] < 40 && half.get_pixel(3, 1).0[0] > 215);
+    assert_eq!(downscale(&img, 1), img);
+    assert_eq!(downscale(&img, 0), img);
+    assert_eq!(downscale(&img, 64).dimensions(), (1, 1));
+}

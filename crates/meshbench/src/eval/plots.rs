@@ -391,6 +391,16 @@ pub fn rate_distortion_series(rows: &[Row]) -> [Series; 2] {
             plane.1.push(format!("{n} bits"));
         }
     }
+    // Where rate control chose fixed bits of the sweep, the default's file is a point of both
+    // curves: labelled once, on the fixed-bit curve (which the suite's plot also draws).
+    for (p, label) in rect.0.iter().zip(rect.1.iter_mut()) {
+        if let Some(i) = plane.0.iter().position(|q| q == p) {
+            if label.ends_with("(default)") {
+                plane.1[i] = format!("{} = default (rate control)", plane.1[i]);
+            }
+            label.clear();
+        }
+    }
     let series = |name: String, (points, labels): (Vec<(f64, f64)>, Vec<String>)| {
         let mut by_x: Vec<((f64, f64), String)> = points.into_iter().zip(labels).collect();
         by_x.sort_by(|a, b| a.0 .0.total_cmp(&b.0 .0));
@@ -534,15 +544,17 @@ mod tests {
         let r = CompactParams::default().rect_bits;
         let mut failed = rd_row(0.0, 6, 6, r, 1.0, 1.0);
         failed.status = "failed".into();
-        let mut main = rd_row(0.002, 8, 7, r, 8.0, 1.0);
+        let mut main = rd_row(0.002, 8, 8, r, 7.8, 1.004);
         main.experiment = "main".into();
         let rows = vec![
             rd_row(0.0, 12, 12, r, 9.5, 1.0001),
             rd_row(0.0, 6, 6, r, 5.0, 1.3),
             rd_row(0.0, 10, 10, r, 8.0, 1.001),
-            rd_row(0.002, 8, 7, r, 7.5, 1.002),
-            rd_row(0.002, 8, 7, 5, 6.0, 1.02),
-            rd_row(0.002, 8, 7, 7, 7.0, 1.005),
+            // Rate control chose 8+8 bits: the default's file is the fixed 8-bit file.
+            rd_row(0.0, 8, 8, r, 7.8, 1.004),
+            rd_row(0.002, 8, 8, r, 7.8, 1.004),
+            rd_row(0.002, 8, 8, 5, 6.0, 1.02),
+            rd_row(0.002, 8, 8, 7, 7.0, 1.005),
             // Neither sweep: fixed bits, normal and offset differ.
             rd_row(0.0, 8, 12, r, 3.0, 2.0),
             failed,
@@ -554,19 +566,32 @@ mod tests {
             "{}",
             plane.name
         );
-        assert_eq!(plane.points, [(5.0, 1.3), (8.0, 1.001), (9.5, 1.0001)]);
-        assert_eq!(plane.point_labels, ["6 bits", "10 bits", "12 bits"]);
-        assert!(rect.name.starts_with("rectangle bits"), "{}", rect.name);
-        assert_eq!(rect.points, [(6.0, 1.02), (7.0, 1.005), (7.5, 1.002)]);
         assert_eq!(
-            rect.point_labels,
+            plane.points,
+            [(5.0, 1.3), (7.8, 1.004), (8.0, 1.001), (9.5, 1.0001)]
+        );
+        // The default's point is labelled once, on the fixed-bit curve.
+        assert_eq!(
+            plane.point_labels,
             [
-                "rect 5".to_string(),
-                "rect 7".into(),
-                format!("rate control 8+7 bits, rect {r} (default)")
+                "6 bits",
+                "8 bits = default (rate control)",
+                "10 bits",
+                "12 bits"
             ]
         );
-        assert!(rate_distortion_series(&rows[6..])
+        assert!(rect.name.starts_with("rectangle bits"), "{}", rect.name);
+        assert_eq!(rect.points, [(6.0, 1.02), (7.0, 1.005), (7.8, 1.004)]);
+        assert_eq!(rect.point_labels, ["rect 5", "rect 7", ""]);
+        // Without the fixed 8-bit row the default is labelled on its own curve.
+        let mut apart = rows.clone();
+        apart.remove(3);
+        let [_, rect] = rate_distortion_series(&apart);
+        assert_eq!(
+            rect.point_labels[2],
+            format!("rate control 8+8 bits, rect {r} (default)")
+        );
+        assert!(rate_distortion_series(&rows[7..])
             .iter()
             .all(|s| s.points.is_empty()));
     }

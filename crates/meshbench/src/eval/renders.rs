@@ -13,6 +13,24 @@ use super::context::EvalContext;
 const W: u32 = 960;
 const H: u32 = 640;
 
+/// Render size of each panel in a suite of clouds (`eval real`), whose report links every
+/// cloud's pictures and stays within its size budget.
+const SUITE_W: u32 = 720;
+const SUITE_H: u32 = 480;
+
+/// The normal side-by-side composite shrinks its panels by this (each is also written alone
+/// at full size), so a report of many methods stays light to open and to link.
+const SIDE_BY_SIDE_SCALE: u32 = 2;
+
+/// The panels of `panels` at [`SIDE_BY_SIDE_SCALE`], on a grid of `columns`.
+fn side_by_side(panels: &[(String, render::RgbImage)], columns: usize) -> Result<render::RgbImage> {
+    let small: Vec<(&str, render::RgbImage)> = panels
+        .iter()
+        .map(|(label, img)| (label.as_str(), render::downscale(img, SIDE_BY_SIDE_SCALE)))
+        .collect();
+    Ok(render::compose_grid(&small, columns)?)
+}
+
 /// A mesh kept for the renders.
 pub struct RenderMesh {
     /// Method name.
@@ -42,18 +60,23 @@ pub fn renders(
         return Ok(out);
     };
     let camera = Camera::fit(&bounds, Vector3::new(-0.55, -0.75, -0.45));
+    let size = if ctx.subfolder.is_some() {
+        (SUITE_W, SUITE_H)
+    } else {
+        (W, H)
+    };
     let columns = (normal_columns(meshes.len() + 1)).max(1);
     let cloud = ctx.data.ensemble.merged_cloud();
     let step = (points.len() / 2_000_000).max(1);
     let shown: Vec<Point3<f64>> = points.iter().step_by(step).copied().collect();
     let mut normal_panels = vec![(
         "input points".to_string(),
-        render::render_points(&shown, &PointPaint::Depth, &camera, W, H, 1)?,
+        render::render_points(&shown, &PointPaint::Depth, &camera, size.0, size.1, 1)?,
     )];
     for m in meshes {
         normal_panels.push((
             m.method.clone(),
-            render::render_mesh(&m.mesh, &camera, W, H, &ColorMode::Normal)?,
+            render::render_mesh(&m.mesh, &camera, size.0, size.1, &ColorMode::Normal)?,
         ));
     }
     for (label, img) in &normal_panels {
@@ -66,7 +89,7 @@ pub fn renders(
         };
         out.images.push((format!("{label} ({how})"), rel));
     }
-    let side = render::compose_grid(&normal_panels, columns)?;
+    let side = side_by_side(&normal_panels, columns)?;
     let rel = ctx.file("renders", "side_by_side.png");
     render::save_png(&ctx.out.join(&rel), &side)?;
     out.images
@@ -96,6 +119,7 @@ pub fn renders(
                 .filter(|m| m.mesh.face_scalar("temperature").is_some()),
             &mode,
             &camera,
+            size,
         )?;
         let side = render::add_color_bar(&side, Colormap::Inferno, lo, hi, "temperature (°C)")?;
         let rel = ctx.file("renders", "side_by_side_temperature.png");
@@ -112,6 +136,7 @@ pub fn renders(
             meshes.iter().filter(|m| m.mesh.face_colors.is_some()),
             &ColorMode::FaceColors,
             &camera,
+            size,
         )?;
         let rel = ctx.file("renders", "side_by_side_colour.png");
         render::save_png(&ctx.out.join(&rel), &side)?;
@@ -121,24 +146,27 @@ pub fn renders(
     Ok(out)
 }
 
-/// The input points painted by `paint` beside each of `meshes` drawn in `mode`, on one grid.
+/// The input points painted by `paint` beside each of `meshes` drawn in `mode` (panels of
+/// `(width, height)`), on one grid.
 fn attribute_side_by_side<'a>(
     points: &[Point3<f64>],
     paint: &PointPaint<'_>,
     meshes: impl Iterator<Item = &'a RenderMesh>,
     mode: &ColorMode,
     camera: &Camera,
+    (w, h): (u32, u32),
 ) -> Result<render::RgbImage> {
     let mut panels = vec![(
         "input points".to_string(),
-        render::render_points(points, paint, camera, W, H, 1)?,
+        render::render_points(points, paint, camera, w, h, 1)?,
     )];
     for m in meshes {
         panels.push((
             m.method.clone(),
-            render::render_mesh(&m.mesh, camera, W, H, mode)?,
+            render::render_mesh(&m.mesh, camera, w, h, mode)?,
         ));
     }
+    // These panels are not written alone: the composite keeps them at full size.
     Ok(render::compose_grid(&panels, normal_columns(panels.len()))?)
 }
 

@@ -1,5 +1,5 @@
-//! The interactive 3D views of `report.html`: every kept mesh of the reference size (and each
-//! peer's, read back from its PLY), the ground truth on simulated sets and the input points as
+//! The interactive 3D views of `report.html`: every kept mesh of the reference size (each
+//! peer's among them), the ground truth on simulated sets and the input points as
 //! an overlay, as one scene of the viewer. Each face carries its error: the mean distance of
 //! the p2s sample points whose nearest face it is. Large meshes are shown as a light preview,
 //! with a page of the full mesh (capped) beside the report; the previews shrink until the
@@ -46,28 +46,25 @@ const SUITE_CLOUDS: usize = 8;
 
 /// The scene of this run as a page fragment, and the full-mesh pages written on the way.
 pub fn scene_html(ctx: &EvalContext, bench: &Bench, rows: &[Row]) -> Result<Option<String>> {
+    // A peer's view is named after its method and implementation, as its rows are.
+    let implementation = |method: &str| {
+        rows.iter()
+            .find(|r| {
+                r.experiment == "main" && r.method == method && r.implementation != "meshbench"
+            })
+            .map(|r| r.implementation.as_str())
+    };
     let mut meshes: Vec<(String, TriangleMesh)> = bench
         .kept
         .iter()
-        .map(|k| (k.method.clone(), k.mesh.clone()))
+        .map(|k| {
+            let name = match implementation(&k.method) {
+                Some(i) => format!("{} ({i})", k.method),
+                None => k.method.clone(),
+            };
+            (name, k.mesh.clone())
+        })
         .collect();
-    for r in rows {
-        if r.experiment == "main"
-            && r.implementation != "meshbench"
-            && r.status != "failed"
-            && ctx.is_reference(r.voxel_size)
-            && !r.mesh_path.is_empty()
-        {
-            let path = ctx.out.join(&r.mesh_path);
-            match mb_io::read_mesh_ply(&path) {
-                Ok(m) => meshes.push((format!("{} ({})", r.method, r.implementation), m)),
-                Err(e) => eprintln!(
-                    "note: report.html: peer mesh {} not shown: {e}",
-                    path.display()
-                ),
-            }
-        }
-    }
     if let Some(gt) = &ctx.data.ground_truth {
         meshes.push(("ground truth".into(), gt.scene.ground_truth_mesh()));
     }
