@@ -176,15 +176,6 @@ fn main() {
         .collect();
     let p2s = |m| point_to_surface(&all, &MeshDistance::new(m).unwrap(), 300_000, 7).mean / s;
     let (p_full, p_dec) = (p2s(&full), p2s(&decoded));
-    let area = |m: &mb_core::TriangleMesh| -> f64 {
-        m.triangles
-            .iter()
-            .map(|t| {
-                let [a, b, c] = t.map(|i| m.vertices[i as usize]);
-                0.5 * (b - a).cross(&(c - a)).norm()
-            })
-            .sum()
-    };
     let n = compact.voxels.len();
     println!(
         "{{\"input\": {:?}, \"cell\": {s}, \"points\": {points}, \"voxels\": {n}, \"points_per_voxel\": {:.2}, \"attributes\": \"{:?}\", \"rects\": {}, \"bytes\": {}, \"bytes_per_voxel\": {:.3}, \"raw_points_bytes\": {}, \"p2s_full\": {p_full:.5}, \"p2s_decoded\": {p_dec:.5}, \"p2s_ratio\": {:.4}, \"build_s\": {build_s:.4}, \"mesh_s\": {mesh_s:.4}, \"quantise_s\": {quantise_s:.4}, \"encode_s\": {encode_s:.4}, \"decode_s\": {decode_s:.4}, \"draw_s\": {draw_s:.4}, \"meshed_s\": {meshed_s:.4}, \"codec_share_of_mesh\": {:.3}, \"area_ratio\": {:.4}, \"quant\": \"{:?}\", \"triangles\": [{}, {}], \"params\": \"{:?}\", \"coders\": {}}}",
@@ -197,7 +188,7 @@ fn main() {
         points * 12,
         p_dec / p_full,
         (quantise_s + encode_s + decode_s) / (build_s + mesh_s),
-        area(&decoded) / area(&full),
+        decoded.area() / full.area(),
         compact.quant,
         full.triangles.len(),
         decoded.triangles.len(),

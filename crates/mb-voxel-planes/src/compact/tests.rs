@@ -316,17 +316,6 @@ fn whole_cut() -> MeshParams {
     }
 }
 
-/// The summed polygon area of a mesh.
-fn mesh_area(m: &mb_core::TriangleMesh) -> f64 {
-    m.triangles
-        .iter()
-        .map(|t| {
-            let [a, b, c] = t.map(|i| m.vertices[i as usize]);
-            0.5 * (b - a).cross(&(c - a)).norm()
-        })
-        .sum()
-}
-
 #[test]
 fn decoded_area_is_the_full_one_within_a_percent() {
     let map = map_of(&sweeps(2), false);
@@ -335,6 +324,6 @@ fn decoded_area_is_the_full_one_within_a_percent() {
     let decoded = CompactMap::from_bytes(&c.to_bytes(9))
         .unwrap()
         .to_triangle_mesh();
-    let (a, b) = (mesh_area(&decoded), mesh_area(&full));
+    let (a, b) = (decoded.area(), full.area());
     assert!((a / b - 1.0).abs() < 0.01, "area {a} against {b}");
 }
