@@ -188,6 +188,84 @@ impl Block {
     }
 
     /// Drop the voxels left with no points (after subtractions).
+    /// Add the statistics of a dense block of parts (`parts[l]` for every `l` set in
+    /// `touched`; `part_attrs` likewise, or none) and keep attribute sums when `with_attrs`.
+    /// Returns the voxels added and a voxel whose count would overflow, if any (that voxel
+    /// keeps its old statistics).
+    pub fn add_dense(
+        &mut self,
+        touched: &Mask,
+        parts: &[VoxelStats],
+        part_attrs: Option<&[AttrSums]>,
+        with_attrs: bool,
+    ) -> (usize, Option<u16>) {
+        let part_attr = |l: u16| part_attrs.map_or_else(AttrSums::default, |a| a[l as usize]);
+        let fits = |old: &VoxelStats, part: &VoxelStats| {
+            u64::from(old.n) + u64::from(part.n) < u64::from(MAX_VOXEL_POINTS)
+        };
+        let mut overflow = None;
+        if touched.iter().zip(&self.occ).all(|(t, o)| t & !o == 0) {
+            // Every voxel is already here: merge in place.
+            if with_attrs {
+                self.ensure_attrs();
+            }
+            for l in mask_iter(touched) {
+                let Some(j) = self.index_of(l) else { continue };
+                if !fits(&self.stats[j], &parts[l as usize]) {
+                    overflow = overflow.or(Some(l));
+                    continue;
+                }
+                self.stats[j].merge(&parts[l as usize]);
+                if with_attrs {
+                    self.attrs[j].merge(&part_attr(l));
+                }
+            }
+            return (0, overflow);
+        }
+        // New voxels: rebuild the packed arrays in local order over the union of the masks. A
+        // new voxel is a copy of its part (not 0 + part, which would turn −0.0 into +0.0).
+        let mut union = self.occ;
+        for (u, t) in union.iter_mut().zip(touched) {
+            *u |= t;
+        }
+        let n = union.iter().map(|w| w.count_ones() as usize).sum::<usize>();
+        let added = n - self.stats.len();
+        let mut stats = Vec::with_capacity(n);
+        let mut attrs = Vec::with_capacity(if with_attrs { n } else { 0 });
+        let mut j = 0;
+        for l in mask_iter(&union) {
+            let (w, b) = split_local(l);
+            let old = (self.occ[w] >> b) & 1 == 1;
+            let new = (touched[w] >> b) & 1 == 1;
+            let (mut st, mut at) = if old {
+                j += 1;
+                (
+                    self.stats[j - 1],
+                    self.attrs.get(j - 1).copied().unwrap_or_default(),
+                )
+            } else {
+                (parts[l as usize], part_attr(l))
+            };
+            if old && new {
+                if fits(&st, &parts[l as usize]) {
+                    st.merge(&parts[l as usize]);
+                    at.merge(&part_attr(l));
+                } else {
+                    overflow = overflow.or(Some(l));
+                }
+            }
+            stats.push(st);
+            if with_attrs {
+                attrs.push(at);
+            }
+        }
+        self.occ = union;
+        self.stats = stats;
+        self.attrs = attrs;
+        self.rerank();
+        (added, overflow)
+    }
+
     pub fn drop_empty(&mut self) {
         if self.stats.iter().all(|s| s.n > 0) {
             return;

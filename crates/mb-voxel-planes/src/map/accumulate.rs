@@ -38,7 +38,7 @@ impl VoxelMap {
     }
 
     /// The attribute arrays hold one value per point.
-    fn check_attribute_lengths(
+    pub(crate) fn check_attribute_lengths(
         &self,
         n: usize,
         attributes: PointAttributes<'_>,
@@ -63,7 +63,7 @@ impl VoxelMap {
 
     /// The error for point `index` (`usize::MAX`: the sensor origin), if it is not finite or
     /// not within the key range.
-    fn check_point(&self, index: usize, p: &Point3<f64>) -> Result<(), VoxelMapError> {
+    pub(crate) fn check_point(&self, index: usize, p: &Point3<f64>) -> Result<(), VoxelMapError> {
         let limit = (MAX_KEY - 2) as f64 * self.voxel_size;
         for c in [p.x, p.y, p.z] {
             if !c.is_finite() {
@@ -198,18 +198,25 @@ pub(crate) fn accumulate_chunk(
     // sensor only, so the sums are exact whatever the order and chunking of the points.
     if let Some(o) = towards {
         for (k, st) in &mut entries {
-            let d = [
-                o[0] - k.x as f64 - 0.5,
-                o[1] - k.y as f64 - 0.5,
-                o[2] - k.z as f64 - 0.5,
-            ];
-            let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-            if len > 0.0 {
-                let f = SENSOR_WEIGHT / len;
-                st.sensor = d.map(|c| (c * f).round() as i32 * st.n as i32);
-            }
+            set_sensor(st, *k, o);
         }
     }
 
     ChunkPartial::bucketed(entries, attrs, in_range)
+}
+
+/// Set `st.sensor` to its points' sum of directions towards the sensor at `towards` (voxel
+/// units): the unit direction from the voxel's centre, times [`SENSOR_WEIGHT`], rounded, times
+/// the points (see `VoxelStats::sensor`).
+pub(crate) fn set_sensor(st: &mut VoxelStats, k: VoxelKey, towards: [f64; 3]) {
+    let d = [
+        towards[0] - k.x as f64 - 0.5,
+        towards[1] - k.y as f64 - 0.5,
+        towards[2] - k.z as f64 - 0.5,
+    ];
+    let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+    if len > 0.0 {
+        let f = SENSOR_WEIGHT / len;
+        st.sensor = d.map(|c| (c * f).round() as i32 * st.n as i32);
+    }
 }

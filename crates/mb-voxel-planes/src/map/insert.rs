@@ -37,8 +37,7 @@ impl VoxelMap {
         attributes: PointAttributes<'_>,
     ) -> Result<(), VoxelMapError> {
         if points_in_world.len() <= RUN {
-            let c = self.contribution_of(points_in_world, sensor_origin_in_world, attributes)?;
-            return self.add(&c);
+            return self.insert_run(points_in_world, sensor_origin_in_world, attributes);
         }
         // A large insert runs by runs of points, so its working memory stays bounded: first
         // every point is checked (the map must stay unchanged on a bad one), then each run is
@@ -49,12 +48,26 @@ impl VoxelMap {
         let mut first_error = None;
         for (ri, run) in points_in_world.chunks(RUN).enumerate() {
             let attrs = attributes.slice(ri * RUN..ri * RUN + run.len());
-            let c = self.contribution_of(run, sensor_origin_in_world, attrs)?;
-            if let Err(e) = self.add(&c) {
+            if let Err(e) = self.insert_run(run, sensor_origin_in_world, attrs) {
                 first_error = first_error.or(Some(e));
             }
         }
         first_error.map_or(Ok(()), Err)
+    }
+
+    /// Insert a run of at most [`RUN`] points: grouped by block straight into the blocks when
+    /// it is in random order, else accumulated by chunks and merged.
+    fn insert_run(
+        &mut self,
+        run: &[Point3<f64>],
+        sensor_origin_in_world: Option<Point3<f64>>,
+        attributes: PointAttributes<'_>,
+    ) -> Result<(), VoxelMapError> {
+        if let Some(r) = self.insert_grouped(run, sensor_origin_in_world, attributes) {
+            return r;
+        }
+        let c = self.contribution_of(run, sensor_origin_in_world, attributes)?;
+        self.add(&c)
     }
 
     /// [`VoxelMap::insert`], returning what it added, so that it can be taken away again

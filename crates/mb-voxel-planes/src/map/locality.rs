@@ -10,8 +10,9 @@
 use nalgebra::Point3;
 use rayon::prelude::*;
 
-use crate::key::floor_i32;
+use crate::key::{floor_i32, shard_of_block, VoxelKey};
 use crate::map::attributes::PointAttributes;
+use crate::map::layout::SHARDS;
 
 /// Points looked at to decide whether a run is scattered.
 const SAMPLE: usize = 4097;
@@ -34,8 +35,11 @@ pub(crate) fn scattered(points: &[Point3<f64>], voxel_size: f64) -> bool {
 }
 
 /// Buckets of the counting sort: 2^16, far more than the blocks a run touches, so a bucket
-/// holds one block's points (the few hash collisions only mix two blocks in a bucket).
+/// holds one block's points (the few hash collisions only mix two blocks in a bucket). The
+/// buckets run shard by shard (`SHARD_BITS` high bits: the block's shard), so each of the
+/// map's shards gets one range of the grouped points.
 const BUCKET_BITS: u32 = 16;
+const SHARD_BITS: u32 = SHARDS.trailing_zeros();
 
 /// The points of a run grouped by 8×8×8 block of voxels, with their attributes: a stable
 /// counting sort on a hash of the block (two linear passes that move each point once), so
@@ -44,6 +48,8 @@ const BUCKET_BITS: u32 = 16;
 /// checks that in its key pass and gives `None` otherwise.
 pub(crate) struct BlockGrouped {
     pub points: Vec<Point3<f64>>,
+    /// Where each shard's points start in `points` (and one past the last).
+    pub shard_start: [usize; SHARDS + 1],
     pub intensity: Option<Vec<f32>>,
     pub temperature: Option<Vec<f32>>,
     pub colour: Option<Vec<mb_core::Rgb>>,
@@ -64,11 +70,14 @@ impl BlockGrouped {
                 if !c.iter().all(|v| v.abs() < limit) {
                     return None;
                 }
-                let b = c.map(|v| (floor_i32(v * inv) >> 3) as u32 as u64);
+                let b = c.map(|v| floor_i32(v * inv) >> 3);
+                let shard = shard_of_block(VoxelKey::new(b[0], b[1], b[2]), SHARDS) as u64;
+                let b = b.map(|v| v as u32 as u64);
                 let h = b[0].wrapping_mul(0x9E37_79B9_7F4A_7C15)
                     ^ b[1].wrapping_mul(0xC2B2_AE3D_27D4_EB4F)
                     ^ b[2].wrapping_mul(0x1656_67B1_9E37_79F9);
-                Some((h >> (64 - BUCKET_BITS)) as u16)
+                let low = h >> (64 - (BUCKET_BITS - SHARD_BITS));
+                Some(((shard << (BUCKET_BITS - SHARD_BITS)) | low) as u16)
             })
             .collect::<Option<Vec<u16>>>()?;
         let mut start = vec![0usize; 1 << BUCKET_BITS];
@@ -81,8 +90,15 @@ impl BlockGrouped {
             *s = next;
             next += count;
         }
+        let shard_start = std::array::from_fn(|s| {
+            start
+                .get(s << (BUCKET_BITS - SHARD_BITS))
+                .copied()
+                .unwrap_or(points.len())
+        });
         Some(BlockGrouped {
             points: permute(points, &buckets, &start),
+            shard_start,
             intensity: attributes.intensity.map(|v| permute(v, &buckets, &start)),
             temperature: attributes.temperature.map(|v| permute(v, &buckets, &start)),
             colour: attributes.colour.map(|v| permute(v, &buckets, &start)),

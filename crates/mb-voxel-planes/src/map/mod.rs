@@ -7,6 +7,7 @@ mod chunk_partial;
 mod coarsen;
 mod contribution;
 mod from_parts;
+mod grouped_insert;
 mod insert;
 mod layout;
 mod locality;

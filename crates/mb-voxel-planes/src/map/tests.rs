@@ -75,3 +75,84 @@ fn block_store_matches_hash_map_oracle() {
         }
     }
 }
+
+/// A run in random order goes into the blocks grouped (`grouped_insert`), a run in scan order
+/// by chunks: the same map, byte for byte, and the same changed voxels, with a sensor or
+/// without, with attributes, into an empty map and into one holding some of the voxels already
+/// (merged in place) and others not (blocks rebuilt).
+#[test]
+fn grouped_and_chunked_inserts_build_the_same_map() {
+    use crate::scene::{building_scene, SweepScanner};
+    let scan =
+        SweepScanner::full(Point3::new(1.0, 0.5, 1.5), 400_000, 3).scan(&building_scene(), "s");
+    let ordered = scan.cloud.positions;
+    let n = ordered.len();
+    let colour: Vec<mb_core::Rgb> = (0..n)
+        .map(|i| [(i % 251) as u8, (i % 13) as u8, 7])
+        .collect();
+    let intensity: Vec<f32> = (0..n).map(|i| (i % 1000) as f32 * 0.37).collect();
+    // A fixed permutation of the points and their attributes.
+    let mut order: Vec<usize> = (0..n).collect();
+    let mut rng = mb_core::synth::SplitMix64::new(11);
+    for i in (1..n).rev() {
+        order.swap(i, (rng.next_u64() % (i as u64 + 1)) as usize);
+    }
+    let shuffled: Vec<Point3<f64>> = order.iter().map(|&i| ordered[i]).collect();
+    let shuffled_colour: Vec<mb_core::Rgb> = order.iter().map(|&i| colour[i]).collect();
+    let shuffled_intensity: Vec<f32> = order.iter().map(|&i| intensity[i]).collect();
+    for sensor in [Some(Point3::new(1.0, 0.5, 1.5)), None] {
+        for with_attrs in [false, true] {
+            let build = |pts: &[Point3<f64>], c: &[mb_core::Rgb], it: &[f32]| {
+                let mut m = VoxelMap::new(0.1).unwrap();
+                // Some voxels first (scan order, a slice of the sweep), then every point.
+                m.insert(&ordered[..n / 3], sensor, PointAttributes::default())
+                    .unwrap();
+                let attrs = PointAttributes {
+                    colour: with_attrs.then_some(c),
+                    intensity: with_attrs.then_some(it),
+                    temperature: None,
+                };
+                m.insert(pts, sensor, attrs).unwrap();
+                let mut dirty = m.take_dirty().unwrap_or_default();
+                dirty.sort_unstable();
+                dirty.dedup();
+                (m.to_bytes(), dirty)
+            };
+            let (bytes, dirty) = build(&ordered, &colour, &intensity);
+            let (grouped, grouped_dirty) = build(&shuffled, &shuffled_colour, &shuffled_intensity);
+            assert!(
+                bytes == grouped,
+                "sensor {sensor:?}, attributes {with_attrs}"
+            );
+            assert_eq!(
+                dirty, grouped_dirty,
+                "sensor {sensor:?}, attributes {with_attrs}"
+            );
+        }
+    }
+}
+
+/// A voxel that would reach the count limit in a grouped run keeps its statistics and the
+/// insert fails naming it, after the rest is added (as in the chunk path).
+#[test]
+fn a_grouped_run_refuses_a_count_overflow() {
+    use crate::stats::MAX_VOXEL_POINTS;
+    let mut m = VoxelMap::new(1.0).unwrap().without_change_tracking();
+    let full: Vec<Point3<f64>> = vec![Point3::new(0.5, 0.5, 0.5); MAX_VOXEL_POINTS as usize - 1];
+    m.insert(&full, None, PointAttributes::default()).unwrap();
+    let before = *m.get(VoxelKey::new(0, 0, 0)).unwrap();
+    // A scattered run through the full voxel and 999 others.
+    let mut run: Vec<Point3<f64>> = (0..1000)
+        .map(|i| Point3::new((i * 37 % 1000 + 1) as f64 * 10.5, (i % 7) as f64 * 9.5, 0.5))
+        .collect();
+    run[500] = Point3::new(0.25, 0.75, 0.5);
+    let e = m
+        .insert(&run, None, PointAttributes::default())
+        .unwrap_err();
+    assert!(
+        matches!(e, crate::error::VoxelMapError::CountOverflow(k) if k == VoxelKey::new(0, 0, 0)),
+        "{e}"
+    );
+    assert_eq!(m.get(VoxelKey::new(0, 0, 0)), Some(&before));
+    assert_eq!(m.len(), 1 + 999);
+}

@@ -1,7 +1,9 @@
 //! The points inserted without a sensor origin, summed: what orients the normals of voxels no
 //! sensor saw.
 
+use crate::key::VoxelKey;
 use crate::map::chunk_partial::ChunkPartial;
+use crate::stats::VoxelStats;
 
 /// Sums of the points inserted without a sensor origin, in voxel units (`p/s = key + u`),
 /// kept exactly: the keys as integers, the in-voxel offsets as the exact sums of
@@ -24,13 +26,18 @@ impl UnseenSums {
     pub(crate) fn add_partials(&mut self, partials: &[ChunkPartial], sign: i64) {
         for p in partials {
             for (k, st) in &p.entries {
-                let n = i128::from(st.n);
-                self.count = self.count.wrapping_add_signed(sign * i64::from(st.n));
-                for (a, c) in [k.x, k.y, k.z].into_iter().enumerate() {
-                    self.key_sum[a] += i128::from(sign) * n * i128::from(c);
-                    self.offset_sum[a] += sign as f64 * st.s1[a];
-                }
+                self.add_voxel(*k, st, sign);
             }
+        }
+    }
+
+    /// Add (`sign` 1) or take away (`sign` −1) the points of one voxel's statistics.
+    pub(crate) fn add_voxel(&mut self, k: VoxelKey, st: &VoxelStats, sign: i64) {
+        let n = i128::from(st.n);
+        self.count = self.count.wrapping_add_signed(sign * i64::from(st.n));
+        for (a, c) in [k.x, k.y, k.z].into_iter().enumerate() {
+            self.key_sum[a] += i128::from(sign) * n * i128::from(c);
+            self.offset_sum[a] += sign as f64 * st.s1[a];
         }
     }
 
