@@ -137,6 +137,23 @@ impl PointCloud {
         }
     }
 
+    /// Remove every point, keeping the vectors (and their capacity) of the attributes present.
+    pub fn clear(&mut self) {
+        self.positions.clear();
+        for v in [&mut self.intensity, &mut self.temperature]
+            .into_iter()
+            .flatten()
+        {
+            v.clear();
+        }
+        if let Some(v) = self.color.as_mut() {
+            v.clear();
+        }
+        if let Some(v) = self.normals.as_mut() {
+            v.clear();
+        }
+    }
+
     /// Which attributes are present.
     pub fn attributes(&self) -> AttributeSet {
         AttributeSet {

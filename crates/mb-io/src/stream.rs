@@ -48,6 +48,8 @@ pub struct PointStream {
     /// The error to yield after the chunk of the points before it.
     error: Option<IoError>,
     finished: bool,
+    /// A chunk's cloud handed back ([`PointStream::recycle`]), refilled by the next chunk.
+    spare: Option<PointCloud>,
 }
 
 impl PointStream {
@@ -150,6 +152,7 @@ impl PointStream {
             scan_count: 0,
             error: None,
             finished: false,
+            spare: None,
         }
     }
 
@@ -209,6 +212,15 @@ impl PointStream {
         result
     }
 
+    /// Hand a chunk's cloud back to be refilled by the next chunk, so a reader that is done
+    /// with each chunk before asking for the next one allocates its buffers once (freshly
+    /// allocated chunks cost page faults on every chunk where the allocator returns freed
+    /// memory eagerly, as under Dask's `MALLOC_TRIM_THRESHOLD_`).
+    pub fn recycle(&mut self, mut cloud: PointCloud) {
+        cloud.clear();
+        self.spare = Some(cloud);
+    }
+
     /// Points expected from the rest of the current scan (for presizing).
     pub(crate) fn remaining_hint(&self) -> usize {
         self.current
@@ -228,7 +240,11 @@ impl PointStream {
                 0 => self.chunk_points,
                 n => n.min(self.chunk_points),
             };
-            let mut cloud = empty_cloud(cur.info.attributes, capacity);
+            let attributes = cur.info.attributes;
+            let mut cloud = match self.spare.take() {
+                Some(c) if c.attributes() == attributes && c.positions.capacity() >= capacity => c,
+                _ => empty_cloud(attributes, capacity),
+            };
             let (scan, first_point) = (cur.info.index, cur.delivered);
             let mut dropped = 0;
             let result = self.fill_current(&mut cloud, self.chunk_points, &mut dropped);

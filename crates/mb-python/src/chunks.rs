@@ -61,16 +61,14 @@ pub fn read_chunks(
             "read_chunks: chunk_points must be at least 1",
         ));
     }
-    let options = ReadOptions {
-        format: input_format(format)?,
+    let options = stream_options(
+        format,
         columns,
-        start: None,
-        end: None,
         strict_nonfinite,
         reflectance_is_temperature,
-        sensor_origin: origin_arg(sensor_origin)?,
-    };
-    let shift = origin_arg(shift)?.map(|p| (p.coords != Vector3::zeros()).then_some(p.coords));
+        sensor_origin,
+    )?;
+    let shift = shift_arg(shift)?;
     let open_path = path.clone();
     let stream = py
         .detach(move || PointStream::open(&open_path, &options, chunk_points))
@@ -85,6 +83,46 @@ pub fn read_chunks(
         scan: None,
         dropped: 0,
     })
+}
+
+/// The read options of a streamed input (those of `meshbench.read` but a point range).
+pub(crate) fn stream_options(
+    format: Option<&str>,
+    columns: Option<String>,
+    strict_nonfinite: bool,
+    reflectance_is_temperature: bool,
+    sensor_origin: Option<&Bound<'_, PyAny>>,
+) -> PyResult<ReadOptions> {
+    Ok(ReadOptions {
+        format: input_format(format)?,
+        columns,
+        start: None,
+        end: None,
+        strict_nonfinite,
+        reflectance_is_temperature,
+        sensor_origin: origin_arg(sensor_origin)?,
+    })
+}
+
+/// A `shift` argument: `None` (decided by the first point), or the origin to subtract
+/// (`Some(None)` for `(0, 0, 0)`).
+pub(crate) fn shift_arg(
+    shift: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Option<Option<Vector3<f64>>>> {
+    Ok(origin_arg(shift)?.map(|p| (p.coords != Vector3::zeros()).then_some(p.coords)))
+}
+
+/// Warn that `dropped` points of `path` had a non-finite coordinate.
+pub(crate) fn warn_dropped(py: Python<'_>, path: &std::path::Path, dropped: usize) -> PyResult<()> {
+    if dropped == 0 {
+        return Ok(());
+    }
+    let message = std::ffi::CString::new(format!(
+        "{}: dropped {dropped} points with non-finite (NaN/Inf) coordinates",
+        path.display()
+    ))
+    .map_err(|e| PyValueError::new_err(e.to_string()))?;
+    PyErr::warn(py, &py.get_type::<PyUserWarning>(), &message, 1)
 }
 
 #[pymethods]
@@ -106,15 +144,7 @@ impl ChunkReader {
             let chunk = match item {
                 None => {
                     *slot = None;
-                    if self.dropped > 0 {
-                        let message = std::ffi::CString::new(format!(
-                            "{}: dropped {} points with non-finite (NaN/Inf) coordinates",
-                            self.path.display(),
-                            self.dropped
-                        ))
-                        .map_err(|e| PyValueError::new_err(e.to_string()))?;
-                        PyErr::warn(py, &py.get_type::<PyUserWarning>(), &message, 1)?;
-                    }
+                    warn_dropped(py, &self.path, self.dropped)?;
                     return Ok(None);
                 }
                 Some(Err(e)) => {

@@ -56,6 +56,7 @@ mod chunks;
 mod cloud;
 mod errors;
 mod evaluate;
+mod insert_file;
 mod interrupt;
 mod map_tiles;
 mod mesh_arrays;

@@ -70,9 +70,30 @@ pub fn _voxel_map_from_state(
 
 /// Merge `other` into `m`, refusing maps meshed with other parameters.
 pub fn merge(py: Python<'_>, m: &mut PyVoxelMap, other: &PyVoxelMap) -> PyResult<()> {
+    check_mergeable("merge", m, other)?;
+    let (map, from) = (&mut m.map, other.map.map());
+    detached(py, || map.merge(from))?.map_err(|e| map_error(e, PREFIX))
+}
+
+/// `merged`: a new map of both maps' statistics, neither changed (a copy of `m`'s statistics
+/// with `other`'s added, GIL released).
+pub fn merged(py: Python<'_>, m: &PyVoxelMap, other: &PyVoxelMap) -> PyResult<PyVoxelMap> {
+    check_mergeable("merged", m, other)?;
+    let (a, b) = (m.map.map(), other.map.map());
+    let out = detached(py, || {
+        let mut out = a.clone();
+        out.merge(b).map(|()| out)
+    })?
+    .map_err(|e| map_error(e, PREFIX))?;
+    like(m, out)
+}
+
+/// The maps can be merged: the same voxel size and meshing parameters (`what` names the call
+/// in the error).
+fn check_mergeable(what: &str, m: &PyVoxelMap, other: &PyVoxelMap) -> PyResult<()> {
     if other.map.map().voxel_size().to_bits() != m.map.map().voxel_size().to_bits() {
         return Err(PyValueError::new_err(format!(
-            "VoxelMap.merge: the other map's voxel size is {} m, this map's {} m: build both \
+            "VoxelMap.{what}: the other map's voxel size is {} m, this map's {} m: build both \
              parts at the same voxel size",
             other.map.map().voxel_size(),
             m.map.map().voxel_size()
@@ -80,14 +101,13 @@ pub fn merge(py: Python<'_>, m: &mut PyVoxelMap, other: &PyVoxelMap) -> PyResult
     }
     if other.params != m.params {
         return Err(PyValueError::new_err(format!(
-            "VoxelMap.merge: the other map's meshing parameters differ from this map's \
+            "VoxelMap.{what}: the other map's meshing parameters differ from this map's \
              ({} vs {}): give both maps the same parameters",
             other.resolved_params(),
             m.resolved_params()
         )));
     }
-    let (map, from) = (&mut m.map, other.map.map());
-    detached(py, || map.merge(from))?.map_err(|e| map_error(e, PREFIX))
+    Ok(())
 }
 
 /// A new Python map of `map` with `like`'s meshing parameters.

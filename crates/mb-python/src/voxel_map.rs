@@ -17,7 +17,9 @@ use pyo3::exceptions::PyKeyError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict, PyTuple};
 
+use crate::chunks::{shift_arg, stream_options, warn_dropped};
 use crate::errors::{map_error, mesh_error};
+use crate::insert_file::insert_file;
 use crate::interrupt::detached;
 use crate::map_tiles;
 use crate::mesh_arrays::{json_to_py, mesh_result_to_py, MeshResult};
@@ -120,6 +122,44 @@ impl PyVoxelMap {
             self.kept.insert(id, kept);
         }
         Ok(id)
+    }
+
+    /// Stream an input file (or 3DTK folder) into the map chunk by chunk, as
+    /// `read_chunks(path, chunk_points, shift=..., ...)` reads it (its scans' sensor origins
+    /// and attributes, colour included; non-finite points dropped with a warning), without a
+    /// Python array per chunk; GIL released. Returns the points inserted. The scans cannot be
+    /// removed (as `insert(keep=False)`). On an error, which names the file and where, the
+    /// chunks before it stay inserted.
+    #[pyo3(signature = (path, chunk_points=mb_io::DEFAULT_CHUNK_POINTS, *, shift=None, format=None, columns=None, strict_nonfinite=false, reflectance_is_temperature=false, sensor_origin=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn insert_file(
+        &mut self,
+        py: Python<'_>,
+        path: PathBuf,
+        chunk_points: usize,
+        shift: Option<&Bound<'_, PyAny>>,
+        format: Option<&str>,
+        columns: Option<String>,
+        strict_nonfinite: bool,
+        reflectance_is_temperature: bool,
+        sensor_origin: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<u64> {
+        if chunk_points == 0 {
+            return Err(pyo3::exceptions::PyValueError::new_err(
+                "insert_file: chunk_points must be at least 1",
+            ));
+        }
+        let options = stream_options(
+            format,
+            columns,
+            strict_nonfinite,
+            reflectance_is_temperature,
+            sensor_origin,
+        )?;
+        let shift = shift_arg(shift)?;
+        let done = insert_file(py, &mut self.map, &path, &options, chunk_points, shift)?;
+        warn_dropped(py, &path, done.dropped)?;
+        Ok(done.points)
     }
 
     /// Remove the scan `insert` returned `scan_id` for (inserted with `keep=True`): its
@@ -234,6 +274,18 @@ impl PyVoxelMap {
     /// meshing parameters (`ValueError`); the next `update` re-meshes what it touched.
     fn merge(&mut self, py: Python<'_>, other: PyRef<'_, PyVoxelMap>) -> PyResult<()> {
         map_tiles::merge(py, self, &other)
+    }
+
+    /// A new map of this map's and `other`'s statistics, neither changed (as a copy of this
+    /// map merged with `other`; for pure tasks of a distributed build).
+    fn merged(&self, py: Python<'_>, other: PyRef<'_, PyVoxelMap>) -> PyResult<PyVoxelMap> {
+        map_tiles::merged(py, self, &other)
+    }
+
+    /// The bytes the map holds (`memory_bytes` and the object): what `sys.getsizeof` and Dask's
+    /// memory accounting see.
+    fn __sizeof__(&self) -> usize {
+        self.memory_bytes() + std::mem::size_of::<Self>()
     }
 
     /// The halo (blocks of 8 voxels) that meshing a tile with this map's parameters reads: 1,

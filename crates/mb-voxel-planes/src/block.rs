@@ -96,7 +96,7 @@ impl Block {
     }
 
     /// Recompute `rank` after `occ` changed.
-    fn rerank(&mut self) {
+    pub(crate) fn rerank(&mut self) {
         let mut r = 0u16;
         for w in 0..8 {
             self.rank[w] = r;

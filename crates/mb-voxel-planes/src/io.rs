@@ -20,6 +20,7 @@
 
 use std::path::Path;
 
+use crate::block::{key_at, mask_iter};
 use crate::error::VoxelMapError;
 use crate::key::{VoxelKey, MAX_KEY};
 use crate::map::unseen::UnseenSums;
@@ -64,9 +65,9 @@ impl VoxelMap {
         let (hi, ht) = self.has_attributes();
         let hc = self.has_colour();
         let with_attrs = hi || ht;
-        let voxels = self.voxels();
+        let count = self.len();
         let rec = record_len(hi || ht, hc);
-        let mut b = Vec::with_capacity(HEADER + voxels.len() * rec + 8);
+        let mut b = Vec::with_capacity(HEADER + count * rec + 8);
         b.extend_from_slice(MAGIC);
         b.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
         let part = if self.unseen.count > self.point_count() {
@@ -78,7 +79,7 @@ impl VoxelMap {
             &(u32::from(hi) | (u32::from(ht) << 1) | (u32::from(hc) << 2) | part).to_le_bytes(),
         );
         b.extend_from_slice(&self.voxel_size().to_le_bytes());
-        b.extend_from_slice(&(voxels.len() as u64).to_le_bytes());
+        b.extend_from_slice(&(count as u64).to_le_bytes());
         b.extend_from_slice(&self.point_count().to_le_bytes());
         let unseen = &self.unseen;
         b.extend_from_slice(&unseen.count.to_le_bytes());
@@ -88,7 +89,13 @@ impl VoxelMap {
         for v in unseen.offset_sum {
             b.extend_from_slice(&v.to_le_bytes());
         }
-        for (k, s) in &voxels {
+        // Block by block in key order, each block's voxels in local (= key) order.
+        let voxels = self.sorted_blocks().into_iter().flat_map(|(bk, blk)| {
+            mask_iter(&blk.occ)
+                .enumerate()
+                .map(move |(j, l)| (key_at(bk, l), &blk.stats[j], blk.attrs.get(j)))
+        });
+        for (k, s, a) in voxels {
             for v in k.to_array() {
                 b.extend_from_slice(&v.to_le_bytes());
             }
@@ -99,7 +106,7 @@ impl VoxelMap {
             for v in s.s1.iter().chain(&s.s2) {
                 b.extend_from_slice(&v.to_le_bytes());
             }
-            let a = self.attributes(*k).copied().unwrap_or_default();
+            let a = a.copied().unwrap_or_default();
             if with_attrs {
                 b.extend_from_slice(&a.intensity.to_le_bytes());
                 b.extend_from_slice(&a.temperature.to_le_bytes());

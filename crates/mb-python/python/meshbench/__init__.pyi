@@ -220,6 +220,21 @@ class VoxelMap:
         """A map from to_bytes() bytes, with meshing parameters."""
     def merge(self, other: "VoxelMap") -> None:
         """Add another map's statistics (same voxel size and parameters)."""
+    def merged(self, other: "VoxelMap") -> "VoxelMap":
+        """A new map of both maps' statistics; neither is changed."""
+    def insert_file(
+        self,
+        path: Union[str, PathLike],
+        chunk_points: int = ...,
+        *,
+        shift: Optional[npt.ArrayLike] = ...,
+        format: Optional[str] = ...,
+        columns: Optional[str] = ...,
+        strict_nonfinite: bool = ...,
+        reflectance_is_temperature: bool = ...,
+        sensor_origin: Optional[npt.ArrayLike] = ...,
+    ) -> int:
+        """Stream a file into the map as read_chunks reads it; returns the points inserted."""
     @property
     def halo_blocks(self) -> int:
         """Blocks of halo that meshing a tile reads (0 or 1)."""

@@ -3,17 +3,20 @@
 ``mesh_tiles(files, out_dir, voxel_size)`` distributes a list of inputs (LAS/LAZ tiles, PLY,
 PCD, XYZ, 3DTK folders) over the workers of a ``dask.distributed`` client:
 
-1. one task per input reads it chunk by chunk (:func:`meshbench.read_chunks`, all inputs in
-   the first input's local frame) into a voxel map and cuts the map into tiles
+1. one task per input streams it chunk by chunk into a voxel map (``VoxelMap.insert_file``,
+   all inputs in the first input's local frame) and cuts the map into tiles
    (``VoxelMap.split_tiles``: each voxel goes to its own tile and to every tile whose halo
    holds it — one block of 8 voxels, ``VoxelMap.halo_blocks``);
-2. per tile, an owner task merges the tile's pieces from every input and the inputs' global
-   sums (``VoxelMap.merge`` adds exact sums, so the order of arrival does not matter), meshes
-   the tile (``VoxelMap.mesh_tile``: exactly the single-process mesh's polygons in the tile)
-   and writes ``tile_I_J_K.ply`` (or ``.glb``, ``.obj``, ``.vpz``) atomically with a sidecar ``tile_I_J_K.json`` (the inputs'
-   digest, the mesh's SHA-256);
-3. ``index.json`` (bounds, voxel/point/triangle counts per tile, the inputs with their sizes,
-   the parameters, ``"complete": true``) is written last.
+2. as each input's pieces come in (in input order), each is added to its tile's running
+   sum by a task (``VoxelMap.merged``: exact sums, so the grouping does not matter) and the
+   input's map is let go, so a worker holds its tiles' sums and the inputs in flight (one
+   more than the workers), not every input's map;
+3. per tile, an owner task adds the inputs' global sums to the tile's sum, meshes the tile
+   (``VoxelMap.mesh_tile``: exactly the single-process mesh's polygons in the tile) and
+   writes ``tile_I_J_K.ply`` (or ``.glb``, ``.obj``, ``.vpz``) atomically with a sidecar
+   ``tile_I_J_K.json`` (the inputs' digest, the mesh's SHA-256);
+4. ``index.json`` (bounds, voxel/point/triangle counts and map bytes per tile, the inputs
+   with their sizes, the parameters, ``"complete": true``) is written last.
 
 Every task is a pure function of its arguments, so when a worker dies Dask recomputes what
 it held and the result is the same bytes. A bad input stops the run with
@@ -45,6 +48,11 @@ Tile = Tuple[int, int, int]
 CHUNK_POINTS = 1 << 20
 #: The index's format version.
 INDEX_VERSION = 1
+#: The priority of the small tasks on an input's map (its summary, pieces, sums): above the
+#: reads queued ahead, which Dask would otherwise run first (earlier submissions go first),
+#: so a worker's next free slot takes them and the client is not kept waiting for a summary
+#: behind another input's read.
+SMALL_FIRST = 10
 
 
 class InputError(RuntimeError):
@@ -114,14 +122,7 @@ def _ingest(
     """Read one input into a map and cut it into tiles (a task)."""
     try:
         m = VoxelMap(voxel_size, **params)
-        for c in read_chunks(path, chunk_points, shift=shift, **read_options):
-            m.insert(
-                c.positions,
-                c.sensor_origin,
-                intensity=c.intensity,
-                temperature=c.temperature,
-                keep=False,
-            )
+        m.insert_file(path, chunk_points, shift=shift, **read_options)
         return {
             "path": path,
             "bytes": os.path.getsize(path) if os.path.isfile(path) else _folder_bytes(path),
@@ -156,6 +157,12 @@ def _piece(ingested: Dict[str, Any], tile: Tile) -> VoxelMap:
 
 def _global(ingested: Dict[str, Any]) -> VoxelMap:
     return ingested["global"]
+
+
+def _accumulate(running: Optional[VoxelMap], piece: VoxelMap) -> VoxelMap:
+    """A tile's pieces so far with one more (a task; a new map, the inputs left as they are:
+    Dask may hand them to a retry)."""
+    return piece if running is None else running.merged(piece)
 
 
 def _merge_globals(params: Dict[str, Any], *parts: VoxelMap) -> bytes:
@@ -206,6 +213,8 @@ def _mesh_owner(
         # The tile's own points (the owner's map counts its halo's too).
         "points": info[0]["points"] if info else 0,
         "triangles": int(len(mesh.triangles)),
+        # The owner's map (the tile and its halo): what meshing the tile held.
+        "map_bytes": owner.map_bytes,
         "sha256": _sha256(path),
     }
     _write_json(os.path.join(out_dir, _tile_name(tile, "json")), {"digest": digest, **entry})
@@ -235,6 +244,52 @@ def _inputs_digest(files: Sequence[str], run: Dict[str, Any]) -> str:
         st = os.stat(f)
         h.update(json.dumps([os.path.abspath(f), st.st_size, st.st_mtime_ns]).encode())
     return h.hexdigest()
+
+
+def _ingest_into_tiles(client, files, to_read, wanted, token, ingest_args):
+    """Read the inputs `to_read` and add their pieces to running sums per tile (only the
+    tiles in `wanted`, or every tile when it is None). Returns the futures of the sums by
+    tile, the ingests' summaries by input and the futures of their global parts.
+
+    One input more than the workers is read at a time; each input's pieces are added in input
+    order (so every run adds the same sums in the same order), and the client then lets go of
+    the input's map, which Dask frees once its pieces are added."""
+    workers = max(len(client.scheduler_info().get("workers", {})), 1)
+    ahead = workers + 1
+    ingests: Dict[int, Any] = {}
+
+    def submit(pos: int) -> None:
+        if pos < len(to_read):
+            i = to_read[pos]
+            ingests[i] = client.submit(
+                _ingest, files[i], *ingest_args, key=f"meshbench-ingest-{i}-{token}", pure=False
+            )
+
+    for pos in range(ahead):
+        submit(pos)
+    sums: Dict[Tile, Any] = {}
+    summaries: Dict[int, Dict[str, Any]] = {}
+    global_parts = []
+    for pos, i in enumerate(to_read):
+        done = ingests.pop(i)
+        summaries[i] = client.submit(
+            _summary, done, key=f"meshbench-summary-{i}-{token}", priority=SMALL_FIRST
+        ).result()
+        for tile in map(tuple, summaries[i]["pieces"]):
+            if wanted is not None and tile not in wanted:
+                continue
+            piece = client.submit(_piece, done, tile, priority=SMALL_FIRST)
+            sums[tile] = client.submit(
+                _accumulate,
+                sums.get(tile),
+                piece,
+                key="meshbench-sum-{}_{}_{}-{}-{}".format(*tile, i, token),
+                priority=SMALL_FIRST,
+            )
+        global_parts.append(client.submit(_global, done, priority=SMALL_FIRST))
+        del done
+        submit(pos + ahead)
+    return sums, summaries, global_parts
 
 
 def mesh_tiles(
@@ -305,50 +360,38 @@ def mesh_tiles(
             client = Client(processes=True)
     # Task keys: this run's (the same inputs into another folder are another run).
     token = hashlib.sha256((digest + os.path.abspath(out_dir)).encode()).hexdigest()[:16]
-    ingests: Dict[int, Any] = {}
-
-    def ingest(i: int):
-        if i not in ingests:
-            ingests[i] = client.submit(
-                _ingest,
-                files[i],
-                voxel_size,
-                params,
-                shift,
-                chunk_points,
-                tile_blocks,
-                halo,
-                read_options,
-                key=f"meshbench-ingest-{i}-{token}",
-                pure=False,
-            )
-        return ingests[i]
-
     plan = _earlier_plan(index_path, digest)
     if plan is None:
-        # Every input read once, each result kept on its worker; only counts come back.
-        summaries = client.gather(
-            [
-                client.submit(_summary, ingest(i), key=f"meshbench-summary-{i}-{token}")
-                for i in range(len(files))
-            ]
-        )
+        # The first run reads every input and keeps the pieces of every tile.
+        to_read, wanted = list(range(len(files))), None
+    else:
+        # A rerun reads only the inputs of the tiles an earlier run did not finish.
+        missing = {
+            tuple(t)
+            for t, _ in plan["holders"]
+            if _done_tile(out_dir, tuple(t), format, digest) is None
+        }
+        to_read = sorted({i for t, h in plan["holders"] if tuple(t) in missing for i in h})
+        wanted = missing
+    sums, summaries, global_parts = _ingest_into_tiles(
+        client, files, to_read, wanted, token,
+        (voxel_size, params, shift, chunk_points, tile_blocks, halo, read_options),
+    )
+    if plan is None:
         globals_ = client.submit(
-            _merge_globals,
-            params,
-            *[client.submit(_global, ingest(i)) for i in range(len(files))],
-            key=f"meshbench-globals-{token}",
+            _merge_globals, params, *global_parts, key=f"meshbench-globals-{token}"
         ).result()
-        own = sorted({tuple(t) for s in summaries for t in s["own_tiles"]})
+        own = sorted({tuple(t) for s in summaries.values() for t in s["own_tiles"]})
         holders = {
-            t: [i for i, s in enumerate(summaries) if t in {tuple(p) for p in s["pieces"]}]
+            t: [i for i in to_read if t in {tuple(p) for p in summaries[i]["pieces"]}]
             for t in own
         }
         plan = {
             "digest": digest,
             "inputs": [
-                {"path": s["path"], "bytes": s["bytes"], "points": s["points"]}
-                for s in summaries
+                {"path": summaries[i]["path"], "bytes": summaries[i]["bytes"],
+                 "points": summaries[i]["points"]}
+                for i in to_read
             ],
             "holders": [[list(t), h] for t, h in holders.items()],
             "globals": globals_.hex(),
@@ -364,7 +407,6 @@ def mesh_tiles(
         if done is not None:
             entries[tile] = done
             continue
-        pieces = [client.submit(_piece, ingest(i), tile) for i in holders[tile]]
         owners[tile] = client.submit(
             _mesh_owner,
             tile,
@@ -375,10 +417,11 @@ def mesh_tiles(
             georef,
             params,
             globals_,
-            *pieces,
+            sums[tile],
             key="meshbench-tile-{}_{}_{}-{}".format(*tile, token),
             pure=False,
         )
+    del sums
     for tile, entry in zip(owners, client.gather(list(owners.values()))):
         entries[tile] = entry
     tiles = [entries[t] for t in sorted(entries)]
@@ -393,7 +436,7 @@ def mesh_tiles(
         "voxels": sum(e["voxels"] for e in tiles),
         "triangles": sum(e["triangles"] for e in tiles),
         "this_run": {
-            "read": sorted(files[i] for i in ingests),
+            "read": sorted(files[i] for i in to_read),
             "meshed_tiles": [list(t) for t in owners],
         },
         "plan": plan,

@@ -114,6 +114,50 @@ def test_chunks_of_a_georeferenced_laz_equal_read():
         list(meshbench.read_chunks(path.parent / "nope.laz"))
 
 
+def test_insert_file_builds_the_map_of_its_chunks(sample):
+    chunks = list(meshbench.read_chunks(sample, chunk_points=50_000))
+    want = meshbench.VoxelMap(0.2)
+    for c in chunks:
+        want.insert(c.positions, c.sensor_origin, intensity=c.intensity, keep=False)
+    for chunk_points in (50_000, 7_777):
+        m = meshbench.VoxelMap(0.2)
+        assert m.insert_file(sample, chunk_points) == sum(len(c.positions) for c in chunks)
+        assert m.to_bytes() == want.to_bytes()
+    with pytest.raises(FileNotFoundError, match="nope.ply"):
+        m.insert_file(sample / "nope.ply")
+    with pytest.raises(ValueError, match="chunk_points"):
+        m.insert_file(sample, 0)
+
+
+def test_insert_file_carries_colour():
+    path = meshbench_real("4_6_crop.las")
+    cloud = meshbench.read(path)
+    assert cloud.colors is not None
+    want = meshbench.VoxelMap(0.05)
+    want.insert(cloud.points, None, intensity=cloud.intensity, colors=cloud.colors, keep=False)
+    m = meshbench.VoxelMap(0.05)
+    # The shift `read` decided (the first point's local origin), given explicitly.
+    m.insert_file(path, 100_000, shift=cloud.georef_offset)
+    assert m.to_bytes() == want.to_bytes()
+    assert m.mesh().face_colors is not None
+
+
+def test_merged_is_a_new_map_of_both():
+    parts = sweeps()
+    whole = built(parts)
+    a, b = built(parts[:1]), built(parts[1:])
+    a_bytes, b_bytes = a.to_bytes(), b.to_bytes()
+    both = a.merged(b)
+    assert both.to_bytes() == whole.to_bytes()
+    assert a.to_bytes() == a_bytes and b.to_bytes() == b_bytes
+    with pytest.raises(ValueError, match="voxel size"):
+        a.merged(meshbench.VoxelMap(0.2))
+    # What Dask's memory accounting sees (sys.getsizeof calls __sizeof__).
+    import sys
+
+    assert sys.getsizeof(whole) >= whole.map_bytes > 0
+
+
 def meshbench_real(name):
     from conftest import ROOT
 

@@ -60,7 +60,7 @@ impl VoxelMap {
             inv,
             towards,
             with_attrs: self.keeps_attrs(),
-            track: self.track_changes,
+            track: self.records_changes(),
         };
         let results: Vec<(UnseenSums, Option<VoxelKey>)> = self
             .shards
@@ -78,8 +78,9 @@ impl VoxelMap {
                 self.unseen.merge(unseen);
             }
             // The fallback orientation of every voxel no sensor saw follows these sums.
-            self.all_dirty = true;
+            self.mark_all_dirty();
         }
+        self.settle_changes();
         match results.into_iter().filter_map(|r| r.1).min() {
             Some(k) => Some(Err(VoxelMapError::CountOverflow(k))),
             None => Some(Ok(())),

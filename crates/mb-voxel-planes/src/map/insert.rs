@@ -115,9 +115,9 @@ impl VoxelMap {
         if !contribution.with_sensor && contribution.points > 0 {
             self.unseen.add_partials(partials, 1);
             // The fallback orientation of every voxel no sensor saw follows these sums.
-            self.all_dirty = true;
+            self.mark_all_dirty();
         }
-        let track = self.track_changes;
+        let track = self.records_changes();
         let with_attrs = self.keeps_attrs();
         let overflow: Vec<Option<VoxelKey>> = self
             .shards
@@ -178,6 +178,7 @@ impl VoxelMap {
             })
             .collect();
         self.points += contribution.points;
+        self.settle_changes();
         if let Some(k) = overflow.into_iter().flatten().min() {
             return Err(VoxelMapError::CountOverflow(k));
         }

@@ -45,7 +45,7 @@ impl VoxelMap {
         };
         if other.unseen.count > 0 {
             self.unseen.merge(&other.unseen);
-            self.all_dirty = true;
+            self.mark_all_dirty();
         }
         self.add(&contribution)
     }

@@ -65,7 +65,7 @@ impl VoxelMap {
         if let Some((key, held, removed)) = bad {
             return Err(VoxelMapError::RemoveMismatch { key, held, removed });
         }
-        let track = self.track_changes;
+        let track = self.records_changes();
         self.shards
             .par_iter_mut()
             .enumerate()
@@ -110,8 +110,9 @@ impl VoxelMap {
         if !contribution.with_sensor && contribution.points > 0 {
             self.unseen.add_partials(partials, -1);
             // The fallback orientation of every voxel no sensor saw follows these sums.
-            self.all_dirty = true;
+            self.mark_all_dirty();
         }
+        self.settle_changes();
         Ok(())
     }
 }

@@ -77,9 +77,9 @@ fn block_store_matches_hash_map_oracle() {
 }
 
 /// A run in random order goes into the blocks grouped (`grouped_insert`), a run in scan order
-/// by chunks: the same map, byte for byte, and the same changed voxels, with a sensor or
-/// without, with attributes, into an empty map and into one holding some of the voxels already
-/// (merged in place) and others not (blocks rebuilt).
+/// by chunks: the same map, byte for byte, with a sensor or without, with attributes, into an
+/// empty map and into one holding some of the voxels already (merged in place) and others not
+/// (blocks rebuilt); and the same changed voxels recorded for an update.
 #[test]
 fn grouped_and_chunked_inserts_build_the_same_map() {
     use crate::scene::{building_scene, SweepScanner};
@@ -97,37 +97,57 @@ fn grouped_and_chunked_inserts_build_the_same_map() {
     for i in (1..n).rev() {
         order.swap(i, (rng.next_u64() % (i as u64 + 1)) as usize);
     }
-    let shuffled: Vec<Point3<f64>> = order.iter().map(|&i| ordered[i]).collect();
-    let shuffled_colour: Vec<mb_core::Rgb> = order.iter().map(|&i| colour[i]).collect();
-    let shuffled_intensity: Vec<f32> = order.iter().map(|&i| intensity[i]).collect();
+    let permuted = |pick: &[usize]| -> (Vec<Point3<f64>>, Vec<mb_core::Rgb>, Vec<f32>) {
+        (
+            pick.iter().map(|&i| ordered[i]).collect(),
+            pick.iter().map(|&i| colour[i]).collect(),
+            pick.iter().map(|&i| intensity[i]).collect(),
+        )
+    };
+    let all: Vec<usize> = (0..n).collect();
+    // A few scattered points into a meshed map: few enough that the change lists are kept.
+    let few: Vec<usize> = (0..n).step_by(97).collect();
+    let few_shuffled: Vec<usize> = order.iter().copied().filter(|i| i % 97 == 0).collect();
     for sensor in [Some(Point3::new(1.0, 0.5, 1.5)), None] {
         for with_attrs in [false, true] {
-            let build = |pts: &[Point3<f64>], c: &[mb_core::Rgb], it: &[f32]| {
+            let build = |first: &[usize], then: &[usize]| {
                 let mut m = VoxelMap::new(0.1).unwrap();
-                // Some voxels first (scan order, a slice of the sweep), then every point.
-                m.insert(&ordered[..n / 3], sensor, PointAttributes::default())
-                    .unwrap();
-                let attrs = PointAttributes {
+                let (p, c, it) = permuted(first);
+                let attrs = |c, it| PointAttributes {
                     colour: with_attrs.then_some(c),
                     intensity: with_attrs.then_some(it),
                     temperature: None,
                 };
-                m.insert(pts, sensor, attrs).unwrap();
-                let mut dirty = m.take_dirty().unwrap_or_default();
-                dirty.sort_unstable();
-                dirty.dedup();
-                (m.to_bytes(), dirty)
+                m.insert(&p, sensor, attrs(&c, &it)).unwrap();
+                let meshed = m.to_bytes();
+                // As after an update: the next changes are recorded.
+                let _ = m.take_dirty();
+                let (p, c, it) = permuted(then);
+                m.insert(&p, sensor, attrs(&c, &it)).unwrap();
+                let dirty = m.take_dirty().map(|mut d| {
+                    d.sort_unstable();
+                    d.dedup();
+                    d
+                });
+                (meshed, m.to_bytes(), dirty)
             };
-            let (bytes, dirty) = build(&ordered, &colour, &intensity);
-            let (grouped, grouped_dirty) = build(&shuffled, &shuffled_colour, &shuffled_intensity);
+            let what = format!("sensor {sensor:?}, attributes {with_attrs}");
+            let (a, b, dirty) = build(&all[..n / 3], &few);
+            let (ga, gb, grouped_dirty) = build(&order, &few_shuffled);
+            let (oa, _, _) = build(&all, &few);
+            assert!(ga == oa, "{what}: a whole shuffled insert");
+            let (_, gb2, _) = build(&all[..n / 3], &few_shuffled);
             assert!(
-                bytes == grouped,
-                "sensor {sensor:?}, attributes {with_attrs}"
+                gb2 == b,
+                "{what}: a shuffled insert into a map holding some of its voxels"
             );
-            assert_eq!(
-                dirty, grouped_dirty,
-                "sensor {sensor:?}, attributes {with_attrs}"
-            );
+            assert!(a != ga && gb != b);
+            if sensor.is_some() {
+                // Without a sensor the fallback orientation changes: everything is re-meshed.
+                let (d, g) = (dirty.unwrap(), grouped_dirty.unwrap());
+                assert!(!d.is_empty(), "{what}");
+                assert_eq!(d, g, "{what}");
+            }
         }
     }
 }

@@ -51,7 +51,8 @@ impl VoxelMap {
             has_colour: false,
             points: 0,
             track_changes: true,
-            all_dirty: false,
+            // Nothing is meshed yet: the first update meshes everything.
+            all_dirty: true,
             unseen: UnseenSums::default(),
         })
     }
@@ -60,10 +61,7 @@ impl VoxelMap {
     /// which then re-meshes everything). Saves 12 bytes per touched voxel and chunk.
     pub fn without_change_tracking(mut self) -> Self {
         self.track_changes = false;
-        self.all_dirty = true;
-        for s in &mut self.shards {
-            s.dirty = Vec::new();
-        }
+        self.mark_all_dirty();
         self
     }
 
@@ -191,6 +189,31 @@ impl VoxelMap {
             s.blocks.shrink_to_fit();
             s.index.shrink_to_fit();
             s.dirty.shrink_to_fit();
+        }
+    }
+
+    /// Whether inserts and removals record the voxels they touch: not while the next update
+    /// re-meshes everything anyway (tracking off, nothing meshed yet, or the fallback
+    /// orientation changed).
+    pub(crate) fn records_changes(&self) -> bool {
+        self.track_changes && !self.all_dirty
+    }
+
+    /// The next update re-meshes everything: the change lists are dropped.
+    pub(crate) fn mark_all_dirty(&mut self) {
+        self.all_dirty = true;
+        for s in &mut self.shards {
+            s.dirty = Vec::new();
+        }
+    }
+
+    /// After a change: once the lists hold more entries than a quarter of the voxels, the
+    /// next update re-meshes everything (`IncrementalMap::update`), and it stays so as voxels
+    /// are added (each adds an entry), so recording stops and the lists are dropped.
+    pub(crate) fn settle_changes(&mut self) {
+        let entries: usize = self.shards.iter().map(|s| s.dirty.len()).sum();
+        if entries > 0 && entries * 4 > self.len() {
+            self.mark_all_dirty();
         }
     }
 

@@ -24,15 +24,25 @@ impl VoxelMap {
         halo: u32,
     ) -> Result<Vec<(TileId, VoxelMap)>, VoxelMapError> {
         let with_attrs = self.keeps_attrs();
-        let mut pieces: BTreeMap<TileId, Vec<Part>> = BTreeMap::new();
-        for (bk, b) in self.sorted_blocks() {
-            for tile in tiling.tiles_near_block(bk, halo) {
-                push_block_parts(pieces.entry(tile).or_default(), bk, b, with_attrs);
+        let blocks = self.sorted_blocks();
+        // The blocks of each piece first, then the pieces one at a time: the voxels are
+        // copied out for one piece at a time, not for all at once.
+        let mut pieces: BTreeMap<TileId, Vec<usize>> = BTreeMap::new();
+        for (i, (bk, _)) in blocks.iter().enumerate() {
+            for tile in tiling.tiles_near_block(*bk, halo) {
+                pieces.entry(tile).or_default().push(i);
             }
         }
         pieces
             .into_iter()
-            .map(|(tile, parts)| Ok((tile, self.rebuilt(false, parts)?)))
+            .map(|(tile, of)| {
+                let mut parts: Vec<Part> = Vec::new();
+                for i in of {
+                    let (bk, b) = blocks[i];
+                    push_block_parts(&mut parts, bk, b, with_attrs);
+                }
+                Ok((tile, self.rebuilt(false, parts)?))
+            })
             .collect()
     }
 }
