@@ -67,3 +67,20 @@ pub fn reset_peak() {
 pub fn peak() -> usize {
     PEAK.load(Ordering::Relaxed)
 }
+
+/// Before a phase that builds large arrays and frees others (meshing after a streamed
+/// ingest): give the memory freed so far back to the system and have glibc map every
+/// allocation of 1 MiB or more on its own, so that freeing it returns it at once. glibc's
+/// default raises that threshold to the largest block freed (a streamed chunk, tens of MB)
+/// and keeps smaller freed blocks resident: the mesh's per-run arrays, freed once copied
+/// into the whole mesh, then stayed resident beside it (peak RSS about twice the mesh).
+/// Nothing on other C libraries.
+pub fn return_freed_memory() {
+    #[cfg(target_env = "gnu")]
+    // SAFETY: both are plain glibc calls with constant arguments; mallopt only changes the
+    // allocator's thresholds and malloc_trim only releases free pages.
+    unsafe {
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 1 << 20);
+        libc::malloc_trim(0);
+    }
+}

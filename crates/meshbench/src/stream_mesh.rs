@@ -115,6 +115,8 @@ pub fn mesh_streamed(
     }
     let ingest_seconds = t0.elapsed().as_secs_f64();
     stop.check()?;
+    // The chunks are freed; the mesh's large arrays come next.
+    crate::alloc::return_freed_memory();
     let output = pool.install(|| mesher.finish())?;
     Ok(Streamed {
         output,

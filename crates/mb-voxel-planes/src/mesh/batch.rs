@@ -79,7 +79,7 @@ impl VoxelMap {
         let (parts, c) = self.solve_runs(&blocks, params, Vec::with_capacity, |out, k, r| {
             push_polygon(out, r, k, s)
         });
-        let polygons = join(parts, NO_POLYGON);
+        let polygons = join(parts);
         push_phases(timings, t_sort, t1.elapsed(), &c);
         let (has_intensity, has_temperature) = self.has_attributes();
         VoxelPolygons {

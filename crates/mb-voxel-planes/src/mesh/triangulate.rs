@@ -90,8 +90,8 @@ pub(crate) struct MeshArrays {
 
 impl MeshArrays {
     /// The arrays of `parts` one after another, each part's triangles shifted by the vertices
-    /// before it; copied in parallel, array by array, each part's array freed once copied (one
-    /// part is returned as it is). The attribute arrays are kept when asked for.
+    /// before it; each array grown from its first part ([`concat_in_place`]), the vertices
+    /// beside the face arrays on two threads. The attribute arrays are kept when asked for.
     pub(crate) fn concat(mut parts: Vec<MeshArrays>, scalars: FaceScalars) -> MeshArrays {
         if parts.len() == 1 {
             if let Some(p) = parts.pop() {
@@ -110,58 +110,48 @@ impl MeshArrays {
         fn same<T>(_: usize, x: T) -> T {
             x
         }
-        let mut take = |f: fn(&mut MeshArrays) -> Vec<f32>| {
-            par_concat(parts.iter_mut().map(f).collect(), 0.0, same)
-        };
-        let planarity = take(|p| std::mem::take(&mut p.planarity));
-        let intensity = scalars
-            .intensity
-            .then(|| take(|p| p.intensity.take().unwrap_or_default()));
-        let temperature = scalars
-            .temperature
-            .then(|| take(|p| p.temperature.take().unwrap_or_default()));
-        let source = scalars
-            .source
-            .then(|| take(|p| p.source.take().unwrap_or_default()));
+        fn take<T>(parts: &mut [MeshArrays], f: impl Fn(&mut MeshArrays) -> Vec<T>) -> Vec<Vec<T>> {
+            parts.iter_mut().map(f).collect()
+        }
         // Colours are kept when any part has them; a part without gets NO_COLOUR per face.
         let colours = parts.iter().any(|p| p.colours.is_some()).then(|| {
-            par_concat(
-                parts
-                    .iter_mut()
-                    .map(|p| {
-                        let n = p.triangles.len();
-                        p.colours.take().unwrap_or_else(|| vec![NO_COLOUR; n])
-                    })
-                    .collect(),
-                NO_COLOUR,
-                same,
-            )
+            take(&mut parts, |p| {
+                let n = p.triangles.len();
+                p.colours.take().unwrap_or_else(|| vec![NO_COLOUR; n])
+            })
         });
+        let vertices = take(&mut parts, |p| std::mem::take(&mut p.vertices));
+        let triangles = take(&mut parts, |p| std::mem::take(&mut p.triangles));
+        let normals = take(&mut parts, |p| std::mem::take(&mut p.normals));
+        let planarity = take(&mut parts, |p| std::mem::take(&mut p.planarity));
+        let intensity = scalars
+            .intensity
+            .then(|| take(&mut parts, |p| p.intensity.take().unwrap_or_default()));
+        let temperature = scalars
+            .temperature
+            .then(|| take(&mut parts, |p| p.temperature.take().unwrap_or_default()));
+        let source = scalars
+            .source
+            .then(|| take(&mut parts, |p| p.source.take().unwrap_or_default()));
+        let (vertices, faces) = rayon::join(
+            || concat_in_place(vertices, same),
+            || {
+                let shift = |i: usize, t: [u32; 3]| t.map(|v| v + bases[i]);
+                let scalar = |v: Option<Vec<Vec<f32>>>| v.map(|v| concat_in_place(v, same));
+                (
+                    concat_in_place(triangles, shift),
+                    concat_in_place(normals, same),
+                    concat_in_place(planarity, same),
+                    [scalar(intensity), scalar(temperature), scalar(source)],
+                    colours.map(|c| concat_in_place(c, same)),
+                )
+            },
+        );
+        let (triangles, normals, planarity, [intensity, temperature, source], colours) = faces;
         MeshArrays {
-            vertices: par_concat(
-                parts
-                    .iter_mut()
-                    .map(|p| std::mem::take(&mut p.vertices))
-                    .collect(),
-                Point3::origin(),
-                same,
-            ),
-            triangles: par_concat(
-                parts
-                    .iter_mut()
-                    .map(|p| std::mem::take(&mut p.triangles))
-                    .collect(),
-                [0; 3],
-                |i, t: [u32; 3]| t.map(|v| v + bases[i]),
-            ),
-            normals: par_concat(
-                parts
-                    .iter_mut()
-                    .map(|p| std::mem::take(&mut p.normals))
-                    .collect(),
-                Vector3::zeros(),
-                same,
-            ),
+            vertices,
+            triangles,
+            normals,
             planarity,
             intensity,
             temperature,
@@ -264,48 +254,28 @@ impl MeshBuilder {
     }
 }
 
-/// `parts` one after another as one vector, each element passed through `f(part, element)`;
-/// the output is filled with `zero` and then copied into, part by part, in parallel; the parts
-/// are freed on return.
-pub(crate) fn par_concat<T: Copy + Send + Sync>(
-    parts: Vec<Vec<T>>,
-    zero: T,
-    f: impl Fn(usize, T) -> T + Sync,
-) -> Vec<T> {
-    let lens: Vec<usize> = parts.iter().map(|p| p.len()).collect();
-    let n = lens.iter().sum();
-    let mut out = Vec::with_capacity(n);
-    out.par_extend((0..n).into_par_iter().map(|_| zero));
-    split_lens(&mut out, &lens)
-        .into_par_iter()
-        .zip(parts)
-        .enumerate()
-        .for_each(|(i, (dst, src))| {
-            for (d, s) in dst.iter_mut().zip(src.iter()) {
-                *d = f(i, *s);
-            }
-        });
+/// `parts` one after another as one vector, each element passed through `f(part, element)`.
+/// The first part grows into the whole (a large vector's pages are remapped, not copied) and
+/// each later part is appended and freed at once, so the memory held stays near the parts'
+/// own: a fresh vector filled in parallel would hold every part and the whole array at once,
+/// twice the array at its end.
+pub(crate) fn concat_in_place<T: Copy>(parts: Vec<Vec<T>>, f: impl Fn(usize, T) -> T) -> Vec<T> {
+    let n: usize = parts.iter().map(Vec::len).sum();
+    let mut parts = parts.into_iter().enumerate();
+    let Some((_, mut out)) = parts.next() else {
+        return Vec::new();
+    };
+    for x in &mut out {
+        *x = f(0, *x);
+    }
+    out.reserve_exact(n - out.len());
+    for (i, part) in parts {
+        out.extend(part.iter().map(|x| f(i, *x)));
+    }
     out
 }
 
-/// `parts` one after another (one part is returned as it is, more are copied in parallel).
-pub(crate) fn join<T: Copy + Send + Sync>(mut parts: Vec<Vec<T>>, zero: T) -> Vec<T> {
-    if parts.len() == 1 {
-        if let Some(p) = parts.pop() {
-            return p;
-        }
-    }
-    par_concat(parts, zero, |_, x| x)
-}
-
-/// Split a slice into consecutive pieces of the given lengths (which sum to at most its length).
-pub(crate) fn split_lens<'a, T>(mut s: &'a mut [T], lens: &[usize]) -> Vec<&'a mut [T]> {
-    let mut out = Vec::with_capacity(lens.len());
-    for &l in lens {
-        let n = l.min(s.len());
-        let (a, b) = std::mem::take(&mut s).split_at_mut(n);
-        out.push(a);
-        s = b;
-    }
-    out
+/// `parts` one after another ([`concat_in_place`]).
+pub(crate) fn join<T: Copy>(parts: Vec<Vec<T>>) -> Vec<T> {
+    concat_in_place(parts, |_, x| x)
 }
