@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use mb_core::{AttributeSet, PointCloud};
-use nalgebra::Vector3;
+use nalgebra::{Point3, Vector3};
 
 use super::body::Body;
 use super::header::read_header;
@@ -156,6 +156,29 @@ pub(crate) fn open(mut src: ByteSource, strict: bool) -> Result<OpenedScan, IoEr
     ))
 }
 
+/// The record offsets of x, y and z when they are little-endian floats and nothing else of
+/// the record is kept.
+fn xyz_f32_le(lay: &FixedLayout, wants: &[Want]) -> Option<[usize; 3]> {
+    if lay.big_endian {
+        return None;
+    }
+    let mut off = [None; 3];
+    for w in wants {
+        let axis = match w.target {
+            Target::X => 0,
+            Target::Y => 1,
+            Target::Z => 2,
+            Target::Skip => continue,
+            _ => return None,
+        };
+        if lay.types[w.prop] != Scalar::F32 {
+            return None;
+        }
+        off[axis] = Some(lay.offsets[w.prop]);
+    }
+    Some([off[0]?, off[1]?, off[2]?])
+}
+
 /// Store vertex `index` (or count / refuse it when a coordinate is not finite).
 #[inline(always)]
 fn push_vertex(
@@ -212,6 +235,37 @@ impl ScanSource for PlySource {
                     }
                     let src = &self.body.src;
                     let be = lay.big_endian;
+                    let plain = xyz_f32_le(lay, &self.wants)
+                        .filter(|_| out.attributes() == AttributeSet::default());
+                    if let Some(off) = plain {
+                        // The common layout (little-endian float x, y, z and nothing else
+                        // kept): the same values as `push_vertex`, without its per-property
+                        // dispatch.
+                        for (j, rec) in src.buffered()[..bytes].chunks_exact(lay.stride).enumerate()
+                        {
+                            let p = off.map(|o| {
+                                f64::from(f32::from_le_bytes([
+                                    rec[o],
+                                    rec[o + 1],
+                                    rec[o + 2],
+                                    rec[o + 3],
+                                ]))
+                            });
+                            if p.iter().all(|c| c.is_finite()) {
+                                out.positions.push(Point3::from(p));
+                            } else if self.strict {
+                                return Err(IoError::NonFinite {
+                                    path: src.path().to_path_buf(),
+                                    location: format!("vertex {}", self.next + j as u64),
+                                });
+                            } else {
+                                *dropped += 1;
+                            }
+                        }
+                        self.body.src.consume(bytes);
+                        self.next += k as u64;
+                        continue;
+                    }
                     for (j, rec) in src.buffered()[..bytes].chunks_exact(lay.stride).enumerate() {
                         push_vertex(
                             out,

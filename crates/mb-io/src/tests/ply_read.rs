@@ -389,3 +389,41 @@ property float z\nend_header\n0 0 0\n1 zz 0\n";
     );
     assert!(err(&p).contains("empty cloud: no points (2 non-finite points were dropped)"));
 }
+
+/// Little-endian float x, y, z with an unused property between them (the reader's bulk path):
+/// the values as written, a non-finite vertex dropped and counted, or named under strict.
+#[test]
+fn ply_float_xyz_records_with_a_skipped_property() {
+    let d = tmp();
+    let verts: [[f32; 4]; 3] = [
+        [1.5, -2.25, 3.0, 9.0],
+        [f32::NAN, 0.0, 1.0, 9.0],
+        [1e7, 0.125, -4.5, 9.0],
+    ];
+    let mut b = b"ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n\
+property float y\nproperty float quality\nproperty float z\nend_header\n"
+        .to_vec();
+    for v in &verts {
+        for i in [0, 1, 3, 2] {
+            b.extend_from_slice(&v[i].to_le_bytes());
+        }
+    }
+    let p = write(d.path(), "f.ply", &b);
+    let l = read(&p).unwrap();
+    assert_eq!(l.dropped_nonfinite, 1);
+    let pts: Vec<Point3<f64>> = l
+        .ensemble
+        .scans
+        .iter()
+        .flat_map(|s| s.cloud.positions.clone())
+        .collect();
+    assert_eq!(pts.len(), 2);
+    assert_eq!(pts[0], Point3::new(1.5, -2.25, 3.0));
+    assert_eq!(pts[1], Point3::new(1e7, 0.125, -4.5));
+    let strict = ReadOptions {
+        strict_nonfinite: true,
+        ..ReadOptions::default()
+    };
+    let e = read_input(&p, &strict).unwrap_err().to_string();
+    assert!(e.contains("f.ply vertex 1: non-finite"), "{e}");
+}
