@@ -112,6 +112,24 @@ pub(crate) fn shift_arg(
     Ok(origin_arg(shift)?.map(|p| (p.coords != Vector3::zeros()).then_some(p.coords)))
 }
 
+/// Move a chunk's points and its scan's sensor origin to the local origin: the one `shift`
+/// holds, or (`None`) the one the chunk's first point decides, kept in `shift` for the
+/// chunks after it. Returns the shift applied and the moved origin.
+pub(crate) fn shift_chunk(
+    shift: &mut Option<Option<Vector3<f64>>>,
+    positions: &mut [Point3<f64>],
+    origin: Option<Point3<f64>>,
+) -> (Option<Vector3<f64>>, Option<Point3<f64>>) {
+    let off = *shift.get_or_insert_with(|| positions.first().and_then(mb_io::local_origin_for));
+    match off {
+        Some(off) => {
+            positions.iter_mut().for_each(|p| *p -= off);
+            (Some(off), origin.map(|o| o - off))
+        }
+        None => (None, origin),
+    }
+}
+
 /// Warn that `dropped` points of `path` had a non-finite coordinate.
 pub(crate) fn warn_dropped(py: Python<'_>, path: &std::path::Path, dropped: usize) -> PyResult<()> {
     if dropped == 0 {
@@ -165,24 +183,9 @@ impl ChunkReader {
             if chunk.cloud.is_empty() {
                 continue;
             }
-            let shift = match self.shift {
-                Some(s) => s,
-                None => {
-                    let s = chunk
-                        .cloud
-                        .positions
-                        .first()
-                        .and_then(mb_io::local_origin_for);
-                    self.shift = Some(s);
-                    s
-                }
-            };
             let mut positions = chunk.cloud.positions;
-            let mut origin = self.scan.as_ref().and_then(|s| s.sensor_origin_in_world);
-            if let Some(off) = shift {
-                positions.iter_mut().for_each(|p| *p -= off);
-                origin = origin.map(|o: Point3<f64>| o - off);
-            }
+            let origin = self.scan.as_ref().and_then(|s| s.sensor_origin_in_world);
+            let (shift, origin) = shift_chunk(&mut self.shift, &mut positions, origin);
             let georef = self.georef_offset + shift.unwrap_or_else(Vector3::zeros);
             let (name, index) = self
                 .scan

@@ -15,6 +15,7 @@ use mb_voxel_planes::{IncrementalMap, PointAttributes, VoxelMapError};
 use nalgebra::{Point3, Vector3};
 use pyo3::prelude::*;
 
+use crate::chunks::shift_chunk;
 use crate::errors::{io_error, map_error};
 use crate::interrupt::detached;
 use crate::voxel_map::PREFIX;
@@ -86,13 +87,7 @@ fn stream_into(
         if cloud.is_empty() {
             continue;
         }
-        let off =
-            *shift.get_or_insert_with(|| cloud.positions.first().and_then(mb_io::local_origin_for));
-        let mut origin = scan.1;
-        if let Some(off) = off {
-            cloud.positions.iter_mut().for_each(|p| *p -= off);
-            origin = origin.map(|o| o - off);
-        }
+        let (_, origin) = shift_chunk(&mut shift, &mut cloud.positions, scan.1);
         map.insert(&cloud.positions, origin, PointAttributes::of_cloud(&cloud))
             .map_err(|error| IngestError::Map {
                 scan: scan.0.clone(),
