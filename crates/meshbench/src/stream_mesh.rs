@@ -16,7 +16,7 @@ use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
 use mb_core::nalgebra::Vector3;
-use mb_core::{MeshOutput, StreamingMesher};
+use mb_core::{MeshOutput, PointCloud, StreamingMesher};
 use mb_io::{IoError, LocalFrame, PointStream, Progress, ReadOptions, StreamItem};
 
 use crate::guard::{available_bytes, LIMIT_ENV, RESERVE_BYTES};
@@ -67,15 +67,21 @@ pub fn mesh_streamed(
     let total: u64 = progress.iter().map(Progress::bytes_total).sum();
     let bar = progress_bar(total);
     let (send, receive) = sync_channel::<Tagged>(CHUNKS_AHEAD);
+    // Ingested chunks go back to the reader to be refilled: a fresh chunk's tens of megabytes
+    // cost a page fault every 4 KiB wherever the allocator has handed freed chunks back.
+    let (give_back, returned) = sync_channel::<PointCloud>(CHUNKS_AHEAD + 1);
     let reader = std::thread::Builder::new()
         .name("meshbench-reader".into())
         .spawn(move || {
-            for (i, stream) in streams.into_iter().enumerate() {
-                for item in stream {
+            for (i, mut stream) in streams.into_iter().enumerate() {
+                while let Some(item) = stream.next() {
                     let failed = item.is_err();
                     // The receiver hangs up on an error or an interrupt: stop reading.
                     if send.send((i, item)).is_err() || failed {
                         return;
+                    }
+                    if let Ok(cloud) = returned.try_recv() {
+                        stream.recycle(cloud);
                     }
                 }
             }
@@ -93,7 +99,10 @@ pub fn mesh_streamed(
     let consumed = |p: &[Progress]| p.iter().map(Progress::bytes_consumed).sum::<u64>();
     let result = receive_all(&receive, |tagged| {
         stop.check()?;
-        ingest.take(tagged, mesher.as_mut(), pool)?;
+        if let Some(cloud) = ingest.take(tagged, mesher.as_mut(), pool)? {
+            // A full return channel (the reader is ahead) just frees the chunk.
+            let _ = give_back.try_send(cloud);
+        }
         let read = consumed(&progress);
         bar.set_position(read);
         ingest
@@ -169,12 +178,13 @@ struct Ingest<'a> {
 }
 
 impl Ingest<'_> {
+    /// Ingest one item; gives back the chunk's cloud once its points are in the mesher.
     fn take(
         &mut self,
         (input, item): Tagged,
         mesher: &mut dyn StreamingMesher,
         pool: &rayon::ThreadPool,
-    ) -> Result<()> {
+    ) -> Result<Option<PointCloud>> {
         match item? {
             StreamItem::Scan(info) => {
                 if info.index == 0 {
@@ -187,7 +197,7 @@ impl Ingest<'_> {
                     *d += chunk.dropped_nonfinite;
                 }
                 if chunk.cloud.is_empty() {
-                    return Ok(());
+                    return Ok(Some(chunk.cloud));
                 }
                 let frame = &mut self.frame;
                 if let Some(off) = pool.install(|| frame.place(&mut chunk.cloud.positions)) {
@@ -207,9 +217,10 @@ impl Ingest<'_> {
                         Some(p) => format!("{} (scan {})", p.display(), chunk.scan),
                         None => String::new(),
                     })?;
+                return Ok(Some(chunk.cloud));
             }
         }
-        Ok(())
+        Ok(None)
     }
 
     /// The readers' warning for dropped non-finite points, once per input.

@@ -8,7 +8,7 @@ use crate::key::{floor_i32, KeyMap, VoxelKey, MAX_KEY};
 use crate::map::attributes::PointAttributes;
 use crate::map::chunk_partial::ChunkPartial;
 use crate::map::layout::{CHUNK, RUN};
-use crate::map::locality::{scattered, BlockGrouped};
+use crate::map::locality::{scattered, BlockGrouped, GroupingBuffers};
 use crate::map::voxel_map::VoxelMap;
 use crate::stats::{AttrSums, VoxelStats, SENSOR_WEIGHT};
 
@@ -104,16 +104,17 @@ impl VoxelMap {
                 .collect()
         };
         let mut partials: Vec<ChunkPartial> = Vec::with_capacity(n.div_ceil(CHUNK));
+        let mut buffers = GroupingBuffers::default();
         for (ri, run) in points.chunks(RUN).enumerate() {
             let attrs = attributes.slice(ri * RUN..ri * RUN + run.len());
             // A scattered run (points in random order) is accumulated grouped by block; the
             // sums are exact, so only the speed changes. Grouping needs every point finite and
             // in range: otherwise the run stays as it is and the check below finds the culprit.
             let grouped = scattered(run, self.voxel_size)
-                .then(|| BlockGrouped::new(run, inv, limit, attrs))
+                .then(|| BlockGrouped::new(run, inv, limit, attrs, &mut buffers))
                 .flatten();
             match grouped {
-                Some(g) => partials.extend(chunks_of(&g.points, g.attributes())),
+                Some(g) => partials.extend(chunks_of(g.points, g.attributes())),
                 None => partials.extend(chunks_of(run, attrs)),
             }
         }

@@ -25,6 +25,7 @@ impl VoxelMap {
             track_changes: self.track_changes,
             all_dirty: true,
             unseen: self.unseen.halved(),
+            grouping: Default::default(),
         };
         let with_attrs = self.keeps_attrs();
         let mut pending: Vec<Vec<PendingVoxel>> = vec![Vec::new(); SHARDS];

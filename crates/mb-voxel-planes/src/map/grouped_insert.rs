@@ -15,7 +15,7 @@ use crate::error::VoxelMapError;
 use crate::key::{floor_i32, VoxelKey, MAX_KEY};
 use crate::map::accumulate::set_sensor;
 use crate::map::attributes::PointAttributes;
-use crate::map::locality::{scattered, BlockGrouped};
+use crate::map::locality::{scattered, BlockGrouped, GroupingBuffers};
 use crate::map::shard::Shard;
 use crate::map::unseen::UnseenSums;
 use crate::map::voxel_map::VoxelMap;
@@ -44,8 +44,22 @@ impl VoxelMap {
         if let Err(e) = self.check_attribute_lengths(run.len(), attributes) {
             return Some(Err(e));
         }
+        let mut buffers = std::mem::take(&mut self.grouping);
+        let result = self.insert_grouped_in(run, sensor, attributes, &mut buffers);
+        self.grouping = buffers;
+        result
+    }
+
+    /// [`VoxelMap::insert_grouped`] of a scattered run, grouped in `buffers`.
+    fn insert_grouped_in(
+        &mut self,
+        run: &[Point3<f64>],
+        sensor: Option<Point3<f64>>,
+        attributes: PointAttributes<'_>,
+        buffers: &mut GroupingBuffers,
+    ) -> Option<Result<(), VoxelMapError>> {
         let limit = (MAX_KEY - 2) as f64 * self.voxel_size;
-        let grouped = BlockGrouped::new(run, self.inv, limit, attributes)?;
+        let grouped = BlockGrouped::new(run, self.inv, limit, attributes, buffers)?;
         if let Some(o) = &sensor {
             if let Err(e) = self.check_point(usize::MAX, o) {
                 return Some(Err(e));

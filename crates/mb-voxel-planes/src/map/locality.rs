@@ -45,26 +45,67 @@ const SHARD_BITS: u32 = SHARDS.trailing_zeros();
 /// counting sort on a hash of the block (two linear passes that move each point once), so
 /// each block's points are consecutive and in their original order (`inv` = 1 / voxel size).
 /// Grouping needs every coordinate finite and below `limit` in magnitude; [`BlockGrouped::new`]
-/// checks that in its key pass and gives `None` otherwise.
-pub(crate) struct BlockGrouped {
-    pub points: Vec<Point3<f64>>,
+/// checks that in its key pass and gives `None` otherwise. The arrays are
+/// [`GroupingBuffers`]' and stay there for the next run.
+pub(crate) struct BlockGrouped<'a> {
+    pub points: &'a [Point3<f64>],
     /// Where each shard's points start in `points` (and one past the last).
     pub shard_start: [usize; SHARDS + 1],
-    pub intensity: Option<Vec<f32>>,
-    pub temperature: Option<Vec<f32>>,
-    pub colour: Option<Vec<mb_core::Rgb>>,
+    intensity: Option<&'a [f32]>,
+    temperature: Option<&'a [f32]>,
+    colour: Option<&'a [mb_core::Rgb]>,
 }
 
-impl BlockGrouped {
+/// The arrays of [`BlockGrouped`], kept from run to run: a run's arrays are tens of
+/// megabytes, and allocating them afresh for every run costs a page fault every 4 KiB (half
+/// the system time of a shuffled ingest) wherever the allocator hands freed memory back.
+#[derive(Default)]
+pub(crate) struct GroupingBuffers {
+    buckets: Vec<u16>,
+    start: Vec<usize>,
+    at: Vec<usize>,
+    points: Vec<Point3<f64>>,
+    intensity: Vec<f32>,
+    temperature: Vec<f32>,
+    colour: Vec<mb_core::Rgb>,
+}
+
+/// Working memory, not state: a clone of a map starts without it.
+impl Clone for GroupingBuffers {
+    fn clone(&self) -> Self {
+        Self::default()
+    }
+}
+
+impl std::fmt::Debug for GroupingBuffers {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "GroupingBuffers({} points)", self.points.capacity())
+    }
+}
+
+impl<'a> BlockGrouped<'a> {
     pub(crate) fn new(
         points: &[Point3<f64>],
         inv: f64,
         limit: f64,
         attributes: PointAttributes<'_>,
+        buffers: &'a mut GroupingBuffers,
     ) -> Option<Self> {
-        let buckets: Vec<u16> = points
-            .par_iter()
-            .map(|p| {
+        let GroupingBuffers {
+            buckets,
+            start,
+            at,
+            points: grouped,
+            intensity,
+            temperature,
+            colour,
+        } = buffers;
+        buckets.clear();
+        buckets.resize(points.len(), 0);
+        buckets
+            .par_iter_mut()
+            .zip(points.par_iter())
+            .try_for_each(|(bucket, p)| {
                 let c = [p.x, p.y, p.z];
                 // NaN fails the comparison too.
                 if !c.iter().all(|v| v.abs() < limit) {
@@ -77,15 +118,16 @@ impl BlockGrouped {
                     ^ b[1].wrapping_mul(0xC2B2_AE3D_27D4_EB4F)
                     ^ b[2].wrapping_mul(0x1656_67B1_9E37_79F9);
                 let low = h >> (64 - (BUCKET_BITS - SHARD_BITS));
-                Some(((shard << (BUCKET_BITS - SHARD_BITS)) | low) as u16)
-            })
-            .collect::<Option<Vec<u16>>>()?;
-        let mut start = vec![0usize; 1 << BUCKET_BITS];
-        for &b in &buckets {
+                *bucket = ((shard << (BUCKET_BITS - SHARD_BITS)) | low) as u16;
+                Some(())
+            })?;
+        start.clear();
+        start.resize(1 << BUCKET_BITS, 0);
+        for &b in buckets.iter() {
             start[b as usize] += 1;
         }
         let mut next = 0;
-        for s in &mut start {
+        for s in start.iter_mut() {
             let count = *s;
             *s = next;
             next += count;
@@ -97,27 +139,46 @@ impl BlockGrouped {
                 .unwrap_or(points.len())
         });
         Some(BlockGrouped {
-            points: permute(points, &buckets, &start),
+            points: permute_into(points, buckets, start, at, grouped),
             shard_start,
-            intensity: attributes.intensity.map(|v| permute(v, &buckets, &start)),
-            temperature: attributes.temperature.map(|v| permute(v, &buckets, &start)),
-            colour: attributes.colour.map(|v| permute(v, &buckets, &start)),
+            intensity: attributes
+                .intensity
+                .map(|v| permute_into(v, buckets, start, at, intensity)),
+            temperature: attributes
+                .temperature
+                .map(|v| permute_into(v, buckets, start, at, temperature)),
+            colour: attributes
+                .colour
+                .map(|v| permute_into(v, buckets, start, at, colour)),
         })
     }
 
     pub(crate) fn attributes(&self) -> PointAttributes<'_> {
         PointAttributes {
-            intensity: self.intensity.as_deref(),
-            temperature: self.temperature.as_deref(),
-            colour: self.colour.as_deref(),
+            intensity: self.intensity,
+            temperature: self.temperature,
+            colour: self.colour,
         }
     }
 }
 
-/// `values` moved to their buckets' ranges (`start`: each bucket's first position), in order.
-fn permute<T: Copy>(values: &[T], buckets: &[u16], start: &[usize]) -> Vec<T> {
-    let mut at = start.to_vec();
-    let mut out = values.to_vec();
+/// `values` moved to their buckets' ranges (`start`: each bucket's first position), in order,
+/// into `out` (`at`: scratch for the next position of each bucket).
+fn permute_into<'a, T: Copy>(
+    values: &[T],
+    buckets: &[u16],
+    start: &[usize],
+    at: &mut Vec<usize>,
+    out: &'a mut Vec<T>,
+) -> &'a [T] {
+    at.clear();
+    at.extend_from_slice(start);
+    // Every position is written below (the buckets' ranges tile `0..n`), so only a longer
+    // run than the last needs new elements.
+    out.truncate(values.len());
+    if let Some(&first) = values.first() {
+        out.resize(values.len(), first);
+    }
     for (v, &b) in values.iter().zip(buckets) {
         out[at[b as usize]] = *v;
         at[b as usize] += 1;
@@ -165,16 +226,31 @@ mod tests {
             colour: None,
         };
         // A point out of range (or not finite) is refused, not grouped.
+        let mut buffers = GroupingBuffers::default();
         let mut bad = pts.clone();
         bad[49_999].z = f64::NAN;
-        assert!(BlockGrouped::new(&bad, 10.0, 1e6, attributes).is_none());
+        assert!(BlockGrouped::new(&bad, 10.0, 1e6, attributes, &mut buffers).is_none());
         bad[49_999].z = 2e6;
-        assert!(BlockGrouped::new(&bad, 10.0, 1e6, attributes).is_none());
-        let grouped = BlockGrouped::new(&pts, 10.0, 1e6, attributes).unwrap();
+        assert!(BlockGrouped::new(&bad, 10.0, 1e6, attributes, &mut buffers).is_none());
+        // Buffers left longer by an earlier run group a shorter run as fresh ones do.
+        let longer: Vec<Point3<f64>> = pts.iter().chain(&pts).map(|p| p * 0.5).collect();
+        let twice: Vec<f32> = intensity.iter().chain(&intensity).map(|v| -v).collect();
+        let longer_attributes = PointAttributes {
+            intensity: Some(&twice),
+            ..attributes
+        };
+        BlockGrouped::new(&longer, 10.0, 1e6, longer_attributes, &mut buffers).unwrap();
+        let mut fresh = GroupingBuffers::default();
+        let expected = BlockGrouped::new(&pts, 10.0, 1e6, attributes, &mut fresh).unwrap();
+        let (expected_points, expected_start) = (expected.points.to_vec(), expected.shard_start);
+        let expected_intensity = expected.intensity.map(<[f32]>::to_vec);
+        let grouped = BlockGrouped::new(&pts, 10.0, 1e6, attributes, &mut buffers).unwrap();
+        assert_eq!(grouped.points, &expected_points[..]);
+        assert_eq!(grouped.shard_start, expected_start);
+        assert_eq!(grouped.intensity.map(<[f32]>::to_vec), expected_intensity);
         // A permutation, the attributes moved with their points (the intensity is the index).
         let order: Vec<usize> = grouped
             .intensity
-            .as_ref()
             .unwrap()
             .iter()
             .map(|&v| v as usize)
@@ -182,10 +258,7 @@ mod tests {
         let mut seen = order.clone();
         seen.sort_unstable();
         assert!(seen.iter().enumerate().all(|(i, &v)| v == i));
-        assert!(order
-            .iter()
-            .zip(&grouped.points)
-            .all(|(&i, p)| pts[i] == *p));
+        assert!(order.iter().zip(grouped.points).all(|(&i, p)| pts[i] == *p));
         // Each block's points form one run, in their original order (brute force over runs;
         // a bucket shared by two blocks would show as a split block).
         let block = |p: &Point3<f64>| [p.x, p.y, p.z].map(|c| floor_i32(c * 10.0) >> 3);

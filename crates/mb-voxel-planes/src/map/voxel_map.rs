@@ -6,6 +6,7 @@ use rayon::prelude::*;
 use crate::block::{key_at, local_of, mask_iter, Block};
 use crate::error::VoxelMapError;
 use crate::key::{shard_of_block, KeyMap, VoxelKey};
+use crate::map::locality::GroupingBuffers;
 use crate::map::shard::Shard;
 use crate::map::unseen::UnseenSums;
 use crate::stats::{AttrSums, VoxelStats};
@@ -34,6 +35,8 @@ pub struct VoxelMap {
     pub(crate) all_dirty: bool,
     /// The points inserted without a sensor origin (orientation of the voxels they fill).
     pub(crate) unseen: UnseenSums,
+    /// The arrays a scattered run is grouped in, kept for the next run (working memory).
+    pub(crate) grouping: GroupingBuffers,
 }
 
 impl VoxelMap {
@@ -54,6 +57,7 @@ impl VoxelMap {
             // Nothing is meshed yet: the first update meshes everything.
             all_dirty: true,
             unseen: UnseenSums::default(),
+            grouping: GroupingBuffers::default(),
         })
     }
 
@@ -63,6 +67,13 @@ impl VoxelMap {
         self.track_changes = false;
         self.mark_all_dirty();
         self
+    }
+
+    /// Free the working memory kept between inserts (the arrays a run of points in random
+    /// order is grouped in: about 30 bytes a point of the largest run, 2^20 points); the next
+    /// such insert allocates it again. For when the inserts are over and memory matters.
+    pub fn release_insert_buffers(&mut self) {
+        self.grouping = GroupingBuffers::default();
     }
 
     /// Voxel edge length in metres.

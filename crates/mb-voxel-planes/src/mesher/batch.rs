@@ -126,7 +126,8 @@ impl VoxelPlanesBatch {
     /// Mesh the map: the phases `accumulate` (the inserts), `window`, `fit`, `fill`, `cut`,
     /// `triangulate` and the counters of [`mesh_map`]. [`MeshError::EmptyInput`] when no point
     /// was inserted.
-    pub fn finish(self) -> Result<MeshOutput, MeshError> {
+    pub fn finish(mut self) -> Result<MeshOutput, MeshError> {
+        self.map.release_insert_buffers();
         if self.map.is_empty() {
             return Err(MeshError::EmptyInput);
         }
