@@ -187,7 +187,6 @@ impl Block {
         overflow
     }
 
-    /// Drop the voxels left with no points (after subtractions).
     /// Add the statistics of a dense block of parts (`parts[l]` for every `l` set in
     /// `touched`; `part_attrs` likewise, or none) and keep attribute sums when `with_attrs`.
     /// Returns the voxels added and a voxel whose count would overflow, if any (that voxel
@@ -266,6 +265,7 @@ impl Block {
         (added, overflow)
     }
 
+    /// Drop the voxels left with no points (after subtractions).
     pub fn drop_empty(&mut self) {
         if self.stats.iter().all(|s| s.n > 0) {
             return;

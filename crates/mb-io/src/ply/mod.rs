@@ -1,6 +1,7 @@
 //! Stanford PLY: the header model shared by the readers and writers. The header parser is in
 //! [`header`], the record reader in [`body`], the chunked cloud reader in [`cloud`], the mesh
-//! reader in [`mesh`], the writers in [`write`] and [`points_writer`]. See the crate doc for
+//! reader in [`mesh`], the writers in [`write`] and [`points_writer`] (binary records
+//! encoded in parallel: [`records_writer`]). See the crate doc for
 //! why this is written here rather than taken from `ply-rs-bw`.
 
 use std::path::Path;
@@ -16,6 +17,7 @@ pub(crate) mod cloud;
 pub(crate) mod header;
 pub(crate) mod mesh;
 pub(crate) mod points_writer;
+pub(crate) mod records_writer;
 pub(crate) mod write;
 
 /// Body encoding.

@@ -7,6 +7,7 @@ use mb_core::{PointCloud, TriangleMesh};
 use nalgebra::Vector3;
 
 use crate::error::IoError;
+use crate::ply::records_writer::write_records;
 
 /// `comment georef_offset X Y Z` when the offset is non-zero.
 fn georef_comment(georef: &Vector3<f64>) -> String {
@@ -90,7 +91,7 @@ pub(crate) fn check_mesh(path: &Path, mesh: &TriangleMesh) -> Result<(), IoError
 }
 
 /// Write a mesh as PLY.
-pub(crate) fn write_mesh<W: Write>(
+pub(crate) fn write_mesh<W: Write + Send>(
     w: &mut W,
     mesh: &TriangleMesh,
     binary: bool,
@@ -122,33 +123,29 @@ pub(crate) fn write_mesh<W: Write>(
     hdr += "end_header\n";
     w.write_all(hdr.as_bytes())?;
     if binary {
-        let mut rec = Vec::with_capacity(64);
-        for p in &mesh.vertices {
-            rec.clear();
+        write_records(w, mesh.vertices.len(), |i, out| {
+            let p = &mesh.vertices[i];
             for c in [p.x, p.y, p.z] {
-                rec.extend_from_slice(&(c as f32).to_le_bytes());
+                out.extend_from_slice(&(c as f32).to_le_bytes());
             }
-            w.write_all(&rec)?;
-        }
-        for (t, tri) in mesh.triangles.iter().enumerate() {
-            rec.clear();
-            rec.push(3);
-            for &i in tri {
-                rec.extend_from_slice(&i.to_le_bytes());
+        })?;
+        write_records(w, mesh.triangles.len(), |t, out| {
+            out.push(3);
+            for &i in &mesh.triangles[t] {
+                out.extend_from_slice(&i.to_le_bytes());
             }
             if let Some(n) = &mesh.face_normals {
                 for c in [n[t].x, n[t].y, n[t].z] {
-                    rec.extend_from_slice(&c.to_le_bytes());
+                    out.extend_from_slice(&c.to_le_bytes());
                 }
             }
             if let Some(c) = &mesh.face_colors {
-                rec.extend_from_slice(&c[t]);
+                out.extend_from_slice(&c[t]);
             }
             for s in &mesh.face_scalars {
-                rec.extend_from_slice(&s.values[t].to_le_bytes());
+                out.extend_from_slice(&s.values[t].to_le_bytes());
             }
-            w.write_all(&rec)?;
-        }
+        })?;
     } else {
         for p in &mesh.vertices {
             writeln!(w, "{} {} {}", p.x as f32, p.y as f32, p.z as f32)?;
