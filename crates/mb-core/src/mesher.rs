@@ -351,6 +351,12 @@ pub trait StreamingMesher: Send {
 
     /// Mesh everything pushed.
     fn finish(self: Box<Self>) -> Result<MeshOutput, MeshError>;
+
+    /// The chunk size (points) this mesher ingests fastest given what it has seen so far, if
+    /// not the caller's own; a reader may switch to it for the chunks it decodes next.
+    fn preferred_chunk_points(&self) -> Option<usize> {
+        None
+    }
 }
 
 /// Describes a mesher and builds it from settings. One per mesher crate; the harness lists all

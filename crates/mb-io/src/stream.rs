@@ -171,6 +171,12 @@ impl PointStream {
         self.chunk_points
     }
 
+    /// Deliver the chunks after the current one in chunks of at most `chunk_points` points
+    /// (at least 1). The points are the same whatever the chunking.
+    pub fn set_chunk_points(&mut self, chunk_points: usize) {
+        self.chunk_points = chunk_points.max(1);
+    }
+
     /// Bytes read out of the input's total, shareable with a progress bar on another thread.
     pub fn progress(&self) -> Progress {
         self.progress.clone()

@@ -11,7 +11,9 @@
 //! reader, several georeferenced inputs and the real clouds).
 
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc::{sync_channel, Receiver};
+use std::sync::Arc;
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
@@ -23,7 +25,7 @@ use crate::guard::{available_bytes, LIMIT_ENV, RESERVE_BYTES};
 use crate::interrupt::Stop;
 
 /// Chunks decoded ahead of the ingest (memory: this many chunks of the readers' size).
-const CHUNKS_AHEAD: usize = 2;
+const CHUNKS_AHEAD: usize = 1;
 
 /// What a streamed mesh run produced.
 pub struct Streamed {
@@ -70,11 +72,19 @@ pub fn mesh_streamed(
     // Ingested chunks go back to the reader to be refilled: a fresh chunk's tens of megabytes
     // cost a page fault every 4 KiB wherever the allocator has handed freed chunks back.
     let (give_back, returned) = sync_channel::<PointCloud>(CHUNKS_AHEAD + 1);
+    // The chunk size the mesher asks for (0: the caller's), read before each chunk.
+    let preferred = Arc::new(AtomicUsize::new(0));
+    let asked = Arc::clone(&preferred);
     let reader = std::thread::Builder::new()
         .name("meshbench-reader".into())
         .spawn(move || {
             for (i, mut stream) in streams.into_iter().enumerate() {
-                while let Some(item) = stream.next() {
+                loop {
+                    match asked.load(Ordering::Relaxed) {
+                        0 => {}
+                        n => stream.set_chunk_points(n),
+                    }
+                    let Some(item) = stream.next() else { break };
                     let failed = item.is_err();
                     // The receiver hangs up on an error or an interrupt: stop reading.
                     if send.send((i, item)).is_err() || failed {
@@ -102,6 +112,9 @@ pub fn mesh_streamed(
         if let Some(cloud) = ingest.take(tagged, mesher.as_mut(), pool)? {
             // A full return channel (the reader is ahead) just frees the chunk.
             let _ = give_back.try_send(cloud);
+        }
+        if let Some(n) = mesher.preferred_chunk_points() {
+            preferred.store(n, Ordering::Relaxed);
         }
         let read = consumed(&progress);
         bar.set_position(read);

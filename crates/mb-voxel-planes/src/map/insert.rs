@@ -8,7 +8,8 @@ use crate::error::VoxelMapError;
 use crate::key::VoxelKey;
 use crate::map::attributes::PointAttributes;
 use crate::map::contribution::Contribution;
-use crate::map::layout::RUN;
+use crate::map::layout::{GROUPED_RUN, RUN};
+use crate::map::locality::scattered;
 use crate::map::voxel_map::VoxelMap;
 use crate::stats::MAX_VOXEL_POINTS;
 
@@ -36,7 +37,13 @@ impl VoxelMap {
         sensor_origin_in_world: Option<Point3<f64>>,
         attributes: PointAttributes<'_>,
     ) -> Result<(), VoxelMapError> {
-        if points_in_world.len() <= RUN {
+        // Scattered points are grouped in longer runs (see `GROUPED_RUN`).
+        let run_len = if scattered(points_in_world, self.voxel_size) {
+            GROUPED_RUN
+        } else {
+            RUN
+        };
+        if points_in_world.len() <= run_len {
             return self.insert_run(points_in_world, sensor_origin_in_world, attributes);
         }
         // A large insert runs by runs of points, so its working memory stays bounded: first
@@ -46,8 +53,8 @@ impl VoxelMap {
         // pass (the runs before the one that overflowed it stay in that voxel).
         self.validate(points_in_world, sensor_origin_in_world, attributes)?;
         let mut first_error = None;
-        for (ri, run) in points_in_world.chunks(RUN).enumerate() {
-            let attrs = attributes.slice(ri * RUN..ri * RUN + run.len());
+        for (ri, run) in points_in_world.chunks(run_len).enumerate() {
+            let attrs = attributes.slice(ri * run_len..ri * run_len + run.len());
             if let Err(e) = self.insert_run(run, sensor_origin_in_world, attrs) {
                 first_error = first_error.or(Some(e));
             }
@@ -55,8 +62,9 @@ impl VoxelMap {
         first_error.map_or(Ok(()), Err)
     }
 
-    /// Insert a run of at most [`RUN`] points: grouped by block straight into the blocks when
-    /// it is in random order, else accumulated by chunks and merged.
+    /// Insert a run of at most [`RUN`] points, or [`GROUPED_RUN`] scattered ones: grouped by
+    /// block straight into the blocks when it is in random order, else accumulated by chunks
+    /// and merged.
     fn insert_run(
         &mut self,
         run: &[Point3<f64>],

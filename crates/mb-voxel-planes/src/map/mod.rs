@@ -10,7 +10,7 @@ mod from_parts;
 mod grouped_insert;
 mod insert;
 mod layout;
-mod locality;
+pub(crate) mod locality;
 mod merge;
 mod remove;
 pub(crate) mod shard;
@@ -22,4 +22,5 @@ mod tests;
 
 pub use attributes::PointAttributes;
 pub use contribution::Contribution;
+pub use layout::GROUPED_RUN;
 pub use voxel_map::VoxelMap;

@@ -176,3 +176,52 @@ fn a_grouped_run_refuses_a_count_overflow() {
     assert_eq!(m.get(VoxelKey::new(0, 0, 0)), Some(&before));
     assert_eq!(m.len(), 1 + 999);
 }
+
+/// A shuffled insert longer than [`crate::map::GROUPED_RUN`] (grouped in runs of that many)
+/// builds the map its pieces of a million points build, and the map of the same points in
+/// scan order; a streaming mesher asks for chunks of that size once it has seen them.
+#[test]
+fn long_grouped_runs_build_the_map_of_short_ones() {
+    use crate::map::GROUPED_RUN;
+    let n = GROUPED_RUN + 54_321;
+    let mut rng = mb_core::synth::SplitMix64::new(5);
+    // A floor and a wall, 0.1 m voxels.
+    let ordered: Vec<Point3<f64>> = (0..n)
+        .map(|i| {
+            let (a, b) = ((i % 2048) as f64 * 0.004, (i / 2048) as f64 * 0.004);
+            if i % 3 == 0 {
+                Point3::new(a, 0.02 * rng.range(-1.0, 1.0), b)
+            } else {
+                Point3::new(a, b, 0.02 * rng.range(-1.0, 1.0))
+            }
+        })
+        .collect();
+    let mut shuffled = ordered.clone();
+    for i in (1..n).rev() {
+        shuffled.swap(i, (rng.next_u64() % (i as u64 + 1)) as usize);
+    }
+    let sensor = Some(Point3::new(4.0, 4.0, 3.0));
+    let build = |pieces: &[&[Point3<f64>]]| {
+        let mut m = VoxelMap::new(0.1).unwrap().without_change_tracking();
+        for p in pieces {
+            m.insert(p, sensor, PointAttributes::default()).unwrap();
+        }
+        m.to_bytes()
+    };
+    let whole = build(&[&shuffled]);
+    let pieces: Vec<&[Point3<f64>]> = shuffled.chunks(1 << 20).collect();
+    assert!(whole == build(&pieces), "grouped runs of 2^22 and of 2^20");
+    assert!(whole == build(&[&ordered]), "shuffled and scan order");
+
+    let factory = crate::VoxelPlanesFactory;
+    let settings = mb_core::MesherSettings::new(0.1);
+    let mut streaming = mb_core::MesherFactory::create_streaming(&factory, &settings)
+        .unwrap()
+        .unwrap();
+    streaming.begin_scan("s", sensor);
+    let chunk = |p: &[Point3<f64>]| mb_core::PointCloud::from_positions(p.to_vec());
+    streaming.push(&chunk(&ordered[..100_000])).unwrap();
+    assert_eq!(streaming.preferred_chunk_points(), None, "scan order");
+    streaming.push(&chunk(&shuffled[..100_000])).unwrap();
+    assert_eq!(streaming.preferred_chunk_points(), Some(GROUPED_RUN));
+}

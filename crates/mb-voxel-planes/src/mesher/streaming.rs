@@ -3,7 +3,8 @@
 use mb_core::{MeshError, MeshOutput, PointCloud, StreamingMesher};
 use nalgebra::Point3;
 
-use crate::map::PointAttributes;
+use crate::map::locality::scattered;
+use crate::map::{PointAttributes, GROUPED_RUN};
 use crate::mesher::batch::{ScanSlices, VoxelPlanesBatch};
 
 /// The streaming voxel-planes mesher: chunks of points go straight into a [`VoxelMap`]
@@ -17,6 +18,9 @@ pub struct VoxelPlanesStreaming {
     sensor_origin_in_world: Option<Point3<f64>>,
     /// Points pushed so far in the current scan (for error indices).
     scan_points: usize,
+    /// A chunk in random order was pushed: larger chunks are grouped faster
+    /// ([`crate::map::GROUPED_RUN`]).
+    scattered_seen: bool,
 }
 
 impl VoxelPlanesStreaming {
@@ -27,6 +31,7 @@ impl VoxelPlanesStreaming {
             scan: String::new(),
             sensor_origin_in_world: None,
             scan_points: 0,
+            scattered_seen: false,
         }
     }
 }
@@ -39,6 +44,8 @@ impl StreamingMesher for VoxelPlanesStreaming {
     }
 
     fn push(&mut self, chunk: &PointCloud) -> Result<(), MeshError> {
+        self.scattered_seen =
+            self.scattered_seen || scattered(&chunk.positions, self.batch.map().voxel_size());
         let part = ScanSlices {
             name: &self.scan,
             positions: &chunk.positions,
@@ -66,5 +73,9 @@ impl StreamingMesher for VoxelPlanesStreaming {
 
     fn finish(self: Box<Self>) -> Result<MeshOutput, MeshError> {
         self.batch.finish()
+    }
+
+    fn preferred_chunk_points(&self) -> Option<usize> {
+        self.scattered_seen.then_some(GROUPED_RUN)
     }
 }
