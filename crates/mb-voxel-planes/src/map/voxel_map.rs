@@ -70,7 +70,7 @@ impl VoxelMap {
     }
 
     /// Free the working memory kept between inserts (the arrays a run of points in random
-    /// order is grouped in: about 30 bytes a point of the largest run, 2^20 points); the next
+    /// order is grouped in: about 30 bytes a point of the largest run, up to 2^22 points); the next
     /// such insert allocates it again. For when the inserts are over and memory matters.
     pub fn release_insert_buffers(&mut self) {
         self.grouping = GroupingBuffers::default();
