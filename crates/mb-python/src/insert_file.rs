@@ -48,7 +48,10 @@ pub fn insert_file(
     chunk_points: usize,
     shift: Option<Option<Vector3<f64>>>,
 ) -> PyResult<Ingested> {
-    let result = detached(py, || stream_into(map, path, options, chunk_points, shift))?;
+    let result = detached(py, || stream_into(map, path, options, chunk_points, shift));
+    // The map outlives the call; the grouping arrays of its shuffled chunks need not.
+    map.release_insert_buffers();
+    let result = result?;
     result.map_err(|e| match e {
         IngestError::Read(e) => io_error(e),
         IngestError::Map { scan, first, error } => map_error(

@@ -115,7 +115,11 @@ impl PyVoxelMap {
                 map.insert(points, s.origin, attributes).map(|()| None)
             }
         })?
-        .map_err(|e| map_error(e, PREFIX))?;
+        .map_err(|e| map_error(e, PREFIX));
+        // A Python map holds its statistics between calls, not the grouping arrays of a
+        // shuffled insert (`__sizeof__` counts the map alone).
+        map.release_insert_buffers();
+        let kept = kept?;
         let id = self.next_scan;
         self.next_scan += 1;
         if let Some(kept) = kept {

@@ -44,6 +44,11 @@ impl IncrementalMap {
         &self.map
     }
 
+    /// Free the map's insert working memory ([`VoxelMap::release_insert_buffers`]).
+    pub fn release_insert_buffers(&mut self) {
+        self.map.release_insert_buffers();
+    }
+
     /// The map, without the mesh cache.
     pub fn into_map(self) -> VoxelMap {
         self.map

@@ -28,9 +28,9 @@ const BLOCK_VOXELS: usize = 512;
 const OPEN_BLOCKS: usize = 4;
 
 impl VoxelMap {
-    /// Insert a run of at most [`crate::map::layout::GROUPED_RUN`] points through the grouped path, if
-    /// it is scattered ([`scattered`]) and every point is finite and in range; `None` leaves
-    /// the run to the chunk path (which also locates a bad point). Errors as
+    /// Insert a run of at most [`crate::map::layout::GROUPED_RUN`] points through the grouped
+    /// path, if it is scattered ([`scattered`]) and every point is finite and in range; `None`
+    /// leaves the run to the chunk path (which also locates a bad point). Errors as
     /// [`VoxelMap::insert`].
     pub(crate) fn insert_grouped(
         &mut self,
