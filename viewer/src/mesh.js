@@ -5,11 +5,14 @@
 // colour mode.
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+// Decodes EXT_meshopt_compression (its WebAssembly travels inline: no fetch).
+import { MeshoptDecoder } from 'three/examples/jsm/libs/meshopt_decoder.module.js';
 
 // Where mb-gltf records the scalar name of each custom attribute (primitive extras).
 const SCALAR_NAMES = 'meshbench_face_scalars';
 
 const loader = new GLTFLoader();
+loader.setMeshoptDecoder(MeshoptDecoder);
 
 function toSrgbByte(linear) {
   const c = Math.min(Math.max(linear, 0), 1);
@@ -17,13 +20,15 @@ function toSrgbByte(linear) {
 }
 
 // The face layout of the first triangle mesh of GLB `buffer`: { geometry, faceNormals, attrs,
-// triangles }, attrs holding one value per face (`color`: three sRGB bytes per face).
+// triangles, meshopt }, attrs holding one value per face (`color`: three sRGB bytes per face),
+// meshopt true when the GLB was coded with EXT_meshopt_compression.
 export async function meshFromGlb(buffer, name) {
   const gltf = await new Promise((resolve, reject) => loader.parse(buffer, '', resolve, reject));
   let source = null;
   if (gltf.scene) gltf.scene.traverse((o) => { if (o.isMesh && !source) source = o.geometry; });
   if (!source) throw new Error(`${name}: the glTF holds no triangle mesh`);
-  return faceLayout(source, name);
+  const used = gltf.parser.json.extensionsUsed || [];
+  return { ...faceLayout(source, name), meshopt: used.includes('EXT_meshopt_compression') };
 }
 
 function faceLayout(g, name) {

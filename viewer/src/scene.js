@@ -103,6 +103,7 @@ export class SceneView {
     if (!buffer) return;
     const mesh = await meshFromGlb(await buffer, view.meta.name);
     this.page.state.meshReadyMs.push(Math.round(performance.now()));
+    if (mesh.meshopt) this.page.state.meshoptMeshes += 1;
     const material = facesMaterial();
     view.object = new THREE.Mesh(mesh.geometry, material);
     Object.assign(view, mesh, { material });

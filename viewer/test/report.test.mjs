@@ -140,8 +140,15 @@ test('report.html of an eval run', { skip: why || false, timeout: 900_000 }, asy
   try {
     const state = await page.evaluate(() => ({
       first: window.__meshbench.firstDrawMs, ready: window.__meshbench.meshReadyMs, errors: window.__meshbench.errors,
+      meshopt: window.__meshbench.meshoptMeshes,
+      coded: Array.from(document.querySelectorAll('.mb-scene-meta'))
+        .flatMap((m) => JSON.parse(m.textContent).meshes.filter((x) => x.coding === 'meshopt')).length,
     }));
     assert.deepEqual(state.errors, [], 'the viewer reported errors');
+    // the meshes that travel meshopt-coded (those smaller so once gzip'd) were decoded by
+    // three.js, and checkViews below finds every view drawn
+    assert.equal(state.meshopt, state.coded, 'meshopt-coded meshes decoded by three.js');
+    metrics.report_meshopt_meshes = state.coded;
     assert.deepEqual(errors, [], 'console errors');
     assert.deepEqual(outside, [], 'requests off the file system');
     metrics.report_first_view_ms = Math.round(state.first);
@@ -237,6 +244,40 @@ test('meshbench view of PLY and OBJ files', { skip: why || false, timeout: 300_0
     assert.deepEqual(scene.views, { 'cube.obj': { full: 12, drawn: 12 }, 'tetra.ply': { full: 4, drawn: 4 } });
     await checkViews(page, 'view.html');
     await page.screenshot({ path: path.join(out, 'view.png') });
+    assert.deepEqual(errors, []);
+  } finally {
+    await context.close();
+  }
+});
+
+test('three.js reads a meshopt-coded GLB as its plain twin', { skip: why || false, timeout: 300_000 }, async () => {
+  const dir = path.join(out, 'meshopt');
+  fs.rmSync(dir, { recursive: true, force: true });
+  fs.mkdirSync(dir, { recursive: true });
+  const meshes = path.join(evalDir(), 'meshes');
+  const sources = fs.readdirSync(meshes).filter((f) => f.endsWith('.ply'));
+  assert.ok(sources.length >= 3, `no meshes in ${meshes}`);
+  // a page for the viewer script (any scene), then every eval mesh read in it both ways
+  const html = path.join(dir, 'view.html');
+  execFileSync(process.env.MESHBENCH_BIN, ['view', path.join(meshes, sources[0]), '-o', html]);
+  const { context, page, errors } = await open(browser, html, { width: 800, height: 600 });
+  try {
+    for (const src of sources) {
+      const read = {};
+      for (const coding of ['none', 'meshopt']) {
+        const glb = path.join(dir, `${src}.${coding}.glb`);
+        execFileSync(process.env.MESHBENCH_BIN, ['convert', path.join(meshes, src), '-o', glb, '--glb-compression', coding]);
+        read[coding] = await page.evaluate((b64) => window.__meshbench.readGlb(b64), fs.readFileSync(glb).toString('base64'));
+        read[coding].bytes = fs.statSync(glb).size;
+      }
+      assert.equal(read.meshopt.meshopt, true, `${src}: the coded GLB uses the extension`);
+      assert.equal(read.none.meshopt, false);
+      assert.ok(read.meshopt.triangles > 0);
+      assert.equal(read.meshopt.triangles, read.none.triangles, `${src}: triangles`);
+      assert.equal(read.meshopt.hash, read.none.hash, `${src}: positions and colours as the plain file's`);
+      assert.ok(read.meshopt.bytes < read.none.bytes, `${src}: ${read.meshopt.bytes} coded bytes against ${read.none.bytes}`);
+      metrics[`meshopt_bytes_${src}`] = [read.none.bytes, read.meshopt.bytes];
+    }
     assert.deepEqual(errors, []);
   } finally {
     await context.close();

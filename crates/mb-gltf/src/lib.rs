@@ -20,9 +20,14 @@
 //! exactly. A GLB is limited to 4 GiB (u32 lengths): a larger mesh is refused before anything
 //! is built, with [`GltfError::TooLarge`] advising binary PLY or meshing a smaller region.
 //!
+//! [`GlbCompression::Meshopt`] codes every buffer view with `EXT_meshopt_compression`
+//! (meshoptimizer's lossless codecs): the same mesh, bit for bit, in 35–60 % of the bytes on
+//! the 3DTK sample's meshes, for readers with the extension (three.js's `MeshoptDecoder`).
+//!
 //! [`from_glb_bytes`] / [`read_glb`] read such a file (or any GLB whose triangle lists lie in
-//! its BIN chunk) back; every count and offset is checked against the bytes present before
-//! anything is allocated, and errors give the byte offset or the JSON pointer.
+//! its BIN chunk, plain or meshopt-coded) back; every count and offset is checked against the
+//! bytes present before anything is allocated, and errors give the byte offset or the JSON
+//! pointer.
 //!
 //! ```
 //! use mb_core::TriangleMesh;
@@ -53,6 +58,7 @@ mod color;
 mod container;
 mod error;
 mod layout;
+mod meshopt;
 mod names;
 mod options;
 mod read;
@@ -60,6 +66,6 @@ mod write;
 
 pub use container::GLB_LIMIT;
 pub use error::GltfError;
-pub use options::{GlbOptions, Normals, ScalarColors, VertexColors};
+pub use options::{GlbCompression, GlbOptions, Normals, ScalarColors, VertexColors};
 pub use read::{from_glb_bytes, read_glb};
 pub use write::{to_glb_bytes, write_glb, GENERATOR};

@@ -16,6 +16,21 @@ pub struct GlbOptions {
     pub normals: Normals,
     /// Where `COLOR_0` comes from.
     pub colors: VertexColors,
+    /// How the buffer views are coded.
+    pub compression: GlbCompression,
+}
+
+/// The coding of a GLB's buffer views.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum GlbCompression {
+    /// Plain little-endian arrays: every glTF reader opens the file.
+    #[default]
+    None,
+    /// `EXT_meshopt_compression`, lossless (meshoptimizer's vertex and index codecs): the
+    /// same mesh in a third of the bytes or less, and far less again after gzip; needs a
+    /// reader with the extension (three.js with `MeshoptDecoder`, gltfpack, Blender, this
+    /// crate).
+    Meshopt,
 }
 
 /// The `NORMAL` attribute.

@@ -12,6 +12,7 @@ use serde_json::Value;
 use crate::accessor::{read_floats, read_indices};
 use crate::color::linear_to_srgb;
 use crate::container;
+use crate::meshopt;
 use crate::names::scalar_name;
 use crate::write::SCALAR_NAMES_KEY;
 use crate::GltfError;
@@ -59,8 +60,18 @@ pub fn from_glb_bytes(bytes: &[u8]) -> Result<TriangleMesh, GltfError> {
         column: e.column(),
         reason: e.to_string(),
     };
-    let value: Value = serde_json::from_slice(chunks.json).map_err(json_err)?;
-    let root = json::Root::from_slice(chunks.json).map_err(json_err)?;
+    let mut value: Value = serde_json::from_slice(chunks.json).map_err(json_err)?;
+    let mut bin = chunks.bin.unwrap_or_default();
+    // A GLB coded with EXT_meshopt_compression is read as its plain form.
+    let plain = meshopt::decompress(&mut value, bin)?;
+    let root = match &plain {
+        Some(plain) => {
+            bin = plain.as_slice();
+            serde_json::from_value::<json::Root>(value.clone())
+                .map_err(|e| GltfError::doc("", format!("not a glTF document: {e}")))?
+        }
+        None => json::Root::from_slice(chunks.json).map_err(json_err)?,
+    };
     // gltf-json's validation indexes the POSITION accessor without a bounds check (1.4.1):
     // refuse an out-of-range one first.
     for (m, mesh) in root.meshes.iter().enumerate() {
@@ -88,7 +99,6 @@ pub fn from_glb_bytes(bytes: &[u8]) -> Result<TriangleMesh, GltfError> {
     if let Some(e) = first {
         return Err(e);
     }
-    let bin = chunks.bin.unwrap_or_default();
     let mut out = TriangleMesh::default();
     let mut first_part = true;
     // Instancing lets a small file name one mesh many times; the output is capped so a

@@ -11,8 +11,9 @@ use serde_json::Value;
 
 use crate::container::{self, GLB_LIMIT};
 use crate::layout::{self, Plan, VertexArrays};
+use crate::meshopt;
 use crate::names::attribute_names;
-use crate::{GlbOptions, GltfError};
+use crate::{GlbCompression, GlbOptions, GltfError};
 
 /// `asset.generator` of every GLB written here.
 pub const GENERATOR: &str = concat!("meshbench mb-gltf ", env!("CARGO_PKG_VERSION"));
@@ -74,7 +75,8 @@ pub fn to_glb_bytes(mesh: &TriangleMesh, options: &GlbOptions) -> Result<Vec<u8>
         triangles,
     )?;
     if mesh.triangles.is_empty() {
-        let json = document_json(&empty_root(), None)?;
+        let json =
+            serde_json::to_vec(&document_value(&empty_root(), None)?).map_err(serialise_error)?;
         return Ok(container::encode(&json, &[]));
     }
     let origin = options
@@ -82,9 +84,13 @@ pub fn to_glb_bytes(mesh: &TriangleMesh, options: &GlbOptions) -> Result<Vec<u8>
         .or_else(|| mesh.bounds().map(|b| nalgebra::center(&b.min, &b.max)))
         .unwrap_or_else(Point3::origin);
     let arrays = layout::build(mesh, &plan, &origin);
-    let (root, bin) = document(&arrays, &mesh_scalar_names(mesh));
+    let (root, mut bin) = document(&arrays, &mesh_scalar_names(mesh));
     let translation = origin.coords + options.georef_offset;
-    let json = document_json(&root, Some([translation.x, translation.y, translation.z]))?;
+    let mut value = document_value(&root, Some([translation.x, translation.y, translation.z]))?;
+    if options.compression == GlbCompression::Meshopt {
+        bin = meshopt::compress(&mut value, &bin)?;
+    }
+    let json = serde_json::to_vec(&value).map_err(serialise_error)?;
     let total = container::glb_len(json.len() as u64, bin.len() as u64);
     check_glb_size(total, vertices, triangles)?;
     Ok(container::encode(&json, &bin))
@@ -129,11 +135,14 @@ fn asset() -> json::Asset {
     }
 }
 
-/// Serialise the document; the node's translation is written as JSON doubles (gltf-json
+fn serialise_error(e: serde_json::Error) -> GltfError {
+    GltfError::doc("", format!("cannot serialise: {e}"))
+}
+
+/// The document as JSON; the node's translation is written as JSON doubles (gltf-json
 /// holds it as f32, which would lose the origin's precision for georeferenced coordinates).
-fn document_json(root: &json::Root, translation: Option<[f64; 3]>) -> Result<Vec<u8>, GltfError> {
-    let ser = |e: serde_json::Error| GltfError::doc("", format!("cannot serialise: {e}"));
-    let mut value = root.to_value().map_err(ser)?;
+fn document_value(root: &json::Root, translation: Option<[f64; 3]>) -> Result<Value, GltfError> {
+    let mut value = root.to_value().map_err(serialise_error)?;
     if let (Some(t), Some(node)) = (translation, value.pointer_mut("/nodes/0")) {
         if t != [0.0; 3] {
             if let Value::Object(node) = node {
@@ -141,7 +150,7 @@ fn document_json(root: &json::Root, translation: Option<[f64; 3]>) -> Result<Vec
             }
         }
     }
-    serde_json::to_vec(&value).map_err(ser)
+    Ok(value)
 }
 
 /// One buffer view plus accessor appended to `bin`.

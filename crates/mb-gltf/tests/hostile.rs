@@ -176,3 +176,104 @@ fn instancing_cannot_blow_up_the_output() {
     // 15,000 vertices from a file of about 100 kB: within the cap, read.
     assert_eq!(from_glb_bytes(&bytes).unwrap().triangle_count(), 5000);
 }
+
+/// The JSON document and BIN chunk of a GLB written by `mb_gltf::to_glb_bytes`.
+fn split(glb: &[u8]) -> (serde_json::Value, Vec<u8>) {
+    let u32_at = |o: usize| u32::from_le_bytes(glb[o..o + 4].try_into().unwrap()) as usize;
+    let json_len = u32_at(12);
+    let doc = serde_json::from_slice(&glb[20..20 + json_len]).unwrap();
+    let bin_at = 20 + json_len;
+    let bin = glb[bin_at + 8..bin_at + 8 + u32_at(bin_at)].to_vec();
+    (doc, bin)
+}
+
+/// A GLB coded with EXT_meshopt_compression: a strip of 40 coloured triangles.
+fn meshopt_glb() -> (serde_json::Value, Vec<u8>) {
+    let mut mesh = mb_core::TriangleMesh::default();
+    for i in 0..42 {
+        let (x, y) = (f64::from(i / 2), f64::from(i % 2));
+        mesh.vertices.push(nalgebra::Point3::new(x, y, 0.1 * x));
+    }
+    for i in 0..40u32 {
+        mesh.triangles.push([i, i + 1, i + 2]);
+    }
+    mesh.face_colors = Some((0..40).map(|t| [t as u8 * 6, 40, 200]).collect());
+    let options = mb_gltf::GlbOptions {
+        compression: mb_gltf::GlbCompression::Meshopt,
+        ..mb_gltf::GlbOptions::default()
+    };
+    split(&mb_gltf::to_glb_bytes(&mesh, &options).unwrap())
+}
+
+#[test]
+fn meshopt_views_with_bad_fields_are_located_errors() {
+    let (doc, bin) = meshopt_glb();
+    assert_eq!(
+        from_glb_bytes(&glb(&doc, &bin)).unwrap().triangles.len(),
+        40
+    );
+    let ext = "/bufferViews/0/extensions/EXT_meshopt_compression";
+    let cases: [(&str, serde_json::Value, &str); 6] = [
+        ("count", json!(1_000_000_000u64), "do not fill the view"),
+        ("byteLength", json!(1_000_000), "pass the"),
+        (
+            "filter",
+            json!("OCTAHEDRAL"),
+            "unsupported: the OCTAHEDRAL filter",
+        ),
+        ("mode", json!("STRIPS"), "not ATTRIBUTES"),
+        ("byteStride", json!(68), "stride 68"),
+        ("buffer", json!(1), "outside the GLB's BIN chunk"),
+    ];
+    for (field, value, says) in cases {
+        let mut bad = doc.clone();
+        bad.pointer_mut(ext)
+            .unwrap()
+            .as_object_mut()
+            .unwrap()
+            .insert(field.into(), value);
+        if field == "byteStride" {
+            // a stride the reader does not decode, with a count and view that agree with it
+            let count = bad
+                .pointer(&format!("{ext}/count"))
+                .unwrap()
+                .as_u64()
+                .unwrap();
+            *bad.pointer_mut("/bufferViews/0/byteLength").unwrap() = json!(count * 68);
+        }
+        let text = from_glb_bytes(&glb(&bad, &bin)).unwrap_err().to_string();
+        assert!(text.contains(ext) && text.contains(says), "{field}: {text}");
+    }
+}
+
+#[test]
+fn a_meshopt_view_cannot_claim_gigabytes_from_a_few_bytes() {
+    let (mut doc, bin) = meshopt_glb();
+    let ext = "/bufferViews/0/extensions/EXT_meshopt_compression";
+    // A view of 12 GB decoded from its few hundred coded bytes, consistent otherwise.
+    *doc.pointer_mut(&format!("{ext}/count")).unwrap() = json!(1_000_000_000u64);
+    *doc.pointer_mut("/bufferViews/0/byteLength").unwrap() = json!(12_000_000_000u64);
+    *doc.pointer_mut("/buffers/1/byteLength").unwrap() = json!(13_000_000_000u64);
+    let text = from_glb_bytes(&glb(&doc, &bin)).unwrap_err().to_string();
+    assert!(
+        text.contains(&format!("{ext}/count")) && text.contains("more than the codecs'"),
+        "{text}"
+    );
+}
+
+#[test]
+fn damaged_meshopt_streams_give_errors_or_valid_meshes_never_panics() {
+    let (doc, bin) = meshopt_glb();
+    let mut errors = 0;
+    for at in 0..bin.len() {
+        for flip in [0x01u8, 0x80, 0xff] {
+            let mut bad = bin.clone();
+            bad[at] ^= flip;
+            match from_glb_bytes(&glb(&doc, &bad)) {
+                Ok(m) => assert!(m.validate().is_ok(), "byte {at}: an invalid mesh"),
+                Err(_) => errors += 1,
+            }
+        }
+    }
+    assert!(errors > 0, "some damage is detected");
+}

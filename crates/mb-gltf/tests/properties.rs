@@ -5,7 +5,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use mb_core::{FaceScalar, TriangleMesh};
-use mb_gltf::{from_glb_bytes, to_glb_bytes, GlbOptions, Normals, VertexColors};
+use mb_gltf::{from_glb_bytes, to_glb_bytes, GlbCompression, GlbOptions, Normals, VertexColors};
 use nalgebra::{Point3, Vector3};
 use proptest::prelude::*;
 
@@ -67,6 +67,11 @@ fn options(k: u8) -> GlbOptions {
         } else {
             VertexColors::Off
         },
+        compression: if k >= 6 {
+            GlbCompression::Meshopt
+        } else {
+            GlbCompression::None
+        },
         ..GlbOptions::default()
     }
 }
@@ -75,10 +80,15 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(400))]
 
     #[test]
-    fn any_mesh_round_trips(mesh in mesh_strategy(), k in 0u8..6) {
+    fn any_mesh_round_trips(mesh in mesh_strategy(), k in 0u8..12) {
         let opts = options(k);
         let back = from_glb_bytes(&to_glb_bytes(&mesh, &opts).unwrap()).unwrap();
         prop_assert!(back.validate().is_ok());
+        // meshopt is lossless: the compressed file reads as the plain one.
+        let plain = GlbOptions { compression: GlbCompression::None, ..opts.clone() };
+        // (Compared as text: a NaN scalar equals itself there.)
+        let plain_back = from_glb_bytes(&to_glb_bytes(&mesh, &plain).unwrap()).unwrap();
+        prop_assert_eq!(format!("{plain_back:?}"), format!("{back:?}"));
         prop_assert_eq!(back.triangle_count(), mesh.triangle_count());
         // f32 positions relative to the bounding-box centre: error below 2^-23 of the size.
         let size = mesh.bounds().map_or(1.0, |b| (b.max - b.min).norm().max(1e-3));

@@ -2,8 +2,8 @@
 
 use mb_core::{FaceScalar, TriangleMesh};
 use mb_gltf::{
-    from_glb_bytes, read_glb, to_glb_bytes, write_glb, GlbOptions, Normals, ScalarColors,
-    VertexColors,
+    from_glb_bytes, read_glb, to_glb_bytes, write_glb, GlbCompression, GlbOptions, Normals,
+    ScalarColors, VertexColors,
 };
 use nalgebra::{Point3, Vector3};
 
@@ -239,4 +239,67 @@ fn colour_options_smooth_scalar_and_off() {
         e.to_string().contains("`height`") && e.to_string().contains("planarity"),
         "{e}"
     );
+}
+
+/// A `n`×`n` grid of quads with colours, like a scan's surface.
+fn big_grid(n: u32) -> TriangleMesh {
+    let mut m = TriangleMesh::default();
+    for j in 0..=n {
+        for i in 0..=n {
+            let (x, y) = (f64::from(i) * 0.05, f64::from(j) * 0.05);
+            m.vertices.push(
+                Point3::new(x, y, 0.2 * (3.0 * x).sin() * y) + Vector3::new(100.0, 200.0, 0.0),
+            );
+        }
+    }
+    for j in 0..n {
+        for i in 0..n {
+            let a = j * (n + 1) + i;
+            m.triangles.push([a, a + 1, a + n + 2]);
+            m.triangles.push([a, a + n + 2, a + n + 1]);
+        }
+    }
+    let t = m.triangles.len();
+    m.face_normals = Some(m.computed_face_normals());
+    m.face_colors = Some(
+        (0..t)
+            .map(|k| [(k / 64) as u8, 90, (k % 7) as u8 * 30])
+            .collect(),
+    );
+    m
+}
+
+#[test]
+fn meshopt_compression_is_lossless_and_smaller() {
+    let mesh = big_grid(60);
+    let plain = to_glb_bytes(&mesh, &GlbOptions::default()).unwrap();
+    let options = GlbOptions {
+        compression: GlbCompression::Meshopt,
+        ..GlbOptions::default()
+    };
+    let packed = to_glb_bytes(&mesh, &options).unwrap();
+    assert!(
+        packed.len() * 2 < plain.len(),
+        "{} bytes against {}",
+        packed.len(),
+        plain.len()
+    );
+    let text = String::from_utf8_lossy(&packed[..packed.len().min(4096)]).into_owned();
+    assert!(
+        text.contains("\"extensionsRequired\":[\"EXT_meshopt_compression\"]"),
+        "{text}"
+    );
+    assert!(text.contains("\"fallback\":true") && text.contains("\"mode\":\"INDICES\""));
+    // Bit for bit the plain file's mesh.
+    let (a, b) = (
+        from_glb_bytes(&plain).unwrap(),
+        from_glb_bytes(&packed).unwrap(),
+    );
+    assert_eq!(a, b);
+    assert_same(&mesh, &b, 1e-5);
+    // And through a file.
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("m.glb");
+    write_glb(&path, &mesh, &options).unwrap();
+    assert_eq!(read_glb(&path).unwrap(), a);
 }

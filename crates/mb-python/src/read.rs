@@ -96,21 +96,40 @@ pub fn read_mesh(py: Python<'_>, path: PathBuf) -> PyResult<Bound<'_, PyAny>> {
 }
 
 /// Write `mesh` (anything with `vertices` and `triangles`) to `path`: `.ply` (binary, or ASCII
-/// with `ascii=True`), `.obj` or `.glb` (glTF binary, face colours exact), atomically (a
-/// complete file or none). Returns the bytes written.
+/// with `ascii=True`), `.obj` or `.glb` (glTF binary, face colours exact; `compression=
+/// "meshopt"` codes it with EXT_meshopt_compression, lossless), atomically (a complete file or
+/// none). Returns the bytes written.
 #[pyfunction]
-#[pyo3(signature = (mesh, path, ascii=false))]
+#[pyo3(signature = (mesh, path, ascii=false, compression=None))]
 pub fn write_mesh(
     py: Python<'_>,
     mesh: &Bound<'_, PyAny>,
     path: PathBuf,
     ascii: bool,
+    compression: Option<String>,
 ) -> PyResult<u64> {
     let (mesh, georef_offset) = mesh_from_py(mesh)?;
-    let format = match extension(&path).as_deref() {
+    let ext = extension(&path);
+    let compression = match (compression.as_deref(), ext.as_deref()) {
+        (None | Some("none"), _) => mb_gltf::GlbCompression::None,
+        (Some("meshopt"), Some("glb")) => mb_gltf::GlbCompression::Meshopt,
+        (Some("meshopt"), _) => {
+            return Err(PyValueError::new_err(format!(
+                "{}: compression='meshopt' is for .glb files",
+                path.display()
+            )))
+        }
+        (Some(other), _) => {
+            return Err(PyValueError::new_err(format!(
+                "compression={other:?}: give 'meshopt' or None"
+            )))
+        }
+    };
+    let format = match ext.as_deref() {
         Some("glb") if !ascii => {
             let options = mb_gltf::GlbOptions {
                 georef_offset,
+                compression,
                 ..mb_gltf::GlbOptions::default()
             };
             return interruptible(py, move || mb_gltf::write_glb(&path, &mesh, &options))?

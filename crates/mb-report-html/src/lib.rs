@@ -4,8 +4,9 @@
 //!
 //! A scene's meshes, light previews when large ([`preview`]: vertex clustering after Rossignac
 //! & Borrel 1993), travel in the page as glTF binary (`mb-gltf`; per-face scalars and the
-//! error as custom attributes), gzip'd and base64-encoded, read by three.js's GLTFLoader; the
-//! page has one WebGL context and draws on demand.
+//! error as custom attributes; meshopt-coded where that is smaller gzip'd), gzip'd and
+//! base64-encoded, read by three.js's GLTFLoader; the page has one WebGL context and draws on
+//! demand.
 //!
 //! ```
 //! use mb_core::TriangleMesh;

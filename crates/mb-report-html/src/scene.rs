@@ -10,7 +10,7 @@ use std::io::Write as _;
 use base64::Engine as _;
 
 use mb_core::{FaceScalar, Rgb, TriangleMesh};
-use mb_gltf::{GlbOptions, Normals};
+use mb_gltf::{GlbCompression, GlbOptions, Normals};
 use nalgebra::{Point3, Vector3};
 use serde::Serialize;
 
@@ -18,6 +18,9 @@ use crate::error::ReportError;
 
 /// The name of the per-face error array the viewer's heat map shows.
 pub const ERROR: &str = "error";
+
+/// The gzip level of the page's binaries.
+const PAGE_GZIP: flate2::Compression = flate2::Compression::new(6);
 
 /// One mesh of a scene.
 #[derive(Debug, Clone, Default)]
@@ -102,6 +105,8 @@ struct MeshMeta {
     note: Option<String>,
     full_href: Option<String>,
     full_label: Option<String>,
+    /// How the mesh's GLB is coded: `meshopt` (EXT_meshopt_compression) or `plain`.
+    coding: &'static str,
 }
 
 #[derive(Serialize)]
@@ -293,7 +298,7 @@ impl Scene {
             path: format!("(scene '{}': {what})", self.title),
             source,
         };
-        let mut gz = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::new(6));
+        let mut gz = flate2::write::GzEncoder::new(Vec::new(), PAGE_GZIP);
         gz.write_all(bytes).map_err(io)?;
         let packed = gz.finish().map_err(io)?;
         Ok(base64::engine::general_purpose::STANDARD.encode(&packed))
@@ -327,15 +332,18 @@ impl Scene {
         let meshes = self
             .meshes
             .iter()
-            .map(|m| MeshMeta {
+            .zip(&glbs)
+            .map(|(m, (_, coding))| MeshMeta {
                 name: m.name.clone(),
                 triangles: m.mesh.triangle_count(),
                 full_triangles: m.full_triangles.max(m.mesh.triangle_count()),
                 note: m.note.clone(),
                 full_href: m.full_link.as_ref().map(|l| l.0.clone()),
                 full_label: m.full_link.as_ref().map(|l| l.1.clone()),
+                coding: coding_name(*coding),
             })
             .collect();
+        let glbs = glbs.into_iter().map(|(glb, _)| glb).collect();
         let mut blob = Blob::default();
         let points = self.points.as_ref().map(|p| {
             let positions = blob.f32s(p.positions.iter().flat_map(rel));
@@ -435,8 +443,11 @@ impl Scene {
 /// One mesh as glTF binary (`mb-gltf`): positions relative to the scene's `origin`, the
 /// mesh's face colours as `COLOR_0`, its face scalars and its per-face error ([`ERROR`]) as
 /// custom float attributes (`_PLANARITY`, `_ERROR`, ...). No `NORMAL`: the viewer derives the
-/// flat normal of each face from its corners, which keeps the page smaller.
-fn mesh_glb(m: &ViewMesh, origin: Point3<f64>) -> Result<Vec<u8>, ReportError> {
+/// flat normal of each face from its corners, which keeps the page smaller. Of the plain and
+/// the meshopt-coded GLB (lossless, both read alike by the viewer), the one smaller once
+/// gzip'd: meshopt's delta coding wins on meshes of distinct vertices (voxel planes' polygons)
+/// and loses where gzip finds the repeated corners of a mesh split per face.
+fn mesh_glb(m: &ViewMesh, origin: Point3<f64>) -> Result<(Vec<u8>, GlbCompression), ReportError> {
     let mut mesh = Cow::Borrowed(&m.mesh);
     if let Some(e) = &m.error {
         let mesh = mesh.to_mut();
@@ -446,15 +457,41 @@ fn mesh_glb(m: &ViewMesh, origin: Point3<f64>) -> Result<Vec<u8>, ReportError> {
             values: e.clone(),
         });
     }
-    let options = GlbOptions {
-        origin: Some(origin),
-        normals: Normals::Off,
-        ..GlbOptions::default()
+    let glb = |compression| {
+        let options = GlbOptions {
+            origin: Some(origin),
+            normals: Normals::Off,
+            compression,
+            ..GlbOptions::default()
+        };
+        mb_gltf::to_glb_bytes(&mesh, &options).map_err(|source| ReportError::Gltf {
+            name: m.name.clone(),
+            source,
+        })
     };
-    mb_gltf::to_glb_bytes(&mesh, &options).map_err(|source| ReportError::Gltf {
-        name: m.name.clone(),
-        source,
+    let (plain, packed) = (glb(GlbCompression::None)?, glb(GlbCompression::Meshopt)?);
+    Ok(if gzip_len(&packed) < gzip_len(&plain) {
+        (packed, GlbCompression::Meshopt)
+    } else {
+        (plain, GlbCompression::None)
     })
+}
+
+/// Bytes of `data` gzip'd as the page packs it.
+fn gzip_len(data: &[u8]) -> usize {
+    let mut gz = flate2::write::GzEncoder::new(Vec::new(), PAGE_GZIP);
+    match gz.write_all(data).and_then(|()| gz.finish()) {
+        Ok(out) => out.len(),
+        Err(_) => usize::MAX,
+    }
+}
+
+/// The name of a GLB coding in the scene's description.
+fn coding_name(c: GlbCompression) -> &'static str {
+    match c {
+        GlbCompression::None => "plain",
+        GlbCompression::Meshopt => "meshopt",
+    }
 }
 
 #[cfg(test)]

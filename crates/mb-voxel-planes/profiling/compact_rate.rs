@@ -178,7 +178,7 @@ fn main() {
     let (p_full, p_dec) = (p2s(&full), p2s(&decoded));
     let n = compact.voxels.len();
     println!(
-        "{{\"input\": {:?}, \"cell\": {s}, \"points\": {points}, \"voxels\": {n}, \"points_per_voxel\": {:.2}, \"attributes\": \"{:?}\", \"rects\": {}, \"bytes\": {}, \"bytes_per_voxel\": {:.3}, \"raw_points_bytes\": {}, \"p2s_full\": {p_full:.5}, \"p2s_decoded\": {p_dec:.5}, \"p2s_ratio\": {:.4}, \"build_s\": {build_s:.4}, \"mesh_s\": {mesh_s:.4}, \"quantise_s\": {quantise_s:.4}, \"encode_s\": {encode_s:.4}, \"decode_s\": {decode_s:.4}, \"draw_s\": {draw_s:.4}, \"meshed_s\": {meshed_s:.4}, \"codec_share_of_mesh\": {:.3}, \"area_ratio\": {:.4}, \"quant\": \"{:?}\", \"triangles\": [{}, {}], \"params\": \"{:?}\", \"coders\": {}}}",
+        "{{\"input\": {:?}, \"cell\": {s}, \"points\": {points}, \"voxels\": {n}, \"points_per_voxel\": {:.2}, \"attributes\": \"{:?}\", \"rects\": {}, \"bytes\": {}, \"bytes_per_voxel\": {:.3}, \"raw_points_bytes\": {}, \"p2s_full\": {p_full:.5}, \"p2s_decoded\": {p_dec:.5}, \"p2s_ratio\": {:.4}, \"build_s\": {build_s:.4}, \"mesh_s\": {mesh_s:.4}, \"quantise_s\": {quantise_s:.4}, \"encode_s\": {encode_s:.4}, \"decode_s\": {decode_s:.4}, \"draw_s\": {draw_s:.4}, \"meshed_s\": {meshed_s:.4}, \"codec_share_of_mesh\": {:.3}, \"area_ratio\": {:.4}, \"quant\": \"{:?}\", \"triangles\": [{}, {}], \"params\": \"{:?}\", \"column_bytes\": {:?}, \"coders\": {}}}",
         args[0],
         points as f64 / n.max(1) as f64,
         attributes,
@@ -193,6 +193,10 @@ fn main() {
         full.triangles.len(),
         decoded.triangles.len(),
         params,
+        payload_columns(&compact)
+            .iter()
+            .map(|c| zstd::bulk::compress(c, params.zstd_level).unwrap().len())
+            .collect::<Vec<_>>(),
         coders(&payload_columns(&compact)),
     );
 }

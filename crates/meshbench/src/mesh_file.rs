@@ -66,6 +66,16 @@ pub enum GlbNormalsArg {
     None,
 }
 
+/// How a GLB's arrays are coded (`--glb-compression`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
+pub enum GlbCompressionArg {
+    /// Plain arrays: every glTF reader opens the file
+    #[default]
+    None,
+    /// EXT_meshopt_compression, lossless: a third of the bytes or less; three.js (MeshoptDecoder), gltfpack and Blender read it
+    Meshopt,
+}
+
 /// How a mesh file is written.
 #[derive(Args, Debug, Clone, Default)]
 pub struct MeshWriteArgs {
@@ -81,6 +91,9 @@ pub struct MeshWriteArgs {
     /// GLB: where the normals come from
     #[arg(long, value_enum, default_value_t)]
     pub glb_normals: GlbNormalsArg,
+    /// GLB: how the arrays are coded
+    #[arg(long, value_enum, default_value_t)]
+    pub glb_compression: GlbCompressionArg,
 }
 
 impl MeshWriteArgs {
@@ -106,10 +119,15 @@ impl MeshWriteArgs {
             GlbNormalsArg::Smooth => Normals::Smooth,
             GlbNormalsArg::None => Normals::Off,
         };
+        let compression = match self.glb_compression {
+            GlbCompressionArg::None => mb_gltf::GlbCompression::None,
+            GlbCompressionArg::Meshopt => mb_gltf::GlbCompression::Meshopt,
+        };
         Ok(mb_gltf::GlbOptions {
             georef_offset,
             normals,
             colors,
+            compression,
             ..mb_gltf::GlbOptions::default()
         })
     }

@@ -52,17 +52,19 @@ fn have_open3d() -> bool {
     ok
 }
 
-/// `(mesher, GLB path, triangles written)` for every registered mesher at 0.2 m.
-fn write_glbs(sample: &Path, dir: &Path) -> Vec<(String, PathBuf, usize)> {
+/// `(mesher, GLB path, triangles written)` for every registered mesher at 0.2 m, the GLB
+/// coded as `--glb-compression` says.
+fn write_glbs(sample: &Path, dir: &Path, compression: &str) -> Vec<(String, PathBuf, usize)> {
     let mut out = Vec::new();
     for f in meshbench::registry::FACTORIES {
-        let glb = dir.join(format!("{}.glb", f.name()));
+        let glb = dir.join(format!("{}.{compression}.glb", f.name()));
         let run = Command::new(env!("CARGO_BIN_EXE_meshbench"))
             .arg("mesh")
             .arg(sample)
             .arg("-o")
             .arg(&glb)
             .args(["--method", f.name(), "--voxel-size", "0.2"])
+            .args(["--glb-compression", compression])
             .output()
             .unwrap();
         let stderr = String::from_utf8_lossy(&run.stderr);
@@ -89,11 +91,31 @@ fn every_meshers_glb_passes_the_validator_and_opens_in_open3d() {
         return;
     }
     let tmp = tempfile::tempdir().unwrap();
-    let glbs = write_glbs(&sample, tmp.path());
+    let glbs = write_glbs(&sample, tmp.path(), "none");
+    // EXT_meshopt_compression: the same meshes, read back by this crate bit for bit as the
+    // plain files (Open3D's readers lack the extension; three.js's is checked by the
+    // browser tests).
+    let coded = write_glbs(&sample, tmp.path(), "meshopt");
+    for ((name, plain, _), (_, packed, _)) in glbs.iter().zip(&coded) {
+        let (a, b) = (
+            std::fs::metadata(plain).unwrap().len(),
+            std::fs::metadata(packed).unwrap().len(),
+        );
+        eprintln!(
+            "meshopt: {name}: {b} bytes against {a} ({:.2}x)",
+            a as f64 / b as f64
+        );
+        assert!(b < a, "{name}: {b} coded bytes against {a}");
+        assert_eq!(
+            mb_gltf::read_glb(packed).unwrap(),
+            mb_gltf::read_glb(plain).unwrap(),
+            "{name}"
+        );
+    }
     if let Some(dir) = validator {
         let run = Command::new("node")
             .arg(dir.join("validate.mjs"))
-            .args(glbs.iter().map(|g| &g.1))
+            .args(glbs.iter().chain(&coded).map(|g| &g.1))
             .output()
             .unwrap();
         assert!(
@@ -106,8 +128,8 @@ fn every_meshers_glb_passes_the_validator_and_opens_in_open3d() {
             .lines()
             .map(|l| serde_json::from_str(l).unwrap())
             .collect();
-        assert_eq!(reports.len(), glbs.len(), "{stdout}");
-        for ((name, _, _), r) in glbs.iter().zip(&reports) {
+        assert_eq!(reports.len(), 2 * glbs.len(), "{stdout}");
+        for ((name, _, _), r) in glbs.iter().chain(&coded).zip(&reports) {
             eprintln!(
                 "validator: {name}: {} errors, {} warnings, {} infos",
                 r["errors"], r["warnings"], r["infos"]

@@ -52,8 +52,9 @@ class Mesh:
         """A mesh from arrays."""
     def __len__(self) -> int:
         """Number of triangles."""
-    def write(self, path: _Path, ascii: bool = ...) -> int:
-        """Write .ply (binary or ASCII), .obj or .glb atomically; returns the bytes written."""
+    def write(self, path: _Path, ascii: bool = ..., compression: Optional[str] = ...) -> int:
+        """Write .ply (binary or ASCII), .obj or .glb (compression="meshopt": EXT_meshopt_compression)
+        atomically; returns the bytes written."""
     def to_open3d(self) -> Any:
         """As an open3d.geometry.TriangleMesh (needs Open3D)."""
     def to_trimesh(self) -> Any:

@@ -105,11 +105,12 @@ class Mesh:
         name = f"{self.method}: " if self.method else ""
         return f"Mesh({name}{len(self.vertices)} vertices, {len(self.triangles)} triangles)"
 
-    def write(self, path, ascii=False):
+    def write(self, path, ascii=False, compression=None):
         """Write the mesh to ``path`` (``.ply`` binary, or ASCII with ``ascii=True``; ``.obj``;
-        ``.glb``, glTF binary with exact face colours) with the command line's writers, atomically (a complete file or none). Returns the
-        number of bytes written."""
-        return _native.write_mesh(self, str(path), ascii)
+        ``.glb``, glTF binary with exact face colours; ``compression="meshopt"`` codes a GLB
+        with EXT_meshopt_compression, lossless and a third of the bytes or less) with the command
+        line's writers, atomically (a complete file or none). Returns the number of bytes written."""
+        return _native.write_mesh(self, str(path), ascii, compression)
 
     def to_open3d(self):
         """The mesh as an ``open3d.geometry.TriangleMesh`` (needs Open3D installed)."""

@@ -134,6 +134,22 @@ def test_written_mesh_reads_back(tmp_path):
         mesh.write(tmp_path / "no" / "such" / "dir" / "m.ply")
 
 
+def test_meshopt_glb_reads_back_as_the_plain_one(tmp_path):
+    mesh = meshbench.mesh(tilted_plane(200_000), voxel_size=0.05)
+    plain = mesh.write(tmp_path / "plain.glb")
+    coded = mesh.write(tmp_path / "coded.glb", compression="meshopt")
+    assert coded < plain
+    assert b"EXT_meshopt_compression" in (tmp_path / "coded.glb").read_bytes()[:4096]
+    a, b = meshbench.read_mesh(tmp_path / "plain.glb"), meshbench.read_mesh(tmp_path / "coded.glb")
+    np.testing.assert_array_equal(a.triangles, b.triangles)
+    np.testing.assert_array_equal(a.vertices, b.vertices)
+    np.testing.assert_array_equal(a.face_normals, b.face_normals)
+    with pytest.raises(ValueError, match="for .glb files"):
+        mesh.write(tmp_path / "m.ply", compression="meshopt")
+    with pytest.raises(ValueError, match="give 'meshopt' or None"):
+        mesh.write(tmp_path / "m.glb", compression="draco")
+
+
 def test_user_built_mesh_is_checked(tmp_path):
     with pytest.raises(ValueError, match="triangles"):
         meshbench.Mesh(np.zeros((3, 3)), [[0, 1, 5]]).write(tmp_path / "bad.ply")
