@@ -8,6 +8,7 @@
 //! recipe; names are
 //! `normal_bits`, `offset_bits`, `rect_bits`, `attribute_bits`, `zstd_level`,
 //! `attributes=none|colour|all` (what of the points' values the map keeps; default all),
+//! `coders=false` (skip the comparison of entropy coders),
 //! `columns=x,y,z,...` for raw records, and `deltas=true` to feed the scans one by one and
 //! measure the deltas). Prints one JSON line.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
@@ -115,7 +116,7 @@ fn main() {
     );
     let s: f64 = args[1].parse().expect("CELL in metres");
     let mut params = CompactParams::default();
-    let (mut attributes, mut deltas) = (Kept::All, false);
+    let (mut attributes, mut deltas, mut compare_coders) = (Kept::All, false, true);
     let mut read = mb_io::ReadOptions::default();
     for a in &args[2..] {
         let (k, v) = a.split_once('=').expect("name=value");
@@ -137,6 +138,7 @@ fn main() {
             }
             "columns" => read.columns = Some(v.into()),
             "deltas" => deltas = v.parse().unwrap(),
+            "coders" => compare_coders = v.parse().unwrap(),
             _ => panic!("unknown parameter {k}"),
         }
     }
@@ -164,7 +166,19 @@ fn main() {
     let ((compact, meshed), meshed_s) =
         time(3, || CompactMap::from_map_meshed(&map, &mesh, &params));
     assert_eq!(meshed.triangles, full.triangles, "one solve, the same mesh");
-    let quantise_s = (meshed_s - mesh_s).max(0.0);
+    // The quantisation alone: the planes solved as the mesh step solves them, then quantised.
+    let mut quantise_runs: Vec<f64> = (0..3)
+        .map(|_| {
+            let solved = CompactMap::solve(&map, &mesh);
+            let t = Instant::now();
+            let c = CompactMap::from_solved(&map, &mesh, solved, &params);
+            let dt = t.elapsed().as_secs_f64();
+            assert_eq!(c, compact, "solve + from_solved = from_map_meshed");
+            dt
+        })
+        .collect();
+    quantise_runs.sort_by(f64::total_cmp);
+    let quantise_s = quantise_runs[1];
     let (bytes, encode_s) = time(3, || compact.to_bytes(params.zstd_level));
     let (back, decode_s) = time(3, || CompactMap::from_bytes(&bytes).unwrap());
     assert_eq!(back, compact, "the file round-trips");
@@ -197,7 +211,11 @@ fn main() {
             .iter()
             .map(|c| zstd::bulk::compress(c, params.zstd_level).unwrap().len())
             .collect::<Vec<_>>(),
-        coders(&payload_columns(&compact)),
+        if compare_coders {
+            coders(&payload_columns(&compact))
+        } else {
+            "{}".to_string()
+        },
     );
 }
 

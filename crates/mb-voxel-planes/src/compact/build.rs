@@ -19,18 +19,48 @@ use crate::mesh::plane_record::PlaneRecord;
 use crate::mesh::polygon::NO_POLYGON;
 use crate::mesh::triangulate::{MeshArrays, MeshBuilder};
 
+/// A map's planes solved for its compact file ([`CompactMap::solve`]): every voxel's plane
+/// record, as the mesh step solves them, so that [`CompactMap::from_solved`] costs the
+/// quantisation alone.
+pub struct SolvedPlanes {
+    records: Vec<(VoxelKey, PlaneRecord)>,
+}
+
 impl CompactMap {
     /// The compact map of `map` meshed with `mesh`: every voxel with a polygon, its plane
     /// quantised by `params` (solved as [`VoxelMap::mesh`] solves it; the incremental cache is
     /// not touched). To have the mesh too, [`CompactMap::from_map_meshed`] solves once for
     /// both.
     pub fn from_map(map: &VoxelMap, mesh: &MeshParams, params: &CompactParams) -> Self {
+        Self::from_solved(map, mesh, Self::solve(map, mesh), params)
+    }
+
+    /// The planes of `map` meshed with `mesh`, solved, the voxels whose polygon the cut
+    /// leaves empty dropped (the mesh step's work).
+    pub fn solve(map: &VoxelMap, mesh: &MeshParams) -> SolvedPlanes {
         let blocks = map.sorted_blocks();
-        let (parts, _) = map.solve_runs(&blocks, mesh, Vec::with_capacity, |out, k, r| {
-            out.push((k, *r));
+        let s = map.voxel_size();
+        let make = |voxels| (NO_POLYGON, Vec::with_capacity(voxels));
+        let (parts, _) = map.solve_runs(&blocks, mesh, make, |(poly, out), k, r| {
+            if r.write_polygon(poly, k, s) {
+                out.push((k, *r));
+            }
         });
-        let records: Vec<(VoxelKey, PlaneRecord)> = parts.into_iter().flatten().collect();
-        of_map_records(map, mesh, records, params)
+        let parts = parts.into_iter().map(|(_, records)| records);
+        SolvedPlanes {
+            records: parts.into_iter().flatten().collect(),
+        }
+    }
+
+    /// The compact map of planes `solved` from `map` with `mesh` ([`CompactMap::solve`]),
+    /// quantised by `params`: equal to [`CompactMap::from_map`]'s.
+    pub fn from_solved(
+        map: &VoxelMap,
+        mesh: &MeshParams,
+        solved: SolvedPlanes,
+        params: &CompactParams,
+    ) -> Self {
+        of_map_records(map, mesh, solved.records, params)
     }
 
     /// The full-precision triangle mesh of `map` meshed with `mesh` (equal to
@@ -55,8 +85,8 @@ impl CompactMap {
         let (parts, _) = map.solve_runs(&blocks, mesh, make, |(b, poly, out), k, r| {
             if r.write_polygon(poly, k, s) {
                 b.push(poly);
+                out.push((k, *r));
             }
-            out.push((k, *r));
         });
         let mut meshes = Vec::with_capacity(parts.len());
         let mut records = Vec::with_capacity(parts.iter().map(|p| p.2.len()).sum());
@@ -74,11 +104,18 @@ impl CompactMap {
     /// of the same bits: give [`CompactParams::with_quant`] of the receiver's map).
     pub fn from_delta(inc: &IncrementalMap, delta: &MeshDelta, params: &CompactParams) -> Self {
         let map = &inc.map;
-        let records: Vec<(VoxelKey, PlaneRecord)> = delta
-            .changed
-            .iter()
-            .filter_map(|(k, _)| inc.cached_record(*k).map(|r| (*k, *r)))
-            .collect();
+        let s = map.voxel_size();
+        let mut poly = NO_POLYGON;
+        // A changed voxel whose polygon the cut leaves empty is sent as removed.
+        let mut removed = delta.deleted.clone();
+        let mut records: Vec<(VoxelKey, PlaneRecord)> = Vec::with_capacity(delta.changed.len());
+        for (k, _) in &delta.changed {
+            match inc.cached_record(*k) {
+                Some(r) if r.write_polygon(&mut poly, *k, s) => records.push((*k, *r)),
+                Some(_) => removed.push(*k),
+                None => {}
+            }
+        }
         let (hi, ht) = map.has_attributes();
         let source = inc.cache.params.is_some_and(|p| p.fill.uses_levels());
         let quant = CompactQuant {
@@ -89,7 +126,7 @@ impl CompactMap {
         quantised(
             CompactKind::Delta,
             records,
-            delta.deleted.clone(),
+            removed,
             map.voxel_size(),
             (hi, ht, map.has_colour(), source),
             (quant, params),
@@ -124,7 +161,7 @@ fn of_map_records(
     )
 }
 
-/// The compact map of `records` (sorted by key): each with a full-precision polygon is
+/// The compact map of `records` (sorted by key, each with a full-precision polygon),
 /// quantised with `quant`; `flags` are (intensity, temperature, colour, plane source).
 fn quantised(
     kind: CompactKind,
@@ -152,13 +189,7 @@ fn quantised(
     let voxels: Vec<CompactVoxel> = records
         .par_iter()
         .with_min_len(4096)
-        .filter_map(|(k, r)| {
-            let mut p = NO_POLYGON;
-            if !r.write_polygon(&mut p, *k, voxel_size) {
-                return None;
-            }
-            CompactVoxel::quantise(*k, r, quant, params, attr, voxel_size)
-        })
+        .filter_map(|(k, r)| CompactVoxel::quantise(*k, r, quant, params, attr, voxel_size))
         .collect();
     // A voxel whose quantised plane gives no polygon is sent as removed (receivers drop it).
     if kind == CompactKind::Delta && voxels.len() < records.len() {
@@ -169,9 +200,9 @@ fn quantised(
                 .map(|(k, _)| *k)
                 .filter(|k| !kept.contains(k)),
         );
-        removed.sort_unstable();
-        removed.dedup();
     }
+    removed.sort_unstable();
+    removed.dedup();
     CompactMap {
         kind,
         voxel_size,

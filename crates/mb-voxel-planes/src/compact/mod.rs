@@ -86,6 +86,7 @@ mod voxel;
 #[cfg(test)]
 mod tests;
 
+pub use build::SolvedPlanes;
 pub use error::{CompactError, Place};
 pub use format::{checksum, CompactKind, MAGIC, VERSION};
 pub use map::CompactMap;

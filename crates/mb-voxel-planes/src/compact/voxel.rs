@@ -5,7 +5,7 @@ use crate::compact::params::CompactParams;
 use crate::compact::rect::RectCode;
 use crate::key::VoxelKey;
 use crate::mesh::cut::cut_unit_cube_plane;
-use crate::mesh::extent::{clip_to_rect, Rect};
+use crate::mesh::extent::{clip_to_rect, cross, Rect};
 use crate::mesh::params::PlanarityClass;
 use crate::mesh::plane_record::{PlaneRecord, RecordLabels};
 use crate::mesh::polygon::{PlaneSource, MAX_POLYGON_VERTICES, NO_POLYGON};
@@ -144,7 +144,13 @@ impl CompactVoxel {
         // the polygon is the whole cut (a little larger, never farther from any point).
         let rect = r
             .rect()
-            .filter(|rect| clipped_share(rect, n, &cut, len) > params.rect_min_clip)
+            .filter(|rect| {
+                if params.rect_min_clip <= 0.0 {
+                    clips(rect, n, &cut[..len])
+                } else {
+                    clipped_share(rect, n, &cut, len) > params.rect_min_clip
+                }
+            })
             .copied();
         // Pivot the plane about the points' centroid (the rectangle's centre, through which
         // the plane passes), else the centre of its cut, so a tilted normal moves the plane
@@ -238,6 +244,17 @@ impl CompactVoxel {
             },
         )
     }
+}
+
+/// Whether `rect` clips anything off the convex polygon `v` (in the plane of unit normal
+/// `n`): some vertex lies strictly outside one of its sides (as [`clip_to_rect`] decides).
+fn clips(rect: &Rect, n: [f64; 3], v: &[[f64; 3]]) -> bool {
+    let minor = cross(n, rect.major);
+    v.iter().any(|p| {
+        let d = [0, 1, 2].map(|i| p[i] - rect.centre[i]);
+        let along = |a: [f64; 3]| d[0] * a[0] + d[1] * a[1] + d[2] * a[2];
+        along(rect.major).abs() > rect.half[0] || along(minor).abs() > rect.half[1]
+    })
 }
 
 /// The share of the area of the cut `cut[..len]` (in the plane of unit normal `n`) that
