@@ -351,32 +351,17 @@ fn decode_view(
                 ));
             }
             let triangles = mode == "TRIANGLES";
-            match stride {
-                2 => {
-                    let v: Vec<u16> = if triangles {
-                        meshopt::decode_index_buffer(coded, count)
-                    } else {
-                        meshopt::decode_index_sequence(coded, count)
-                    }
-                    .map_err(|_| bad("index stream"))?;
-                    v.iter().flat_map(|x| x.to_le_bytes()).collect()
-                }
-                4 => {
-                    let v: Vec<u32> = if triangles {
-                        meshopt::decode_index_buffer(coded, count)
-                    } else {
-                        meshopt::decode_index_sequence(coded, count)
-                    }
-                    .map_err(|_| bad("index stream"))?;
-                    v.iter().flat_map(|x| x.to_le_bytes()).collect()
-                }
+            let decoded = match stride {
+                2 => decode_indices::<u16>(coded, count, triangles),
+                4 => decode_indices::<u32>(coded, count, triangles),
                 _ => {
                     return Err(GltfError::doc(
                         format!("{ep}/byteStride"),
                         format!("{stride}: indices are 2 or 4 bytes"),
                     ))
                 }
-            }
+            };
+            decoded.ok_or_else(|| bad("index stream"))?
         }
         _ => {
             return Err(GltfError::doc(
@@ -387,4 +372,85 @@ fn decode_view(
     };
     out.resize(length as usize, 0);
     Ok(out)
+}
+
+/// `count` indices of type `T` decoded by the triangle codec (`triangles`) or the
+/// index-sequence codec, as little-endian bytes; `None` when the stream does not decode.
+fn decode_indices<T: meshopt::encoding::IndexType + Into<u32>>(
+    coded: &[u8],
+    count: usize,
+    triangles: bool,
+) -> Option<Vec<u8>> {
+    let v: Vec<T> = if triangles {
+        meshopt::decode_index_buffer(coded, count)
+    } else {
+        meshopt::decode_index_sequence(coded, count)
+    }
+    .ok()?;
+    let width = std::mem::size_of::<T>();
+    let mut out = Vec::with_capacity(v.len() * width);
+    for x in v {
+        out.extend_from_slice(&x.into().to_le_bytes()[..width]);
+    }
+    Some(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A triangle with its smallest corner first (the triangle codec may rotate corners).
+    fn canonical(t: &[u32]) -> [u32; 3] {
+        let r = (0..3).min_by_key(|&i| t[i]).unwrap_or(0);
+        [t[r], t[(r + 1) % 3], t[(r + 2) % 3]]
+    }
+
+    #[test]
+    fn index_streams_of_both_codecs_and_widths_decode() {
+        let triangles: Vec<u32> = (0..300u32)
+            .flat_map(|i| [i, i + 1 + i % 3, i + 2 + i % 5])
+            .collect();
+        let vertices = 310;
+        for (mode, stride) in [
+            ("TRIANGLES", 2u64),
+            ("TRIANGLES", 4),
+            ("INDICES", 2),
+            ("INDICES", 4),
+        ] {
+            let coded = match (mode, stride) {
+                ("TRIANGLES", _) => meshopt::encode_index_buffer(&triangles, vertices),
+                _ => meshopt::encode_index_sequence(&triangles, vertices),
+            }
+            .unwrap();
+            let mut bin = coded.clone();
+            bin.resize(bin.len().div_ceil(4) * 4, 0);
+            let ext = json!({
+                "buffer": 0, "byteOffset": 0, "byteLength": coded.len(),
+                "byteStride": stride, "count": triangles.len(), "mode": mode,
+            });
+            let length = stride * triangles.len() as u64;
+            let out =
+                decode_view(ext.as_object().unwrap(), "/bufferViews/0", length, &bin).unwrap();
+            let back: Vec<u32> = match stride {
+                2 => out
+                    .chunks_exact(2)
+                    .map(|c| u32::from(u16::from_le_bytes([c[0], c[1]])))
+                    .collect(),
+                _ => out
+                    .chunks_exact(4)
+                    .map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+                    .collect(),
+            };
+            if mode == "INDICES" {
+                assert_eq!(back, triangles, "{mode} {stride}");
+            } else {
+                let a: Vec<_> = triangles.chunks(3).map(canonical).collect();
+                let b: Vec<_> = back.chunks(3).map(canonical).collect();
+                assert_eq!(
+                    a, b,
+                    "{mode} {stride}: the same triangles, in order, same winding"
+                );
+            }
+        }
+    }
 }
