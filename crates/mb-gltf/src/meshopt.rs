@@ -2,8 +2,9 @@
 //! coded by meshoptimizer's lossless codecs (the `meshopt` crate) — vertex streams by the
 //! vertex codec (`ATTRIBUTES`, codec version 0, the version the extension specifies) and the
 //! triangle list by the index-sequence codec (`INDICES`, which keeps every triangle's corners
-//! in their order; the triangle codec, `TRIANGLES`, may rotate them, and measured no smaller
-//! on this project's meshes but for voxel planes, by 8 %). The coded views lie in the GLB's BIN
+//! in their order; the triangle codec, `TRIANGLES`, may rotate them: on the 3DTK sample's
+//! meshes it was 8 % smaller for voxel planes and 6 % larger for marching cubes and greedy
+//! projection). The coded views lie in the GLB's BIN
 //! chunk; each view names a fallback buffer without data (`fallback: true`), laid out as
 //! the plain GLB's BIN, so the document is the plain one plus the extension. Readers that
 //! lack the extension refuse the file (it is listed in `extensionsRequired`); three.js reads
@@ -25,8 +26,8 @@ pub(crate) const EXTENSION: &str = "EXT_meshopt_compression";
 const ELEMENT_ARRAY_BUFFER: u64 = 34963;
 
 /// A decoded view may hold at most this many times its coded bytes (plus 4 KiB). The vertex
-/// codec spends at least 2 header bits on 16 bytes of a byte lane (64×) and the index codec
-/// at least a code byte on a triangle's 6 or 12 bytes, so a view past this ratio is not a
+/// codec spends at least 2 header bits on 16 bytes of a byte lane (64×) and the index codecs
+/// at least a byte on a triangle (12×) or an index (4×), so a view past this ratio is not a
 /// meshoptimizer stream, and a small hostile file cannot make the reader allocate gigabytes.
 pub(crate) const MAX_DECODED_RATIO: u64 = 128;
 
