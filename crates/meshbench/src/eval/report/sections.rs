@@ -76,7 +76,8 @@ pub fn compact_file(md: &mut String, h: &str, rows: &[Row]) {
         "The map each voxel-planes row meshed, quantised and coded (`compact_params`: rate \
          control's tolerance, the normal, offset and rectangle bits written, zstd level), then decoded and its mesh scored by the same \
          point-to-surface code; rate-distortion rows sweep the bits at the reference size. \
-         Encode: quantise and code; decode: read and cut the decoded planes (one run each).\n"
+         Encode: quantise the solved planes and code them; decode: read the bytes back into \
+         planes (the solve and the cut that draws them are the mesh step's; one run each).\n"
     );
     let _ = writeln!(
         md,
