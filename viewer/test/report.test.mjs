@@ -250,6 +250,29 @@ test('meshbench view of PLY and OBJ files', { skip: why || false, timeout: 300_0
   }
 });
 
+test('a page whose meshes travel meshopt-coded is drawn', { skip: why || false, timeout: 300_000 }, async () => {
+  // the eval's full-mesh pages (views/) carry each mesh coded whichever way is smaller
+  // gzip'd; at least one of the quick eval's is meshopt-coded (the ground truth's)
+  const views = path.join(evalDir(), 'views');
+  const pages = fs.readdirSync(views).filter((f) => f.endsWith('.html'))
+    .filter((f) => fs.readFileSync(path.join(views, f), 'utf8').includes('"coding":"meshopt"'));
+  assert.ok(pages.length > 0, `no page in ${views} carries a meshopt-coded mesh`);
+  for (const file of pages) {
+    const { context, page, errors, outside } = await open(browser, path.join(views, file), { width: 1000, height: 700 });
+    try {
+      assert.deepEqual(errors, [], `${file}: console errors`);
+      assert.deepEqual(outside, []);
+      const state = await page.evaluate(() => ({ meshopt: window.__meshbench.meshoptMeshes, errors: window.__meshbench.errors }));
+      assert.deepEqual(state.errors, [], `${file}: the viewer reported errors`);
+      assert.ok(state.meshopt > 0, `${file}: no mesh was decoded from meshopt`);
+      await checkViews(page, file);
+      metrics[`meshopt_page_${file}`] = state.meshopt;
+    } finally {
+      await context.close();
+    }
+  }
+});
+
 test('three.js reads a meshopt-coded GLB as its plain twin', { skip: why || false, timeout: 300_000 }, async () => {
   const dir = path.join(out, 'meshopt');
   fs.rmSync(dir, { recursive: true, force: true });
