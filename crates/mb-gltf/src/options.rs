@@ -27,9 +27,9 @@ pub enum GlbCompression {
     #[default]
     None,
     /// `EXT_meshopt_compression`, lossless (meshoptimizer's vertex and index codecs): the
-    /// same mesh in a third of the bytes or less, and far less again after gzip; needs a
-    /// reader with the extension (three.js with `MeshoptDecoder`, gltfpack, Blender, this
-    /// crate).
+    /// same mesh in 35–60 % of the bytes on the 3DTK sample's meshes (once gzip'd, smaller
+    /// only where the vertices are distinct, as voxel planes' are); needs a reader with the
+    /// extension (three.js with `MeshoptDecoder`, gltfpack, Blender, this crate).
     Meshopt,
 }
 

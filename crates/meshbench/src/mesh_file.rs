@@ -72,7 +72,7 @@ pub enum GlbCompressionArg {
     /// Plain arrays: every glTF reader opens the file
     #[default]
     None,
-    /// EXT_meshopt_compression, lossless: a third of the bytes or less; three.js (MeshoptDecoder), gltfpack and Blender read it
+    /// EXT_meshopt_compression, lossless: 35-60 % of the bytes; three.js (MeshoptDecoder), gltfpack and Blender read it, Open3D does not
     Meshopt,
 }
 

@@ -108,7 +108,7 @@ class Mesh:
     def write(self, path, ascii=False, compression=None):
         """Write the mesh to ``path`` (``.ply`` binary, or ASCII with ``ascii=True``; ``.obj``;
         ``.glb``, glTF binary with exact face colours; ``compression="meshopt"`` codes a GLB
-        with EXT_meshopt_compression, lossless and a third of the bytes or less) with the command
+        with EXT_meshopt_compression, lossless, in 35-60 % of the bytes) with the command
         line's writers, atomically (a complete file or none). Returns the number of bytes written."""
         return _native.write_mesh(self, str(path), ascii, compression)
 
