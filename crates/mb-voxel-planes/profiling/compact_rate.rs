@@ -8,7 +8,8 @@
 //! recipe; names are
 //! `normal_bits`, `offset_bits`, `rect_bits`, `attribute_bits`, `zstd_level`,
 //! `attributes=none|colour|all` (what of the points' values the map keeps; default all),
-//! `coders=false` (skip the comparison of entropy coders),
+//! `coders=false` (skip the comparison of entropy coders), `relative=false` (deltas coded on
+//! their own, not against the receiver's map),
 //! `columns=x,y,z,...` for raw records, and `deltas=true` to feed the scans one by one and
 //! measure the deltas). Prints one JSON line.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
@@ -117,6 +118,7 @@ fn main() {
     let s: f64 = args[1].parse().expect("CELL in metres");
     let mut params = CompactParams::default();
     let (mut attributes, mut deltas, mut compare_coders) = (Kept::All, false, true);
+    let mut relative = true;
     let mut read = mb_io::ReadOptions::default();
     for a in &args[2..] {
         let (k, v) = a.split_once('=').expect("name=value");
@@ -139,6 +141,7 @@ fn main() {
             "columns" => read.columns = Some(v.into()),
             "deltas" => deltas = v.parse().unwrap(),
             "coders" => compare_coders = v.parse().unwrap(),
+            "relative" => relative = v.parse().unwrap(),
             _ => panic!("unknown parameter {k}"),
         }
     }
@@ -155,7 +158,7 @@ fn main() {
     let points: usize = ensemble.scans.iter().map(|s| s.cloud.len()).sum();
     let mesh = MeshParams::default();
     if deltas {
-        return measure_deltas(&ensemble, s, &mesh, &params, attributes);
+        return measure_deltas(&ensemble, s, &mesh, &params, attributes, relative);
     }
     let (map, build_s) = time(3, || build(&ensemble, s, attributes));
     let (full, mesh_s) = time(3, || {
@@ -226,6 +229,7 @@ fn measure_deltas(
     mesh: &MeshParams,
     params: &CompactParams,
     attributes: Kept,
+    relative: bool,
 ) {
     let mut map = IncrementalMap::with_voxel_size(s).unwrap();
     let mut receiver: Option<CompactMap> = None;
@@ -247,7 +251,11 @@ fn measure_deltas(
             Some(r) => d.without_unchanged(r),
             None => d,
         };
-        let bytes = d.to_bytes(params.zstd_level);
+        // Coded against the receiver's map, which the sender mirrors.
+        let bytes = match receiver.as_ref() {
+            Some(r) if relative => d.to_delta_bytes(params.zstd_level, r).unwrap(),
+            _ => d.to_bytes(params.zstd_level),
+        };
         let sent = d.voxels.len() + d.removed.len();
         match receiver.as_mut() {
             None => {
@@ -256,7 +264,7 @@ fn measure_deltas(
                 params = params.with_quant(first.quant);
                 receiver = Some(first);
             }
-            Some(r) => r.apply(&CompactMap::from_bytes(&bytes).unwrap()).unwrap(),
+            Some(r) => r.apply_bytes(&bytes).unwrap(),
         }
         rows.push((bytes.len(), changed, scan.cloud.len(), sent));
     }
@@ -267,7 +275,7 @@ fn measure_deltas(
     let changed: usize = later.iter().map(|r| r.1).sum();
     let sent: usize = later.iter().map(|r| r.3).sum();
     println!(
-        "{{\"sweeps\": {}, \"cell\": {s}, \"delta_bytes_per_sweep\": {:.1}, \"changed_voxels_per_sweep\": {:.1}, \"bytes_per_changed_voxel\": {:.3}, \"sent_voxels_per_sweep\": {:.1}, \"points_per_sweep\": {:.0}, \"final_voxels\": {}, \"final_map_bytes\": {}, \"receiver_equals_final\": {equal}}}",
+        "{{\"sweeps\": {}, \"cell\": {s}, \"delta_bytes_per_sweep\": {:.1}, \"changed_voxels_per_sweep\": {:.1}, \"bytes_per_changed_voxel\": {:.3}, \"sent_voxels_per_sweep\": {:.1}, \"points_per_sweep\": {:.0}, \"final_voxels\": {}, \"final_map_bytes\": {}, \"receiver_equals_final\": {equal}, \"relative\": {relative}}}",
         rows.len(),
         bytes as f64 / later.len().max(1) as f64,
         changed as f64 / later.len().max(1) as f64,

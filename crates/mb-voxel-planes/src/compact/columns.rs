@@ -11,6 +11,7 @@ use crate::key::VoxelKey;
 
 /// Names of the columns (the `field` of a located error).
 pub(crate) mod name {
+    pub(crate) const BASE_DIGEST: &str = "base map digest";
     pub(crate) const REMOVED_BLOCKS: &str = "removed block keys";
     pub(crate) const REMOVED_MASKS: &str = "removed occupancy masks";
     pub(crate) const BLOCKS: &str = "block keys";

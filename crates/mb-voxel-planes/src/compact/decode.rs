@@ -6,7 +6,7 @@ use std::path::Path;
 use crate::compact::bytes::Reader;
 use crate::compact::coder::decode_payload;
 use crate::compact::columns::{name, wrap_add, Predictor};
-use crate::compact::encode::rect_prediction;
+use crate::compact::encode::{rect_codes, rect_prediction};
 use crate::compact::error::{CompactError, Place};
 use crate::compact::format::*;
 use crate::compact::keys::read_keys;
@@ -141,6 +141,11 @@ impl CompactMap {
     /// Parse the bytes of a compact file. Foreign, truncated, damaged or hostile bytes give a
     /// [`CompactError`] naming the byte and the field.
     pub fn from_bytes(bytes: &[u8]) -> Result<Self, CompactError> {
+        Self::decode(bytes, None)
+    }
+
+    /// [`CompactMap::from_bytes`], a delta coded against its base read against `base`.
+    pub(crate) fn decode(bytes: &[u8], base: Option<&CompactMap>) -> Result<Self, CompactError> {
         let mut r = Reader::file(bytes);
         if r.take(MAGIC.len(), "magic")? != MAGIC {
             return Err(CompactError::at(
@@ -203,10 +208,10 @@ impl CompactMap {
         }
         let place = r.place();
         let flags = r.u16("flags")?;
-        let known = if version == 1 {
-            FLAGS_KNOWN & !FLAG_COLOUR
-        } else {
-            FLAGS_KNOWN
+        let known = match version {
+            1 => FLAGS_KNOWN & !FLAG_COLOUR,
+            2 | 3 => FLAGS_KNOWN,
+            _ => FLAGS_KNOWN | FLAG_RELATIVE,
         };
         if flags & !known != 0 {
             return Err(CompactError::at(
@@ -216,6 +221,14 @@ impl CompactMap {
                     "unknown flag bits {:#x} for version {version}",
                     flags & !known
                 ),
+            ));
+        }
+        let relative = flags & FLAG_RELATIVE != 0;
+        if relative && kind == CompactKind::Map {
+            return Err(CompactError::at(
+                place,
+                "flags",
+                "a map file coded against a base (only deltas are)",
             ));
         }
         let mut quant = CompactQuant {
@@ -311,22 +324,47 @@ impl CompactMap {
             voxels: Vec::new(),
             removed: Vec::new(),
         };
-        map.read_columns(&payload, n, n_removed, grids, version)?;
+        let base =
+            match (relative, base) {
+                (false, _) => None,
+                (true, None) => return Err(CompactError::DeltaMismatch(
+                    "a delta coded against its base map: apply it with CompactMap::apply_bytes \
+                     on that map"
+                        .into(),
+                )),
+                (true, Some(b)) => {
+                    b.check_delta(&map)?;
+                    Some(b)
+                }
+            };
+        map.read_columns(&payload, (n, n_removed), grids, version, base)?;
         Ok(map)
     }
 
     /// Read the columns of the payload into `self.voxels` and `self.removed`.
+    /// `counts` are the voxels and the removed keys; a delta coded against `base` starts
+    /// with the base's digest and predicts the voxels it holds from the base's codes.
     fn read_columns(
         &mut self,
         payload: &[u8],
-        n: u64,
-        n_removed: u64,
+        (n, n_removed): (u64, u64),
         grids: [(f64, f64); 2],
         version: u16,
+        base: Option<&CompactMap>,
     ) -> Result<(), CompactError> {
         let mut s = Sections {
             r: Reader::payload(payload),
         };
+        if let Some(b) = base {
+            let stored = s.exact(4, name::BASE_DIGEST)?.u32(name::BASE_DIGEST)?;
+            let ours = b.digest();
+            if stored != ours {
+                return Err(CompactError::DeltaMismatch(format!(
+                    "the delta was coded against a map of digest {stored:08x}, this map's is \
+                     {ours:08x}: a delta before it was missed or applied twice"
+                )));
+            }
+        }
         if self.kind == CompactKind::Delta {
             let mut b = s.next(name::REMOVED_BLOCKS)?;
             let mut m = s.next(name::REMOVED_MASKS)?;
@@ -414,12 +452,13 @@ impl CompactMap {
         let mut prev_attr = [0u32; 2];
         let mut voxels = Vec::with_capacity(keys.len());
         for (i, key) in keys.into_iter().enumerate() {
-            let pn = pred.normal();
+            let held = base.and_then(|b| b.held(key));
+            let pn = held.map_or_else(|| pred.normal(), |h| h.normal);
             let normal = [
                 wrap_add(nu.next(name::NORMAL_U)?, u32::from(pn[0]), nb) as u16,
                 wrap_add(nv.next(name::NORMAL_V)?, u32::from(pn[1]), nb) as u16,
             ];
-            let po = pred.offset(key, normal, q);
+            let po = held.map_or_else(|| pred.offset(key, normal, q), |h| h.offset);
             let place = off.lo.place();
             let offset =
                 wrap_add(off.next(name::OFFSET)?, (po + half) as u32, q.offset_bits) as i32 - half;
@@ -455,10 +494,10 @@ impl CompactMap {
             };
             let rect = if l & LABEL_RECT != 0 {
                 // Version 2 differenced every code from the previous rectangle's.
-                let predicted = if version >= 3 {
-                    rect_prediction(prev_rect)
-                } else {
-                    prev_rect
+                let predicted = match held.and_then(|h| h.rect) {
+                    Some(h) => rect_codes(h),
+                    None if version >= 3 => rect_prediction(prev_rect),
+                    None => prev_rect,
                 };
                 let mut codes = [0u8; 5];
                 for (k, col) in rects.iter_mut().enumerate() {

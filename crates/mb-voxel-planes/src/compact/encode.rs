@@ -123,9 +123,14 @@ fn colour_sections(values: impl Iterator<Item = Option<[u8; 3]>>, n: usize) -> V
 impl CompactMap {
     /// The file's bytes, the payload coded by zstd at `zstd_level` (0: stored).
     pub fn to_bytes(&self, zstd_level: i32) -> Vec<u8> {
-        let (sections, grids) = self.sections();
+        self.encode(zstd_level, None)
+    }
+
+    /// The file's bytes; a delta with a `base` is coded against it (module `relative`).
+    pub(crate) fn encode(&self, zstd_level: i32, base: Option<&CompactMap>) -> Vec<u8> {
+        let (sections, grids) = self.sections(base);
         let (coder, raw_len, stored) = encode_payload(&sections, zstd_level);
-        let mut flags = 0;
+        let mut flags = if base.is_some() { FLAG_RELATIVE } else { 0 };
         for (on, f) in [
             (self.has_intensity, FLAG_INTENSITY),
             (self.has_temperature, FLAG_TEMPERATURE),
@@ -185,11 +190,16 @@ impl CompactMap {
             })
     }
 
-    /// The payload's columns in order (module `columns`) and the attribute grids.
-    pub(crate) fn sections(&self) -> (Vec<Vec<u8>>, [(f64, f64); 2]) {
+    /// The payload's columns in order (module `columns`) and the attribute grids; a delta
+    /// with a `base` predicts the voxels the base holds from the base's codes, after a
+    /// column holding the base's digest.
+    pub(crate) fn sections(&self, base: Option<&CompactMap>) -> (Vec<Vec<u8>>, [(f64, f64); 2]) {
         let n = self.voxels.len();
         let q = self.quant;
         let mut out = Vec::new();
+        if let Some(b) = base {
+            out.push(b.digest().to_le_bytes().to_vec());
+        }
         if self.kind == CompactKind::Delta {
             let (mut b, mut m) = (Vec::new(), Vec::new());
             put_keys(&self.removed, &mut b, &mut m);
@@ -210,7 +220,8 @@ impl CompactMap {
         let mut pred = Predictor::default();
         let half = 1i32 << (q.offset_bits - 1);
         for v in &self.voxels {
-            let pn = pred.normal();
+            let held = base.and_then(|b| b.held(v.key));
+            let pn = held.map_or_else(|| pred.normal(), |h| h.normal);
             nu.push(wrap_sub(
                 u32::from(v.normal[0]),
                 u32::from(pn[0]),
@@ -221,7 +232,7 @@ impl CompactMap {
                 u32::from(pn[1]),
                 q.normal_bits,
             ));
-            let po = pred.offset(v.key, v.normal, q);
+            let po = held.map_or_else(|| pred.offset(v.key, v.normal, q), |h| h.offset);
             off.push(wrap_sub(
                 (v.offset + half) as u32,
                 (po + half) as u32,
@@ -234,10 +245,11 @@ impl CompactMap {
             }
             if let Some(r) = v.rect {
                 let codes = rect_codes(r);
-                for (c, (col, p)) in codes
-                    .iter()
-                    .zip(rects.iter_mut().zip(rect_prediction(prev_rect)))
-                {
+                let predicted = match held.and_then(|h| h.rect) {
+                    Some(h) => rect_codes(h),
+                    None => rect_prediction(prev_rect),
+                };
+                for (c, (col, p)) in codes.iter().zip(rects.iter_mut().zip(predicted)) {
                     col.push(c.wrapping_sub(p));
                 }
                 prev_rect = codes;

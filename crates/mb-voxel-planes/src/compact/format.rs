@@ -4,7 +4,7 @@
 /// EOF, LF, so text-mode transfers and truncation to 7 bits are detected).
 pub const MAGIC: &[u8; 8] = b"\x89VPZ\r\n\x1a\n";
 /// The format version this build writes and reads.
-pub const VERSION: u16 = 3;
+pub const VERSION: u16 = 4;
 /// Header bytes before the payload.
 pub(crate) const HEADER: usize = 116;
 /// Checksum bytes after the payload (CRC-32 of everything before them).
@@ -20,7 +20,9 @@ pub(crate) const FLAG_PLANARITY: u16 = 4;
 pub(crate) const FLAG_SOURCE: u16 = 8;
 /// Header flag: the voxels carry a mean colour.
 pub(crate) const FLAG_COLOUR: u16 = 16;
-/// Every flag this version knows.
+/// Header flag (version 4): a delta coded against its base map (module `relative`).
+pub(crate) const FLAG_RELATIVE: u16 = 32;
+/// Every flag of versions 2 and 3.
 pub(crate) const FLAGS_KNOWN: u16 = 31;
 
 /// The bit of the class-and-source byte that marks a voxel whose polygon is clipped to a

@@ -73,25 +73,7 @@ impl CompactMap {
     /// Applying the deltas of a sequence of updates to the map of the first gives the map of
     /// the last (tested).
     pub fn apply(&mut self, delta: &CompactMap) -> Result<(), CompactError> {
-        if self.kind != CompactKind::Map || delta.kind != CompactKind::Delta {
-            return Err(CompactError::DeltaMismatch(
-                "a delta file applies to a map file".into(),
-            ));
-        }
-        if self.voxel_size != delta.voxel_size
-            || self.quant != delta.quant
-            || self.georef_offset != delta.georef_offset
-        {
-            return Err(CompactError::DeltaMismatch(format!(
-                "the map has voxel size {} m, {:?} and offset {:?}, the delta {} m, {:?} and {:?}",
-                self.voxel_size,
-                self.quant,
-                self.georef_offset,
-                delta.voxel_size,
-                delta.quant,
-                delta.georef_offset
-            )));
-        }
+        self.check_delta(delta)?;
         let old = std::mem::take(&mut self.voxels);
         let mut out = Vec::with_capacity(old.len() + delta.voxels.len());
         let mut removed = delta.removed.iter().peekable();

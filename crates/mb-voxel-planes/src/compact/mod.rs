@@ -5,12 +5,14 @@
 //! cuts the decoded planes with the mesher's own cut ([`crate::mesh::plane_record`]), so the
 //! decoded mesh is the full-precision one up to the quantisation of the planes. An update of
 //! the incremental map encodes as a delta in the same coding ([`CompactMap::from_delta`],
-//! [`CompactMap::apply`]).
+//! [`CompactMap::apply`]), self-contained or coded against the receiver's map
+//! ([`CompactMap::to_delta_bytes`], [`CompactMap::apply_bytes`]).
 //!
-//! ## Layout (version 3, little-endian)
+//! ## Layout (version 4, little-endian)
 //! A 116-byte header — magic [`MAGIC`], version (u16), kind (u8: 0 map, 1 delta), coder (u8:
 //! 0 stored, 1 one zstd frame, 2 a zstd frame per column), flags (u16: 1 intensity, 2
-//! temperature, 4 planarity, 8 plane source, 16 colour), normal bits, offset bits, attribute
+//! temperature, 4 planarity, 8 plane source, 16 colour, 32 a delta coded against its base),
+//! normal bits, offset bits, attribute
 //! bits, rectangle bits (u8 each), 2 reserved bytes, voxel size (f64),
 //! georeference offset (3×f64, added to every decoded vertex's frame by the caller), voxel
 //! count, removed-key count (u64), intensity and temperature grids (minimum and step,
@@ -18,6 +20,8 @@
 //! CRC-32 of everything before it. The payload is a sequence of columns (u32 length, bytes);
 //! with coder 2 each column is stored as its length (varint), a frame byte (0 stored, 1 zstd)
 //! and, for zstd, the frame's length (varint) and the frame (module `coder`). The columns:
+//! for a delta coded against its base the base's digest (u32, [`CompactMap::digest`]; the
+//! voxels the base holds are then predicted from the base's own codes, module `relative`);
 //! for a delta the removed keys; the keys (module `keys`: per 8³ block a delta-coded block key
 //! and three levels of octree child masks); the normal as octahedral codes (module
 //! `octahedral`) and the offset from the voxel centre along the normal, both as differences
@@ -29,8 +33,9 @@
 //! not stored); then the optional planarity, attribute and colour columns (presence bits,
 //! then red, green and blue as differences from the previous voxel's). The encoder chooses
 //! the normal and offset bits from the planes' residuals (module `rate`,
-//! [`CompactParams::rate_tolerance`]). Version 2 (one zstd frame, every rectangle code a
-//! difference) and version 1 (no rectangles, no colour) are read too. A file's version is
+//! [`CompactParams::rate_tolerance`]). Version 3 (no deltas coded against a base), version 2
+//! (one zstd frame, every rectangle code a difference) and version 1 (no rectangles, no
+//! colour) are read too. A file's version is
 //! the format's; [`VERSION`] is what this build writes.
 //!
 //! Counts are checked against the bytes that hold them before anything is allocated, the
@@ -80,6 +85,7 @@ mod octahedral;
 mod params;
 mod rate;
 mod rect;
+mod relative;
 mod unchanged;
 mod voxel;
 
@@ -104,5 +110,5 @@ pub fn decode_mesh(bytes: &[u8]) -> Result<mb_core::TriangleMesh, CompactError> 
 /// coders against each other (the crate's `compact_coders` example).
 #[doc(hidden)]
 pub fn payload_columns(map: &CompactMap) -> Vec<Vec<u8>> {
-    map.sections().0
+    map.sections(None).0
 }

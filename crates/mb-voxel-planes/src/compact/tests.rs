@@ -188,6 +188,70 @@ fn deltas_applied_to_the_base_give_the_final_map() {
 }
 
 #[test]
+fn deltas_coded_against_the_receiver_give_the_final_map_in_fewer_bytes() {
+    let scans = sweeps(4);
+    let mesh = MeshParams::default();
+    let mut map = IncrementalMap::with_voxel_size(0.1).unwrap();
+    map.insert(&scans[0].0, Some(scans[0].1), PointAttributes::default())
+        .unwrap();
+    map.update(&mesh);
+    let first = CompactMap::from_map(map.map(), &mesh, &CompactParams::default());
+    let mut receiver = CompactMap::from_bytes(&first.to_bytes(3)).unwrap();
+    let params = CompactParams::default().with_quant(receiver.quant);
+    let (mut relative, mut alone) = (0, 0);
+    for step in 1..5 {
+        if step < 4 {
+            map.insert(
+                &scans[step].0,
+                Some(scans[step].1),
+                PointAttributes::default(),
+            )
+            .unwrap();
+        } else {
+            map.remove(&scans[0].0, Some(scans[0].1), PointAttributes::default())
+                .unwrap();
+        }
+        let delta = map.update(&mesh);
+        let d = CompactMap::from_delta(&map, &delta, &params).without_unchanged(&receiver);
+        // The sender's mirror is the receiver here; a second map stands for a receiver
+        // that missed this delta.
+        let bytes = d.to_delta_bytes(3, &receiver).unwrap();
+        relative += bytes.len();
+        alone += d.to_bytes(3).len();
+        let e = CompactMap::from_bytes(&bytes).unwrap_err().to_string();
+        assert!(e.contains("apply_bytes"), "{e}");
+        let mut expected = receiver.clone();
+        expected.apply(&d).unwrap();
+        let stale = receiver.clone();
+        receiver.apply_bytes(&bytes).unwrap();
+        assert_eq!(receiver, expected, "step {step}");
+        // Applied again (to the map it already changed), the delta is refused.
+        if !d.voxels.is_empty() && stale != receiver {
+            let e = receiver
+                .clone()
+                .apply_bytes(&bytes)
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains("digest") && e.contains("missed"), "{e}");
+        }
+        // A self-contained delta still applies through apply_bytes.
+        let mut again = stale;
+        again.apply_bytes(&d.to_bytes(3)).unwrap();
+        assert_eq!(again, expected);
+    }
+    let last = CompactMap::from_map(map.map(), &mesh, &params);
+    assert_eq!(receiver.voxels, last.voxels);
+    assert!(
+        relative < alone,
+        "{relative} bytes coded against the receiver, {alone} alone"
+    );
+    assert!(
+        last.to_delta_bytes(3, &receiver).is_err(),
+        "a map is not coded against a base"
+    );
+}
+
+#[test]
 fn hostile_bytes_give_located_errors() {
     let map = map_of(&sweeps(1), true);
     let c = CompactMap::from_map(&map, &MeshParams::default(), &CompactParams::default());
