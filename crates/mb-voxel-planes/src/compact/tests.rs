@@ -129,6 +129,18 @@ fn decoded_mesh_is_the_full_one_up_to_quantisation() {
     }
 }
 
+/// Step `step` (1 to 4) of the delta tests: insert sweeps 1, 2 and 3, then remove sweep 0, so
+/// the deltas hold every kind of change.
+fn change_step(map: &mut IncrementalMap, scans: &[Sweep], step: usize) {
+    let none = PointAttributes::default();
+    if step < 4 {
+        map.insert(&scans[step].0, Some(scans[step].1), none)
+            .unwrap();
+    } else {
+        map.remove(&scans[0].0, Some(scans[0].1), none).unwrap();
+    }
+}
+
 #[test]
 fn deltas_applied_to_the_base_give_the_final_map() {
     let scans = sweeps(4);
@@ -145,19 +157,8 @@ fn deltas_applied_to_the_base_give_the_final_map() {
     let params = params.with_quant(receiver.quant);
     let mut thin_receiver = receiver.clone();
     let (mut sent, mut changed) = (0, 0);
-    // Insert three sweeps and remove the first: every kind of change.
     for step in 1..5 {
-        if step < 4 {
-            map.insert(
-                &scans[step].0,
-                Some(scans[step].1),
-                PointAttributes::default(),
-            )
-            .unwrap();
-        } else {
-            map.remove(&scans[0].0, Some(scans[0].1), PointAttributes::default())
-                .unwrap();
-        }
+        change_step(&mut map, &scans, step);
         let delta = map.update(&mesh);
         let d = CompactMap::from_delta(&map, &delta, &params);
         assert_eq!(d.kind, CompactKind::Delta);
@@ -200,17 +201,7 @@ fn deltas_coded_against_the_receiver_give_the_final_map_in_fewer_bytes() {
     let params = CompactParams::default().with_quant(receiver.quant);
     let (mut relative, mut alone) = (0, 0);
     for step in 1..5 {
-        if step < 4 {
-            map.insert(
-                &scans[step].0,
-                Some(scans[step].1),
-                PointAttributes::default(),
-            )
-            .unwrap();
-        } else {
-            map.remove(&scans[0].0, Some(scans[0].1), PointAttributes::default())
-                .unwrap();
-        }
+        change_step(&mut map, &scans, step);
         let delta = map.update(&mesh);
         let d = CompactMap::from_delta(&map, &delta, &params).without_unchanged(&receiver);
         // The sender's mirror is the receiver here; a second map stands for a receiver
