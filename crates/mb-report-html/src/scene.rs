@@ -138,7 +138,7 @@ const SCALARS: &[ScalarMode] = &[
 /// A scene as the page carries it.
 struct Encoded {
     meta: Meta,
-    /// Each mesh as glTF binary, in view order.
+    /// Each mesh as glTF binary, gzip'd, in view order.
     glbs: Vec<Vec<u8>>,
     /// The overlay's arrays.
     points: Option<Vec<u8>>,
@@ -276,8 +276,8 @@ impl Scene {
         let mut html = format!(
             "<div class=\"mb-scene\">\n<script type=\"application/json\" class=\"mb-scene-meta\">{json}</script>\n"
         );
-        for (glb, m) in glbs.iter().zip(&self.meshes) {
-            let data = self.pack(glb, &m.name)?;
+        for glb in &glbs {
+            let data = base64::engine::general_purpose::STANDARD.encode(glb);
             html.push_str(&format!(
                 "<script type=\"model/gltf-binary\" class=\"mb-mesh-data\">{data}</script>\n"
             ));
@@ -294,17 +294,14 @@ impl Scene {
 
     /// `bytes` gzip'd and base64-encoded (base64 never holds '<': safe inside a script element).
     fn pack(&self, bytes: &[u8], what: &str) -> Result<String, ReportError> {
-        let io = |source| ReportError::Io {
+        let packed = gzip(bytes).map_err(|source| ReportError::Io {
             path: format!("(scene '{}': {what})", self.title),
             source,
-        };
-        let mut gz = flate2::write::GzEncoder::new(Vec::new(), PAGE_GZIP);
-        gz.write_all(bytes).map_err(io)?;
-        let packed = gz.finish().map_err(io)?;
+        })?;
         Ok(base64::engine::general_purpose::STANDARD.encode(&packed))
     }
 
-    /// The description, each mesh's GLB and the overlay's arrays.
+    /// The description, each mesh's GLB (gzip'd) and the overlay's arrays.
     fn encode(&self) -> Result<Encoded, ReportError> {
         let mut all: Vec<Point3<f64>> = Vec::new();
         match &self.points {
@@ -445,8 +442,8 @@ impl Scene {
 /// custom float attributes (`_PLANARITY`, `_ERROR`, ...). No `NORMAL`: the viewer derives the
 /// flat normal of each face from its corners, which keeps the page smaller. Of the plain and
 /// the meshopt-coded GLB (lossless, both read alike by the viewer), the one smaller once
-/// gzip'd: meshopt's delta coding wins on meshes of distinct vertices (voxel planes' polygons)
-/// and loses where gzip finds the repeated corners of a mesh split per face.
+/// gzip'd, returned gzip'd: meshopt's delta coding wins on meshes of distinct vertices (voxel
+/// planes' polygons) and loses where gzip finds the repeated corners of a mesh split per face.
 fn mesh_glb(m: &ViewMesh, origin: Point3<f64>) -> Result<(Vec<u8>, GlbCompression), ReportError> {
     let mut mesh = Cow::Borrowed(&m.mesh);
     if let Some(e) = &m.error {
@@ -469,21 +466,26 @@ fn mesh_glb(m: &ViewMesh, origin: Point3<f64>) -> Result<(Vec<u8>, GlbCompressio
             source,
         })
     };
-    let (plain, packed) = (glb(GlbCompression::None)?, glb(GlbCompression::Meshopt)?);
-    Ok(if gzip_len(&packed) < gzip_len(&plain) {
+    let gz = |glb: Vec<u8>| {
+        gzip(&glb).map_err(|source| ReportError::Io {
+            path: format!("(mesh '{}')", m.name),
+            source,
+        })
+    };
+    let plain = gz(glb(GlbCompression::None)?)?;
+    let packed = gz(glb(GlbCompression::Meshopt)?)?;
+    Ok(if packed.len() < plain.len() {
         (packed, GlbCompression::Meshopt)
     } else {
         (plain, GlbCompression::None)
     })
 }
 
-/// Bytes of `data` gzip'd as the page packs it.
-fn gzip_len(data: &[u8]) -> usize {
+/// `data` gzip'd as the page packs it.
+fn gzip(data: &[u8]) -> std::io::Result<Vec<u8>> {
     let mut gz = flate2::write::GzEncoder::new(Vec::new(), PAGE_GZIP);
-    match gz.write_all(data).and_then(|()| gz.finish()) {
-        Ok(out) => out.len(),
-        Err(_) => usize::MAX,
-    }
+    gz.write_all(data)?;
+    gz.finish()
 }
 
 /// The name of a GLB coding in the scene's description.

@@ -46,9 +46,8 @@ impl CompactMap {
                 out.push((k, *r));
             }
         });
-        let parts = parts.into_iter().map(|(_, records)| records);
         SolvedPlanes {
-            records: parts.into_iter().flatten().collect(),
+            records: parts.into_iter().flat_map(|(_, records)| records).collect(),
         }
     }
 

@@ -243,6 +243,72 @@ fn deltas_coded_against_the_receiver_give_the_final_map_in_fewer_bytes() {
 }
 
 #[test]
+fn damaged_relative_deltas_give_located_errors() {
+    let scans = sweeps(2);
+    let mesh = MeshParams::default();
+    let mut map = IncrementalMap::with_voxel_size(0.1).unwrap();
+    map.insert(&scans[0].0, Some(scans[0].1), PointAttributes::default())
+        .unwrap();
+    map.update(&mesh);
+    let base = CompactMap::from_map(map.map(), &mesh, &CompactParams::default());
+    let params = CompactParams::default().with_quant(base.quant);
+    change_step(&mut map, &scans, 1);
+    let delta = map.update(&mesh);
+    // Stored (level 0), so the payload's bytes stand in the file as they are.
+    let bytes = CompactMap::from_delta(&map, &delta, &params)
+        .to_delta_bytes(0, &base)
+        .unwrap();
+    let reseal = |mut b: Vec<u8>| {
+        let body = b.len() - 4;
+        let crc = checksum(&b[..body]);
+        b[body..].copy_from_slice(&crc.to_le_bytes());
+        b
+    };
+    // Truncated: every cut fails cleanly, the checksum named.
+    for cut in (0..bytes.len()).step_by(bytes.len() / 20 + 1) {
+        assert!(base.clone().apply_bytes(&bytes[..cut]).is_err());
+    }
+    let e = base
+        .clone()
+        .apply_bytes(&bytes[..bytes.len() - 1])
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("checksum"), "{e}");
+    // The base digest (the payload's first column: its u32 length, then 4 bytes) changed and
+    // resealed: refused as coded against another map.
+    let mut b = bytes.clone();
+    b[crate::compact::format::HEADER + 4] ^= 1;
+    let e = base
+        .clone()
+        .apply_bytes(&reseal(b))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("digest"), "{e}");
+    // The digest column's length changed: a located error naming the column.
+    let mut b = bytes.clone();
+    b[crate::compact::format::HEADER] = 9;
+    let e = base
+        .clone()
+        .apply_bytes(&reseal(b))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("base map digest") && e.contains("byte"), "{e}");
+    // Flipped bytes elsewhere, resealed: an error or a map whose mesh is valid.
+    let mut rng = mb_core::synth::SplitMix64::new(9);
+    for _ in 0..200 {
+        let mut b = bytes.clone();
+        let i = crate::compact::format::HEADER
+            + 8
+            + (rng.next_u64() % (b.len() - crate::compact::format::HEADER - 12) as u64) as usize;
+        b[i] ^= 1 << (rng.next_u64() % 8);
+        let mut m = base.clone();
+        if m.apply_bytes(&reseal(b)).is_ok() {
+            m.to_triangle_mesh().validate().unwrap();
+        }
+    }
+}
+
+#[test]
 fn hostile_bytes_give_located_errors() {
     let map = map_of(&sweeps(1), true);
     let c = CompactMap::from_map(&map, &MeshParams::default(), &CompactParams::default());

@@ -14,13 +14,8 @@ impl CompactMap {
         if self.kind != CompactKind::Delta || receiver.quant != self.quant {
             return self;
         }
-        let held = &receiver.voxels;
-        self.voxels.retain(|v| {
-            held.binary_search_by(|h| h.key.cmp(&v.key))
-                .map_or(true, |i| held[i] != *v)
-        });
-        self.removed
-            .retain(|k| held.binary_search_by(|h| h.key.cmp(k)).is_ok());
+        self.voxels.retain(|v| receiver.held(v.key) != Some(v));
+        self.removed.retain(|k| receiver.held(*k).is_some());
         self
     }
 }
