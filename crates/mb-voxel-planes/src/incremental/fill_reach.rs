@@ -19,7 +19,6 @@ use crate::incremental::cache::CachedBlock;
 use crate::key::{KeyMap, VoxelKey};
 use crate::mesh::coarse::ancestor;
 use crate::mesh::params::{MeshParams, WindowMode, MAX_FILL_LEVELS};
-use crate::mesh::polygon::PlaneSource;
 
 /// The keys, per level, whose window may hold a changed voxel.
 pub(crate) struct FillReach {
@@ -101,10 +100,10 @@ impl FillReach {
         for l in mask_iter(candidates) {
             let k = key_at(bk, l);
             // The last level the voxel's fill read: the one that gave its plane.
-            let last = match cached.and_then(|c| c.get(l)).map(|r| r.source()) {
-                Some(PlaneSource::Level(level)) => level,
-                _ => self.fill_levels,
-            };
+            // (3 for a splat: every level, as for a voxel without a polygon.)
+            let last = cached
+                .and_then(|c| c.fill_level_of(l))
+                .unwrap_or(self.fill_levels);
             let reached = (self.octant_first && hit(0, k))
                 || (1..=usize::from(last.min(self.fill_levels))).any(|level| hit(level, k));
             if reached {

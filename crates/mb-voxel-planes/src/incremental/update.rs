@@ -164,41 +164,50 @@ impl IncrementalMap {
                 around.insert(d.offset(o / 9 - 1, (o / 3) % 3 - 1, o % 3 - 1), ());
             }
         }
-        let mut at: KeyMap<usize> = jobs.iter().enumerate().map(|(i, j)| (j.0, i)).collect();
-        let mut extra = Vec::new();
-        for bk in around.into_keys() {
-            let Some(block) = self.map.block(bk) else {
-                continue;
-            };
-            let index = at.get(&bk).copied();
-            let cached = match index {
-                Some(i) => Some(&jobs[i].3),
-                None => self.cache.blocks.get(&bk),
-            };
-            let all = cached.map_or(block.occ, |c| c.fill_candidates(&block.occ));
-            let candidates = reach.reached(bk, &all, cached);
-            if candidates.iter().all(|w| *w == 0) {
-                continue;
-            }
-            match index {
-                Some(i) => {
-                    let (_, mask, force, _) = &mut jobs[i];
+        let around: Vec<VoxelKey> = around.into_keys().collect();
+        let at: KeyMap<usize> = jobs.iter().enumerate().map(|(i, j)| (j.0, i)).collect();
+        // The candidates of each block around, found in parallel (everything read is fixed
+        // here), then merged into the jobs in block order.
+        let map = &self.map;
+        let cache = &self.cache.blocks;
+        let found: Vec<(VoxelKey, Option<usize>, Mask)> = {
+            let jobs = &*jobs;
+            around
+                .par_iter()
+                .with_min_len(run_len(around.len()))
+                .filter_map(|&bk| {
+                    let block = map.block(bk)?;
+                    let index = at.get(&bk).copied();
+                    let cached = match index {
+                        Some(i) => jobs.get(i).map(|j| &j.3),
+                        None => cache.get(&bk),
+                    };
+                    let all = cached.map_or(block.occ, |c| c.fill_candidates(&block.occ));
+                    let candidates = reach.reached(bk, &all, cached);
+                    candidates
+                        .iter()
+                        .any(|w| *w != 0)
+                        .then_some((bk, index, candidates))
+                })
+                .collect()
+        };
+        let mut extra = false;
+        for (bk, index, candidates) in found {
+            match index.and_then(|i| jobs.get_mut(i)) {
+                Some((_, mask, force, _)) => {
                     for ((m, f), c) in mask.iter_mut().zip(force.iter_mut()).zip(&candidates) {
                         *m |= c;
                         *f |= c;
                     }
                 }
                 None => {
-                    at.insert(bk, usize::MAX);
-                    extra.push(bk);
+                    extra = true;
+                    let cached = self.cache.blocks.remove(&bk).unwrap_or_default();
+                    jobs.push((bk, candidates, candidates, cached));
                 }
             }
-            if index.is_none() {
-                let cached = self.cache.blocks.remove(&bk).unwrap_or_default();
-                jobs.push((bk, candidates, candidates, cached));
-            }
         }
-        if !extra.is_empty() {
+        if extra {
             jobs.sort_unstable_by(|a, b| a.0.cmp_xyz(&b.0));
         }
     }

@@ -71,10 +71,21 @@ pub(crate) fn points_rect(
     })
 }
 
+/// A vertex being clipped: its position and its coordinates along the rectangle's axes
+/// relative to the centre.
+#[derive(Clone, Copy, Default)]
+struct Clipped {
+    p: [f64; 3],
+    along_major: f64,
+    along_minor: f64,
+}
+
 /// Clip the convex polygon `v[..len]` (in the plane of unit normal `normal`, counter-clockwise
 /// around it) to the rectangle `rect`; returns the new length (convex, counter-clockwise, at
 /// most `len + 4` ≤ [`MAX_POLYGON_VERTICES`] vertices). Sutherland–Hodgman against the four
-/// sides in turn; a vertex exactly on a side is kept and never duplicated.
+/// sides in turn; a vertex exactly on a side is kept and never duplicated. Each vertex's
+/// coordinates along the two axes are found once, when it is made; a side's signed distance
+/// is then one of them, negated or not, less the half-extent.
 pub(crate) fn clip_to_rect(
     v: &mut [[f64; 3]; MAX_POLYGON_VERTICES],
     len: usize,
@@ -82,40 +93,49 @@ pub(crate) fn clip_to_rect(
     rect: &Rect,
 ) -> usize {
     let minor = cross(normal, rect.major);
-    let sides = [
-        (rect.major, rect.half[0]),
-        (rect.major.map(|x| -x), rect.half[0]),
-        (minor, rect.half[1]),
-        (minor.map(|x| -x), rect.half[1]),
-    ];
+    let c = rect.centre;
+    let at = |p: [f64; 3]| {
+        let along =
+            |d: [f64; 3]| (p[0] - c[0]) * d[0] + (p[1] - c[1]) * d[1] + (p[2] - c[2]) * d[2];
+        Clipped {
+            p,
+            along_major: along(rect.major),
+            along_minor: along(minor),
+        }
+    };
+    let mut first = [Clipped::default(); MAX_POLYGON_VERTICES];
+    let mut second = [Clipped::default(); MAX_POLYGON_VERTICES];
+    let (mut from, mut to) = (&mut first, &mut second);
+    for (dst, src) in from.iter_mut().zip(&v[..len]) {
+        *dst = at(*src);
+    }
     let mut len = len;
-    let mut tmp = [[0.0f64; 3]; MAX_POLYGON_VERTICES];
-    for (dir, h) in sides {
+    for side in 0..4 {
         if len < 3 {
             return 0;
         }
-        // Signed distance past the side: f = (p − centre)·dir − h (inside where f ≤ 0).
-        let f = |p: &[f64; 3]| {
-            (p[0] - rect.centre[0]) * dir[0]
-                + (p[1] - rect.centre[1]) * dir[1]
-                + (p[2] - rect.centre[2]) * dir[2]
-                - h
+        // Signed distance past the side (inside where ≤ 0).
+        let past = |q: &Clipped| match side {
+            0 => q.along_major - rect.half[0],
+            1 => -q.along_major - rect.half[0],
+            2 => q.along_minor - rect.half[1],
+            _ => -q.along_minor - rect.half[1],
         };
         let mut m = 0;
-        let mut push = |p: [f64; 3], m: &mut usize| {
-            if *m < MAX_POLYGON_VERTICES {
-                tmp[*m] = p;
+        let mut push = |q: Clipped, m: &mut usize| {
+            if let Some(slot) = to.get_mut(*m) {
+                *slot = q;
                 *m += 1;
             }
         };
         for i in 0..len {
-            let (a, b) = (v[i], v[(i + 1) % len]);
-            let (fa, fb) = (f(&a), f(&b));
+            let (a, b) = (from[i], from[(i + 1) % len]);
+            let (fa, fb) = (past(&a), past(&b));
             // The crossing of edge a→b with the side, only when strictly crossing (so a
             // vertex on the side is not doubled).
             let cross_at = || {
                 let t = fa / (fa - fb);
-                [0, 1, 2].map(|j| a[j] + t * (b[j] - a[j]))
+                at([0, 1, 2].map(|j| a.p[j] + t * (b.p[j] - a.p[j])))
             };
             match (fa <= 0.0, fb <= 0.0) {
                 (true, true) => push(b, &mut m),
@@ -133,8 +153,11 @@ pub(crate) fn clip_to_rect(
                 (false, false) => {}
             }
         }
-        v[..m].copy_from_slice(&tmp[..m]);
+        std::mem::swap(&mut from, &mut to);
         len = m;
+    }
+    for (dst, src) in v.iter_mut().zip(&from[..len]) {
+        *dst = src.p;
     }
     len
 }
