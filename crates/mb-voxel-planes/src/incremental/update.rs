@@ -167,7 +167,7 @@ impl IncrementalMap {
         let around: Vec<VoxelKey> = around.into_keys().collect();
         let at: KeyMap<usize> = jobs.iter().enumerate().map(|(i, j)| (j.0, i)).collect();
         // The candidates of each block around, found in parallel (everything read is fixed
-        // here), then merged into the jobs in block order.
+        // here), then merged into the jobs, which are sorted again if blocks were added.
         let map = &self.map;
         let cache = &self.cache.blocks;
         let found: Vec<(VoxelKey, Option<usize>, Mask)> = {
