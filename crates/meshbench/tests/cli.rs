@@ -214,6 +214,19 @@ fn eval_on_a_user_cloud_writes_csv_report_plots_and_renders() {
         .iter()
         .any(|r| &r[col("experiment")] == "incremental"
             && &r[col("incremental_equals_batch")] == "true"));
+    // Every incremental row names the resolved parameters it ran with, as the main rows do.
+    for r in rows
+        .iter()
+        .filter(|r| &r[col("experiment")] == "incremental")
+    {
+        let params: serde_json::Value = serde_json::from_str(&r[col("params")]).unwrap();
+        assert!(
+            params.as_object().is_some_and(|o| !o.is_empty()),
+            "{}: params {:?}",
+            &r[col("method")],
+            &r[col("params")]
+        );
+    }
     for f in [
         "report.md",
         "plots/error_vs_voxel_size.png",

@@ -49,10 +49,16 @@ pub fn run(
     let settings = settings_for(ctx, f, s);
     let threads = ctx.threads;
     let mut rows = Vec::new();
+    // The batch mesher of the same settings: its resolved parameters label the rows, and its
+    // mesh over all scans is what the final incremental mesh is compared with.
+    let batch_mesher = f.create(&settings);
     let template = {
         let mut r = bench.base_row(ctx, Experiment::Incremental, f.name(), s);
         r.threads = threads;
         r.repeats = 1;
+        if let Ok(m) = &batch_mesher {
+            r.params = m.params().to_string();
+        }
         r
     };
     let mut inc = match f.create_incremental(&settings) {
@@ -91,8 +97,7 @@ pub fn run(
         rows.push(row);
     }
     // Compare the final incremental mesh with a batch run over all scans.
-    let batch = f
-        .create(&settings)
+    let batch = batch_mesher
         .map_err(anyhow::Error::from)
         .and_then(|m| Ok(pool.install(|| m.mesh(&ctx.data.ensemble))?));
     let current = inc.current_mesh();
