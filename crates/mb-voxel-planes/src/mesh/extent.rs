@@ -114,7 +114,8 @@ pub(crate) fn clip_to_rect(
         if len < 3 {
             return 0;
         }
-        // Signed distance past the side (inside where ≤ 0).
+        // Signed distance past the side (inside where ≤ 0). Negation is exact, so the far
+        // sides' distances equal the dot products with the negated axes bit for bit.
         let past = |q: &Clipped| match side {
             0 => q.along_major - rect.half[0],
             1 => -q.along_major - rect.half[0],
