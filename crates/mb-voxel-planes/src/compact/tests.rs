@@ -129,6 +129,15 @@ fn decoded_mesh_is_the_full_one_up_to_quantisation() {
     }
 }
 
+/// The incremental map of the delta tests before their first step: sweep 0, meshed.
+fn first_sweep_map(scans: &[Sweep], mesh: &MeshParams) -> IncrementalMap {
+    let mut map = IncrementalMap::with_voxel_size(0.1).unwrap();
+    map.insert(&scans[0].0, Some(scans[0].1), PointAttributes::default())
+        .unwrap();
+    map.update(mesh);
+    map
+}
+
 /// Step `step` (1 to 4) of the delta tests: insert sweeps 1, 2 and 3, then remove sweep 0, so
 /// the deltas hold every kind of change.
 fn change_step(map: &mut IncrementalMap, scans: &[Sweep], step: usize) {
@@ -146,10 +155,7 @@ fn deltas_applied_to_the_base_give_the_final_map() {
     let scans = sweeps(4);
     let params = CompactParams::default();
     let mesh = MeshParams::default();
-    let mut map = IncrementalMap::with_voxel_size(0.1).unwrap();
-    map.insert(&scans[0].0, Some(scans[0].1), PointAttributes::default())
-        .unwrap();
-    map.update(&mesh);
+    let mut map = first_sweep_map(&scans, &mesh);
     let base_bytes = CompactMap::from_map(map.map(), &mesh, &params).to_bytes(3);
     let mut receiver = CompactMap::from_bytes(&base_bytes).unwrap();
     // The deltas take the receiver's bits (the map's were chosen by rate control); a
@@ -192,10 +198,7 @@ fn deltas_applied_to_the_base_give_the_final_map() {
 fn deltas_coded_against_the_receiver_give_the_final_map_in_fewer_bytes() {
     let scans = sweeps(4);
     let mesh = MeshParams::default();
-    let mut map = IncrementalMap::with_voxel_size(0.1).unwrap();
-    map.insert(&scans[0].0, Some(scans[0].1), PointAttributes::default())
-        .unwrap();
-    map.update(&mesh);
+    let mut map = first_sweep_map(&scans, &mesh);
     let first = CompactMap::from_map(map.map(), &mesh, &CompactParams::default());
     let mut receiver = CompactMap::from_bytes(&first.to_bytes(3)).unwrap();
     let params = CompactParams::default().with_quant(receiver.quant);
@@ -246,10 +249,7 @@ fn deltas_coded_against_the_receiver_give_the_final_map_in_fewer_bytes() {
 fn damaged_relative_deltas_give_located_errors() {
     let scans = sweeps(2);
     let mesh = MeshParams::default();
-    let mut map = IncrementalMap::with_voxel_size(0.1).unwrap();
-    map.insert(&scans[0].0, Some(scans[0].1), PointAttributes::default())
-        .unwrap();
-    map.update(&mesh);
+    let mut map = first_sweep_map(&scans, &mesh);
     let base = CompactMap::from_map(map.map(), &mesh, &CompactParams::default());
     let params = CompactParams::default().with_quant(base.quant);
     change_step(&mut map, &scans, 1);
